@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(stc VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Shock-train rig plant simulator and control stack")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# The rig's DAQ backend is fixed at compile time (DESIGN.md, HAL): `sim` rehearses the loop against the
+# in-process plant, `comedi` drives the real board through comedilib.
+set(STC_DAQ "sim" CACHE STRING "DAQ backend of stc-rig: sim or comedi")
+set_property(CACHE STC_DAQ PROPERTY STRINGS sim comedi)
+if(NOT STC_DAQ MATCHES "^(sim|comedi)$")
+  message(FATAL_ERROR "STC_DAQ must be 'sim' or 'comedi', not '${STC_DAQ}'")
+endif()
+option(STC_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(STC_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(cmake/Warnings.cmake)
+include(cmake/Dependencies.cmake)
+include(cmake/Version.cmake)
+
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(controller)
+add_subdirectory(hal)
+add_subdirectory(scenarios)
+add_subdirectory(app)
+if(STC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+add_subdirectory(validation)

@@ -1,0 +1,64 @@
+// stc — the shock-train rig's command-line tool. Thin: it parses arguments and calls the libraries.
+// Exit codes: 0 success, 1 a failure while running, 2 a usage or input error (one line on stderr).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "stc_version.hpp"
+
+namespace {
+
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+/// The command line spells a parameter `p0_psia` as `--p0-psia`.
+std::string option_name(std::string param) {
+  std::replace(param.begin(), param.end(), '_', '-');
+  return "--" + param;
+}
+
+/// The names of the subcommands that were given, e.g. "stc gas fanno".
+std::string command_path(const CLI::App& app) {
+  std::string path = app.get_name();
+  for (const CLI::App* sub = &app;;) {
+    auto subs = sub->get_subcommands();
+    if (subs.empty()) break;
+    sub = subs.front();
+    path += " " + sub->get_name();
+  }
+  return path;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"stc: plant simulator and control stack for the Mach 1.8 shock-train rig", "stc"};
+  app.set_version_flag("--version", std::string("stc ") + stc::kVersion + " (git " + stc::kGitRevision + ")");
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  stc::app::add_gas_commands(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForVersion&) {
+    std::cout << app.version() << "\n";
+    return 0;
+  } catch (const CLI::Success& e) {  // --help
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << command_path(app) << ": " << e.what() << " (see --help)\n";
+    return kExitUsage;
+  } catch (const stc::InputError& e) {
+    std::cerr << command_path(app) << ": " << option_name(e.param()) << ": " << e.message() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << command_path(app) << ": error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return 0;
+}

@@ -1,0 +1,38 @@
+# Command-line behaviour of `stc`: exit codes, the one-line error naming the argument and its range, JSON.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.sh)
+function(stc_cli_test name rc err_re out_re)
+  add_test(NAME cli.${name} COMMAND ${expect} ${rc} "${err_re}" "${out_re}" -- $<TARGET_FILE:stc> ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli)
+endfunction()
+
+stc_cli_test(version 0 "" "^stc [0-9.]+ \\(git " --version)
+stc_cli_test(help 0 "" "Subcommands" --help)
+stc_cli_test(gas_help 0 "" "isentropic" gas --help)
+stc_cli_test(isentropic 0 "" "p_p0 +0\\.1740402" gas isentropic --mach 1.8)
+stc_cli_test(isentropic_json 0 ""
+  "^\\{\"mach\": 1\\.8, \"gamma\": 1\\.4, \"p_p0\": 0\\.1740402[0-9]*, \"t_t0\": 0\\.6067961[0-9]*, \"rho_rho0\": 0\\.28681838[0-9]*, \"a_astar\": 1\\.43898205[0-9]*"
+  gas isentropic --mach 1.8 --json)
+stc_cli_test(isentropic_inverse 0 "" "mach +0\\.3" gas isentropic --a-astar 2.03506526 --branch subsonic)
+stc_cli_test(normal_shock 0 "" "\"m2\": 0\\.61650125" gas normal-shock --mach 1.8 --json)
+stc_cli_test(fanno 0 "" "\"fanno_4fl_d\": 0\\.2418863" gas fanno --mach 1.8 --json)
+stc_cli_test(fanno_inverse 0 "" "\"mach\": 1\\.7999" gas fanno --fanno-4fl-d 0.24188 --branch supersonic --json)
+stc_cli_test(reynolds 0 "" "\"re_per_ft\": 7[12][0-9][0-9][0-9][0-9][0-9]\\." gas reynolds --p0-psia 24.45 --t0-R 520 --json)
+stc_cli_test(reynolds_ps 0 "" "\"mach\": 1\\.7[0-9]*" gas reynolds --p0-psia 24.45 --t0-R 520 --ps-psia 4.5 --json)
+
+# Bad input: exit 2, one line, naming the argument and what was expected.
+stc_cli_test(bad_mach_zero 2 "--mach: 0 is out of range; expected 0 < mach <= 100" "^$" gas isentropic --mach 0)
+stc_cli_test(bad_mach_negative 2 "--mach: -1 is out of range" "^$" gas fanno --mach -1)
+stc_cli_test(bad_mach_nan 2 "--mach: nan is out of range" "^$" gas isentropic --mach nan)
+stc_cli_test(bad_mach_subsonic_shock 2 "--mach: 0.5 is out of range; expected a supersonic" "^$" gas normal-shock --mach 0.5)
+stc_cli_test(bad_gamma 2 "--gamma: 1 is out of range; expected 1 < gamma <= 1.7" "^$" gas isentropic --mach 1.8 --gamma 1)
+stc_cli_test(bad_gamma_low 2 "--gamma: 0.8 is out of range" "^$" gas normal-shock --mach 2 --gamma 0.8)
+stc_cli_test(bad_fanno_beyond_max 2 "--fanno-4fl-d: 0.9 is out of range; expected 0 <= fanno_4fl_d < 0.82" "^$"
+  gas fanno --fanno-4fl-d 0.9 --branch supersonic)
+stc_cli_test(bad_not_a_number 2 "--mach" "^$" gas isentropic --mach abc)
+stc_cli_test(bad_missing_input 2 "--mach: missing; give one of --mach" "^$" gas isentropic)
+stc_cli_test(bad_two_inputs 2 "excludes" "^$" gas isentropic --mach 2 --p-p0 0.5)
+stc_cli_test(bad_branch 2 "--branch" "^$" gas fanno --fanno-4fl-d 0.1 --branch sideways)
+stc_cli_test(bad_subcommand 2 "" "^$" gas frobnicate)
+stc_cli_test(bad_reynolds_ps 2 "--ps-psia: 30 is out of range; expected 0 < ps_psia < p0_psia" "^$"
+  gas reynolds --p0-psia 24 --t0-R 520 --ps-psia 30)
+stc_cli_test(bad_reynolds_missing 2 "--p0-psia is required" "^$" gas reynolds --t0-R 520)

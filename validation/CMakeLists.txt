@@ -1,0 +1,1 @@
+# validation runners join with the validation issue (CTest label 'validation').
