@@ -1,10 +1,13 @@
-# stc_sim: the plant. gas/ holds the pure gas-dynamics functions; the solver, the integrator wrapper (the only
-# code that includes SUNDIALS), the actuator and the transducer chain join it in the plant issues.
-add_library(stc_sim
-  gas/checks.cpp
-  gas/isentropic.cpp
-  gas/normal_shock.cpp
-  gas/fanno.cpp
-  gas/viscosity.cpp
-  gas/reynolds.cpp)
+# stc_sim: the plant. Each subfolder adds its sources to the one library (target_sources in its own
+# CMakeLists.txt) so that the folders show the architecture:
+#   gas/          pure gas-dynamics functions
+#   integrator/   the CVODE wrapper — the only code that includes SUNDIALS
+#   flow/         geometry, the quasi-1D finite-volume right-hand side, boundaries, the plant
+#   actuator/     the ramp actuator (Eq 3.1) as continuous states
+#   forcing/      smooth stochastic forcing (Ornstein–Uhlenbeck, exact AR(1) + cubic Hermite)
+#   transducers/  the transducer chain: pressure → fluctuation → amplifier volts → ADC counts
+add_library(stc_sim)
 target_link_libraries(stc_sim PUBLIC stc_core PRIVATE stc_warnings)
+foreach(part gas integrator flow actuator forcing transducers)
+  add_subdirectory(${part})
+endforeach()

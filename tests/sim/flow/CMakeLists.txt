@@ -1,0 +1,1 @@
+# tests of sim/flow: stc_gtest(test_sim_flow SOURCES ... LIBS stc_sim)
