@@ -8,5 +8,6 @@ class App;
 namespace stc::app {
 
 void add_gas_commands(CLI::App& app);
+void add_plant_commands(CLI::App& app);
 
 }  // namespace stc::app

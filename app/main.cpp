@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough(false);
   stc::app::add_gas_commands(app);
+  stc::app::add_plant_commands(app);
 
   try {
     app.parse(argc, argv);

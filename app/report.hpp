@@ -15,12 +15,20 @@ class Report {
   void add(std::string key, long long value);
   void add(std::string key, bool value);
   void add(std::string key, std::string value);
+  /// A numeric table: JSON an array of objects (one per row), text an aligned table after the scalars.
+  void add_table(std::string key, std::vector<std::string> columns, std::vector<std::vector<double>> rows);
 
   void print(std::ostream& os, bool json) const;
 
  private:
   using Value = std::variant<double, long long, bool, std::string>;
+  struct Table {
+    std::string key;
+    std::vector<std::string> columns;
+    std::vector<std::vector<double>> rows;
+  };
   std::vector<std::pair<std::string, Value>> items_;
+  std::vector<Table> tables_;
 };
 
 /// Shortest decimal that reads back to the same double (std::to_chars).

@@ -1,3 +1,10 @@
 # Google Benchmark programs: the performance figures of BENCHMARKS.md come from here, never from unit tests.
 add_executable(stc_bench_gas bench_gas.cpp)
 target_link_libraries(stc_bench_gas PRIVATE stc_sim benchmark::benchmark_main stc_warnings)
+
+# The CVODE wrapper (sim/integrator): one 1 ms control tick at the plant's size (N = 450, bandwidth 8).
+add_executable(stc_bench_integrator bench_integrator.cpp)
+target_link_libraries(stc_bench_integrator PRIVATE stc_sim benchmark::benchmark_main stc_warnings)
+
+add_executable(stc_bench_plant bench_plant.cpp)
+target_link_libraries(stc_bench_plant PRIVATE stc_sim benchmark::benchmark_main stc_warnings)

@@ -1,1 +1,2 @@
-# sources of sim/flow join stc_sim here: target_sources(stc_sim PRIVATE ...)
+target_sources(stc_sim PRIVATE
+  flow_config.cpp geometry.cpp boundaries.cpp flow_rhs.cpp tare_profile.cpp captured_flow.cpp steady.cpp)

@@ -1,1 +1,1 @@
-# tests of sim/flow: stc_gtest(test_sim_flow SOURCES ... LIBS stc_sim)
+stc_gtest(test_sim_flow SOURCES test_verification.cpp LIBS stc_sim)

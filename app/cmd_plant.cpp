@@ -1,0 +1,178 @@
+// `stc plant steady|static-map`: steady solutions of the quasi-1D plant and its static map.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "app/report.hpp"
+#include "core/error.hpp"
+#include "scenarios/flow_calibration.hpp"
+#include "sim/flow/captured_flow.hpp"
+#include "sim/flow/steady.hpp"
+
+namespace stc::app {
+namespace {
+
+struct PlantArgs {
+  double p0_psia = 23.64;
+  double t0_R = 520.0;
+  int cells = 0;  // 0: the calibration file's grid
+  std::string calibration = scenario::default_calibration_path();
+  double max_time_s = sim::SteadyCriteria{}.max_time_s;
+  bool json = false;
+};
+
+void add_common(CLI::App* cmd, PlantArgs& a) {
+  cmd->add_option("--p0-psia", a.p0_psia, "stagnation (regulator set-point) pressure, psia")->capture_default_str();
+  cmd->add_option("--t0-R", a.t0_R, "stagnation temperature, deg R")->capture_default_str();
+  cmd->add_option("--cells", a.cells, "finite-volume cells from the nozzle entry to the ramp hinge "
+                                      "(default: the calibration's grid)");
+  cmd->add_option("--calibration", a.calibration, "plant calibration file")->capture_default_str();
+  cmd->add_option("--max-time-s", a.max_time_s, "give up if not steady after this much simulated time")
+      ->capture_default_str();
+  cmd->add_flag("--json", a.json, "print one JSON object");
+}
+
+sim::FlowConfig flow_config(const PlantArgs& a) {
+  sim::FlowConfig c = scenario::calibrated_flow_config(a.calibration);
+  if (a.cells != 0) c.grid.cells = a.cells;
+  sim::validate(c);
+  return c;
+}
+
+void check_ramp(const sim::FlowConfig& c, double phi, const char* param) {
+  if (!(std::isfinite(phi) && phi >= c.ramp.phi_min_deg && phi <= c.ramp.phi_max_deg)) {
+    std::ostringstream m;
+    m << phi << " is out of range; expected a ramp angle in the actuator's range " << c.ramp.phi_min_deg
+      << " to " << c.ramp.phi_max_deg << " deg";
+    throw InputError(param, m.str());
+  }
+}
+
+/// "A:B:S" → A, A+S, ..., B (inclusive within half a step); a single number is one angle.
+std::vector<double> parse_range(const std::string& spec) {
+  std::vector<double> parts;
+  std::stringstream ss(spec);
+  std::string tok;
+  while (std::getline(ss, tok, ':')) {
+    try {
+      std::size_t used = 0;
+      parts.push_back(std::stod(tok, &used));
+      if (used != tok.size()) throw std::invalid_argument(tok);
+    } catch (const std::exception&) {
+      throw InputError("ramp_deg", "'" + spec + "' is not a number or a range START:STOP:STEP");
+    }
+  }
+  if (parts.size() == 1) return parts;
+  if (parts.size() != 3 || !(parts[2] > 0) || !(parts[1] >= parts[0]))
+    throw InputError("ramp_deg", "'" + spec + "' is not a range START:STOP:STEP with STOP >= START and STEP > 0");
+  std::vector<double> out;
+  const int n = static_cast<int>(std::floor((parts[1] - parts[0]) / parts[2] + 0.5));
+  if (n > 1000) throw InputError("ramp_deg", "'" + spec + "' has more than 1000 points");
+  for (int k = 0; k <= n; ++k) out.push_back(parts[0] + k * parts[2]);
+  return out;
+}
+
+void add_truth(Report& r, const sim::SteadyResult& s, double p0_psia) {
+  const auto& t = s.truth;
+  r.add("x_le_in", t.x_le_in);
+  r.add("formed", t.formed);
+  r.add("unstarted", t.unstarted);
+  r.add("p_bp_psia", t.p_bp_psia);
+  r.add("p_bp_over_p0", t.p_bp_psia / t.p0_psia);
+  r.add("p0_psia", t.p0_psia);
+  r.add("p0_set_psia", p0_psia);
+  r.add("mdot_in_kg_s", t.mdot_in_kg_s);
+  r.add("mdot_out_kg_s", t.mdot_out_kg_s);
+  r.add("mass_balance_rel", (t.mdot_in_kg_s + t.mdot_bleed_kg_s - t.mdot_out_kg_s) / t.mdot_in_kg_s);
+  r.add("converged", s.converged);
+  r.add("settle_time_s", s.settle_time_s);
+}
+
+void add_steady(CLI::App& plant) {
+  auto* cmd = plant.add_subcommand("steady", "run the plant at a fixed ramp angle to a steady state");
+  auto a = std::make_shared<PlantArgs>();
+  auto phi = std::make_shared<double>(0.0);
+  auto prof = std::make_shared<bool>(false);
+  cmd->add_option("--ramp-deg", *phi, "ramp angle, deg")->required();
+  cmd->add_flag("--profile", *prof, "also print the p, Mach profile along the duct");
+  add_common(cmd, *a);
+  cmd->callback([a, phi, prof] {
+    const sim::FlowConfig cfg = flow_config(*a);
+    check_ramp(cfg, *phi, "ramp_deg");
+    sim::CapturedFlow flow(cfg);
+    sim::ConstantInputs in(*phi, a->p0_psia);
+    sim::SteadyCriteria crit;
+    crit.max_time_s = a->max_time_s;
+    const auto res = sim::static_map(flow, in, {a->p0_psia, a->t0_R}, {*phi}, crit).front();
+    Report r;
+    r.add("ramp_deg", *phi);
+    add_truth(r, res, a->p0_psia);
+    r.add("cells", static_cast<long long>(flow.cells()));
+    r.add("solver", std::string(flow.name()));
+    r.add("rtf", flow.time_s() / res.wall_s);
+    const auto st = flow.stats();
+    r.add("steps", static_cast<long long>(st.steps));
+    r.add("newton_failures", static_cast<long long>(st.newton_conv_fails));
+    r.add("error_test_failures", static_cast<long long>(st.err_test_fails));
+    if (*prof) {
+      const auto p = flow.profile();
+      std::vector<std::vector<double>> rows;
+      for (std::size_t i = 0; i < p.x_in.size(); ++i) rows.push_back({p.x_in[i], p.p_psia[i], p.p_psia[i] / res.truth.p0_psia, p.mach[i]});
+      r.add_table("profile", {"x_in", "p_psia", "p_over_p0", "mach"}, rows);
+    }
+    r.print(std::cout, a->json);
+    if (!res.converged)
+      throw std::runtime_error("no steady state within " + std::to_string(a->max_time_s) + " s of simulated time");
+  });
+}
+
+void add_static_map(CLI::App& plant) {
+  auto* cmd = plant.add_subcommand("static-map", "x_LE(phi) and P_BP(phi), the ramp raised step by step from the tare");
+  auto a = std::make_shared<PlantArgs>();
+  auto spec = std::make_shared<std::string>();
+  cmd->add_option("--ramp-deg", *spec, "angles START:STOP:STEP (deg), raised in this order")->required();
+  add_common(cmd, *a);
+  cmd->callback([a, spec] {
+    const sim::FlowConfig cfg = flow_config(*a);
+    const auto phis = parse_range(*spec);
+    for (double p : phis) check_ramp(cfg, p, "ramp_deg");
+    sim::CapturedFlow flow(cfg);
+    sim::ConstantInputs in(0.0, a->p0_psia);
+    sim::SteadyCriteria crit;
+    crit.max_time_s = a->max_time_s;
+    const auto res = sim::static_map(flow, in, {a->p0_psia, a->t0_R}, phis, crit);
+    Report r;
+    r.add("p0_psia", a->p0_psia);
+    r.add("t0_R", a->t0_R);
+    r.add("cells", static_cast<long long>(flow.cells()));
+    r.add("solver", std::string(flow.name()));
+    std::vector<std::vector<double>> rows;
+    bool all = true;
+    for (std::size_t k = 0; k < res.size(); ++k) {
+      const auto& t = res[k].truth;
+      all = all && res[k].converged;
+      rows.push_back({phis[k], t.x_le_in, t.p_bp_psia, t.p_bp_psia / t.p0_psia, t.formed ? 1.0 : 0.0,
+                      t.unstarted ? 1.0 : 0.0, res[k].converged ? 1.0 : 0.0});
+    }
+    r.add_table("map", {"ramp_deg", "x_le_in", "p_bp_psia", "p_bp_over_p0", "formed", "unstarted", "converged"}, rows);
+    r.print(std::cout, a->json);
+    if (!all) throw std::runtime_error("some points did not reach a steady state (converged = 0)");
+  });
+}
+
+}  // namespace
+
+void add_plant_commands(CLI::App& app) {
+  auto* plant = app.add_subcommand("plant", "the quasi-1D plant: steady states and static maps");
+  plant->require_subcommand(1);
+  add_steady(*plant);
+  add_static_map(*plant);
+}
+
+}  // namespace stc::app

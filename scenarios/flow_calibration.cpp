@@ -1,0 +1,61 @@
+#include "scenarios/flow_calibration.hpp"
+
+#include <cstdlib>
+
+#include "scenarios/yaml_input.hpp"
+
+namespace stc::scenario {
+
+std::string default_calibration_path() {
+  if (const char* env = std::getenv("STC_PLANT_CALIBRATION"); env != nullptr && *env != '\0') return env;
+  return STC_DATA_DIR "/plant_calibration.yaml";
+}
+
+void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
+  const YamlNode root = YamlNode::load_file(path);
+  root.only_keys({"grid", "geometry", "friction", "ramp", "dispersion", "residuals", "summary"});
+  if (root.has("grid")) {
+    const auto g = root.child("grid");
+    g.only_keys({"cells"});
+    c.grid.cells = g.integer("cells", c.grid.cells);
+  }
+  if (root.has("geometry")) {
+    const auto g = root.child("geometry");
+    g.only_keys({"x_hinge_in"});
+    c.geometry.x_hinge_in = g.number("x_hinge_in", c.geometry.x_hinge_in);
+  }
+  if (root.has("friction")) {
+    const auto f = root.child("friction");
+    f.only_keys({"cf_ref", "re_ref_per_ft", "re_exponent"});
+    c.friction.cf_ref = f.number("cf_ref", c.friction.cf_ref);
+    c.friction.re_ref_per_ft = f.number("re_ref_per_ft", c.friction.re_ref_per_ft);
+    c.friction.re_exponent = f.number("re_exponent", c.friction.re_exponent);
+  }
+  if (root.has("ramp")) {
+    const auto r = root.child("ramp");
+    r.only_keys({"cd", "cd_re_exponent", "chord_in", "k2_per_deg2", "phi_form_deg"});
+    c.ramp.cd = r.number("cd", c.ramp.cd);
+    c.ramp.cd_re_exponent = r.number("cd_re_exponent", c.ramp.cd_re_exponent);
+    c.ramp.chord_in = r.number("chord_in", c.ramp.chord_in);
+    c.ramp.k2_per_deg2 = r.number("k2_per_deg2", c.ramp.k2_per_deg2);
+    c.ramp.phi_form_deg = r.number("phi_form_deg", c.ramp.phi_form_deg);
+  }
+  if (root.has("dispersion")) {
+    const auto d = root.child("dispersion");
+    d.only_keys({"nu0_m2_s"});
+    c.dispersion.nu0_m2_s = d.number("nu0_m2_s", c.dispersion.nu0_m2_s);
+  }
+  try {
+    sim::validate(c);
+  } catch (const InputError& e) {
+    throw InputError(e.param(), path + ": " + e.message());
+  }
+}
+
+sim::FlowConfig calibrated_flow_config(const std::string& path) {
+  sim::FlowConfig c;
+  apply_flow_calibration(path, c);
+  return c;
+}
+
+}  // namespace stc::scenario

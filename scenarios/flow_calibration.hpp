@@ -1,0 +1,20 @@
+#pragma once
+// The plant's calibration file (data/plant_calibration.yaml, written by validation/calibrate_static): the
+// fitted and held parameters of the flow model, with the residual tables beside them (ignored here).
+#include <string>
+
+#include "sim/flow/flow_config.hpp"
+
+namespace stc::scenario {
+
+/// The calibration file the build knows (the source tree's data/plant_calibration.yaml), or the file named
+/// by the environment variable STC_PLANT_CALIBRATION.
+std::string default_calibration_path();
+
+/// Applies the file's parameters to `config` (keys absent keep their values); located errors on bad input.
+void apply_flow_calibration(const std::string& path, sim::FlowConfig& config);
+
+/// The default plant: FlowConfig's defaults overlaid with the calibration file.
+sim::FlowConfig calibrated_flow_config(const std::string& path = default_calibration_path());
+
+}  // namespace stc::scenario

@@ -1,0 +1,245 @@
+#include "sim/flow/captured_flow.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "core/units.hpp"
+#include "sim/flow/tare_profile.hpp"
+#include "sim/gas/isentropic.hpp"
+#include "sim/gas/normal_shock.hpp"
+
+namespace stc::sim {
+namespace {
+
+/// Linear interpolation of a cell-centred quantity at x (solver units).
+double interpolate(const std::vector<double>& xc, const std::vector<double>& v, double x) {
+  auto it = std::upper_bound(xc.begin(), xc.end(), x);
+  if (it == xc.begin()) return v.front();
+  if (it == xc.end()) return v.back();
+  const auto j = static_cast<std::size_t>(it - xc.begin());
+  const double w = (x - xc[j - 1]) / (xc[j] - xc[j - 1]);
+  return (1.0 - w) * v[j - 1] + w * v[j];
+}
+
+void accumulate(IntegratorStats& into, const IntegratorStats& s) {
+  into.steps += s.steps;
+  into.rhs_evals += s.rhs_evals;
+  into.rhs_evals_jac += s.rhs_evals_jac;
+  into.jac_evals += s.jac_evals;
+  into.lin_setups += s.lin_setups;
+  into.newton_iters += s.newton_iters;
+  into.newton_conv_fails += s.newton_conv_fails;
+  into.err_test_fails += s.err_test_fails;
+  into.root_evals += s.root_evals;
+}
+
+}  // namespace
+
+IntegratorOptions CapturedFlow::default_options() {
+  IntegratorOptions o;
+  o.rtol = 1e-4;
+  o.atol = 1e-6;
+  o.max_order = 2;
+  o.lsetup_frequency = 50;
+  o.jac_eval_frequency = 200;
+  return o;
+}
+
+CapturedFlow::CapturedFlow(const FlowConfig& config, const IntegratorOptions& options)
+    : cfg_((validate(config), config)), rhs_(cfg_, Geometry(cfg_)), opts_(options) {
+  opts_.rtol = cfg_.rtol;
+  opts_.atol = cfg_.atol;
+  scratch_.resize(rhs_.size());
+}
+
+CapturedFlow::~CapturedFlow() = default;
+
+void CapturedFlow::set_inputs(const FlowInputs* inputs) { inputs_ = inputs; rhs_.set_inputs(inputs); }
+
+FlowSnapshot CapturedFlow::snapshot() const {
+  if (!integrator_) throw std::logic_error("CapturedFlow::snapshot before reset");
+  return {op_, time_s(), static_cast<int>(rhs_.outlet_mode()),
+          std::vector<double>(integrator_->state().begin(), integrator_->state().end())};
+}
+
+void CapturedFlow::restore(const FlowSnapshot& snap) {
+  if (snap.y.size() != rhs_.size())
+    throw std::invalid_argument("CapturedFlow::restore: snapshot of a different grid");
+  reset(snap.op);  // scales, swallow limit, tare reference
+  rhs_.set_outlet_mode(static_cast<OutletMode>(snap.outlet_mode));
+  restart_integrator(rhs_.scales().time_nd(snap.t_s), snap.y);
+  carried_ = {};
+}
+
+void CapturedFlow::reset(const OperatingPoint& op) {
+  if (!(op.p0_psia > 0.0 && op.p0_psia <= 100.0))
+    throw InputError("p0_psia", std::to_string(op.p0_psia) + " is out of range; expected 0 < p0_psia <= 100");
+  if (!(op.t0_R > 300.0 && op.t0_R < 800.0))
+    throw InputError("t0_R", std::to_string(op.t0_R) + " is out of range; expected 300 < t0_R < 800");
+  if (inputs_ == nullptr) throw std::logic_error("CapturedFlow::reset: no inputs set");
+  op_ = op;
+  const Geometry& geo = rhs_.geometry();
+  const Scales sc = Scales::from(op.p0_psia, op.t0_R, geo.length_ref_m());
+  rhs_.set_operating_point(sc, op.p0_psia, op.t0_R);
+  rhs_.set_outlet_mode(OutletMode::supersonic);
+
+  // Started tare flow: isentropic nozzle + Fanno duct at the friction of the operating point.
+  const double cf = rhs_.friction_coefficient(op.p0_psia);
+  const double g = cfg_.gamma;
+  std::vector<double> y(rhs_.size());
+  y[FlowRhs::kChamber] = 1.0;
+  for (int i = 0; i < geo.cells(); ++i) {
+    const auto ii = static_cast<std::size_t>(i);
+    const double x = geo.x_in(geo.x_cell()[ii]);
+    const double m = tare_mach(cfg_, cf, x);
+    const double p = tare_p_over_p0(cfg_, cf, x);
+    const double t = gas::t_t0(m, g);
+    const double rho = p / t, u = m * std::sqrt(g * t);
+    const double a = geo.area_cell()[ii];
+    double* c = y.data() + rhs_.cell_offset(i);
+    c[0] = a * rho;
+    c[1] = a * rho * u;
+    c[2] = a * (p / (g - 1.0) + 0.5 * rho * u * u);
+  }
+  y[static_cast<std::size_t>(rhs_.tank_index())] = sc.p_nd(cfg_.volumes.tank_p_initial_psia);
+
+  const double m_hinge = tare_mach(cfg_, cf, cfg_.geometry.x_hinge_in);
+  a_swallow_ = m_hinge > 1.0 ? 1.0 / gas::a_astar(gas::normal_shock(m_hinge, g).m2, g) : 1.0;
+  p_tare_station1_nd_ = tare_p_over_p0(cfg_, cf, station_positions_in()[0]);
+  carried_ = {};
+  restart_integrator(0.0, y);
+}
+
+void CapturedFlow::restart_integrator(double t_nd, const std::vector<double>& y) {
+  if (integrator_) {
+    accumulate(carried_, integrator_->stats());
+    integrator_->reinit(t_nd, y);
+  } else {
+    integrator_ = std::make_unique<CvodeIntegrator>(rhs_, t_nd, y, opts_);
+  }
+}
+
+void CapturedFlow::advance_to(double t_s) {
+  if (!integrator_) throw std::logic_error("CapturedFlow::advance_to before reset");
+  integrator_->advance_to(rhs_.scales().time_nd(t_s));
+  update_outlet_mode(t_s);
+}
+
+void CapturedFlow::impose_exit_pressure(double p_psia) {
+  if (!integrator_) throw std::logic_error("CapturedFlow::impose_exit_pressure before reset");
+  rhs_.set_exit_pressure(rhs_.scales().p_nd(p_psia));
+  rhs_.set_outlet_mode(OutletMode::fixed_pressure);
+  const std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
+  restart_integrator(integrator_->time(), y);
+}
+
+void CapturedFlow::update_outlet_mode(double t_s) {
+  if (rhs_.outlet_mode() == OutletMode::fixed_pressure) return;
+  const double phi = inputs_->phi_deg(t_s);
+  const auto& r = cfg_.ramp;
+  OutletMode next = rhs_.outlet_mode();
+  // Formation needs the 2-D ramp shock (φ ≥ φ_form) and a throat too small for the flow behind a normal
+  // shock at the hinge; a throat that grows past that requirement swallows the train whatever φ_form is.
+  const bool too_small = rhs_.ramp_area_ratio(phi, 0.0, inputs_->p0_set_psia(t_s)) < a_swallow_;
+  if (next == OutletMode::supersonic && phi >= r.phi_form_deg && too_small) next = OutletMode::choked;
+  if (next == OutletMode::choked && !too_small) next = OutletMode::supersonic;
+  if (next == rhs_.outlet_mode()) return;
+  rhs_.set_outlet_mode(next);
+  const std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
+  restart_integrator(integrator_->time(), y);
+}
+
+void CapturedFlow::restart() {
+  if (!integrator_) return;
+  update_outlet_mode(time_s());
+  const std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
+  restart_integrator(integrator_->time(), y);
+}
+
+double CapturedFlow::time_s() const { return integrator_ ? rhs_.scales().time_s(integrator_->time()) : 0.0; }
+
+IntegratorStats CapturedFlow::stats() const {
+  IntegratorStats s = integrator_ ? integrator_->stats() : IntegratorStats{};
+  accumulate(s, carried_);
+  return s;
+}
+
+FlowProfile CapturedFlow::profile() const {
+  FlowProfile pr;
+  if (!integrator_) return pr;
+  const Geometry& geo = rhs_.geometry();
+  const Scales& sc = rhs_.scales();
+  const double* y = integrator_->state().data();
+  const double g = cfg_.gamma;
+  for (int i = 0; i < geo.cells(); ++i) {
+    const euler::Prim q = rhs_.primitive(y, i);
+    pr.x_in.push_back(geo.x_in(geo.x_cell()[static_cast<std::size_t>(i)]));
+    pr.p_psia.push_back(sc.p_psia(q.p));
+    pr.mach.push_back(q.u / euler::sound_speed(q, g));
+    pr.rho_kg_m3.push_back(q.rho * sc.rho_ref);
+    pr.u_m_s.push_back(q.u * sc.a_ref);
+  }
+  return pr;
+}
+
+FlowTruth CapturedFlow::truth() const {
+  FlowTruth tr;
+  if (!integrator_) return tr;
+  const Geometry& geo = rhs_.geometry();
+  const Scales& sc = rhs_.scales();
+  const double* y = integrator_->state().data();
+  const double g = cfg_.gamma;
+  tr.t_s = time_s();
+  // Boundary fluxes of the current state.
+  if (rhs_.rhs(integrator_->time(), y, scratch_.data()) != RhsStatus::ok)
+    throw std::runtime_error("flow state is not physical at t = " + std::to_string(tr.t_s) + " s");
+  const auto& d = rhs_.diagnostics();
+  tr.mdot_in_kg_s = sc.mdot_kg_s(d.mdot_in);
+  tr.mdot_out_kg_s = sc.mdot_kg_s(d.mdot_out);
+  tr.mdot_bleed_kg_s = sc.mdot_kg_s(d.mdot_bleed);
+  tr.a_eff = d.a_eff;
+  tr.p0_psia = sc.p_psia(y[FlowRhs::kChamber]);
+  tr.p_tank_psia = sc.p_psia(y[static_cast<std::size_t>(rhs_.tank_index())]);
+
+  const int n = geo.cells();
+  std::vector<double> mach(static_cast<std::size_t>(n)), p(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const euler::Prim q = rhs_.primitive(y, i);
+    mach[static_cast<std::size_t>(i)] = q.u / euler::sound_speed(q, g);
+    p[static_cast<std::size_t>(i)] = q.p;
+  }
+  const auto& xc = geo.x_cell();
+  const auto stations = station_positions_in();
+  for (int s = 0; s < kStations; ++s)
+    tr.p_station_psia[static_cast<std::size_t>(s)] =
+        sc.p_psia(interpolate(xc, p, geo.nondim(stations[static_cast<std::size_t>(s)])));
+  tr.p_bp_psia = tr.p_station_psia[kBackPressureStation];
+
+  // LE: the first supersonic → subsonic crossing downstream of the throat.
+  int i = geo.throat_face();
+  while (i < n && mach[static_cast<std::size_t>(i)] < 1.0) ++i;  // first supersonic cell
+  bool crossing = false;
+  double x_le = geo.x_in(geo.x_face()[static_cast<std::size_t>(n)]);
+  for (++i; i < n; ++i) {
+    const double m1 = mach[static_cast<std::size_t>(i - 1)], m2 = mach[static_cast<std::size_t>(i)];
+    if (m2 < 1.0 && m1 >= 1.0) {
+      const double w = (m1 - 1.0) / (m1 - m2);
+      x_le = geo.x_in(xc[static_cast<std::size_t>(i - 1)] + w * (xc[static_cast<std::size_t>(i)] - xc[static_cast<std::size_t>(i - 1)]));
+      crossing = true;
+      break;
+    }
+  }
+  if (i >= n && !crossing && mach[static_cast<std::size_t>(geo.throat_face())] < 1.0) x_le = geo.x_in(xc[static_cast<std::size_t>(geo.throat_face())]);
+  tr.x_le_in = x_le;
+  tr.formed = rhs_.outlet_mode() == OutletMode::choked && crossing;
+  bool supersonic_in_duct = false;
+  for (int j = geo.first_duct_cell(); j < n; ++j)
+    if (mach[static_cast<std::size_t>(j)] > 1.0) supersonic_in_duct = true;
+  tr.unstarted = (tr.formed && x_le < 0.5) || !supersonic_in_duct ||
+                 tr.p_station_psia[0] > 1.5 * sc.p_psia(p_tare_station1_nd_);
+  return tr;
+}
+
+}  // namespace stc::sim

@@ -1,0 +1,91 @@
+#pragma once
+// Parameters of the quasi-1D flow model (PHYSICS.md §2–§5). Rig units (in, psia, °R, deg) at this boundary,
+// as the dissertation states them; the solver converts once, in Scales. Defaults are the starting point of
+// PHYSICS.md §4; the shipped values come from the calibration file (sim/flow/calibration).
+
+namespace stc::sim {
+
+/// The duct from the nozzle entry to the ramp hinge. x = 0 at the nozzle exit (test-section entry), on the
+/// floor. Planar nozzle: the width W is constant, the height h(x) carries the contour.
+struct GeometryConfig {
+  double width_in = 2.5;          ///< W, the test section's width (and height): D = 2.5 in
+  double height_in = 2.5;         ///< h of the test section
+  double x_inlet_in = -4.0;       ///< nozzle entry, where the chamber's subsonic inflow enters
+  double x_throat_in = -2.4;      ///< nozzle throat
+  double inlet_area_ratio = 1.6;  ///< A(entry)/A_T: the contraction from the chamber
+  double throat_area_ratio = 0.6949;  ///< A*/A_T: isentropic M 1.80 (§3.2.3)
+  double x_hinge_in = 23.5;       ///< ramp hinge: the compact choked boundary. Not given by the text; 23.5 in
+                                  ///< puts the swallow limit at A_t,eff ≈ 0.905 A (PHYSICS.md §4)
+};
+
+/// A_t,eff / A = C_d (Re/Re_ref)^m (1 − (L_r/D) sin φ)(1 + n_A) − k₂ (φ − φ_ref)² (PHYSICS.md §4; Re_ref is
+/// friction.re_ref_per_ft).
+struct RampThroatConfig {
+  double cd = 0.938;               ///< discharge coefficient of the ramp throat at Re_ref
+  double cd_re_exponent = 0.0;     ///< m: C_d's Reynolds-number dependence (the ramp's boundary layer)
+  double chord_in = 0.42;          ///< effective ramp chord L_r
+  double k2_per_deg2 = 2.0e-4;     ///< blockage growing with φ (2-D ramp separation)
+  double phi_ref_deg = 17.0;
+  double phi_form_deg = 9.0;       ///< formation angle: supersonic outflow below it (PHYSICS.md §4)
+  double phi_min_deg = 0.0;        ///< actuator range (the ramp lies flat at 0)
+  double phi_max_deg = 25.0;
+};
+
+/// Fanning friction C_f = cf_ref (Re/re_ref)^re_exponent on the test-section walls (x > 0).
+struct FrictionConfig {
+  bool enabled = true;
+  double cf_ref = 2.42e-3;
+  double re_ref_per_ft = 7.24e6;
+  double re_exponent = -0.2;
+  bool cf_constant = false;        ///< true: C_f = cf_ref whatever the Reynolds number (verification)
+};
+
+/// The Mach-switched axial dispersion flux of the pseudo-shock (PHYSICS.md §2).
+struct DispersionConfig {
+  bool enabled = true;
+  double nu0_m2_s = 30.0;
+  double mach_switch = 0.95;
+  double mach_width = 0.08;
+  double onset_in = 0.5;           ///< χ rises from 0 at x = 0 to 1 at x = onset_in
+  double end_margin_in = 1.0;      ///< χ falls to 0 at the hinge over this length (keep it downstream of 18.01 in)
+};
+
+/// Bleed through the top-wall hole (disturbance I): an orifice source; off unless opened.
+struct BleedConfig {
+  double x_in = 13.258;
+  double diameter_in = 0.0;        ///< 0: no hole
+  double cd = 0.8;
+  double p_ambient_psia = 14.4;
+  double t_ambient_R = 530.0;
+};
+
+/// Lumped volumes at the ends of the state vector.
+struct VolumesConfig {
+  double chamber_m3 = 0.05;        ///< stagnation chamber V0 (not given; sets the P0 lag ≈ 65 ms)
+  double tank_m3 = 0.0;            ///< vacuum tank V_t; 0 = infinite (the tank pressure stays put)
+  double tank_p_initial_psia = 1.0;
+};
+
+struct GridConfig {
+  int cells = 200;                 ///< over x_inlet..x_hinge (27.5 in): Δx ≈ 0.14 in
+  static constexpr int kMinCells = 40;
+  static constexpr int kMaxCells = 4000;
+};
+
+struct FlowConfig {
+  GeometryConfig geometry;
+  RampThroatConfig ramp;
+  FrictionConfig friction;
+  DispersionConfig dispersion;
+  BleedConfig bleed;
+  VolumesConfig volumes;
+  GridConfig grid;
+  double gamma = 1.4;
+  double rtol = 1e-4;
+  double atol = 1e-6;              ///< of the reference scales (P0, ρ0, a0)
+};
+
+/// Refuses inconsistent or non-physical parameters with an InputError naming the key.
+void validate(const FlowConfig& config);
+
+}  // namespace stc::sim

@@ -1,0 +1,36 @@
+#pragma once
+// What the flow solver knows that no transducer sees (PHYSICS.md §7): the leading-edge position, the
+// unstart flag, mass flows, and the wall-pressure profile, in the rig's units.
+#include <array>
+#include <vector>
+
+namespace stc::sim {
+
+/// The 14 transducer stations of REFERENCE.md: x_i = 2.566 + 1.188 (i − 1) in; station 14 is P_BP.
+inline constexpr int kStations = 14;
+constexpr std::array<double, kStations> station_positions_in() {
+  std::array<double, kStations> x{};
+  for (int i = 0; i < kStations; ++i) x[static_cast<std::size_t>(i)] = 2.566 + 1.188 * i;
+  return x;
+}
+inline constexpr int kBackPressureStation = 13;  ///< zero-based: station 14, 18.010 in
+
+struct FlowTruth {
+  double t_s = 0;
+  double x_le_in = 0;        ///< LE: the first supersonic→subsonic crossing (M = 1) downstream of the throat,
+                             ///< interpolated inside the cell; the hinge position when no train is formed
+  bool formed = false;       ///< a shock train sits in the duct (the outlet is choked)
+  bool unstarted = false;    ///< x_LE < 0.5 in, or p_1 > 1.5 p_tare,1, or no supersonic cell for x > 0
+  double p0_psia = 0;        ///< chamber total pressure
+  double p_bp_psia = 0;      ///< wall pressure at station 14
+  double p_tank_psia = 0;
+  double mdot_in_kg_s = 0, mdot_out_kg_s = 0, mdot_bleed_kg_s = 0;
+  double a_eff = 0;          ///< A_t,eff/A of the ramp throat in the last evaluation (0 when not choked)
+  std::array<double, kStations> p_station_psia{};
+};
+
+struct FlowProfile {
+  std::vector<double> x_in, p_psia, mach, rho_kg_m3, u_m_s;
+};
+
+}  // namespace stc::sim

@@ -1,0 +1,481 @@
+// CVODE behind CvodeIntegrator. Set-up order as in SUNDIALS' examples/cvode/serial/cvAdvDiff_bnd.c:
+// context → N_Vector → CVodeCreate(BDF) → error handler → CVodeInit → tolerances → user data → options →
+// band matrix → band linear solver → CVodeSetLinearSolver → (no CVodeSetJacFn: CVODE's band
+// difference-quotient Jacobian) → CVodeRootInit.
+#include "sim/integrator/cvode_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_types.h>
+#include <sundials/sundials_version.h>
+#include <sunlinsol/sunlinsol_band.h>
+#include <sunmatrix/sunmatrix_band.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <limits>
+#include <sstream>
+#include <type_traits>
+#include <utility>
+
+#include "core/error.hpp"
+
+static_assert(std::is_same_v<sunrealtype, double>, "stc expects SUNDIALS built with double precision");
+static_assert(std::is_same_v<sunindextype, long int> || std::is_same_v<sunindextype, long long int>,
+              "stc expects SUNDIALS built with 64-bit indices");
+
+namespace stc::sim {
+
+// ---------------------------------------------------------------------------------------------------------
+// IntegratorError
+
+namespace {
+
+std::string format_error(int flag, const std::string& name, double t, double h, const std::string& detail) {
+  std::ostringstream os;
+  os.precision(10);  // enough for a time of 1000 s to show microseconds; %g-like, no trailing zeros
+  os << "CVODE failed: " << name << " (flag " << flag << ") at t = " << t << " s, h = " << h << " s";
+  if (!detail.empty()) os << ": " << detail;
+  return os.str();
+}
+
+}  // namespace
+
+IntegratorError::IntegratorError(int flag, std::string flag_name, double t, double h, std::string detail)
+    : std::runtime_error(format_error(flag, flag_name, t, h, detail)),
+      flag_(flag),
+      flag_name_(std::move(flag_name)),
+      t_(t),
+      h_(h),
+      detail_(std::move(detail)) {}
+
+// ---------------------------------------------------------------------------------------------------------
+// RAII owners of the SUNDIALS objects
+
+namespace {
+
+struct ContextFree {
+  void operator()(SUNContext c) const noexcept { SUNContext_Free(&c); }
+};
+struct VectorFree {
+  void operator()(N_Vector v) const noexcept { N_VDestroy(v); }
+};
+struct MatrixFree {
+  void operator()(SUNMatrix m) const noexcept { SUNMatDestroy(m); }
+};
+struct SolverFree {
+  void operator()(SUNLinearSolver s) const noexcept { SUNLinSolFree(s); }
+};
+struct CvodeFree {
+  void operator()(void* mem) const noexcept { CVodeFree(&mem); }
+};
+struct CFree {
+  void operator()(char* p) const noexcept { std::free(p); }
+};
+
+using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextFree>;
+using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorFree>;
+using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixFree>;
+using SolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverFree>;
+using CvodePtr = std::unique_ptr<void, CvodeFree>;
+
+// Which table names a flag: CVODE's own functions return CV_* flags, the linear-solver interface (cvode_ls.h)
+// returns CVLS_* flags, which reuse the same small negative numbers with other meanings.
+enum class FlagKind { cvode, cvls };
+
+std::string flag_name(int flag, FlagKind kind) {
+  // Both return malloc'd memory that the caller must free().
+  std::unique_ptr<char, CFree> name(kind == FlagKind::cvode ? CVodeGetReturnFlagName(flag)
+                                                            : CVodeGetLinReturnFlagName(flag));
+  return name ? std::string(name.get()) : std::string("flag ") + std::to_string(flag);
+}
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+bool all_finite(std::span<const double> v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------------------
+// Impl
+
+struct CvodeIntegrator::Impl {
+  // Declaration order is destruction order reversed: CVODE memory goes first, the context last.
+  const OdeSystem* sys;
+  IntegratorOptions options;
+  std::size_t n;
+  ContextPtr ctx;
+  VectorPtr y;        // CVODE's yout: the state handed out by state()
+  MatrixPtr a;        // band Newton matrix I − γJ (CVODE owns its contents, we own the object)
+  SolverPtr ls;       // band LU
+  CvodePtr mem;
+  double t = 0.0;     // the time of y
+  bool root_found = false;
+  std::vector<int> roots;         // CVodeGetRootInfo's buffer, sized once: advance_to() does not allocate
+  bool ls_counters_stale = false; // after CVodeReInit, until the next CVode call: see stats()
+  std::exception_ptr pending;     // exception thrown by the system, carried across CVODE's C frames
+  std::string last_error;         // CVODE's message for the latest error (captured, not printed)
+  std::string last_warning;       // and for the latest warning (e.g. "t + h = t"): kept quiet, inspectable
+                                  // in a debugger; a real-time loop must not write to stderr
+
+  Impl(const OdeSystem& s, const IntegratorOptions& o) : sys(&s), options(o), n(s.size()) {}
+
+  // Throws the IntegratorError for a failed set-up or solver call.
+  [[noreturn]] void fail(int flag, FlagKind kind, const char* call, double t_at, double h_at) {
+    // CVODE's message starts with the function that raised it; without one, name the call that failed.
+    std::string detail = last_error.empty() ? std::string(call) : std::move(last_error);
+    last_error.clear();
+    throw IntegratorError(flag, flag_name(flag, kind), t_at, h_at, std::move(detail));
+  }
+  // Set-up calls: failure is reported at (t0, h = 0).
+  void check(int flag, const char* call, double t0, FlagKind kind = FlagKind::cvode) {
+    if (flag < 0) fail(flag, kind, call, t0, 0.0);
+  }
+  template <class P>
+  void check_alloc(const P& p, const char* call, double t0) {
+    if (!p) fail(CV_MEM_FAIL, FlagKind::cvode, call, t0, 0.0);
+  }
+  // Queries after set-up can only fail with a null memory pointer, which the pimpl rules out; checked anyway.
+  void check_get(int flag, const char* call, FlagKind kind = FlagKind::cvode) {
+    if (flag < 0) fail(flag, kind, call, t, 0.0);
+  }
+
+  std::span<double> y_data() { return {N_VGetArrayPointer(y.get()), n}; }
+
+  // The C callbacks (members, to reach the private Impl; see below).
+  static int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) noexcept;
+  static int root_callback(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) noexcept;
+#if SUNDIALS_VERSION_MAJOR < 7
+  static void error_handler(int error_code, const char* module, const char* function, char* msg,
+                            void* user_data) noexcept;
+#else
+  static void error_handler(int line, const char* function, const char* file, const char* msg, SUNErrCode code,
+                            void* user_data, SUNContext ctx) noexcept;
+#endif
+};
+
+// The C callbacks. Exceptions must not cross CVODE's C frames (undefined behaviour, in practice
+// std::terminate or a leak of CVODE's state): every one is caught, parked in Impl::pending, and reported to
+// CVODE as an unrecoverable failure (−1), after which CVode returns and advance_to() rethrows it.
+
+int CvodeIntegrator::Impl::rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) noexcept {
+  auto* self = static_cast<Impl*>(user_data);
+  try {
+    double* f = N_VGetArrayPointer(ydot);
+    switch (self->sys->rhs(t, N_VGetArrayPointer(y), f)) {
+      case RhsStatus::ok: break;
+      case RhsStatus::recoverable: return 1;  // CVODE cuts the step and tries again
+      case RhsStatus::fatal: return -1;
+      default: return -1;  // a value outside the enum: a bug in the system, refuse to go on
+    }
+    // The contract says never NaN; a derivative that overflowed at an extreme trial state is what
+    // `recoverable` is for. A NaN handed to CVODE would poison the error norm (every comparison false) and
+    // the step would fail obscurely; N comparisons per call cost nothing beside the RHS itself.
+    for (std::size_t i = 0; i < self->n; ++i)
+      if (!std::isfinite(f[i])) return 1;
+    return 0;
+  } catch (...) {
+    self->pending = std::current_exception();  // no allocation: the exception object already exists
+    return -1;
+  }
+}
+
+int CvodeIntegrator::Impl::root_callback(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) noexcept {
+  auto* self = static_cast<Impl*>(user_data);
+  try {
+    self->sys->roots(t, N_VGetArrayPointer(y), g);
+    return 0;
+  } catch (...) {
+    self->pending = std::current_exception();
+    return -1;  // CV_RTFUNC_FAIL
+  }
+}
+
+// CVODE's errors and warnings come here instead of going to stderr; the message lands in the
+// IntegratorError. Allocation here is fine: it is the failure path, not the RHS path.
+#if SUNDIALS_VERSION_MAJOR < 7
+void CvodeIntegrator::Impl::error_handler(int error_code, const char* /*module*/, const char* function, char* msg,
+                                          void* user_data) noexcept {
+  auto* self = static_cast<Impl*>(user_data);
+  try {
+    std::string text = std::string(function ? function : "?") + ": " + (msg ? msg : "");
+    if (error_code == CV_WARNING)
+      self->last_warning = std::move(text);
+    else
+      self->last_error = std::move(text);
+  } catch (...) {
+    // Out of memory while reporting: the flag still reaches the IntegratorError, only the text is lost.
+  }
+}
+#else
+// SUNDIALS 7 removed CVodeSetErrHandlerFn: errors go through the context's handler stack (warnings through
+// its logger). Not compiled on this project's Debian 12 machines (SUNDIALS 6.4.1).
+void CvodeIntegrator::Impl::error_handler(int /*line*/, const char* function, const char* /*file*/, const char* msg,
+                                          SUNErrCode /*code*/, void* user_data, SUNContext /*ctx*/) noexcept {
+  auto* self = static_cast<Impl*>(user_data);
+  try {
+    self->last_error = std::string(function ? function : "?") + ": " + (msg ? msg : "");
+  } catch (...) {
+  }
+}
+#endif
+
+namespace {
+
+void validate(const OdeSystem& sys, double t0, std::span<const double> y0, const IntegratorOptions& o) {
+  const std::size_t n = sys.size();
+  if (n == 0) throw InputError("size", "the system has 0 states; expected at least 1");
+  // N_Vector lengths and band widths are sunindextype (64-bit); CVODE's root count is an int.
+  const int mu = sys.upper_bandwidth(), ml = sys.lower_bandwidth();
+  const auto max_bw = static_cast<long long>(n) - 1;
+  if (mu < 0 || mu > max_bw)
+    throw InputError("upper_bandwidth", std::to_string(mu) + " is out of range; expected 0 <= upper_bandwidth <= " +
+                                            std::to_string(max_bw) + " (size() - 1)");
+  if (ml < 0 || ml > max_bw)
+    throw InputError("lower_bandwidth", std::to_string(ml) + " is out of range; expected 0 <= lower_bandwidth <= " +
+                                            std::to_string(max_bw) + " (size() - 1)");
+  if (sys.num_roots() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw InputError("num_roots", "too many root functions; expected at most INT_MAX");
+  if (!std::isfinite(t0)) throw InputError("t0", number(t0) + " is not finite; expected a finite time in s");
+  if (y0.size() != n)
+    throw InputError("y0", "has " + std::to_string(y0.size()) + " values; expected size() = " + std::to_string(n));
+  if (!all_finite(y0)) throw InputError("y0", "holds a non-finite value; expected finite initial states");
+
+  if (!(std::isfinite(o.rtol) && o.rtol > 0.0))
+    throw InputError("rtol", number(o.rtol) + " is out of range; expected a finite rtol > 0 (e.g. 1e-4)");
+  if (o.rtol < 1e-15)  // below ~ 5 ulp CVODE cannot meet the test; it would clamp silently
+    throw InputError("rtol", number(o.rtol) + " is below machine precision; expected rtol >= 1e-15");
+  if (o.atol_per_component.empty()) {
+    if (!(std::isfinite(o.atol) && o.atol >= 0.0))
+      throw InputError("atol", number(o.atol) + " is out of range; expected a finite atol >= 0");
+  } else {
+    if (o.atol_per_component.size() != n)
+      throw InputError("atol_per_component", "has " + std::to_string(o.atol_per_component.size()) +
+                                                 " values; expected none (scalar atol) or size() = " +
+                                                 std::to_string(n));
+    for (double a : o.atol_per_component)
+      if (!(std::isfinite(a) && a >= 0.0))
+        throw InputError("atol_per_component", number(a) + " is out of range; expected finite values >= 0");
+  }
+  if (o.max_order < 1 || o.max_order > 5)
+    throw InputError("max_order", std::to_string(o.max_order) + " is out of range; expected 1 <= max_order <= 5 (BDF)");
+  if (o.max_steps <= 0)
+    throw InputError("max_steps", std::to_string(o.max_steps) + " is out of range; expected max_steps > 0");
+  if (o.lsetup_frequency < 0)
+    throw InputError("lsetup_frequency",
+                     std::to_string(o.lsetup_frequency) + " is out of range; expected >= 0 (0 = CVODE's default)");
+  if (o.jac_eval_frequency < 0)
+    throw InputError("jac_eval_frequency",
+                     std::to_string(o.jac_eval_frequency) + " is out of range; expected >= 0 (0 = CVODE's default)");
+  if (!(std::isfinite(o.delta_gamma_max_lsetup) && o.delta_gamma_max_lsetup >= 0.0))
+    throw InputError("delta_gamma_max_lsetup", number(o.delta_gamma_max_lsetup) +
+                                                   " is out of range; expected >= 0 (0 = CVODE's default)");
+  if (!(std::isfinite(o.max_step) && o.max_step >= 0.0))
+    throw InputError("max_step", number(o.max_step) + " is out of range; expected >= 0 s (0 = no cap)");
+  if (!(std::isfinite(o.init_step) && o.init_step >= 0.0))
+    throw InputError("init_step", number(o.init_step) + " is out of range; expected >= 0 s (0 = CVODE's estimate)");
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------------------
+// CvodeIntegrator
+
+CvodeIntegrator::CvodeIntegrator(const OdeSystem& sys, double t0, std::span<const double> y0,
+                                 const IntegratorOptions& options) {
+  validate(sys, t0, y0, options);
+  impl_ = std::make_unique<Impl>(sys, options);
+  Impl& s = *impl_;
+  const auto n = static_cast<sunindextype>(s.n);
+  s.t = t0;
+
+  SUNContext ctx = nullptr;
+#if SUNDIALS_VERSION_MAJOR < 7
+  s.check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create", t0);
+#else
+  s.check(SUNContext_Create(SUN_COMM_NULL, &ctx), "SUNContext_Create", t0);
+#endif
+  s.ctx.reset(ctx);
+#if SUNDIALS_VERSION_MAJOR >= 7
+  s.check(SUNContext_ClearErrHandlers(ctx), "SUNContext_ClearErrHandlers", t0);
+  s.check(SUNContext_PushErrHandler(ctx, Impl::error_handler, &s), "SUNContext_PushErrHandler", t0);
+#endif
+
+  s.y.reset(N_VNew_Serial(n, ctx));
+  s.check_alloc(s.y, "N_VNew_Serial", t0);
+  std::copy(y0.begin(), y0.end(), s.y_data().begin());
+
+  s.mem.reset(CVodeCreate(CV_BDF, ctx));
+  s.check_alloc(s.mem, "CVodeCreate", t0);
+  void* mem = s.mem.get();
+#if SUNDIALS_VERSION_MAJOR < 7
+  // First, so that the messages of every later call are captured rather than printed.
+  s.check(CVodeSetErrHandlerFn(mem, Impl::error_handler, &s), "CVodeSetErrHandlerFn", t0);
+#endif
+  s.check(CVodeInit(mem, Impl::rhs_callback, t0, s.y.get()), "CVodeInit", t0);
+
+  if (options.atol_per_component.empty()) {
+    s.check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances", t0);
+  } else {
+    VectorPtr atol(N_VNew_Serial(n, ctx));  // CVODE copies it: ours can go at the end of this scope
+    s.check_alloc(atol, "N_VNew_Serial", t0);
+    std::copy(options.atol_per_component.begin(), options.atol_per_component.end(), N_VGetArrayPointer(atol.get()));
+    s.check(CVodeSVtolerances(mem, options.rtol, atol.get()), "CVodeSVtolerances", t0);
+  }
+  s.check(CVodeSetUserData(mem, &s), "CVodeSetUserData", t0);  // &s is stable: Impl lives on the heap
+
+  s.check(CVodeSetMaxOrd(mem, options.max_order), "CVodeSetMaxOrd", t0);
+  s.check(CVodeSetMaxNumSteps(mem, options.max_steps), "CVodeSetMaxNumSteps", t0);
+  // Zero keeps CVODE's default for each of these (no cap, estimated first step, default set-up heuristics).
+  if (options.max_step > 0.0) s.check(CVodeSetMaxStep(mem, options.max_step), "CVodeSetMaxStep", t0);
+  if (options.init_step > 0.0) s.check(CVodeSetInitStep(mem, options.init_step), "CVodeSetInitStep", t0);
+  if (options.lsetup_frequency > 0)
+    s.check(CVodeSetLSetupFrequency(mem, options.lsetup_frequency), "CVodeSetLSetupFrequency", t0);
+  if (options.delta_gamma_max_lsetup > 0.0)
+    s.check(CVodeSetDeltaGammaMaxLSetup(mem, options.delta_gamma_max_lsetup), "CVodeSetDeltaGammaMaxLSetup", t0);
+
+  // Band storage with the system's half-bandwidths; SUNBandMatrix adds the mu + ml super-diagonals the LU
+  // fill-in needs. CVODE's default Jacobian for a band matrix is the grouped difference quotient
+  // (cvLsBandDQJac): min(mu + ml + 1, N) RHS calls per Jacobian.
+  const auto mu = static_cast<sunindextype>(sys.upper_bandwidth());
+  const auto ml = static_cast<sunindextype>(sys.lower_bandwidth());
+  s.a.reset(SUNBandMatrix(n, mu, ml, ctx));
+  s.check_alloc(s.a, "SUNBandMatrix", t0);
+  s.ls.reset(SUNLinSol_Band(s.y.get(), s.a.get(), ctx));
+  s.check_alloc(s.ls, "SUNLinSol_Band", t0);
+  s.check(CVodeSetLinearSolver(mem, s.ls.get(), s.a.get()), "CVodeSetLinearSolver", t0, FlagKind::cvls);
+  if (options.jac_eval_frequency > 0)
+    s.check(CVodeSetJacEvalFrequency(mem, options.jac_eval_frequency), "CVodeSetJacEvalFrequency", t0,
+            FlagKind::cvls);
+
+  if (const std::size_t nr = sys.num_roots(); nr > 0) {
+    s.roots.assign(nr, 0);
+    s.check(CVodeRootInit(mem, static_cast<int>(nr), Impl::root_callback), "CVodeRootInit", t0);
+  }
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+CvodeIntegrator::CvodeIntegrator(CvodeIntegrator&&) noexcept = default;
+CvodeIntegrator& CvodeIntegrator::operator=(CvodeIntegrator&&) noexcept = default;
+
+CvodeIntegrator::Impl& CvodeIntegrator::impl() const {
+  if (!impl_) throw std::logic_error("CvodeIntegrator: use of a moved-from integrator");
+  return *impl_;
+}
+
+double CvodeIntegrator::advance_to(double t_out) {
+  Impl& s = impl();
+  s.root_found = false;
+  if (!(std::isfinite(t_out) && t_out >= s.t))
+    throw InputError("t_out", number(t_out) + " is out of range; expected t_out >= the current time " + number(s.t) +
+                                  " s (CVODE integrates forward)");
+  if (t_out == s.t) return s.t;  // CVODE would refuse a first step of zero length (CV_TOO_CLOSE)
+  s.pending = nullptr;
+  s.last_error.clear();
+  void* mem = s.mem.get();
+
+  // A stop time makes CVODE land on t_out exactly instead of stepping past it and interpolating back, so
+  // the state at each sample instant is a true step end and no step straddles a sample (where the plant's
+  // inputs change). The only case where CVODE's own time t_n is already past t_out is after a root return
+  // (roots are found by interpolation inside the last step); then t_out is reached by interpolation and a
+  // stop time behind t_n would be refused.
+  sunrealtype tn = s.t;
+  s.check_get(CVodeGetCurrentTime(mem, &tn), "CVodeGetCurrentTime");
+  if (t_out >= tn) {
+    const int flag = CVodeSetStopTime(mem, t_out);
+    if (flag < 0) s.fail(flag, FlagKind::cvode, "CVodeSetStopTime", s.t, 0.0);
+  }
+
+  // With CV_NORMAL and the stop time at t_out, one call returns at t_out exactly (CV_TSTOP_RETURN or
+  // CV_SUCCESS, CVODE then sets *tret = tout itself) or at a root. The loop is a guard should a SUNDIALS
+  // version return early; it is bounded so that a misbehaving return cannot spin forever.
+  for (int call = 0; call < 16; ++call) {
+    sunrealtype tret = s.t;
+    const int flag = CVode(mem, t_out, s.y.get(), &tret, CV_NORMAL);
+    s.ls_counters_stale = false;
+    if (flag < 0) {
+      // CVODE leaves y and tret at its last successful step.
+      s.t = tret;
+      if (s.pending) std::rethrow_exception(std::exchange(s.pending, nullptr));
+      sunrealtype h = 0.0;
+      CVodeGetCurrentStep(mem, &h);  // best effort: we are already reporting a failure
+      s.fail(flag, FlagKind::cvode, "CVode", tret, h);
+    }
+    s.t = tret;
+    if (flag == CV_ROOT_RETURN) {
+      s.check_get(CVodeGetRootInfo(mem, s.roots.data()), "CVodeGetRootInfo");
+      s.root_found = true;
+      return s.t;
+    }
+    if (s.t == t_out) return s.t;
+  }
+  throw IntegratorError(CV_UNRECOGNIZED_ERR, "CV_UNRECOGNIZED_ERR", s.t, 0.0,
+                        "CVode: returned repeatedly without reaching t_out = " + number(t_out));
+}
+
+bool CvodeIntegrator::root_found() const { return impl().root_found; }
+
+std::vector<int> CvodeIntegrator::root_info() const {
+  const Impl& s = impl();
+  if (!s.root_found) return std::vector<int>(s.roots.size(), 0);
+  return s.roots;
+}
+
+void CvodeIntegrator::reinit(double t0, std::span<const double> y0) {
+  Impl& s = impl();
+  validate(*s.sys, t0, y0, s.options);
+  // reinit(t, state()) restarts from where we are: the source is then our own vector (std::copy onto itself
+  // is not allowed).
+  if (y0.data() != s.y_data().data()) std::copy(y0.begin(), y0.end(), s.y_data().begin());
+  s.check(CVodeReInit(s.mem.get(), t0, s.y.get()), "CVodeReInit", t0);
+  s.t = t0;
+  s.root_found = false;
+  s.ls_counters_stale = true;
+  s.pending = nullptr;
+  s.last_error.clear();
+}
+
+std::span<const double> CvodeIntegrator::state() const {
+  Impl& s = impl();
+  return {N_VGetArrayPointer(s.y.get()), s.n};
+}
+
+double CvodeIntegrator::time() const { return impl().t; }
+
+const IntegratorOptions& CvodeIntegrator::options() const { return impl().options; }
+
+IntegratorStats CvodeIntegrator::stats() const {
+  Impl& s = impl();
+  void* mem = s.mem.get();
+  IntegratorStats st;
+  s.check_get(CVodeGetNumSteps(mem, &st.steps), "CVodeGetNumSteps");
+  s.check_get(CVodeGetNumRhsEvals(mem, &st.rhs_evals), "CVodeGetNumRhsEvals");
+  // CVodeReInit zeroes the integrator's counters at once but the linear solver interface's (Jacobians and
+  // their RHS calls) only when the next CVode call initialises it: until then they are the old run's.
+  if (!s.ls_counters_stale) {
+    s.check_get(CVodeGetNumLinRhsEvals(mem, &st.rhs_evals_jac), "CVodeGetNumLinRhsEvals", FlagKind::cvls);
+    s.check_get(CVodeGetNumJacEvals(mem, &st.jac_evals), "CVodeGetNumJacEvals", FlagKind::cvls);
+  }
+  s.check_get(CVodeGetNumLinSolvSetups(mem, &st.lin_setups), "CVodeGetNumLinSolvSetups");
+  s.check_get(CVodeGetNumNonlinSolvIters(mem, &st.newton_iters), "CVodeGetNumNonlinSolvIters");
+  s.check_get(CVodeGetNumNonlinSolvConvFails(mem, &st.newton_conv_fails), "CVodeGetNumNonlinSolvConvFails");
+  s.check_get(CVodeGetNumErrTestFails(mem, &st.err_test_fails), "CVodeGetNumErrTestFails");
+  if (!s.roots.empty()) s.check_get(CVodeGetNumGEvals(mem, &st.root_evals), "CVodeGetNumGEvals");
+  s.check_get(CVodeGetLastStep(mem, &st.last_step), "CVodeGetLastStep");
+  s.check_get(CVodeGetCurrentStep(mem, &st.current_step), "CVodeGetCurrentStep");
+  s.check_get(CVodeGetCurrentTime(mem, &st.current_time), "CVodeGetCurrentTime");
+  s.check_get(CVodeGetLastOrder(mem, &st.last_order), "CVodeGetLastOrder");
+  return st;
+}
+
+}  // namespace stc::sim
