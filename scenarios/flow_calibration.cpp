@@ -26,7 +26,8 @@ void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
   }
   if (root.has("friction")) {
     const auto f = root.child("friction");
-    f.only_keys({"cf_ref", "re_ref_per_ft", "re_exponent"});
+    f.only_keys({"cf_ref", "re_ref_per_ft", "re_exponent", "subsonic_factor"});
+    c.friction.subsonic_factor = f.number("subsonic_factor", c.friction.subsonic_factor);
     c.friction.cf_ref = f.number("cf_ref", c.friction.cf_ref);
     c.friction.re_ref_per_ft = f.number("re_ref_per_ft", c.friction.re_ref_per_ft);
     c.friction.re_exponent = f.number("re_exponent", c.friction.re_exponent);

@@ -130,6 +130,8 @@ int main(int argc, char** argv) {
   app.add_option("--cells", cells, "grid cells")->capture_default_str();
   app.add_option("--cf-ref", cf_ref, "Fanning C_f at Re 7.24e6/ft (held)")->capture_default_str();
   app.add_option("--nu0", nu0, "dispersion nu0, m^2/s (held)")->capture_default_str();
+  double sub = FlowConfig{}.friction.subsonic_factor;
+  app.add_option("--subsonic-friction", sub, "C_f multiplier behind the LE (held)")->capture_default_str();
   app.add_option("-o,--out", out, "calibration file to write")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   const auto wall0 = std::chrono::steady_clock::now();
@@ -138,6 +140,7 @@ int main(int argc, char** argv) {
   base.grid.cells = cells;
   base.friction.cf_ref = cf_ref;
   base.dispersion.nu0_m2_s = nu0;
+  base.friction.subsonic_factor = sub;
   validate(base);
 
   // 1. Sweeps of the effective throat at the three operating points.
@@ -206,7 +209,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   f << "# Plant static calibration, written by validation/calibrate_static (rerun it; do not edit by hand).\n"
-    << "# build/default/validation/calibrate_static --cells " << cells << " --cf-ref " << cf_ref << " --nu0 " << nu0
+    << "# build/default/validation/calibrate_static --cells " << cells << " --cf-ref " << cf_ref << " --nu0 " << nu0 << " --subsonic-friction " << sub
     << " -o " << out << "\n"
     << "# Revision " << stc::kGitRevision << ". Fitted: ramp.cd, ramp.chord_in, ramp.k2_per_deg2 (Ceres, "
     << summary.iterations.size() << " iterations), ramp.cd_re_exponent;\n# held: friction.cf_ref, dispersion.nu0_m2_s, "
@@ -214,7 +217,7 @@ int main(int argc, char** argv) {
     << "grid:\n  cells: " << cells << "\n"
     << "geometry:\n  x_hinge_in: " << cal.geometry.x_hinge_in << "\n"
     << "friction:\n  cf_ref: " << cf_ref << "\n  re_ref_per_ft: " << cal.friction.re_ref_per_ft
-    << "\n  re_exponent: " << cal.friction.re_exponent << "\n"
+    << "\n  re_exponent: " << cal.friction.re_exponent << "\n  subsonic_factor: " << sub << "\n"
     << "ramp:\n  cd: " << th[0] << "\n  cd_re_exponent: " << th[3] << "\n  chord_in: " << th[1]
     << "\n  k2_per_deg2: " << th[2]
     << "\n  phi_form_deg: " << cal.ramp.phi_form_deg << "\n"

@@ -123,7 +123,15 @@ void CapturedFlow::restart_integrator(double t_nd, const std::vector<double>& y)
 
 void CapturedFlow::advance_to(double t_s) {
   if (!integrator_) throw std::logic_error("CapturedFlow::advance_to before reset");
-  integrator_->advance_to(rhs_.scales().time_nd(t_s));
+  try {
+    integrator_->advance_to(rhs_.scales().time_nd(t_s));
+  } catch (const IntegratorError& e) {
+    // The integrator runs in solver time (units of L_ref/a_ref): report the failure in seconds.
+    const Scales& sc = rhs_.scales();
+    throw IntegratorError(e.flag(), e.flag_name(), sc.time_s(e.t()), sc.time_s(e.h()),
+                          e.detail() + " [CVODE's own times are in solver units of " +
+                              std::to_string(sc.t_ref_s * 1e3) + " ms]");
+  }
   update_outlet_mode(t_s);
 }
 

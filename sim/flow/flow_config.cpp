@@ -39,6 +39,8 @@ void validate(const FlowConfig& c) {
   require(r.phi_form_deg >= r.phi_min_deg && r.phi_form_deg <= r.phi_max_deg, "phi_form_deg",
           r.phi_form_deg, "a formation angle inside the actuator range");
   require(c.friction.cf_ref >= 0 && c.friction.cf_ref < 0.05, "cf_ref", c.friction.cf_ref, "0 <= cf_ref < 0.05");
+  require(c.friction.subsonic_factor > 0 && c.friction.subsonic_factor <= 10, "subsonic_factor",
+          c.friction.subsonic_factor, "0 < subsonic_factor <= 10");
   require(c.friction.re_ref_per_ft > 0, "re_ref_per_ft", c.friction.re_ref_per_ft, "> 0");
   require(c.dispersion.nu0_m2_s >= 0, "nu0_m2_s", c.dispersion.nu0_m2_s, "nu0 >= 0");
   require(c.dispersion.mach_width > 0, "mach_width", c.dispersion.mach_width, "> 0");

@@ -38,6 +38,8 @@ struct FrictionConfig {
   double re_ref_per_ft = 7.24e6;
   double re_exponent = -0.2;
   bool cf_constant = false;        ///< true: C_f = cf_ref whatever the Reynolds number (verification)
+  double subsonic_factor = 1.0;    ///< C_f multiplier behind the shock train's front (the same Mach switch as
+                                   ///< the dispersion): the thick, separated boundary layer of the pseudo-shock
 };
 
 /// The Mach-switched axial dispersion flux of the pseudo-shock (PHYSICS.md §2).

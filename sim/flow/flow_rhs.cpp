@@ -11,7 +11,8 @@
 namespace stc::sim {
 
 FlowRhs::FlowRhs(const FlowConfig& config, const Geometry& geometry)
-    : cfg_(config), geo_(geometry), n_(geometry.cells()), gamma_(config.gamma) {
+    : cfg_(config), geo_(geometry), n_(geometry.cells()), gamma_(config.gamma),
+      sub_factor_(config.friction.subsonic_factor) {
   const auto n = static_cast<std::size_t>(n_);
   w_.resize(n + 4);
   slope_.resize(3 * (n + 4), 0.0);
@@ -239,7 +240,12 @@ RhsStatus FlowRhs::rhs(double t, const double* y, double* ydot) const {
     double* r = ydot + cell_offset(i);
     for (int v = 0; v < 3; ++v)
       r[v] = -(af_[3 * (ii + 1) + static_cast<std::size_t>(v)] - af_[3 * ii + static_cast<std::size_t>(v)]) * inv_dx;
-    r[1] += q.p * (af[ii + 1] - af[ii]) * inv_dx - mask[ii] * cf * 0.5 * q.rho * q.u * std::fabs(q.u) * perim[ii];
+    double cf_i = cf;
+    if (sub_factor_ != 1.0) {
+      const double m = std::fabs(q.u) / euler::sound_speed(q, g);
+      cf_i *= 1.0 + (sub_factor_ - 1.0) * 0.5 * (1.0 - std::tanh((m - disp.mach_switch) / disp.mach_width));
+    }
+    r[1] += q.p * (af[ii + 1] - af[ii]) * inv_dx - mask[ii] * cf_i * 0.5 * q.rho * q.u * std::fabs(q.u) * perim[ii];
   }
 
   // Bleed through the hole: an orifice from the higher to the lower pressure; no axial momentum.

@@ -72,6 +72,7 @@ class FlowRhs final : public OdeSystem {
   OutletMode mode_ = OutletMode::supersonic;
   int n_;
   double gamma_;
+  double sub_factor_;
   double nu0_nd_ = 0, chamber_coef_ = 0, tank_coef_ = 0, astar_nd_ = 0, gamma_choke_ = 0;
   double re_nominal_per_ft_ = 0, p0_nominal_psia_ = 0;
   double t0_nd_ = 1.0;

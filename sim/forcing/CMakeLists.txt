@@ -1,1 +1,2 @@
-# sources of sim/forcing join stc_sim here: target_sources(stc_sim PRIVATE ...)
+# sim/forcing: seeds, the portable random stream, and the smooth Ornstein–Uhlenbeck forcing (PHYSICS.md §6).
+target_sources(stc_sim PRIVATE random_stream.cpp ornstein_uhlenbeck.cpp)

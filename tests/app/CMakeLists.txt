@@ -36,3 +36,24 @@ stc_cli_test(bad_subcommand 2 "" "^$" gas frobnicate)
 stc_cli_test(bad_reynolds_ps 2 "--ps-psia: 30 is out of range; expected 0 < ps_psia < p0_psia" "^$"
   gas reynolds --p0-psia 24 --t0-R 520 --ps-psia 30)
 stc_cli_test(bad_reynolds_missing 2 "--p0-psia is required" "^$" gas reynolds --t0-R 520)
+
+# `stc plant`: bad parameters are refused before anything runs.
+stc_cli_test(plant_bad_ramp 2 "--ramp-deg: 30 is out of range; expected a ramp angle in the actuator's range 0 to 25 deg" "^$"
+  plant steady --ramp-deg 30)
+stc_cli_test(plant_bad_p0 2 "--p0-psia: -5.000000 is out of range; expected 0 < p0_psia <= 100" "^$"
+  plant steady --ramp-deg 17 --p0-psia -5)
+stc_cli_test(plant_bad_cells 2 "--cells: 10 is out of range; expected 40 <= cells <= 4000" "^$"
+  plant steady --ramp-deg 17 --cells 10)
+stc_cli_test(plant_bad_range 2 "--ramp-deg: '9:8:1' is not a range" "^$" plant static-map --ramp-deg 9:8:1)
+stc_cli_test(plant_calibration_bad_number 2 "calibration_bad_number.yaml:4:7: ramp.cd: expected a finite number, got 'abc'" "^$"
+  plant steady --ramp-deg 17 --calibration ${PROJECT_SOURCE_DIR}/tests/vectors/bad/calibration_bad_number.yaml)
+stc_cli_test(plant_calibration_unknown_key 2 "calibration_unknown_key.yaml:4:3: ramp.cdd: unknown key; expected one of cd," "^$"
+  plant steady --ramp-deg 17 --calibration ${PROJECT_SOURCE_DIR}/tests/vectors/bad/calibration_unknown_key.yaml)
+stc_cli_test(plant_calibration_syntax 2 "calibration_syntax.yaml:2:1: " "^$"
+  plant steady --ramp-deg 17 --calibration ${PROJECT_SOURCE_DIR}/tests/vectors/bad/calibration_syntax.yaml)
+stc_cli_test(plant_calibration_missing 2 "--file: cannot open" "^$"
+  plant steady --ramp-deg 17 --calibration /nonexistent.yaml)
+# A tare steady state is quick: check the JSON keys of the issue.
+stc_cli_test(plant_steady_tare 0 ""
+  "\"x_le_in\": .*\"p_bp_psia\": .*\"p_bp_over_p0\": .*\"unstarted\"|\"unstarted\": .*\"mdot_in_kg_s\": .*\"mdot_out_kg_s\": .*\"cells\": 200.*\"rtf\": "
+  plant steady --ramp-deg 0 --json)

@@ -1,1 +1,1 @@
-# tests of sim/forcing: stc_gtest(test_sim_forcing SOURCES ... LIBS stc_sim)
+stc_gtest(test_sim_forcing SOURCES test_seed_and_stream.cpp test_ornstein_uhlenbeck.cpp LIBS stc_sim)

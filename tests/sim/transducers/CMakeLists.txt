@@ -1,1 +1,3 @@
-# tests of sim/transducers: stc_gtest(test_sim_transducers SOURCES ... LIBS stc_sim)
+stc_gtest(test_sim_transducers
+  SOURCES test_calibration_adc.cpp test_fluctuations.cpp test_transducer_chain.cpp
+  LIBS stc_sim)

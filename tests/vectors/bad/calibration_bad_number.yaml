@@ -1,0 +1,4 @@
+grid:
+  cells: 200
+ramp:
+  cd: abc
