@@ -7,7 +7,7 @@ add_executable(stc_bench_integrator bench_integrator.cpp)
 target_link_libraries(stc_bench_integrator PRIVATE stc_sim benchmark::benchmark_main stc_warnings)
 
 add_executable(stc_bench_plant bench_plant.cpp)
-target_link_libraries(stc_bench_plant PRIVATE stc_sim benchmark::benchmark_main stc_warnings)
+target_link_libraries(stc_bench_plant PRIVATE stc_sim stc_scenarios benchmark::benchmark_main stc_warnings)
 
 # The transducer chain's per-sample cost (14 stations at 10 kHz).
 add_executable(stc_bench_transducers bench_transducers.cpp)

@@ -5,6 +5,9 @@
 // (a decaying solution would let CVODE coast). Before the timed loop, 100 ticks pass the start-up
 // transient (first-step estimate, order ramp-up).
 //
+// Each case runs on both band LUs (range(2), IntegratorOptions::linear_solver): 0 = LAPACK's dgbtrf/dgbtrs
+// (the default), 1 = SUNDIALS' SUNLinSol_Band, which Debian 12 builds without optimisation.
+//
 // Counters per tick: steps, RHS calls (integrator + Jacobian), Jacobians, Newton matrix set-ups.
 #include <benchmark/benchmark.h>
 
@@ -19,6 +22,7 @@ namespace {
 using stc::sim::CvodeIntegrator;
 using stc::sim::IntegratorOptions;
 using stc::sim::IntegratorStats;
+using stc::sim::LinearSolverKind;
 using stc::sim::OdeSystem;
 using stc::sim::RhsStatus;
 
@@ -62,6 +66,7 @@ void BM_heat450_tick(benchmark::State& state) {
     opt.jac_eval_frequency = 0;
   }
   if (state.range(1) == 2) opt.delta_gamma_max_lsetup = 1.0;
+  opt.linear_solver = state.range(2) == 0 ? LinearSolverKind::lapack_band : LinearSolverKind::sundials_band;
   const std::vector<double> u0(sys.size(), 0.0);
   CvodeIntegrator integ(sys, 0.0, u0, opt);
   long k = 0;
@@ -91,11 +96,11 @@ void BM_heat450_tick(benchmark::State& state) {
               Counter::kAvgIterations);
 }
 BENCHMARK(BM_heat450_tick)
-    ->ArgNames({"bandwidth", "knobs"})
-    ->Args({8, 1})   // the headline: the plant's size and bandwidth with the project's defaults
-    ->Args({8, 0})   // the same with CVODE's set-up/Jacobian frequencies
-    ->Args({8, 2})   // the project's defaults + delta_gamma_max_lsetup = 1
-    ->Args({1, 1})   // the heat equation's true (tridiagonal) bandwidth
+    ->ArgNames({"bandwidth", "knobs", "solver"})
+    ->Args({8, 1, 0})->Args({8, 1, 1})  // the headline: the plant's size and bandwidth, the project's defaults
+    ->Args({8, 0, 0})->Args({8, 0, 1})  // the same with CVODE's set-up/Jacobian frequencies
+    ->Args({8, 2, 0})->Args({8, 2, 1})  // the project's defaults + delta_gamma_max_lsetup = 1
+    ->Args({1, 1, 0})->Args({1, 1, 1})  // the heat equation's true (tridiagonal) bandwidth
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

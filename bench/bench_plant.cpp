@@ -9,6 +9,7 @@
 #include <cmath>
 #include <map>
 
+#include "scenarios/flow_calibration.hpp"
 #include "sim/flow/captured_flow.hpp"
 #include "sim/flow/step_inputs.hpp"
 #include "sim/flow/steady.hpp"
@@ -19,8 +20,9 @@ using namespace stc::sim;
 
 constexpr double kP0 = 23.64, kT0 = 520.0, kDuration = 2.0, kTick = 1e-3;
 
+/// The calibrated plant (data/plant_calibration.yaml) at the given grid.
 FlowConfig config_for(int cells) {
-  FlowConfig c;
+  FlowConfig c = stc::scenario::calibrated_flow_config();
   c.grid.cells = cells;
   return c;
 }
@@ -67,7 +69,7 @@ void BM_CapturedRampStep(benchmark::State& state) {
   state.counters["err_fail"] = static_cast<double>(st.err_test_fails);
   state.counters["t63_ms"] = t63;
 }
-BENCHMARK(BM_CapturedRampStep)->Arg(GridConfig{}.cells)->Arg(2 * GridConfig{}.cells)
+BENCHMARK(BM_CapturedRampStep)->Arg(200)->Arg(400)
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

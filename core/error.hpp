@@ -2,6 +2,7 @@
 // Error types shared by every layer. An InputError is the user's fault (a bad argument or parameter): the
 // command line reports it in one line and exits 2, before anything runs. Anything else escaping a
 // command is a failure while running (exit 1).
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -21,5 +22,17 @@ class InputError : public std::invalid_argument {
   std::string param_;
   std::string message_;
 };
+
+/// Throws the InputError every parameter check uses: "<param>: <value> is out of range; expected <range>".
+[[noreturn]] inline void throw_out_of_range(const char* param, double value, const std::string& expected) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", value);
+  throw InputError(param, std::string(buf) + " is out of range; expected " + expected);
+}
+
+/// A parameter check: `ok` false → throw_out_of_range.
+inline void require_param(bool ok, const char* param, double value, const std::string& expected) {
+  if (!ok) throw_out_of_range(param, value, expected);
+}
 
 }  // namespace stc

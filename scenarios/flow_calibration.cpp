@@ -34,7 +34,8 @@ void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
   }
   if (root.has("ramp")) {
     const auto r = root.child("ramp");
-    r.only_keys({"cd", "cd_re_exponent", "chord_in", "k2_per_deg2", "phi_form_deg"});
+    r.only_keys({"cd", "cd_re_exponent", "chord_in", "chord_re_exponent", "k2_per_deg2", "phi_form_deg"});
+    c.ramp.chord_re_exponent = r.number("chord_re_exponent", c.ramp.chord_re_exponent);
     c.ramp.cd = r.number("cd", c.ramp.cd);
     c.ramp.cd_re_exponent = r.number("cd_re_exponent", c.ramp.cd_re_exponent);
     c.ramp.chord_in = r.number("chord_in", c.ramp.chord_in);
@@ -43,7 +44,8 @@ void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
   }
   if (root.has("dispersion")) {
     const auto d = root.child("dispersion");
-    d.only_keys({"nu0_m2_s"});
+    d.only_keys({"nu0_m2_s", "mach_width"});
+    c.dispersion.mach_width = d.number("mach_width", c.dispersion.mach_width);
     c.dispersion.nu0_m2_s = d.number("nu0_m2_s", c.dispersion.nu0_m2_s);
   }
   try {

@@ -94,9 +94,9 @@ double x_of_a(const std::vector<SweepPoint>& s, double a) {
   return s.back().x_le_in;
 }
 
-/// The ramp law with th = {cd, chord_in, k2, m}; re_rel = Re/Re_ref (the Reynolds number of the map's run).
+/// The ramp law with th = {cd, chord_in, k2, m, n}; re_rel = Re/Re_ref (the Reynolds number of the map's run).
 double ramp_law(const double* th, double phi_deg, double height_in, double re_rel) {
-  const double b = th[1] / height_in * std::sin(phi_deg * std::numbers::pi / 180.0);
+  const double b = th[1] * std::pow(re_rel, th[4]) / height_in * std::sin(phi_deg * std::numbers::pi / 180.0);
   const double d = phi_deg - 17.0;
   return th[0] * std::pow(re_rel, th[3]) * (1.0 - b) - th[2] * d * d;
 }
@@ -131,6 +131,8 @@ int main(int argc, char** argv) {
   app.add_option("--cf-ref", cf_ref, "Fanning C_f at Re 7.24e6/ft (held)")->capture_default_str();
   app.add_option("--nu0", nu0, "dispersion nu0, m^2/s (held)")->capture_default_str();
   double sub = FlowConfig{}.friction.subsonic_factor;
+  double width = FlowConfig{}.dispersion.mach_width;
+  app.add_option("--mach-width", width, "width of the dispersion's Mach switch (held)")->capture_default_str();
   app.add_option("--subsonic-friction", sub, "C_f multiplier behind the LE (held)")->capture_default_str();
   app.add_option("-o,--out", out, "calibration file to write")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -141,6 +143,7 @@ int main(int argc, char** argv) {
   base.friction.cf_ref = cf_ref;
   base.dispersion.nu0_m2_s = nu0;
   base.friction.subsonic_factor = sub;
+  base.dispersion.mach_width = width;
   validate(base);
 
   // 1. Sweeps of the effective throat at the three operating points.
@@ -158,12 +161,12 @@ int main(int argc, char** argv) {
   }
 
   // 2. The ramp law through the sweeps.
-  double th[4] = {base.ramp.cd, base.ramp.chord_in, base.ramp.k2_per_deg2, 0.0};
+  double th[5] = {base.ramp.cd, base.ramp.chord_in, base.ramp.k2_per_deg2, 0.0, 0.0};
   ceres::Problem problem;
   for (int k = 0; k < n_maps; ++k) {
     const RampMap& m = validation::kRampMaps[k];
     for (double phi : fit_angles(m)) {
-      auto* cost = new ceres::NumericDiffCostFunction<MapResidual, ceres::CENTRAL, 1, 4>(
+      auto* cost = new ceres::NumericDiffCostFunction<MapResidual, ceres::CENTRAL, 1, 5>(
           new MapResidual{&sweeps[static_cast<std::size_t>(k)], phi, m.x_in(phi), base.geometry.height_in,
                           re_of(m) / base.friction.re_ref_per_ft});
       problem.AddResidualBlock(cost, nullptr, th);
@@ -177,13 +180,15 @@ int main(int argc, char** argv) {
   problem.SetParameterUpperBound(th, 2, 2e-3);
   problem.SetParameterLowerBound(th, 3, -0.1);
   problem.SetParameterUpperBound(th, 3, 0.1);
+  problem.SetParameterLowerBound(th, 4, -3.0);
+  problem.SetParameterUpperBound(th, 4, 3.0);
   ceres::Solver::Options opts;
   opts.linear_solver_type = ceres::DENSE_QR;
   opts.max_num_iterations = 200;
   ceres::Solver::Summary summary;
   ceres::Solve(opts, &problem, &summary);
-  std::fprintf(stderr, "fit: %s; cd %.5f chord %.4f in k2 %.3e /deg^2 m %.4f; cost %.4f\n",
-               summary.BriefReport().c_str(), th[0], th[1], th[2], th[3], summary.final_cost);
+  std::fprintf(stderr, "fit: %s; cd %.5f chord %.4f in k2 %.3e /deg^2 m %.4f n %.4f; cost %.4f\n",
+               summary.BriefReport().c_str(), th[0], th[1], th[2], th[3], th[4], summary.final_cost);
 
   // 3. Verification on the real static maps (φ-driven, with the formation switch).
   FlowConfig cal = base;
@@ -191,6 +196,7 @@ int main(int argc, char** argv) {
   cal.ramp.chord_in = th[1];
   cal.ramp.k2_per_deg2 = th[2];
   cal.ramp.cd_re_exponent = th[3];
+  cal.ramp.chord_re_exponent = th[4];
   std::vector<double> phis;
   for (double phi = 9.0; phi <= 20.0 + 1e-9; phi += 0.5) phis.push_back(phi);
   std::vector<std::vector<SteadyResult>> maps(n_maps);
@@ -209,19 +215,20 @@ int main(int argc, char** argv) {
     return 1;
   }
   f << "# Plant static calibration, written by validation/calibrate_static (rerun it; do not edit by hand).\n"
-    << "# build/default/validation/calibrate_static --cells " << cells << " --cf-ref " << cf_ref << " --nu0 " << nu0 << " --subsonic-friction " << sub
+    << "# build/default/validation/calibrate_static --cells " << cells << " --cf-ref " << cf_ref << " --nu0 " << nu0 << " --subsonic-friction " << sub << " --mach-width " << width
     << " -o " << out << "\n"
     << "# Revision " << stc::kGitRevision << ". Fitted: ramp.cd, ramp.chord_in, ramp.k2_per_deg2 (Ceres, "
-    << summary.iterations.size() << " iterations), ramp.cd_re_exponent;\n# held: friction.cf_ref, dispersion.nu0_m2_s, "
+    << summary.iterations.size() << " iterations), ramp.cd_re_exponent, ramp.chord_re_exponent;\n# held: friction.cf_ref, dispersion.nu0_m2_s, "
        "ramp.phi_form_deg, geometry.x_hinge_in, volumes.\n"
     << "grid:\n  cells: " << cells << "\n"
     << "geometry:\n  x_hinge_in: " << cal.geometry.x_hinge_in << "\n"
     << "friction:\n  cf_ref: " << cf_ref << "\n  re_ref_per_ft: " << cal.friction.re_ref_per_ft
     << "\n  re_exponent: " << cal.friction.re_exponent << "\n  subsonic_factor: " << sub << "\n"
     << "ramp:\n  cd: " << th[0] << "\n  cd_re_exponent: " << th[3] << "\n  chord_in: " << th[1]
+    << "\n  chord_re_exponent: " << th[4]
     << "\n  k2_per_deg2: " << th[2]
     << "\n  phi_form_deg: " << cal.ramp.phi_form_deg << "\n"
-    << "dispersion:\n  nu0_m2_s: " << nu0 << "\n";
+    << "dispersion:\n  nu0_m2_s: " << nu0 << "\n  mach_width: " << width << "\n";
   f << "# Residuals of the verification maps (the ramp raised 9 -> 20 deg in half degrees from the tare).\n"
     << "# x_eq: Eq 5.16/5.17/5.18 at the run's Re; p_eq: Eq 5.15 at the model's x_LE (descending branch).\n"
     << "residuals:\n";

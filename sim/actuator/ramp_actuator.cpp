@@ -10,32 +10,25 @@
 namespace stc::sim {
 namespace {
 
-void require(bool ok, const char* param, double value, const char* expected) {
-  if (ok) return;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", value);
-  throw InputError(param, std::string(buf) + " is out of range; expected " + expected);
-}
-
 const RampActuatorParams& checked(const RampActuatorParams& p) {
-  require(std::isfinite(p.gain_per_s2) && p.gain_per_s2 > 0.0, "gain_per_s2", p.gain_per_s2,
+  require_param(std::isfinite(p.gain_per_s2) && p.gain_per_s2 > 0.0, "gain_per_s2", p.gain_per_s2,
           "a finite gain_per_s2 > 0 (Eq 3.1: 27225)");
-  require(std::isfinite(p.pole_per_s) && p.pole_per_s > 0.0, "pole_per_s", p.pole_per_s,
+  require_param(std::isfinite(p.pole_per_s) && p.pole_per_s > 0.0, "pole_per_s", p.pole_per_s,
           "a finite pole_per_s > 0 (Eq 3.1: 164.9)");
-  require(std::isfinite(p.sample_period_s) && p.sample_period_s > 0.0 && p.sample_period_s <= 1.0,
+  require_param(std::isfinite(p.sample_period_s) && p.sample_period_s > 0.0 && p.sample_period_s <= 1.0,
           "sample_period_s", p.sample_period_s, "0 < sample_period_s <= 1");
-  require(std::isfinite(p.delay_s) && p.delay_s >= 0.0 && p.delay_s <= 10.0, "delay_s", p.delay_s,
+  require_param(std::isfinite(p.delay_s) && p.delay_s >= 0.0 && p.delay_s <= 10.0, "delay_s", p.delay_s,
           "0 <= delay_s <= 10 (Eq 3.1: 0.018)");
   const double n = p.delay_s / p.sample_period_s;
-  require(std::fabs(n - std::round(n)) <= 1e-6 * std::max(1.0, n), "delay_s", p.delay_s,
+  require_param(std::fabs(n - std::round(n)) <= 1e-6 * std::max(1.0, n), "delay_s", p.delay_s,
           "a whole number of sample periods (0.018 s is 18 at 1 kHz, 180 at 10 kHz)");
-  require(std::isfinite(p.phi_min_deg) && p.phi_min_deg >= -90.0, "phi_min_deg", p.phi_min_deg,
+  require_param(std::isfinite(p.phi_min_deg) && p.phi_min_deg >= -90.0, "phi_min_deg", p.phi_min_deg,
           "-90 <= phi_min_deg < phi_max_deg");
-  require(std::isfinite(p.phi_max_deg) && p.phi_max_deg > p.phi_min_deg && p.phi_max_deg <= 90.0,
+  require_param(std::isfinite(p.phi_max_deg) && p.phi_max_deg > p.phi_min_deg && p.phi_max_deg <= 90.0,
           "phi_max_deg", p.phi_max_deg, "phi_min_deg < phi_max_deg <= 90");
-  require(p.rate_max_deg_per_s > 0.0, "rate_max_deg_per_s", p.rate_max_deg_per_s,
+  require_param(p.rate_max_deg_per_s > 0.0, "rate_max_deg_per_s", p.rate_max_deg_per_s,
           "rate_max_deg_per_s > 0 (infinite: no rate limit)");
-  require(std::isfinite(p.meas_offset_deg) && std::fabs(p.meas_offset_deg) <= 5.0, "meas_offset_deg",
+  require_param(std::isfinite(p.meas_offset_deg) && std::fabs(p.meas_offset_deg) <= 5.0, "meas_offset_deg",
           p.meas_offset_deg, "|meas_offset_deg| <= 5");
   return p;
 }

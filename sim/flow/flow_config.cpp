@@ -9,11 +9,9 @@
 namespace stc::sim {
 namespace {
 
+/// Every value must be finite, and satisfy `ok`.
 void require(bool ok, const char* key, double value, const char* expected) {
-  if (ok && std::isfinite(value)) return;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", value);
-  throw InputError(key, std::string(buf) + " is out of range; expected " + expected);
+  require_param(ok && std::isfinite(value), key, value, expected);
 }
 
 }  // namespace

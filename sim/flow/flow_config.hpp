@@ -18,12 +18,13 @@ struct GeometryConfig {
                                   ///< puts the swallow limit at A_t,eff ≈ 0.905 A (PHYSICS.md §4)
 };
 
-/// A_t,eff / A = C_d (Re/Re_ref)^m (1 − (L_r/D) sin φ)(1 + n_A) − k₂ (φ − φ_ref)² (PHYSICS.md §4; Re_ref is
-/// friction.re_ref_per_ft).
+/// A_t,eff / A = C_d ρ^m (1 − (L_r ρ^n / D) sin φ)(1 + n_A) − k₂ (φ − φ_ref)², ρ = Re/Re_ref (PHYSICS.md §4;
+/// Re_ref is friction.re_ref_per_ft). The exponents let the ramp's separation depend on the Reynolds number.
 struct RampThroatConfig {
   double cd = 0.938;               ///< discharge coefficient of the ramp throat at Re_ref
   double cd_re_exponent = 0.0;     ///< m: C_d's Reynolds-number dependence (the ramp's boundary layer)
-  double chord_in = 0.42;          ///< effective ramp chord L_r
+  double chord_in = 0.42;          ///< effective ramp chord L_r at Re_ref
+  double chord_re_exponent = 0.0;  ///< n: the chord's Reynolds-number dependence
   double k2_per_deg2 = 2.0e-4;     ///< blockage growing with φ (2-D ramp separation)
   double phi_ref_deg = 17.0;
   double phi_form_deg = 9.0;       ///< formation angle: supersonic outflow below it (PHYSICS.md §4)
@@ -38,7 +39,7 @@ struct FrictionConfig {
   double re_ref_per_ft = 7.24e6;
   double re_exponent = -0.2;
   bool cf_constant = false;        ///< true: C_f = cf_ref whatever the Reynolds number (verification)
-  double subsonic_factor = 1.0;    ///< C_f multiplier behind the shock train's front (the same Mach switch as
+  double subsonic_factor = 1.0;    ///< (calibration knob, 1 in the shipped fit) C_f multiplier behind the shock train's front (the same Mach switch as
                                    ///< the dispersion): the thick, separated boundary layer of the pseudo-shock
 };
 
@@ -47,7 +48,8 @@ struct DispersionConfig {
   bool enabled = true;
   double nu0_m2_s = 30.0;
   double mach_switch = 0.95;
-  double mach_width = 0.08;
+  double mach_width = 0.2;         ///< the switch must span a few cells: behind the captured jump M falls
+                                   ///< ~0.1 per cell, and 0.08 made x_LE move 0.3 in between N and 2N
   double onset_in = 0.5;           ///< χ rises from 0 at x = 0 to 1 at x = onset_in
   double end_margin_in = 1.0;      ///< χ falls to 0 at the hinge over this length (keep it downstream of 18.01 in)
 };

@@ -45,11 +45,13 @@ void FlowRhs::set_operating_point(const Scales& scales, double p0_nominal_psia, 
 
 double FlowRhs::ramp_area_ratio(double phi_deg, double throat_noise, double p0_psia) const {
   const auto& r = cfg_.ramp;
-  const double cd = r.cd_re_exponent == 0.0
-                        ? r.cd
-                        : r.cd * std::pow(re_nominal_per_ft_ * (p0_psia / p0_nominal_psia_) / cfg_.friction.re_ref_per_ft,
-                                          r.cd_re_exponent);
-  const double blockage = r.chord_in / cfg_.geometry.height_in * std::sin(units::deg_to_rad(phi_deg));
+  double cd = r.cd, chord = r.chord_in;
+  if (r.cd_re_exponent != 0.0 || r.chord_re_exponent != 0.0) {
+    const double re_rel = re_nominal_per_ft_ * (p0_psia / p0_nominal_psia_) / cfg_.friction.re_ref_per_ft;
+    cd *= std::pow(re_rel, r.cd_re_exponent);
+    chord *= std::pow(re_rel, r.chord_re_exponent);
+  }
+  const double blockage = chord / cfg_.geometry.height_in * std::sin(units::deg_to_rad(phi_deg));
   const double dphi = phi_deg - r.phi_ref_deg;
   return cd * (1.0 - blockage) * (1.0 + throat_noise) - r.k2_per_deg2 * dphi * dphi;
 }

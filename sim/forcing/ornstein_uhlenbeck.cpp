@@ -10,20 +10,13 @@
 namespace stc::sim {
 namespace {
 
-void require(bool ok, const char* param, double value, const char* expected) {
-  if (ok) return;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", value);
-  throw InputError(param, std::string(buf) + " is out of range; expected " + expected);
-}
-
 const OrnsteinUhlenbeckParams& checked(const OrnsteinUhlenbeckParams& p) {
-  require(std::isfinite(p.sigma) && p.sigma >= 0.0, "sigma", p.sigma, "a finite sigma >= 0");
-  require(std::isfinite(p.tau_s) && p.tau_s > 0.0, "tau_s", p.tau_s, "a finite tau_s > 0");
-  require(std::isfinite(p.knot_dt_s) && p.knot_dt_s > 0.0, "knot_dt_s", p.knot_dt_s,
+  require_param(std::isfinite(p.sigma) && p.sigma >= 0.0, "sigma", p.sigma, "a finite sigma >= 0");
+  require_param(std::isfinite(p.tau_s) && p.tau_s > 0.0, "tau_s", p.tau_s, "a finite tau_s > 0");
+  require_param(std::isfinite(p.knot_dt_s) && p.knot_dt_s > 0.0, "knot_dt_s", p.knot_dt_s,
           "a finite knot_dt_s > 0");
-  require(std::isfinite(p.t0_s), "t0_s", p.t0_s, "a finite start time");
-  require(p.capacity_knots >= 4, "capacity_knots", static_cast<double>(p.capacity_knots),
+  require_param(std::isfinite(p.t0_s), "t0_s", p.t0_s, "a finite start time");
+  require_param(p.capacity_knots >= 4, "capacity_knots", static_cast<double>(p.capacity_knots),
           "capacity_knots >= 4 (one interval needs four knots)");
   return p;
 }

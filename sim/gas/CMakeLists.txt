@@ -1,1 +1,1 @@
-target_sources(stc_sim PRIVATE checks.cpp isentropic.cpp normal_shock.cpp fanno.cpp viscosity.cpp reynolds.cpp)
+target_sources(stc_sim PRIVATE isentropic.cpp normal_shock.cpp fanno.cpp viscosity.cpp reynolds.cpp)

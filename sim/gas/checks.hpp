@@ -14,7 +14,7 @@ inline constexpr double kMachMax = 100.0;
 /// Ratios of specific heats accepted: 1 < γ ≤ 1.7 (a monatomic gas is 5/3).
 inline constexpr double kGammaMax = 1.7;
 
-[[noreturn]] void throw_out_of_range(const char* name, double value, const std::string& expected);
+using stc::throw_out_of_range;  // core/error.hpp
 
 inline void require_gamma(double gamma) {
   if (!(std::isfinite(gamma) && gamma > 1.0 && gamma <= kGammaMax))

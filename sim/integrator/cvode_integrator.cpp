@@ -1,6 +1,6 @@
 // CVODE behind CvodeIntegrator. Set-up order as in SUNDIALS' examples/cvode/serial/cvAdvDiff_bnd.c:
 // context → N_Vector → CVodeCreate(BDF) → error handler → CVodeInit → tolerances → user data → options →
-// band matrix → band linear solver → CVodeSetLinearSolver → (no CVodeSetJacFn: CVODE's band
+// band matrix → band linear solver (LAPACK's or SUNDIALS') → CVodeSetLinearSolver → (no CVodeSetJacFn: CVODE's band
 // difference-quotient Jacobian) → CVodeRootInit.
 #include "sim/integrator/cvode_integrator.hpp"
 
@@ -23,6 +23,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "sim/integrator/lapack_band_solver.hpp"
 
 static_assert(std::is_same_v<sunrealtype, double>, "stc expects SUNDIALS built with double precision");
 static_assert(std::is_same_v<sunindextype, long int> || std::is_same_v<sunindextype, long long int>,
@@ -117,7 +118,7 @@ struct CvodeIntegrator::Impl {
   ContextPtr ctx;
   VectorPtr y;        // CVODE's yout: the state handed out by state()
   MatrixPtr a;        // band Newton matrix I − γJ (CVODE owns its contents, we own the object)
-  SolverPtr ls;       // band LU
+  SolverPtr ls;       // band LU: detail::make_lapack_band_solver or SUNLinSol_Band
   CvodePtr mem;
   double t = 0.0;     // the time of y
   bool root_found = false;
@@ -284,6 +285,19 @@ void validate(const OdeSystem& sys, double t0, std::span<const double> y0, const
     throw InputError("max_step", number(o.max_step) + " is out of range; expected >= 0 s (0 = no cap)");
   if (!(std::isfinite(o.init_step) && o.init_step >= 0.0))
     throw InputError("init_step", number(o.init_step) + " is out of range; expected >= 0 s (0 = CVODE's estimate)");
+  switch (o.linear_solver) {
+    case LinearSolverKind::lapack_band:
+      // LAPACK indexes with 32-bit ints; SUNDIALS' own band LU has no such limit.
+      if (!detail::lapack_band_fits(static_cast<long long>(n), mu, ml))
+        throw InputError("linear_solver", "lapack_band cannot hold a band matrix of " + std::to_string(n) +
+                                              " states and bandwidths " + std::to_string(mu) + ", " +
+                                              std::to_string(ml) + " (LAPACK's 32-bit indices); expected sundials_band");
+      break;
+    case LinearSolverKind::sundials_band: break;
+    default:
+      throw InputError("linear_solver", std::to_string(static_cast<int>(o.linear_solver)) +
+                                            " is not a LinearSolverKind; expected lapack_band or sundials_band");
+  }
 }
 
 }  // namespace
@@ -351,8 +365,16 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& sys, double t0, std::span<cons
   const auto ml = static_cast<sunindextype>(sys.lower_bandwidth());
   s.a.reset(SUNBandMatrix(n, mu, ml, ctx));
   s.check_alloc(s.a, "SUNBandMatrix", t0);
-  s.ls.reset(SUNLinSol_Band(s.y.get(), s.a.get(), ctx));
-  s.check_alloc(s.ls, "SUNLinSol_Band", t0);
+  // Both factor the matrix in place with partial pivoting and report an exactly singular one as recoverable
+  // (SUNLS_LUFACT_FAIL: CVODE cuts h and retries). The shapes LAPACK cannot index were refused in validate(),
+  // so a null solver here is an allocation failure.
+  if (options.linear_solver == LinearSolverKind::lapack_band) {
+    s.ls.reset(detail::make_lapack_band_solver(s.y.get(), s.a.get(), ctx));
+    s.check_alloc(s.ls, "make_lapack_band_solver", t0);
+  } else {
+    s.ls.reset(SUNLinSol_Band(s.y.get(), s.a.get(), ctx));
+    s.check_alloc(s.ls, "SUNLinSol_Band", t0);
+  }
   s.check(CVodeSetLinearSolver(mem, s.ls.get(), s.a.get()), "CVodeSetLinearSolver", t0, FlagKind::cvls);
   if (options.jac_eval_frequency > 0)
     s.check(CVodeSetJacEvalFrequency(mem, options.jac_eval_frequency), "CVodeSetJacEvalFrequency", t0,

@@ -12,6 +12,13 @@
 
 namespace stc::sim {
 
+/// Which LU factorises CVODE's band Newton matrix I − γJ and solves with it. Both are partial-pivoting band
+/// LUs on the same SUNBandMatrix storage, so they agree to rounding; the choice is one of speed.
+enum class LinearSolverKind {
+  lapack_band,    ///< LAPACK's dgbtrf/dgbtrs (optimised; Debian's SUNDIALS has no LAPACK band module of its own)
+  sundials_band,  ///< SUNDIALS' SUNLinSol_Band (Debian builds it unoptimised: several times slower)
+};
+
 /// Solver settings. Zero means "CVODE's default" where a field says so. The defaults are the knobs measured
 /// on the plant prototype (../shared/NOTES.md): no step cap, Jacobian and matrix set-up reused for long.
 struct IntegratorOptions {
@@ -25,6 +32,7 @@ struct IntegratorOptions {
   double delta_gamma_max_lsetup = 0.0;      ///< relative change of γ = h·l0 forcing a set-up; 0 = CVODE default 0.3
   double max_step = 0.0;                    ///< step-size cap in s; 0 = no cap
   double init_step = 0.0;                   ///< first step in s; 0 = CVODE's estimate
+  LinearSolverKind linear_solver = LinearSolverKind::lapack_band;  ///< band LU behind the Newton iteration
 };
 
 /// Counters and step data, all read from CVodeGet* at the time of the call. They count from the latest
@@ -66,7 +74,8 @@ class IntegratorError : public std::runtime_error {
 };
 
 /// One CVODE integration of one OdeSystem. Owns its SUNContext (so one integrator per thread is
-/// thread-safe), state vector, band matrix, band linear solver and CVODE memory.
+/// thread-safe), state vector, band matrix, band linear solver (IntegratorOptions::linear_solver) and CVODE
+/// memory.
 ///
 /// The system is held by reference and must outlive the integrator. Non-copyable; movable (the CVODE
 /// objects live behind a pointer, so their address — which CVODE holds as user data — does not change).

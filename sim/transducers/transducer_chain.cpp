@@ -15,56 +15,49 @@ namespace {
 // Sub-stream ids under the chain's seed. Never renumber: a seed must keep its meaning.
 enum SubStream : std::uint64_t { kJitter, kUpstream, kLowBand, kHighBand, kWhite, kGains, kAux };
 
-void require(bool ok, const char* param, double value, const char* expected) {
-  if (ok) return;
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", value);
-  throw InputError(param, std::string(buf) + " is out of range; expected " + expected);
-}
-
 bool finite_nonneg(double x) { return std::isfinite(x) && x >= 0.0; }
 
 const TransducerChainParams& checked(const TransducerChainParams& p) {
-  require(std::isfinite(p.sample_rate_hz) && p.sample_rate_hz >= 100.0 && p.sample_rate_hz <= 1e6,
+  require_param(std::isfinite(p.sample_rate_hz) && p.sample_rate_hz >= 100.0 && p.sample_rate_hz <= 1e6,
           "sample_rate_hz", p.sample_rate_hz, "100 <= sample_rate_hz <= 1e6 (the rig: 1000 or 10000)");
-  require(std::isfinite(p.jitter_sigma_in) && p.jitter_sigma_in >= 0.0 && p.jitter_sigma_in <= kDuctHeight_in,
+  require_param(std::isfinite(p.jitter_sigma_in) && p.jitter_sigma_in >= 0.0 && p.jitter_sigma_in <= kDuctHeight_in,
           "jitter_sigma_in", p.jitter_sigma_in, "0 <= jitter_sigma_in <= 2.5 (one D)");
-  require(std::isfinite(p.jitter_tau_s) && p.jitter_tau_s > 0.0, "jitter_tau_s", p.jitter_tau_s,
+  require_param(std::isfinite(p.jitter_tau_s) && p.jitter_tau_s > 0.0, "jitter_tau_s", p.jitter_tau_s,
           "a finite jitter_tau_s > 0");
-  require(finite_nonneg(p.upstream_sigma_q) && p.upstream_sigma_q <= 1.0, "upstream_sigma_q",
+  require_param(finite_nonneg(p.upstream_sigma_q) && p.upstream_sigma_q <= 1.0, "upstream_sigma_q",
           p.upstream_sigma_q, "0 <= upstream_sigma_q <= 1");
-  require(finite_nonneg(p.downstream_sigma_q1) && p.downstream_sigma_q1 <= 1.0, "downstream_sigma_q1",
+  require_param(finite_nonneg(p.downstream_sigma_q1) && p.downstream_sigma_q1 <= 1.0, "downstream_sigma_q1",
           p.downstream_sigma_q1, "0 <= downstream_sigma_q1 <= 1");
   constexpr double kCornerMax_hz = 1e7;  // corners above Nyquist are fine: the exact AR(1) is then nearly white
   auto corner_ok = [](double f) { return std::isfinite(f) && f > 0.0 && f < kCornerMax_hz; };
-  require(corner_ok(p.upstream_corner_hz), "upstream_corner_hz", p.upstream_corner_hz,
+  require_param(corner_ok(p.upstream_corner_hz), "upstream_corner_hz", p.upstream_corner_hz,
           "0 < upstream_corner_hz < 1e7");
-  require(corner_ok(p.low_band_corner_hz), "low_band_corner_hz", p.low_band_corner_hz,
+  require_param(corner_ok(p.low_band_corner_hz), "low_band_corner_hz", p.low_band_corner_hz,
           "0 < low_band_corner_hz < 1e7");
-  require(corner_ok(p.high_band_corner_hz), "high_band_corner_hz", p.high_band_corner_hz,
+  require_param(corner_ok(p.high_band_corner_hz), "high_band_corner_hz", p.high_band_corner_hz,
           "0 < high_band_corner_hz < 1e7");
-  require(finite_nonneg(p.low_band_variance_fraction) && p.low_band_variance_fraction <= 1.0,
+  require_param(finite_nonneg(p.low_band_variance_fraction) && p.low_band_variance_fraction <= 1.0,
           "low_band_variance_fraction", p.low_band_variance_fraction, "0 <= low_band_variance_fraction <= 1");
-  require(finite_nonneg(p.upstream_corr_length_in) && p.upstream_corr_length_in <= 100.0,
+  require_param(finite_nonneg(p.upstream_corr_length_in) && p.upstream_corr_length_in <= 100.0,
           "upstream_corr_length_in", p.upstream_corr_length_in, "0 <= upstream_corr_length_in <= 100");
-  require(finite_nonneg(p.downstream_corr_length_in) && p.downstream_corr_length_in <= 100.0,
+  require_param(finite_nonneg(p.downstream_corr_length_in) && p.downstream_corr_length_in <= 100.0,
           "downstream_corr_length_in", p.downstream_corr_length_in, "0 <= downstream_corr_length_in <= 100");
-  require(finite_nonneg(p.white_noise_psi) && p.white_noise_psi <= 10.0, "white_noise_psi", p.white_noise_psi,
+  require_param(finite_nonneg(p.white_noise_psi) && p.white_noise_psi <= 10.0, "white_noise_psi", p.white_noise_psi,
           "0 <= white_noise_psi <= 10");
-  require(finite_nonneg(p.gain_error_max) && p.gain_error_max <= 0.1, "gain_error_max", p.gain_error_max,
+  require_param(finite_nonneg(p.gain_error_max) && p.gain_error_max <= 0.1, "gain_error_max", p.gain_error_max,
           "0 <= gain_error_max <= 0.1");
   for (const auto& c : p.calibration)
-    require(std::isfinite(c.slope_psia_per_volt) && c.slope_psia_per_volt > 0.0 && std::isfinite(c.intercept_psia),
+    require_param(std::isfinite(c.slope_psia_per_volt) && c.slope_psia_per_volt > 0.0 && std::isfinite(c.intercept_psia),
             "slope_psia_per_volt", c.slope_psia_per_volt, "a finite slope > 0 and a finite intercept");
-  require(std::isfinite(p.t0_R_at_zero_volts), "t0_R_at_zero_volts", p.t0_R_at_zero_volts, "a finite value");
-  require(std::isfinite(p.t0_R_per_volt) && p.t0_R_per_volt != 0.0, "t0_R_per_volt", p.t0_R_per_volt,
+  require_param(std::isfinite(p.t0_R_at_zero_volts), "t0_R_at_zero_volts", p.t0_R_at_zero_volts, "a finite value");
+  require_param(std::isfinite(p.t0_R_per_volt) && p.t0_R_per_volt != 0.0, "t0_R_per_volt", p.t0_R_per_volt,
           "a finite, non-zero scale");
-  require(finite_nonneg(p.t0_noise_R), "t0_noise_R", p.t0_noise_R, "a finite t0_noise_R >= 0");
-  require(std::isfinite(p.phi_deg_at_zero_volts), "phi_deg_at_zero_volts", p.phi_deg_at_zero_volts,
+  require_param(finite_nonneg(p.t0_noise_R), "t0_noise_R", p.t0_noise_R, "a finite t0_noise_R >= 0");
+  require_param(std::isfinite(p.phi_deg_at_zero_volts), "phi_deg_at_zero_volts", p.phi_deg_at_zero_volts,
           "a finite value");
-  require(std::isfinite(p.phi_deg_per_volt) && p.phi_deg_per_volt != 0.0, "phi_deg_per_volt",
+  require_param(std::isfinite(p.phi_deg_per_volt) && p.phi_deg_per_volt != 0.0, "phi_deg_per_volt",
           p.phi_deg_per_volt, "a finite, non-zero scale");
-  require(finite_nonneg(p.phi_noise_deg), "phi_noise_deg", p.phi_noise_deg, "a finite phi_noise_deg >= 0");
+  require_param(finite_nonneg(p.phi_noise_deg), "phi_noise_deg", p.phi_noise_deg, "a finite phi_noise_deg >= 0");
   return p;
 }
 

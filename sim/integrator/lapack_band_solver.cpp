@@ -1,0 +1,178 @@
+// The LAPACK band solver behind CvodeIntegrator (LinearSolverKind::lapack_band). Modelled on SUNDIALS'
+// src/sunlinsol/lapackband/sunlinsol_lapackband.c, which Debian does not build.
+//
+// Storage: SUNBandMatrix(n, mu, ml) keeps each column j as a contiguous slice of length
+// ldim = smu + ml + 1, smu = mu + ml (the extra ml rows above the band are the LU's fill-in), starting at
+// data + j·ldim, with A(i, j) at offset smu + i − j. LAPACK's band format for dgbtrf with KL = ml, KU = mu
+// stores A(i, j) at AB(KL + KU + 1 + i − j, j) (1-based), i.e. at 0-based row KL + KU = smu, and needs
+// LDAB ≥ 2·KL + KU + 1 = ldim. The two are the same array: pass data, LDAB = ldim, KL = ml, KU = mu (the
+// original upper bandwidth, not smu — dgbtrf adds the KL fill-in diagonals itself, and zeroes them).
+#include "sim/integrator/lapack_band_solver.hpp"
+
+#include <nvector/nvector_serial.h>
+#include <sunmatrix/sunmatrix_band.h>
+
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <new>
+
+// LAPACK's Fortran entry points (reference LAPACK / ATLAS / OpenBLAS, LP64: INTEGER is a 32-bit int).
+// dgbtrs takes a CHARACTER argument: gfortran-compiled code expects its length as a trailing hidden size_t
+// (LAPACK's own lapack.h passes it as FORTRAN_STRLEN); omitting it is a known source of stack corruption.
+extern "C" {
+void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab, int* ipiv,
+             int* info);
+void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs, const double* ab,
+             const int* ldab, const int* ipiv, double* b, const int* ldb, int* info, std::size_t trans_len);
+}
+
+namespace stc::sim::detail {
+
+namespace {
+
+constexpr long long kIntMax = std::numeric_limits<int>::max();
+
+// The solver's state: the matrix shape it was made for, as LAPACK integers (checked once, at construction),
+// the pivots of the latest factorisation and LAPACK's latest INFO.
+struct Content {
+  int n = 0;
+  int kl = 0;    // lower bandwidth ml
+  int ku = 0;    // upper bandwidth mu (not the stored smu)
+  int ldab = 0;  // SUNBandMatrix's ldim = 2·kl + ku + 1
+  std::unique_ptr<int[]> pivots;
+  sunindextype last_flag = SUNLS_SUCCESS;
+};
+
+Content& content(SUNLinearSolver s) noexcept { return *static_cast<Content*>(s->content); }
+
+// The matrix CVODE hands to setup/solve is the one the solver was made for; checked on every call because
+// a mismatch would let LAPACK read and write out of bounds (four integer reads beside an O(n·kl·ldab) LU).
+bool same_shape(const Content& c, SUNMatrix a) noexcept {
+  return a != nullptr && SUNMatGetID(a) == SUNMATRIX_BAND && SUNBandMatrix_Columns(a) == c.n &&
+         SUNBandMatrix_LowerBandwidth(a) == c.kl && SUNBandMatrix_UpperBandwidth(a) == c.ku &&
+         SUNBandMatrix_LDim(a) == c.ldab;
+}
+
+SUNLinearSolver_Type get_type(SUNLinearSolver /*s*/) noexcept { return SUNLINEARSOLVER_DIRECT; }
+
+// CUSTOM, not SUNLINEARSOLVER_LAPACKBAND: the content is ours, so nothing may take it for SUNDIALS' module.
+SUNLinearSolver_ID get_id(SUNLinearSolver /*s*/) noexcept { return SUNLINEARSOLVER_CUSTOM; }
+
+// Everything was allocated at construction.
+int initialize(SUNLinearSolver s) noexcept {
+  content(s).last_flag = SUNLS_SUCCESS;
+  return SUNLS_SUCCESS;
+}
+
+int setup(SUNLinearSolver s, SUNMatrix a) noexcept {
+  Content& c = content(s);
+  if (!same_shape(c, a)) {
+    c.last_flag = SUNLS_ILL_INPUT;
+    return SUNLS_ILL_INPUT;
+  }
+  int info = 0;
+  dgbtrf_(&c.n, &c.n, &c.kl, &c.ku, SUNBandMatrix_Data(a), &c.ldab, c.pivots.get(), &info);
+  c.last_flag = info;
+  // info = k > 0: U(k, k) is exactly zero (the factorisation is complete, but a solve would divide by 0).
+  // For CVODE's Newton matrix I − γJ that is a property of the step size, so report it as recoverable: CVODE
+  // counts a convergence failure, cuts h and sets the matrix up again — as with SUNDIALS' own band LU.
+  if (info > 0) return SUNLS_LUFACT_FAIL;
+  // info < 0: LAPACK rejected argument −info — a bug here, not a property of the matrix.
+  if (info < 0) return SUNLS_PACKAGE_FAIL_UNREC;
+  return SUNLS_SUCCESS;
+}
+
+int solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, sunrealtype /*tol: a direct solve*/) noexcept {
+  Content& c = content(s);
+  if (!same_shape(c, a) || x == nullptr || b == nullptr) {
+    c.last_flag = SUNLS_ILL_INPUT;
+    return SUNLS_ILL_INPUT;
+  }
+  N_VScale(1.0, b, x);  // dgbtrs overwrites its right-hand side with the solution
+  double* xd = N_VGetArrayPointer(x);
+  if (xd == nullptr) {
+    c.last_flag = SUNLS_MEM_FAIL;
+    return SUNLS_MEM_FAIL;
+  }
+  const int nrhs = 1;
+  int info = 0;
+  dgbtrs_("N", &c.n, &c.kl, &c.ku, &nrhs, SUNBandMatrix_Data(a), &c.ldab, c.pivots.get(), xd, &c.n, &info, 1);
+  c.last_flag = info;
+  return info < 0 ? SUNLS_PACKAGE_FAIL_UNREC : SUNLS_SUCCESS;  // dgbtrs has no failure but bad arguments
+}
+
+sunindextype last_flag(SUNLinearSolver s) noexcept { return content(s).last_flag; }
+
+// Workspace in SUNDIALS' units: no reals (the LU lives in the matrix), the pivots plus the shape as integers.
+int space(SUNLinearSolver s, long int* lenrw, long int* leniw) noexcept {
+  *lenrw = 0;
+  *leniw = 4 + static_cast<long int>(content(s).n);
+  return SUNLS_SUCCESS;
+}
+
+int free_solver(SUNLinearSolver s) noexcept {
+  if (s == nullptr) return SUNLS_SUCCESS;
+  delete static_cast<Content*>(s->content);
+  s->content = nullptr;
+  SUNLinSolFreeEmpty(s);  // the ops table and the object, allocated by SUNLinSolNewEmpty
+  return SUNLS_SUCCESS;
+}
+
+// The columns of `a` are one contiguous array of stride ldim from SUNBandMatrix_Data (LAPACK sees only the
+// base pointer). True of every SUNBandMatrix; checked once so that a future storage change fails loudly.
+bool contiguous(SUNMatrix a, sunindextype n, sunindextype ldim) noexcept {
+  const double* data = SUNBandMatrix_Data(a);
+  double* const* cols = SUNBandMatrix_Cols(a);
+  if (data == nullptr || cols == nullptr) return false;
+  for (sunindextype j = 0; j < n; ++j)
+    if (cols[j] != data + j * ldim) return false;
+  return true;
+}
+
+}  // namespace
+
+bool lapack_band_fits(long long n, long long mu, long long ml) noexcept {
+  if (n < 1 || mu < 0 || ml < 0 || mu >= n || ml >= n || n > kIntMax) return false;
+  const long long ldab = mu + 2 * ml + 1;  // < 3n ≤ 3·INT_MAX: no overflow
+  return ldab <= kIntMax && n * ldab <= kIntMax;  // n·ldab < 3·INT_MAX²  < LLONG_MAX
+}
+
+SUNLinearSolver make_lapack_band_solver(N_Vector y, SUNMatrix a, SUNContext ctx) noexcept {
+  if (y == nullptr || a == nullptr || SUNMatGetID(a) != SUNMATRIX_BAND) return nullptr;
+  if (N_VGetVectorID(y) != SUNDIALS_NVEC_SERIAL) return nullptr;  // dgbtrs needs the whole vector in memory
+  const sunindextype n = SUNBandMatrix_Columns(a);
+  const sunindextype mu = SUNBandMatrix_UpperBandwidth(a), ml = SUNBandMatrix_LowerBandwidth(a);
+  const sunindextype ldim = SUNBandMatrix_LDim(a);
+  if (SUNBandMatrix_Rows(a) != n || N_VGetLength(y) != n) return nullptr;
+  if (!lapack_band_fits(n, mu, ml)) return nullptr;
+  // LAPACK's layout needs the ml fill-in diagonals stored above the band: smu = mu + ml, ldim = 2·ml + mu + 1
+  // (SUNBandMatrixStorage can make a matrix with less; SUNBandMatrix never does).
+  if (SUNBandMatrix_StoredUpperBandwidth(a) != mu + ml || ldim != 2 * ml + mu + 1) return nullptr;
+  if (!contiguous(a, n, ldim)) return nullptr;
+
+  std::unique_ptr<Content> c(new (std::nothrow) Content);
+  if (!c) return nullptr;
+  // All four fit an int: lapack_band_fits.
+  c->n = static_cast<int>(n);
+  c->kl = static_cast<int>(ml);
+  c->ku = static_cast<int>(mu);
+  c->ldab = static_cast<int>(ldim);
+  c->pivots.reset(new (std::nothrow) int[static_cast<std::size_t>(n)]);
+  if (!c->pivots) return nullptr;
+
+  SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
+  if (s == nullptr) return nullptr;
+  s->ops->gettype = get_type;
+  s->ops->getid = get_id;
+  s->ops->initialize = initialize;
+  s->ops->setup = setup;
+  s->ops->solve = solve;
+  s->ops->lastflag = last_flag;
+  s->ops->space = space;
+  s->ops->free = free_solver;  // set before the content: SUNLinSolFree would otherwise free() our `new`
+  s->content = c.release();
+  return s;
+}
+
+}  // namespace stc::sim::detail

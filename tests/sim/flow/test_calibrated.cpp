@@ -1,0 +1,49 @@
+// The calibrated plant (data/plant_calibration.yaml) against the dissertation's static maps: Eq 5.18
+// (Re 7.24e6/ft) within 1.0 in where it gives 2–18 in, formation between 9° and 15°, unstart at high angles,
+// and P_BP/P0 against Eq 5.15 where the calibration met it. The full tables are in the calibration file.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenarios/flow_calibration.hpp"
+#include "sim/flow/captured_flow.hpp"
+#include "sim/flow/steady.hpp"
+#include "validation/dissertation_maps.hpp"
+
+namespace stc::sim {
+namespace {
+
+using validation::kEq5_18;
+
+TEST(CalibratedPlant, RaisedRampFollowsEq5_18) {
+  const FlowConfig c = scenario::calibrated_flow_config();
+  CapturedFlow flow(c);
+  ConstantInputs in(0.0, kEq5_18.p0_psia);
+  const std::vector<double> phis = {8.0, 12.0, 15.0, 17.0, 19.0, 20.0, 22.0};
+  const auto res = static_map(flow, in, {kEq5_18.p0_psia, kEq5_18.t0_R}, phis);
+  for (std::size_t k = 0; k < phis.size(); ++k) ASSERT_TRUE(res[k].converged) << phis[k];
+  // Below the formation angle the duct stays supersonic; the train forms by 9°–15°.
+  EXPECT_FALSE(res[0].truth.formed);
+  EXPECT_TRUE(res[1].truth.formed);
+  for (std::size_t k = 1; k + 1 < phis.size(); ++k) {
+    const double want = kEq5_18.x_in(phis[k]);
+    SCOPED_TRACE(phis[k]);
+    if (want >= 2.0 && want <= 18.0) {
+      EXPECT_NEAR(res[k].truth.x_le_in, want, 1.0);
+    }
+    EXPECT_FALSE(res[k].truth.unstarted);
+    EXPECT_NEAR(res[k].truth.mdot_out_kg_s / res[k].truth.mdot_in_kg_s, 1.0, 0.001);
+  }
+  // The LE moves upstream as the ramp rises (≈ −3 in/deg over 16–20°, PHYSICS.md §9).
+  EXPECT_LT(res[4].truth.x_le_in, res[3].truth.x_le_in - 4.0);
+  // 22° is past the end of the static data (20°): the train is expelled, the unstart flag says so.
+  EXPECT_TRUE(res.back().truth.unstarted);
+  // P_BP/P0 against Eq 5.15 in the middle of the range, where the calibration meets 0.02.
+  for (std::size_t k : {3u, 4u}) {
+    const double r = res[k].truth.p_bp_psia / res[k].truth.p0_psia;
+    EXPECT_NEAR(r, validation::eq5_15_p_ratio(res[k].truth.x_le_in), 0.02) << phis[k];
+  }
+}
+
+}  // namespace
+}  // namespace stc::sim
