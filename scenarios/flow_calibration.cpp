@@ -44,7 +44,8 @@ void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
   }
   if (root.has("dispersion")) {
     const auto d = root.child("dispersion");
-    d.only_keys({"nu0_m2_s", "mach_width"});
+    d.only_keys({"nu0_m2_s", "mach_width", "mach_switch"});
+    c.dispersion.mach_switch = d.number("mach_switch", c.dispersion.mach_switch);
     c.dispersion.mach_width = d.number("mach_width", c.dispersion.mach_width);
     c.dispersion.nu0_m2_s = d.number("nu0_m2_s", c.dispersion.nu0_m2_s);
   }

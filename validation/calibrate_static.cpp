@@ -132,6 +132,8 @@ int main(int argc, char** argv) {
   app.add_option("--nu0", nu0, "dispersion nu0, m^2/s (held)")->capture_default_str();
   double sub = FlowConfig{}.friction.subsonic_factor;
   double width = FlowConfig{}.dispersion.mach_width;
+  double mach_switch = FlowConfig{}.dispersion.mach_switch;
+  app.add_option("--mach-switch", mach_switch, "Mach number of the dispersion's switch (held)")->capture_default_str();
   app.add_option("--mach-width", width, "width of the dispersion's Mach switch (held)")->capture_default_str();
   app.add_option("--subsonic-friction", sub, "C_f multiplier behind the LE (held)")->capture_default_str();
   app.add_option("-o,--out", out, "calibration file to write")->capture_default_str();
@@ -144,6 +146,7 @@ int main(int argc, char** argv) {
   base.dispersion.nu0_m2_s = nu0;
   base.friction.subsonic_factor = sub;
   base.dispersion.mach_width = width;
+  base.dispersion.mach_switch = mach_switch;
   validate(base);
 
   // 1. Sweeps of the effective throat at the three operating points.
@@ -215,7 +218,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   f << "# Plant static calibration, written by validation/calibrate_static (rerun it; do not edit by hand).\n"
-    << "# build/default/validation/calibrate_static --cells " << cells << " --cf-ref " << cf_ref << " --nu0 " << nu0 << " --subsonic-friction " << sub << " --mach-width " << width
+    << "# build/default/validation/calibrate_static --cells " << cells << " --cf-ref " << cf_ref << " --nu0 " << nu0 << " --subsonic-friction " << sub << " --mach-width " << width << " --mach-switch " << mach_switch
     << " -o " << out << "\n"
     << "# Revision " << stc::kGitRevision << ". Fitted: ramp.cd, ramp.chord_in, ramp.k2_per_deg2 (Ceres, "
     << summary.iterations.size() << " iterations), ramp.cd_re_exponent, ramp.chord_re_exponent;\n# held: friction.cf_ref, dispersion.nu0_m2_s, "
@@ -228,7 +231,7 @@ int main(int argc, char** argv) {
     << "\n  chord_re_exponent: " << th[4]
     << "\n  k2_per_deg2: " << th[2]
     << "\n  phi_form_deg: " << cal.ramp.phi_form_deg << "\n"
-    << "dispersion:\n  nu0_m2_s: " << nu0 << "\n  mach_width: " << width << "\n";
+    << "dispersion:\n  nu0_m2_s: " << nu0 << "\n  mach_width: " << width << "\n  mach_switch: " << mach_switch << "\n";
   f << "# Residuals of the verification maps (the ramp raised 9 -> 20 deg in half degrees from the tare).\n"
     << "# x_eq: Eq 5.16/5.17/5.18 at the run's Re; p_eq: Eq 5.15 at the model's x_LE (descending branch).\n"
     << "residuals:\n";

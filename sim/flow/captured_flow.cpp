@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "sim/flow/leading_edge.hpp"
 #include "sim/flow/tare_profile.hpp"
 #include "sim/gas/isentropic.hpp"
 #include "sim/gas/normal_shock.hpp"
@@ -225,21 +226,24 @@ FlowTruth CapturedFlow::truth() const {
         sc.p_psia(interpolate(xc, p, geo.nondim(stations[static_cast<std::size_t>(s)])));
   tr.p_bp_psia = tr.p_station_psia[kBackPressureStation];
 
-  // LE: the first supersonic → subsonic crossing downstream of the throat.
+  // LE: the steepest compression ahead of the first supersonic → subsonic crossing downstream of the throat
+  // (leading_edge.hpp), searched over the 3 in before that crossing.
   int i = geo.throat_face();
   while (i < n && mach[static_cast<std::size_t>(i)] < 1.0) ++i;  // first supersonic cell
   bool crossing = false;
   double x_le = geo.x_in(geo.x_face()[static_cast<std::size_t>(n)]);
   for (++i; i < n; ++i) {
-    const double m1 = mach[static_cast<std::size_t>(i - 1)], m2 = mach[static_cast<std::size_t>(i)];
-    if (m2 < 1.0 && m1 >= 1.0) {
-      const double w = (m1 - 1.0) / (m1 - m2);
-      x_le = geo.x_in(xc[static_cast<std::size_t>(i - 1)] + w * (xc[static_cast<std::size_t>(i)] - xc[static_cast<std::size_t>(i - 1)]));
+    if (mach[static_cast<std::size_t>(i)] < 1.0 && mach[static_cast<std::size_t>(i - 1)] >= 1.0) {
+      int f_lo = i;
+      const double x_search = xc[static_cast<std::size_t>(i)] - geo.nondim(3.0);
+      while (f_lo > geo.throat_face() + 1 && geo.x_face()[static_cast<std::size_t>(f_lo - 1)] > x_search) --f_lo;
+      x_le = geo.x_in(steepest_compression(xc, geo.x_face(), p, f_lo, i));
       crossing = true;
       break;
     }
   }
-  if (i >= n && !crossing && mach[static_cast<std::size_t>(geo.throat_face())] < 1.0) x_le = geo.x_in(xc[static_cast<std::size_t>(geo.throat_face())]);
+  if (i >= n && !crossing && mach[static_cast<std::size_t>(geo.throat_face())] < 1.0)
+    x_le = geo.x_in(xc[static_cast<std::size_t>(geo.throat_face())]);
   tr.x_le_in = x_le;
   tr.formed = rhs_.outlet_mode() == OutletMode::choked && crossing;
   bool supersonic_in_duct = false;

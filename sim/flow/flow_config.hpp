@@ -46,8 +46,8 @@ struct FrictionConfig {
 /// The Mach-switched axial dispersion flux of the pseudo-shock (PHYSICS.md §2).
 struct DispersionConfig {
   bool enabled = true;
-  double nu0_m2_s = 30.0;
-  double mach_switch = 0.95;
+  double nu0_m2_s = 60.0;
+  double mach_switch = 0.75;       ///< below it the dispersion acts (the calibration's value; PHYSICS.md had 0.95)
   double mach_width = 0.2;         ///< the switch must span a few cells: behind the captured jump M falls
                                    ///< ~0.1 per cell, and 0.08 made x_LE move 0.3 in between N and 2N
   double onset_in = 0.5;           ///< χ rises from 0 at x = 0 to 1 at x = onset_in

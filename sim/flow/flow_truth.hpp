@@ -17,8 +17,8 @@ inline constexpr int kBackPressureStation = 13;  ///< zero-based: station 14, 18
 
 struct FlowTruth {
   double t_s = 0;
-  double x_le_in = 0;        ///< LE: the first supersonic→subsonic crossing (M = 1) downstream of the throat,
-                             ///< interpolated inside the cell; the hinge position when no train is formed
+  double x_le_in = 0;        ///< LE: the steepest compression of the first jump downstream of the throat,
+                             ///< refined inside the cell (leading_edge.hpp); the hinge when no train is formed
   bool formed = false;       ///< a shock train sits in the duct (the outlet is choked)
   bool unstarted = false;    ///< x_LE < 0.5 in, or p_1 > 1.5 p_tare,1, or no supersonic cell for x > 0
   double p0_psia = 0;        ///< chamber total pressure

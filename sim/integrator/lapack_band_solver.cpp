@@ -13,9 +13,9 @@
 #include <sunmatrix/sunmatrix_band.h>
 
 #include <cstddef>
+#include <cstdlib>
 #include <limits>
 #include <memory>
-#include <new>
 
 // LAPACK's Fortran entry points (reference LAPACK / ATLAS / OpenBLAS, LP64: INTEGER is a 32-bit int).
 // dgbtrs takes a CHARACTER argument: gfortran-compiled code expects its length as a trailing hidden size_t
@@ -34,15 +34,23 @@ namespace {
 constexpr long long kIntMax = std::numeric_limits<int>::max();
 
 // The solver's state: the matrix shape it was made for, as LAPACK integers (checked once, at construction),
-// the pivots of the latest factorisation and LAPACK's latest INFO.
+// the pivots of the latest factorisation and LAPACK's latest INFO. Plain malloc'd memory, like every other
+// part of a SUNDIALS object: it is freed from SUNLinSolFree's C path, and it stays clear of any replacement
+// of the global operator new (the integrator's allocation-counting test replaces it).
 struct Content {
-  int n = 0;
-  int kl = 0;    // lower bandwidth ml
-  int ku = 0;    // upper bandwidth mu (not the stored smu)
-  int ldab = 0;  // SUNBandMatrix's ldim = 2·kl + ku + 1
-  std::unique_ptr<int[]> pivots;
-  sunindextype last_flag = SUNLS_SUCCESS;
+  int n;
+  int kl;    // lower bandwidth ml
+  int ku;    // upper bandwidth mu (not the stored smu)
+  int ldab;  // SUNBandMatrix's ldim = 2·kl + ku + 1
+  int* pivots;
+  sunindextype last_flag;
 };
+
+void destroy(Content* c) noexcept {
+  if (c == nullptr) return;
+  std::free(c->pivots);
+  std::free(c);
+}
 
 Content& content(SUNLinearSolver s) noexcept { return *static_cast<Content*>(s->content); }
 
@@ -72,7 +80,7 @@ int setup(SUNLinearSolver s, SUNMatrix a) noexcept {
     return SUNLS_ILL_INPUT;
   }
   int info = 0;
-  dgbtrf_(&c.n, &c.n, &c.kl, &c.ku, SUNBandMatrix_Data(a), &c.ldab, c.pivots.get(), &info);
+  dgbtrf_(&c.n, &c.n, &c.kl, &c.ku, SUNBandMatrix_Data(a), &c.ldab, c.pivots, &info);
   c.last_flag = info;
   // info = k > 0: U(k, k) is exactly zero (the factorisation is complete, but a solve would divide by 0).
   // For CVODE's Newton matrix I − γJ that is a property of the step size, so report it as recoverable: CVODE
@@ -97,7 +105,7 @@ int solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, sunrealtype /*
   }
   const int nrhs = 1;
   int info = 0;
-  dgbtrs_("N", &c.n, &c.kl, &c.ku, &nrhs, SUNBandMatrix_Data(a), &c.ldab, c.pivots.get(), xd, &c.n, &info, 1);
+  dgbtrs_("N", &c.n, &c.kl, &c.ku, &nrhs, SUNBandMatrix_Data(a), &c.ldab, c.pivots, xd, &c.n, &info, 1);
   c.last_flag = info;
   return info < 0 ? SUNLS_PACKAGE_FAIL_UNREC : SUNLS_SUCCESS;  // dgbtrs has no failure but bad arguments
 }
@@ -113,7 +121,7 @@ int space(SUNLinearSolver s, long int* lenrw, long int* leniw) noexcept {
 
 int free_solver(SUNLinearSolver s) noexcept {
   if (s == nullptr) return SUNLS_SUCCESS;
-  delete static_cast<Content*>(s->content);
+  destroy(static_cast<Content*>(s->content));
   s->content = nullptr;
   SUNLinSolFreeEmpty(s);  // the ops table and the object, allocated by SUNLinSolNewEmpty
   return SUNLS_SUCCESS;
@@ -151,15 +159,16 @@ SUNLinearSolver make_lapack_band_solver(N_Vector y, SUNMatrix a, SUNContext ctx)
   if (SUNBandMatrix_StoredUpperBandwidth(a) != mu + ml || ldim != 2 * ml + mu + 1) return nullptr;
   if (!contiguous(a, n, ldim)) return nullptr;
 
-  std::unique_ptr<Content> c(new (std::nothrow) Content);
+  struct Destroy {
+    void operator()(Content* p) const noexcept { destroy(p); }
+  };
+  std::unique_ptr<Content, Destroy> c(static_cast<Content*>(std::malloc(sizeof(Content))));
   if (!c) return nullptr;
   // All four fit an int: lapack_band_fits.
-  c->n = static_cast<int>(n);
-  c->kl = static_cast<int>(ml);
-  c->ku = static_cast<int>(mu);
-  c->ldab = static_cast<int>(ldim);
-  c->pivots.reset(new (std::nothrow) int[static_cast<std::size_t>(n)]);
-  if (!c->pivots) return nullptr;
+  *c = Content{static_cast<int>(n), static_cast<int>(ml), static_cast<int>(mu), static_cast<int>(ldim), nullptr,
+               SUNLS_SUCCESS};
+  c->pivots = static_cast<int*>(std::malloc(static_cast<std::size_t>(n) * sizeof(int)));
+  if (c->pivots == nullptr) return nullptr;
 
   SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
   if (s == nullptr) return nullptr;
@@ -170,7 +179,7 @@ SUNLinearSolver make_lapack_band_solver(N_Vector y, SUNMatrix a, SUNContext ctx)
   s->ops->solve = solve;
   s->ops->lastflag = last_flag;
   s->ops->space = space;
-  s->ops->free = free_solver;  // set before the content: SUNLinSolFree would otherwise free() our `new`
+  s->ops->free = free_solver;  // before the content: SUNLinSolFree without it would free() only the struct
   s->content = c.release();
   return s;
 }
