@@ -13,10 +13,12 @@
 namespace stc::sim {
 
 /// Which LU factorises CVODE's band Newton matrix I − γJ and solves with it. Both are partial-pivoting band
-/// LUs on the same SUNBandMatrix storage, so they agree to rounding; the choice is one of speed.
+/// LUs on the same SUNBandMatrix storage, so they agree to rounding; the choice is one of speed. At the
+/// plant's bandwidth 8 LAPACK's is the faster (with the ATLAS LAPACK Debian selects: factorisation ×1.7,
+/// solve ×1.25); at bandwidth 1 the per-column BLAS calls make it slower than SUNDIALS' own.
 enum class LinearSolverKind {
-  lapack_band,    ///< LAPACK's dgbtrf/dgbtrs (optimised; Debian's SUNDIALS has no LAPACK band module of its own)
-  sundials_band,  ///< SUNDIALS' SUNLinSol_Band (Debian builds it unoptimised: several times slower)
+  lapack_band,    ///< LAPACK's dgbtrf/dgbtrs (Debian's SUNDIALS has no LAPACK band module of its own)
+  sundials_band,  ///< SUNDIALS' SUNLinSol_Band (Debian builds it without optimisation)
 };
 
 /// Solver settings. Zero means "CVODE's default" where a field says so. The defaults are the knobs measured
