@@ -16,8 +16,9 @@ void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
   root.only_keys({"grid", "geometry", "friction", "ramp", "dispersion", "residuals", "summary"});
   if (root.has("grid")) {
     const auto g = root.child("grid");
-    g.only_keys({"cells"});
+    g.only_keys({"cells", "nozzle_refinement"});
     c.grid.cells = g.integer("cells", c.grid.cells);
+    c.grid.nozzle_refinement = g.number("nozzle_refinement", c.grid.nozzle_refinement);
   }
   if (root.has("geometry")) {
     const auto g = root.child("geometry");

@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
     << "# Revision " << stc::kGitRevision << ". Fitted: ramp.cd, ramp.chord_in, ramp.k2_per_deg2 (Ceres, "
     << summary.iterations.size() << " iterations), ramp.cd_re_exponent, ramp.chord_re_exponent;\n# held: friction.cf_ref, dispersion.nu0_m2_s, "
        "ramp.phi_form_deg, geometry.x_hinge_in, volumes.\n"
-    << "grid:\n  cells: " << cells << "\n"
+    << "grid:\n  cells: " << cells << "\n  nozzle_refinement: " << base.grid.nozzle_refinement << "\n"
     << "geometry:\n  x_hinge_in: " << cal.geometry.x_hinge_in << "\n"
     << "friction:\n  cf_ref: " << cf_ref << "\n  re_ref_per_ft: " << cal.friction.re_ref_per_ft
     << "\n  re_exponent: " << cal.friction.re_exponent << "\n  subsonic_factor: " << sub << "\n"

@@ -52,6 +52,8 @@ void validate(const FlowConfig& c) {
   require(c.volumes.tank_p_initial_psia > 0, "tank_p_initial_psia", c.volumes.tank_p_initial_psia, "> 0");
   require(c.grid.cells >= GridConfig::kMinCells && c.grid.cells <= GridConfig::kMaxCells, "cells",
           c.grid.cells, "40 <= cells <= 4000");
+  require(c.grid.nozzle_refinement >= 1 && c.grid.nozzle_refinement <= 10, "nozzle_refinement",
+          c.grid.nozzle_refinement, "1 <= nozzle_refinement <= 10");
   require(c.gamma > 1 && c.gamma <= 1.7, "gamma", c.gamma, "1 < gamma <= 1.7");
   require(c.rtol > 0 && c.rtol < 0.1, "rtol", c.rtol, "0 < rtol < 0.1");
   require(c.atol > 0, "atol", c.atol, "> 0");

@@ -71,7 +71,11 @@ struct VolumesConfig {
 };
 
 struct GridConfig {
-  int cells = 200;                 ///< over x_inlet..x_hinge (27.5 in): Δx ≈ 0.14 in
+  int cells = 200;                 ///< over x_inlet..x_hinge (27.5 in): Δx ≈ 0.18 in in the duct, 0.06 in the nozzle
+  /// Cells per inch in the nozzle relative to the test section. The LE sits where the ramp throat balances
+  /// the nozzle's *discrete* sonic throat (one duct height per 0.3 % of their ratio), so the nozzle's
+  /// resolution dominates the grid error: at 1, x_LE moved 0.14 in from N = 200 to 400; at 3, 0.02 in.
+  double nozzle_refinement = 2.0;
   static constexpr int kMinCells = 40;
   static constexpr int kMaxCells = 4000;
 };

@@ -46,9 +46,10 @@ Geometry::Geometry(const FlowConfig& c) : n_(c.grid.cells) {
 
   // Three uniform blocks with nearly equal spacing; faces at the throat and at x = 0.
   const double len_c = g.x_throat_in - g.x_inlet_in, len_v = -g.x_throat_in, len_d = g.x_hinge_in;
-  const double total = len_c + len_v + len_d;
-  const int n_c = std::max(4, static_cast<int>(std::lround(n_ * len_c / total)));
-  const int n_v = std::max(4, static_cast<int>(std::lround(n_ * len_v / total)));
+  const double fn = c.grid.nozzle_refinement;  // the nozzle's cells per inch relative to the duct's
+  const double per_in = n_ / (len_d + fn * (len_c + len_v));
+  const int n_c = std::max(4, static_cast<int>(std::lround(fn * per_in * len_c)));
+  const int n_v = std::max(4, static_cast<int>(std::lround(fn * per_in * len_v)));
   const int n_d = n_ - n_c - n_v;
   throat_face_ = n_c;
   first_duct_ = n_c + n_v;

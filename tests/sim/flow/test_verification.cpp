@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/flow/captured_flow.hpp"
+#include "sim/flow/geometry.hpp"
 #include "sim/flow/steady.hpp"
 #include "sim/flow/tare_profile.hpp"
 #include "sim/gas/isentropic.hpp"
@@ -119,7 +120,9 @@ TEST(Verification, NormalShockInDivergingNozzleSitsWhereAnalysisPutsIt) {
   const double x_shock = 0.5 * (xl + xr);
   ASSERT_GT(x_shock, c.geometry.x_throat_in);
   ASSERT_LT(x_shock, 0.0);
-  const double dx_in = 27.5 / c.grid.cells;
+  // One cell: the width of the diverging nozzle's cells (a uniform block).
+  const Geometry geo(c);
+  const double dx_in = geo.x_in(geo.dx()[static_cast<std::size_t>(geo.throat_face())]);
   EXPECT_NEAR(res.truth.x_le_in, x_shock, dx_in) << "analytic M1 " << m1;
   EXPECT_NEAR(res.truth.mdot_out_kg_s / res.truth.mdot_in_kg_s, 1.0, 0.001);
 }
