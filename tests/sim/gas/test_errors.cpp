@@ -1,6 +1,8 @@
 // Bad arguments are refused with an InputError that names the parameter — never a NaN.
 #include <gtest/gtest.h>
 
+#include "tests/common/expect_input_error.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -14,16 +16,7 @@
 namespace stc::sim::gas {
 namespace {
 
-template <class F>
-void expect_input_error(F&& f, const std::string& param) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError for " << param;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.param(), param) << e.what();
-    EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos) << e.what();
-  }
-}
+using stc::testing::expect_input_error;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();

@@ -3,6 +3,8 @@
 // integrates; bad arguments are InputErrors that name the parameter.
 #include <gtest/gtest.h>
 
+#include "tests/common/expect_input_error.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -289,16 +291,7 @@ TEST(CvodeIntegratorFailure, TooMuchWorkNamesFlagTimeAndStep) {
 // ---------------------------------------------------------------------------------------------------------
 // Bad arguments
 
-template <class F>
-void expect_input_error(F&& f, const std::string& param) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError for " << param;
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.param(), param) << e.what();
-    EXPECT_TRUE(contains(e.what(), "expected")) << e.what();
-  }
-}
+using stc::testing::expect_input_error;
 
 class Sized : public Decay {
  public:
