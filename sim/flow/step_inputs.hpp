@@ -1,7 +1,9 @@
 #pragma once
-// A ramp step as the flow sees it through the actuator: the exact step response of Eq 3.1,
-// 27225/(s + 164.9)² · e^(−0.018 s): φ(t) = φ0 + Δφ [1 − (1 + a τ) e^(−a τ)], τ = t − t_step − 0.018 s.
-// C¹ in time, as CVODE needs. The benchmark's and `stc plant bench`'s 17 → 19° step.
+// A ramp step as the flow sees it through the actuator: the step response of Eq 3.1's double pole and
+// delay, a²/(s + a)² · e^(−0.018 s) with a = 164.9: φ(t) = φ0 + Δφ [1 − (1 + a τ) e^(−a τ)], τ = t − t_step −
+// 0.018 s. Unit DC gain (Eq 3.1's K = 27225 gives K/a² = 1.0012: its 0.12 % overshoot of the final angle is
+// left out so that the step ends exactly at φ1). C¹ in time, as CVODE needs. The plant benchmark's 17 → 19°
+// step; sim/actuator/ is the full actuator.
 #include <cmath>
 
 #include "sim/flow/flow_inputs.hpp"
