@@ -47,3 +47,31 @@ TEST(CalibratedPlant, RaisedRampFollowsEq5_18) {
 
 }  // namespace
 }  // namespace stc::sim
+
+namespace stc::sim {
+namespace {
+
+TEST(CalibratedPlant, OpeningTheHoleMovesTheLeadingEdgeUpstream) {
+  // Disturbance I (§6.7.1): the top-wall tap at 13.258 in opened with the LE downstream of it. Air leaks in
+  // (the duct is below ambient), the mass flow behind the hole grows, and the train moves upstream
+  // (PHYSICS.md §2: ≈ 0.5 % of the tunnel mass flow moves it ≈ 1.5 D). Mass is conserved with the bleed.
+  FlowConfig c = scenario::calibrated_flow_config();
+  c.bleed.diameter_in = 0.2;
+  CapturedFlow flow(c);
+  ConstantInputs in(0.0, kEq5_18.p0_psia);
+  const auto closed = static_map(flow, in, {kEq5_18.p0_psia, kEq5_18.t0_R}, {15.5}).front();
+  ASSERT_TRUE(closed.converged);
+  ASSERT_GT(closed.truth.x_le_in, 13.258 + 1.0);
+  in.set_hole_open(1.0);
+  flow.restart();
+  const auto open = run_to_steady(flow);
+  ASSERT_TRUE(open.converged);
+  const double bleed_fraction = open.truth.mdot_bleed_kg_s / open.truth.mdot_in_kg_s;
+  EXPECT_GT(bleed_fraction, 0.001);
+  EXPECT_LT(bleed_fraction, 0.02);
+  EXPECT_LT(open.truth.x_le_in, closed.truth.x_le_in - 1.0) << "bleed " << bleed_fraction;
+  EXPECT_NEAR((open.truth.mdot_in_kg_s + open.truth.mdot_bleed_kg_s) / open.truth.mdot_out_kg_s, 1.0, 0.001);
+}
+
+}  // namespace
+}  // namespace stc::sim
