@@ -6,8 +6,9 @@
 #   actuator/     the ramp actuator (Eq 3.1) as continuous states
 #   forcing/      smooth stochastic forcing (Ornstein–Uhlenbeck, exact AR(1) + cubic Hermite)
 #   transducers/  the transducer chain: pressure → fluctuation → amplifier volts → ADC counts
+#   plant/        the plant sample by sample: actuator + flow (+ forcing, transducers, run sequence)
 add_library(stc_sim)
 target_link_libraries(stc_sim PUBLIC stc_core PRIVATE stc_warnings)
-foreach(part gas integrator flow actuator forcing transducers)
+foreach(part gas integrator flow actuator forcing transducers plant)
   add_subdirectory(${part})
 endforeach()

@@ -10,7 +10,7 @@ function(stc_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(part gas integrator flow actuator forcing transducers)
+foreach(part gas integrator flow actuator forcing transducers plant)
   add_subdirectory(sim/${part})
 endforeach()
 

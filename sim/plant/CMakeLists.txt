@@ -1,0 +1,1 @@
+target_sources(stc_sim PRIVATE plant.cpp)

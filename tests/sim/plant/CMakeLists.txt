@@ -1,0 +1,1 @@
+stc_gtest(test_sim_plant SOURCES test_plant_step.cpp LIBS stc_sim stc_scenarios)

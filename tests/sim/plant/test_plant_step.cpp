@@ -1,0 +1,54 @@
+// The 17 → 19° ramp step through the real actuator (Eq 3.1 with its 18-sample delay) at Re ≈ 7.1e6/ft
+// (P0 23.41 psia, T0 512 °R, Table 5.1 runs 5.13–5.16): plant part 2's first criterion — the LE's 63 %
+// response 30–80 ms after the actuator has moved (the ramp ARX's pole 0.980 at 1 kHz is τ ≈ 50 ms), and
+// P_BP leading the LE.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "scenarios/flow_calibration.hpp"
+#include "sim/plant/plant.hpp"
+
+namespace stc::sim {
+namespace {
+
+/// First sample index at which |v − v0| reaches 63.2 % of |v_end − v0|.
+int t63_index(const std::vector<double>& v) {
+  const double v0 = v.front(), v1 = v.back();
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (std::fabs(v[k] - v0) >= 0.632 * std::fabs(v1 - v0)) return static_cast<int>(k);
+  return -1;
+}
+
+TEST(PlantStep, RampStepResponseTimesAndPbpLead) {
+  PlantConfig cfg;
+  cfg.flow = scenario::calibrated_flow_config();
+  cfg.op = {23.41, 512.0};
+  Plant plant(cfg);
+  plant.reset(17.0);
+  for (int k = 0; k < 2000; ++k) plant.step(17.0);  // settle (formation, then the LE's lag)
+  std::vector<double> x, pbp, phi;
+  for (int k = 0; k < 2000; ++k) {
+    plant.step(19.0);
+    const auto t = plant.truth();
+    x.push_back(t.x_le_in);
+    pbp.push_back(t.p_bp_psia);
+    phi.push_back(plant.phi_deg());
+  }
+  int k_act = 0;
+  while (k_act < static_cast<int>(phi.size()) && phi[static_cast<std::size_t>(k_act)] - phi.front() < 0.01) ++k_act;
+  EXPECT_NEAR(k_act, 18, 1);  // the transport delay of Eq 3.1
+  const int k_x = t63_index(x), k_p = t63_index(pbp);
+  const double t63_ms = k_x - k_act;  // 1 kHz samples
+  RecordProperty("le_t63_ms", std::to_string(t63_ms));
+  EXPECT_GE(t63_ms, 30.0);
+  EXPECT_LE(t63_ms, 80.0);
+  EXPECT_LT(x.back(), x.front() - 3.0);  // the LE moves upstream by several inches
+  EXPECT_LT(k_p, k_x) << "P_BP t63 " << k_p << " vs LE " << k_x;
+  std::printf("actuator moves at %d ms; t63 LE %d ms, P_BP %d ms after it; x %.2f -> %.2f in\n", k_act, k_x - k_act, k_p - k_act, x.front(), x.back());
+}
+
+}  // namespace
+}  // namespace stc::sim
