@@ -1,29 +1,35 @@
 #include "sim/plant/plant.hpp"
 
 #include "sim/flow/captured_flow.hpp"
+#include "sim/forcing/seed.hpp"
 
 namespace stc::sim {
 
 /// The flow's inputs: the actuator's angle inside the current sample interval, the P0 set point.
 class Plant::Inputs final : public FlowInputs {
  public:
-  Inputs(const DelayedRampActuator& act, double p0_psia) : act_(act), p0_(p0_psia) {}
+  Inputs(const DelayedRampActuator& act, double p0_psia, const std::optional<OrnsteinUhlenbeck>& throat,
+         const std::optional<OrnsteinUhlenbeck>& p0)
+      : act_(act), p0_(p0_psia), throat_(throat), p0_noise_(p0) {}
   double phi_deg(double t_s) const override {
     // CVODE evaluates inside [t_k, t_{k+1}] only (a stop time at every sample); the mode logic asks at t_{k+1}.
     const double lo = act_.interval_begin_s(), hi = act_.interval_end_s();
     return act_.phi_deg(t_s < lo ? lo : (t_s > hi ? hi : t_s));
   }
-  double p0_set_psia(double) const override { return p0_; }
+  double p0_set_psia(double t_s) const override { return p0_noise_ ? p0_ * (1.0 + p0_noise_->value(t_s)) : p0_; }
+  double throat_noise(double t_s) const override { return throat_ ? throat_->value(t_s) : 0.0; }
 
  private:
   const DelayedRampActuator& act_;
   double p0_;
+  const std::optional<OrnsteinUhlenbeck>& throat_;
+  const std::optional<OrnsteinUhlenbeck>& p0_noise_;
 };
 
 Plant::Plant(const PlantConfig& config)
     : cfg_(config),
       actuator_(config.actuator),
-      inputs_(std::make_unique<Inputs>(actuator_, config.op.p0_psia)),
+      inputs_(std::make_unique<Inputs>(actuator_, config.op.p0_psia, throat_noise_, p0_noise_)),
       flow_(std::make_unique<CapturedFlow>(config.flow)) {
   flow_->set_inputs(inputs_.get());
 }
@@ -32,12 +38,29 @@ Plant::~Plant() = default;
 
 void Plant::reset(double command_deg) {
   actuator_.reset(0.0, command_deg);
+  // Fresh, reproducible streams at every reset (the same seed gives the same run).
+  const auto& f = cfg_.forcing;
+  throat_noise_.reset();
+  p0_noise_.reset();
+  if (f.throat_sigma > 0.0)
+    throat_noise_.emplace(OrnsteinUhlenbeckParams{f.throat_sigma, f.throat_tau_s, 1e-3, 0.0, 4096},
+                          derive_seed(f.seed, stream::kThroatArea));
+  if (f.p0_sigma > 0.0)
+    p0_noise_.emplace(OrnsteinUhlenbeckParams{f.p0_sigma, f.p0_tau_s, 1e-3, 0.0, 4096},
+                      derive_seed(f.seed, stream::kP0Regulator));
+  generate_forcing(1e-3);
   flow_->reset(cfg_.op);
   flow_->restart();  // the formation switch sees the ramp's angle
 }
 
+void Plant::generate_forcing(double t_s) {
+  if (throat_noise_) throat_noise_->generate_until(t_s);
+  if (p0_noise_) p0_noise_->generate_until(t_s);
+}
+
 void Plant::step(double command_deg) {
   actuator_.begin_sample(command_deg);
+  generate_forcing(actuator_.interval_end_s());
   flow_->advance_to(actuator_.interval_end_s());
 }
 

@@ -1,20 +1,34 @@
 #pragma once
 // The plant as a DAQ sees it, sample by sample (DESIGN.md, `stc::sim::Plant`): the ramp actuator (Eq 3.1 with
 // its delay, sim/actuator) driven by the command held over each sample, feeding the flow solver a C¹ angle.
-// This first cut carries the actuator and the flow; the stochastic forcing, the transducer chain and the run
+// It carries the actuator, the smooth stochastic forcing and the flow; the transducer chain and the run
 // sequence join it in the rest of plant part 2.
+#include <cstdint>
 #include <memory>
+#include <optional>
 
 #include "sim/actuator/delayed_ramp_actuator.hpp"
 #include "sim/flow/flow_config.hpp"
 #include "sim/flow/flow_solver.hpp"
+#include "sim/forcing/ornstein_uhlenbeck.hpp"
 
 namespace stc::sim {
+
+/// Smooth stochastic forcing inside the ODE (PHYSICS.md §6): Ornstein–Uhlenbeck processes as exact AR(1)
+/// knots with cubic Hermite interpolation, each from its own stream derived from `seed`. σ = 0 turns one off.
+struct ForcingConfig {
+  double throat_sigma = 0.0;    ///< n_A, relative (PHYSICS.md: 0.3–0.5 %)
+  double throat_tau_s = 0.01;   ///< 5–20 ms
+  double p0_sigma = 0.0;        ///< regulator noise on the P0 set point, relative (0.2–0.5 %)
+  double p0_tau_s = 0.05;       ///< 20–100 ms
+  std::uint64_t seed = 1;
+};
 
 struct PlantConfig {
   FlowConfig flow;
   RampActuatorParams actuator;
   OperatingPoint op;
+  ForcingConfig forcing;
 };
 
 class Plant {
@@ -37,8 +51,10 @@ class Plant {
 
  private:
   class Inputs;
+  void generate_forcing(double t_s);
   PlantConfig cfg_;
   DelayedRampActuator actuator_;
+  std::optional<OrnsteinUhlenbeck> throat_noise_, p0_noise_;
   std::unique_ptr<Inputs> inputs_;
   std::unique_ptr<FlowSolver> flow_;
 };
