@@ -108,7 +108,7 @@ void CapturedFlow::reset(const OperatingPoint& op) {
 
   const double m_hinge = tare_mach(cfg_, cf, cfg_.geometry.x_hinge_in);
   a_swallow_ = m_hinge > 1.0 ? 1.0 / gas::a_astar(gas::normal_shock(m_hinge, g).m2, g) : 1.0;
-  p_tare_station1_nd_ = tare_p_over_p0(cfg_, cf, station_positions_in()[0]);
+  p_tare_station1_nd_ = tare_p_over_p0(cfg_, cf, kStationX_in[0]);
   carried_ = {};
   restart_integrator(0.0, y);
 }
@@ -220,10 +220,8 @@ FlowTruth CapturedFlow::truth() const {
     p[static_cast<std::size_t>(i)] = q.p;
   }
   const auto& xc = geo.x_cell();
-  const auto stations = station_positions_in();
-  for (int s = 0; s < kStations; ++s)
-    tr.p_station_psia[static_cast<std::size_t>(s)] =
-        sc.p_psia(interpolate(xc, p, geo.nondim(stations[static_cast<std::size_t>(s)])));
+  for (std::size_t s = 0; s < kStations; ++s)
+    tr.p_station_psia[s] = sc.p_psia(interpolate(xc, p, geo.nondim(kStationX_in[s])));
   tr.p_bp_psia = tr.p_station_psia[kBackPressureStation];
 
   // LE: the steepest compression ahead of the first supersonic → subsonic crossing downstream of the throat

@@ -4,16 +4,9 @@
 #include <array>
 #include <vector>
 
-namespace stc::sim {
+#include "sim/transducers/stations.hpp"  // the 14 stations: kStations, kStationX_in, kBackPressureStation
 
-/// The 14 transducer stations of REFERENCE.md: x_i = 2.566 + 1.188 (i − 1) in; station 14 is P_BP.
-inline constexpr int kStations = 14;
-constexpr std::array<double, kStations> station_positions_in() {
-  std::array<double, kStations> x{};
-  for (int i = 0; i < kStations; ++i) x[static_cast<std::size_t>(i)] = 2.566 + 1.188 * i;
-  return x;
-}
-inline constexpr int kBackPressureStation = 13;  ///< zero-based: station 14, 18.010 in
+namespace stc::sim {
 
 struct FlowTruth {
   double t_s = 0;

@@ -1,5 +1,10 @@
 #include "sim/plant/plant.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
 #include "sim/flow/captured_flow.hpp"
 #include "sim/forcing/seed.hpp"
 
@@ -31,6 +36,10 @@ Plant::Plant(const PlantConfig& config)
       actuator_(config.actuator),
       inputs_(std::make_unique<Inputs>(actuator_, config.op.p0_psia, throat_noise_, p0_noise_)),
       flow_(std::make_unique<CapturedFlow>(config.flow)) {
+  const double rate = 1.0 / config.actuator.sample_period_s;
+  if (std::fabs(config.transducers.sample_rate_hz - rate) > 1e-9 * rate)
+    throw InputError("sample_rate_hz", std::to_string(config.transducers.sample_rate_hz) +
+                                           " is not the actuator's sample rate " + std::to_string(rate) + " Hz");
   flow_->set_inputs(inputs_.get());
 }
 
@@ -49,6 +58,7 @@ void Plant::reset(double command_deg) {
     p0_noise_.emplace(OrnsteinUhlenbeckParams{f.p0_sigma, f.p0_tau_s, 1e-3, 0.0, 4096},
                       derive_seed(f.seed, stream::kP0Regulator));
   generate_forcing(1e-3);
+  chain_ = std::make_unique<TransducerChain>(cfg_.transducers, derive_seed(f.seed, stream::kTransducers));
   flow_->reset(cfg_.op);
   flow_->restart();  // the formation switch sees the ramp's angle
 }
@@ -62,6 +72,27 @@ void Plant::step(double command_deg) {
   actuator_.begin_sample(command_deg);
   generate_forcing(actuator_.interval_end_s());
   flow_->advance_to(actuator_.interval_end_s());
+  sample_transducers();
+}
+
+void Plant::sample_transducers() {
+  const FlowTruth tr = flow_->truth();
+  const FlowProfile pr = flow_->profile();
+  // q₁: the dynamic pressure ½ γ p M² of the supersonic core just upstream of the LE.
+  const double g = cfg_.flow.gamma;
+  auto it = std::lower_bound(pr.x_in.begin(), pr.x_in.end(), std::min(tr.x_le_in, pr.x_in.back()));
+  std::size_t j = static_cast<std::size_t>(it - pr.x_in.begin());
+  j = j >= 2 ? j - 2 : 0;
+  const double q1 = 0.5 * g * pr.p_psia[j] * pr.mach[j] * pr.mach[j];
+  auto p_at = [&pr](double x_in) {  // the quasi-1D wall pressure, linear between cell centres
+    auto k = std::upper_bound(pr.x_in.begin(), pr.x_in.end(), x_in);
+    if (k == pr.x_in.begin()) return pr.p_psia.front();
+    if (k == pr.x_in.end()) return pr.p_psia.back();
+    const auto b = static_cast<std::size_t>(k - pr.x_in.begin());
+    const double w = (x_in - pr.x_in[b - 1]) / (pr.x_in[b] - pr.x_in[b - 1]);
+    return (1.0 - w) * pr.p_psia[b - 1] + w * pr.p_psia[b];
+  };
+  frame_ = chain_->sample(p_at, {tr.formed ? tr.x_le_in : 1e9, q1, tr.p0_psia, cfg_.op.t0_R, phi_meas_deg()});
 }
 
 double Plant::time_s() const { return flow_->time_s(); }

@@ -1,8 +1,8 @@
 #pragma once
 // The plant as a DAQ sees it, sample by sample (DESIGN.md, `stc::sim::Plant`): the ramp actuator (Eq 3.1 with
 // its delay, sim/actuator) driven by the command held over each sample, feeding the flow solver a C¹ angle.
-// It carries the actuator, the smooth stochastic forcing and the flow; the transducer chain and the run
-// sequence join it in the rest of plant part 2.
+// It carries the actuator, the smooth stochastic forcing, the flow and the transducer chain; the run sequence
+// (ambient → tare → ramp deployed, hole, P0 profile) joins it in the rest of plant part 2.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -11,6 +11,7 @@
 #include "sim/flow/flow_config.hpp"
 #include "sim/flow/flow_solver.hpp"
 #include "sim/forcing/ornstein_uhlenbeck.hpp"
+#include "sim/transducers/transducer_chain.hpp"
 
 namespace stc::sim {
 
@@ -29,6 +30,13 @@ struct PlantConfig {
   RampActuatorParams actuator;
   OperatingPoint op;
   ForcingConfig forcing;
+  TransducerChainParams transducers = one_kilohertz();  ///< its rate must be the actuator's sample rate
+
+  static TransducerChainParams one_kilohertz() {
+    TransducerChainParams p;
+    p.sample_rate_hz = 1000.0;  // Ch V–VI: the control loop's rate
+    return p;
+  }
 };
 
 class Plant {
@@ -40,8 +48,12 @@ class Plant {
 
   /// The started tare flow at the operating point, the ramp at rest under `command_deg`, t = 0.
   void reset(double command_deg);
-  /// One sample: the command issued at t_k is held (through the delay) and the plant advances to t_{k+1}.
+  /// One sample: the command issued at t_k is held (through the delay) and the plant advances to t_{k+1},
+  /// where the transducers are sampled.
   void step(double command_deg);
+  /// What the DAQ read at the end of the last step: the 14 transducers, P0 (channel 14), T0, φ_meas.
+  const DaqFrame& read() const { return frame_; }
+  TransducerChain& transducers() { return *chain_; }
 
   double time_s() const;
   FlowTruth truth() const { return flow_->truth(); }
@@ -52,11 +64,14 @@ class Plant {
  private:
   class Inputs;
   void generate_forcing(double t_s);
+  void sample_transducers();
   PlantConfig cfg_;
   DelayedRampActuator actuator_;
   std::optional<OrnsteinUhlenbeck> throat_noise_, p0_noise_;
   std::unique_ptr<Inputs> inputs_;
   std::unique_ptr<FlowSolver> flow_;
+  std::unique_ptr<TransducerChain> chain_;
+  DaqFrame frame_{};
 };
 
 }  // namespace stc::sim

@@ -38,11 +38,10 @@ TEST(Verification, TareMatchesFannoAtEveryStation) {
   const auto res = settle_tare(flow, in);
   ASSERT_TRUE(res.converged);
   EXPECT_FALSE(res.truth.formed);
-  const auto x = station_positions_in();
-  for (int s = 0; s < kStations; ++s) {
-    const double want = tare_p_over_p0(c, 0.0025, x[static_cast<std::size_t>(s)]);
-    const double got = res.truth.p_station_psia[static_cast<std::size_t>(s)] / res.truth.p0_psia;
-    EXPECT_NEAR(got / want, 1.0, 0.005) << "station " << s + 1 << " at " << x[static_cast<std::size_t>(s)] << " in";
+  for (std::size_t s = 0; s < kStations; ++s) {
+    const double want = tare_p_over_p0(c, 0.0025, kStationX_in[s]);
+    const double got = res.truth.p_station_psia[s] / res.truth.p0_psia;
+    EXPECT_NEAR(got / want, 1.0, 0.005) << "station " << s + 1 << " at " << kStationX_in[s] << " in";
   }
   // The PHYSICS.md §3 table for C_f = 0.0025 (x = 5, 10, 15 in: 0.1823, 0.1909, 0.1999), an independent check
   // of tare_p_over_p0 itself (the table's 4 digits: ±0.00005, plus the nozzle exit's M 1.80003 vs 1.8).

@@ -10,6 +10,7 @@
 
 #include "scenarios/flow_calibration.hpp"
 #include "sim/plant/plant.hpp"
+#include "sim/transducers/calibration.hpp"
 
 namespace stc::sim {
 namespace {
@@ -48,6 +49,30 @@ TEST(PlantStep, RampStepResponseTimesAndPbpLead) {
   EXPECT_LT(x.back(), x.front() - 3.0);  // the LE moves upstream by several inches
   EXPECT_LT(k_p, k_x) << "P_BP t63 " << k_p << " vs LE " << k_x;
   std::printf("actuator moves at %d ms; t63 LE %d ms, P_BP %d ms after it; x %.2f -> %.2f in\n", k_act, k_x - k_act, k_p - k_act, x.front(), x.back());
+}
+
+}  // namespace
+}  // namespace stc::sim
+
+namespace stc::sim {
+namespace {
+
+TEST(PlantStep, TransducerReadingsFollowTheWallPressure) {
+  // What the DAQ reads, turned back into psia by Table G.1 (as the rig's LabVIEW did), is the quasi-1D wall
+  // pressure at each station within the fluctuations (≤ 3 % of q₁ ≈ 0.25 psi downstream), the gain error
+  // (0.5 %) and the quantisation: 0.6 psi is ≈ 4 σ of the largest of them.
+  PlantConfig cfg;
+  cfg.flow = scenario::calibrated_flow_config();
+  cfg.op = {23.41, 512.0};
+  Plant plant(cfg);
+  plant.reset(17.0);
+  for (int k = 0; k < 1000; ++k) plant.step(17.0);
+  const auto& frame = plant.read();
+  const auto truth = plant.truth();
+  for (std::size_t i = 0; i < kStations; ++i) {
+    const double p = psia_from_volts(cfg.transducers.calibration[i], frame.volts[i]);
+    EXPECT_NEAR(p, truth.p_station_psia[i], 0.6) << "station " << i + 1;
+  }
 }
 
 }  // namespace
