@@ -1,7 +1,9 @@
 // `stc plant steady|static-map`: steady solutions of the quasi-1D plant and its static map.
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -14,6 +16,9 @@
 #include "scenarios/flow_calibration.hpp"
 #include "sim/flow/captured_flow.hpp"
 #include "sim/flow/steady.hpp"
+#include "sim/plant/plant.hpp"
+#include "hal/h5_writer.hpp"
+#include "stc_version.hpp"
 
 namespace stc::app {
 namespace {
@@ -166,13 +171,127 @@ void add_static_map(CLI::App& plant) {
   });
 }
 
+/// "T:DEG,T:DEG,...": the ramp command DEG from time T (s) on; times ascending, the first at 0.
+std::vector<std::pair<double, double>> parse_program(const std::string& spec) {
+  std::vector<std::pair<double, double>> out;
+  std::stringstream ss(spec);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto colon = item.find(':');
+    double t = 0, deg = 0;
+    try {
+      std::size_t u1 = 0, u2 = 0;
+      if (colon == std::string::npos) throw std::invalid_argument(item);
+      t = std::stod(item.substr(0, colon), &u1);
+      deg = std::stod(item.substr(colon + 1), &u2);
+      if (u1 != colon || u2 != item.size() - colon - 1) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError("ramp_program", "'" + item + "' is not TIME_S:DEG (e.g. 0:17,1:19)");
+    }
+    if (!(std::isfinite(t) && t >= 0) || (!out.empty() && t <= out.back().first) || (out.empty() && t != 0.0))
+      throw InputError("ramp_program", "'" + spec + "': times must start at 0 and increase");
+    out.emplace_back(t, deg);
+  }
+  if (out.empty()) throw InputError("ramp_program", "is empty; expected TIME_S:DEG,...");
+  return out;
+}
+
+void add_run(CLI::App& parent) {
+  auto* cmd = parent.add_subcommand("run", "a plant-only run: a ramp program through the actuator, noise on, "
+                                          "readings and truth written to HDF5");
+  auto a = std::make_shared<PlantArgs>();
+  auto spec = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto duration = std::make_shared<double>(0.0);
+  auto seed = std::make_shared<std::uint64_t>(1);
+  auto noise = std::make_shared<std::string>("on");
+  cmd->add_option("--ramp-program", *spec, "ramp commands TIME_S:DEG,... from t = 0 (a step list)")->required();
+  cmd->add_option("--duration", *duration, "seconds to run (default: the last step + 1 s)");
+  cmd->add_option("--seed", *seed, "seed of every random stream")->capture_default_str();
+  cmd->add_option("--noise", *noise, "throat-area forcing (sigma 0.4 %, tau 10 ms) on or off")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  cmd->add_option("-o,--output", *out, "HDF5 file to write")->required();
+  add_common(cmd, *a);
+  cmd->callback([a, spec, out, duration, seed, noise] {
+    sim::PlantConfig cfg;
+    cfg.flow = flow_config(*a);
+    cfg.op = {a->p0_psia, a->t0_R};
+    cfg.forcing.seed = *seed;
+    if (*noise == "on") {
+      cfg.forcing.throat_sigma = 0.004;
+      cfg.forcing.throat_tau_s = 0.010;
+    }
+    const auto prog = parse_program(*spec);
+    for (const auto& [t, deg] : prog) check_ramp(cfg.flow, deg, "ramp_program");
+    const double t_end = *duration > 0 ? *duration : prog.back().first + 1.0;
+    if (!(t_end > 0 && t_end <= 600)) throw InputError("duration", std::to_string(t_end) + " s is out of range; expected 0 < duration <= 600");
+    sim::Plant plant(cfg);
+    plant.reset(prog.front().second);
+    const auto n = static_cast<std::size_t>(std::llround(t_end / cfg.actuator.sample_period_s));
+    std::vector<double> t_s, cmd_deg, phi, phi_meas, x_le, p_bp, p0, formed, unstarted, p_st, volts;
+    std::vector<std::int32_t> counts;
+    std::size_t seg = 0;
+    const auto wall0 = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = static_cast<double>(k) * cfg.actuator.sample_period_s;
+      while (seg + 1 < prog.size() && prog[seg + 1].first <= t + 1e-12) ++seg;
+      plant.step(prog[seg].second);
+      const auto tr = plant.truth();
+      const auto& fr = plant.read();
+      t_s.push_back(plant.time_s());
+      cmd_deg.push_back(prog[seg].second);
+      phi.push_back(plant.phi_deg());
+      phi_meas.push_back(plant.phi_meas_deg());
+      x_le.push_back(tr.x_le_in);
+      p_bp.push_back(tr.p_bp_psia);
+      p0.push_back(tr.p0_psia);
+      formed.push_back(tr.formed ? 1.0 : 0.0);
+      unstarted.push_back(tr.unstarted ? 1.0 : 0.0);
+      p_st.insert(p_st.end(), tr.p_station_psia.begin(), tr.p_station_psia.end());
+      volts.insert(volts.end(), fr.volts.begin(), fr.volts.end());
+      counts.insert(counts.end(), fr.counts.begin(), fr.counts.end());
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    hal::H5Writer h5(*out);
+    h5.attribute("stc_version", std::string(stc::kVersion));
+    h5.attribute("git_revision", std::string(stc::kGitRevision));
+    h5.attribute("ramp_program", *spec);
+    h5.attribute("seed", static_cast<double>(*seed));
+    h5.attribute("noise", *noise);
+    h5.attribute("p0_psia", a->p0_psia);
+    h5.attribute("t0_R", a->t0_R);
+    h5.attribute("sample_rate_hz", 1.0 / cfg.actuator.sample_period_s);
+    h5.attribute("calibration", a->calibration);
+    h5.write("time_s", t_s);
+    h5.write("actuator/phi_cmd_deg", cmd_deg);
+    h5.write("actuator/phi_deg", phi);
+    h5.write("actuator/phi_meas_deg", phi_meas);
+    h5.write("truth/x_le_in", x_le);
+    h5.write("truth/p_bp_psia", p_bp);
+    h5.write("truth/p0_psia", p0);
+    h5.write("truth/formed", formed);
+    h5.write("truth/unstarted", unstarted);
+    h5.write("truth/p_station_psia", p_st, sim::kStations);
+    h5.write("readings/volts", volts, sim::kDaqChannels);
+    h5.write("readings/counts", counts, sim::kDaqChannels);
+    Report r;
+    r.add("output", *out);
+    r.add("samples", static_cast<long long>(n));
+    r.add("duration_s", t_end);
+    r.add("rtf", t_end / wall);
+    r.add("x_le_final_in", x_le.back());
+    r.print(std::cout, a->json);
+  });
+}
+
 }  // namespace
 
 void add_plant_commands(CLI::App& app) {
-  auto* plant = app.add_subcommand("plant", "the quasi-1D plant: steady states and static maps");
+  auto* plant = app.add_subcommand("plant", "the quasi-1D plant: steady states, static maps, plant-only runs");
   plant->require_subcommand(1);
   add_steady(*plant);
   add_static_map(*plant);
+  add_run(*plant);
 }
 
 }  // namespace stc::app

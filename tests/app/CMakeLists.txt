@@ -57,3 +57,13 @@ stc_cli_test(plant_calibration_missing 2 "--file: cannot open" "^$"
 stc_cli_test(plant_steady_tare 0 ""
   "\"x_le_in\": .*\"p_bp_psia\": .*\"p_bp_over_p0\": .*\"unstarted\"|\"unstarted\": .*\"mdot_in_kg_s\": .*\"mdot_out_kg_s\": .*\"cells\": 200.*\"rtf\": "
   plant steady --ramp-deg 0 --json)
+
+# `stc plant run`: a bad ramp program is refused; the same seed gives a byte-identical HDF5 file.
+stc_cli_test(plant_run_bad_program 2 "--ramp-program: '17' is not TIME_S:DEG" "^$"
+  plant run --ramp-program 17 -o /tmp/never.h5)
+stc_cli_test(plant_run_bad_order 2 "--ramp-program: '0:17,0:19': times must start at 0 and increase" "^$"
+  plant run --ramp-program 0:17,0:19 -o /tmp/never.h5)
+stc_cli_test(plant_run_bad_angle 2 "--ramp-program: 40 is out of range" "^$"
+  plant run --ramp-program 0:17,1:40 -o /tmp/never.h5)
+add_test(NAME cli.plant_run_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plant_run_determinism.sh $<TARGET_FILE:stc>)
+set_tests_properties(cli.plant_run_determinism PROPERTIES LABELS cli)
