@@ -77,3 +77,28 @@ TEST(PlantStep, TransducerReadingsFollowTheWallPressure) {
 
 }  // namespace
 }  // namespace stc::sim
+
+namespace stc::sim {
+namespace {
+
+TEST(PlantStep, LargeStepUnstartsTheDuct) {
+  // Past the static data's 20°: the throat is too small for any train in the duct, the shock runs into the
+  // nozzle and the unstart flag says so (PHYSICS.md §7).
+  PlantConfig cfg;
+  cfg.flow = scenario::calibrated_flow_config();
+  cfg.op = {23.41, 512.0};
+  Plant plant(cfg);
+  plant.reset(17.0);
+  for (int k = 0; k < 800; ++k) plant.step(17.0);
+  ASSERT_FALSE(plant.truth().unstarted);
+  bool unstarted = false;
+  for (int k = 0; k < 600 && !unstarted; ++k) {
+    plant.step(23.0);
+    unstarted = plant.truth().unstarted;
+  }
+  EXPECT_TRUE(unstarted);
+  EXPECT_LT(plant.truth().x_le_in, 2.6);  // at or upstream of station 1
+}
+
+}  // namespace
+}  // namespace stc::sim
