@@ -13,29 +13,53 @@ namespace stc::sim {
 /// The flow's inputs: the actuator's angle inside the current sample interval, the P0 set point.
 class Plant::Inputs final : public FlowInputs {
  public:
-  Inputs(const DelayedRampActuator& act, double p0_psia, const std::optional<OrnsteinUhlenbeck>& throat,
-         const std::optional<OrnsteinUhlenbeck>& p0)
-      : act_(act), p0_(p0_psia), throat_(throat), p0_noise_(p0) {}
+  Inputs(const DelayedRampActuator& act, double p0_psia, const P0Profile& profile,
+         const std::optional<OrnsteinUhlenbeck>& throat, const std::optional<OrnsteinUhlenbeck>& p0)
+      : act_(act), p0_(p0_psia), profile_(profile), throat_(throat), p0_noise_(p0) {}
   double phi_deg(double t_s) const override {
     // CVODE evaluates inside [t_k, t_{k+1}] only (a stop time at every sample); the mode logic asks at t_{k+1}.
     const double lo = act_.interval_begin_s(), hi = act_.interval_end_s();
     return act_.phi_deg(t_s < lo ? lo : (t_s > hi ? hi : t_s));
   }
-  double p0_set_psia(double t_s) const override { return p0_noise_ ? p0_ * (1.0 + p0_noise_->value(t_s)) : p0_; }
+  double p0_set_psia(double t_s) const override {
+    const double p0 = profile_.at(t_s, p0_);
+    return p0_noise_ ? p0 * (1.0 + p0_noise_->value(t_s)) : p0;
+  }
   double throat_noise(double t_s) const override { return throat_ ? throat_->value(t_s) : 0.0; }
 
  private:
   const DelayedRampActuator& act_;
   double p0_;
+  const P0Profile& profile_;
   const std::optional<OrnsteinUhlenbeck>& throat_;
   const std::optional<OrnsteinUhlenbeck>& p0_noise_;
 };
 
+double P0Profile::at(double t_s, double fallback_psia) const {
+  if (points.empty()) return fallback_psia;
+  if (t_s <= points.front().first) return points.front().second;
+  for (std::size_t k = 1; k < points.size(); ++k)
+    if (t_s < points[k].first) {
+      const auto& [ta, pa] = points[k - 1];
+      const auto& [tb, pb] = points[k];
+      const double s = (t_s - ta) / (tb - ta);
+      return pa + (pb - pa) * s * s * (3.0 - 2.0 * s);  // smoothstep: C¹, zero slope at the points
+    }
+  return points.back().second;
+}
+
 Plant::Plant(const PlantConfig& config)
     : cfg_(config),
       actuator_(config.actuator),
-      inputs_(std::make_unique<Inputs>(actuator_, config.op.p0_psia, throat_noise_, p0_noise_)),
+      inputs_(std::make_unique<Inputs>(actuator_, config.op.p0_psia, cfg_.p0_profile, throat_noise_, p0_noise_)),
       flow_(std::make_unique<CapturedFlow>(config.flow)) {
+  for (std::size_t k = 0; k < cfg_.p0_profile.points.size(); ++k) {
+    const auto& [t, p] = cfg_.p0_profile.points[k];
+    if (!(std::isfinite(t) && std::isfinite(p) && p > 0.0 && p <= 100.0) ||
+        (k > 0 && !(t > cfg_.p0_profile.points[k - 1].first)))
+      throw InputError("p0_profile", "point " + std::to_string(k) + " (" + std::to_string(t) + " s, " +
+                                         std::to_string(p) + " psia): expected increasing times, 0 < P0 <= 100 psia");
+  }
   const double rate = 1.0 / config.actuator.sample_period_s;
   if (std::fabs(config.transducers.sample_rate_hz - rate) > 1e-9 * rate)
     throw InputError("sample_rate_hz", std::to_string(config.transducers.sample_rate_hz) +

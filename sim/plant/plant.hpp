@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "sim/actuator/delayed_ramp_actuator.hpp"
 #include "sim/flow/flow_config.hpp"
@@ -25,11 +27,20 @@ struct ForcingConfig {
   std::uint64_t seed = 1;
 };
 
+/// Disturbance II (§6.7.2): the P0 set point lowered along a profile of (time s, psia) points, joined by
+/// C¹ smoothsteps (the flow's inputs must be smooth); before the first point and after the last it holds.
+/// Empty: P0 stays at the operating point.
+struct P0Profile {
+  std::vector<std::pair<double, double>> points;
+  double at(double t_s, double fallback_psia) const;
+};
+
 struct PlantConfig {
   FlowConfig flow;
   RampActuatorParams actuator;
   OperatingPoint op;
   ForcingConfig forcing;
+  P0Profile p0_profile;
   TransducerChainParams transducers = one_kilohertz();  ///< its rate must be the actuator's sample rate
 
   static TransducerChainParams one_kilohertz() {

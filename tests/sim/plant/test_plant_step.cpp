@@ -102,3 +102,29 @@ TEST(PlantStep, LargeStepUnstartsTheDuct) {
 
 }  // namespace
 }  // namespace stc::sim
+
+namespace stc::sim {
+namespace {
+
+TEST(PlantStep, LoweringP0MovesTheLeadingEdgeUpstream) {
+  // Disturbance II (§6.7.2): P0 lowered by hand during the run. Lower P0 is a lower Reynolds number, more
+  // friction (C_f ∝ Re^−0.2) and, at a fixed ramp, a train further upstream (Eq 5.16 vs 5.18 at 17°:
+  // 9.3 vs 13.2 in).
+  PlantConfig cfg;
+  cfg.flow = scenario::calibrated_flow_config();
+  cfg.op = {23.41, 512.0};
+  cfg.p0_profile.points = {{1.0, 23.41}, {2.0, 19.5}};
+  Plant plant(cfg);
+  plant.reset(17.0);
+  for (int k = 0; k < 1000; ++k) plant.step(17.0);
+  const double x_before = plant.truth().x_le_in;
+  for (int k = 0; k < 1600; ++k) plant.step(17.0);
+  const auto after = plant.truth();
+  std::printf("P0 %.2f -> %.2f psia: x_LE %.2f -> %.2f in\n", cfg.op.p0_psia, after.p0_psia, x_before, after.x_le_in);
+  EXPECT_NEAR(after.p0_psia, 19.5, 0.1);
+  EXPECT_LT(after.x_le_in, x_before - 1.0) << x_before << " -> " << after.x_le_in;
+  EXPECT_FALSE(after.unstarted);
+}
+
+}  // namespace
+}  // namespace stc::sim
