@@ -202,7 +202,7 @@ FlowTruth CapturedFlow::truth() const {
   const double g = cfg_.gamma;
   tr.t_s = time_s();
   // Boundary fluxes of the current state.
-  if (rhs_.rhs(integrator_->time(), y, scratch_.data()) != RhsStatus::ok)
+  if (rhs_.evaluate_for_diagnostics(integrator_->time(), y, scratch_.data()) != RhsStatus::ok)
     throw std::runtime_error("flow state is not physical at t = " + std::to_string(tr.t_s) + " s");
   const auto& d = rhs_.diagnostics();
   tr.mdot_in_kg_s = sc.mdot_kg_s(d.mdot_in);

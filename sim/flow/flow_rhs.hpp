@@ -48,6 +48,15 @@ class FlowRhs final : public OdeSystem {
   int upper_bandwidth() const override { return 8; }
   int lower_bandwidth() const override { return 8; }
   RhsStatus rhs(double t, const double* y, double* ydot) const override;
+  /// rhs() for an observer (truth outputs): fills diagnostics() but leaves the warm start of the boundary's
+  /// Newton solve as the integrator left it, so that looking at the plant never changes its trajectory —
+  /// not even in the last bit.
+  RhsStatus evaluate_for_diagnostics(double t, const double* y, double* ydot) const {
+    const double guess = mb_guess_;
+    const RhsStatus st = rhs(t, y, ydot);
+    mb_guess_ = guess;
+    return st;
+  }
 
   static constexpr int kChamber = 0;
   int cell_offset(int i) const { return 1 + 3 * i; }

@@ -74,3 +74,26 @@ TEST(PlantNoise, SameSeedSameRunOtherSeedOtherRun) {
 
 }  // namespace
 }  // namespace stc::sim
+
+namespace stc::sim {
+namespace {
+
+TEST(PlantNoise, LookingDoesNotChangeTheRun) {
+  // truth() evaluates the right-hand side for its diagnostics; that must not perturb the trajectory (the
+  // boundary's warm-started Newton solve). A run observed every sample equals one observed at the end only.
+  auto final_x = [](bool observe_every_sample) {
+    Plant plant(noisy(3));
+    plant.reset(19.0);
+    double sum = 0.0;
+    for (int k = 0; k < 300; ++k) {
+      plant.step(19.0);
+      if (observe_every_sample) sum += plant.flow().truth().x_le_in;
+    }
+    (void)sum;
+    return plant.flow().snapshot().y;
+  };
+  EXPECT_EQ(final_x(true), final_x(false));
+}
+
+}  // namespace
+}  // namespace stc::sim
