@@ -205,15 +205,20 @@ void add_run(CLI::App& parent) {
   auto duration = std::make_shared<double>(0.0);
   auto seed = std::make_shared<std::uint64_t>(1);
   auto noise = std::make_shared<std::string>("on");
+  auto rate = std::make_shared<double>(1000.0);
   cmd->add_option("--ramp-program", *spec, "ramp commands TIME_S:DEG,... from t = 0 (a step list)")->required();
   cmd->add_option("--duration", *duration, "seconds to run (default: the last step + 1 s)");
   cmd->add_option("--seed", *seed, "seed of every random stream")->capture_default_str();
   cmd->add_option("--noise", *noise, "throat-area forcing (sigma 0.4 %, tau 10 ms) on or off")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  cmd->add_option("--rate-hz", *rate, "sampling rate: 1000 (Ch V-VI) or 10000 (Ch IV)")
+      ->check(CLI::IsMember({1000.0, 10000.0}))->capture_default_str();
   cmd->add_option("-o,--output", *out, "HDF5 file to write")->required();
   add_common(cmd, *a);
-  cmd->callback([a, spec, out, duration, seed, noise] {
+  cmd->callback([a, spec, out, duration, seed, noise, rate] {
     sim::PlantConfig cfg;
+    cfg.actuator.sample_period_s = 1.0 / *rate;
+    cfg.transducers.sample_rate_hz = *rate;
     cfg.flow = flow_config(*a);
     cfg.op = {a->p0_psia, a->t0_R};
     cfg.forcing.seed = *seed;
