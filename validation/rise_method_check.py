@@ -28,12 +28,12 @@ def rise_le(p, xi=0.5):
     """Eq 4.6–4.7 on the 13 floor stations: the first crossing of P_1 + xi (P_max − P_1), linear between stations;
     no crossing → 0, a crossing at station 1 → 24 (App H)."""
     p = p[:13]
+    if p.max() <= p[0]:  # the rise is already complete at station 1 (App H: a crossing at station 1 → 24)
+        return 24.0
     target = p[0] + xi * (p.max() - p[0])
     for i in range(1, 13):
         if p[i] >= target:
-            if i == 0:
-                return 24.0
-            w = (target - p[i - 1]) / (p[i] - p[i - 1]) if p[i] != p[i - 1] else 0.0
+            w = (target - p[i - 1]) / (p[i] - p[i - 1])
             return X[i - 1] + w * (X[i] - X[i - 1])
     return 0.0
 
