@@ -171,8 +171,9 @@ void add_static_map(CLI::App& plant) {
   });
 }
 
-/// "T:DEG,T:DEG,...": the ramp command DEG from time T (s) on; times ascending, the first at 0.
-std::vector<std::pair<double, double>> parse_program(const std::string& spec) {
+/// "T:V,T:V,...": (time s, value) pairs with increasing times (the first at 0 when `from_zero`).
+std::vector<std::pair<double, double>> parse_pairs(const std::string& spec, const char* param, const char* unit,
+                                                   bool from_zero) {
   std::vector<std::pair<double, double>> out;
   std::stringstream ss(spec);
   std::string item;
@@ -186,13 +187,13 @@ std::vector<std::pair<double, double>> parse_program(const std::string& spec) {
       deg = std::stod(item.substr(colon + 1), &u2);
       if (u1 != colon || u2 != item.size() - colon - 1) throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      throw InputError("ramp_program", "'" + item + "' is not TIME_S:DEG (e.g. 0:17,1:19)");
+      throw InputError(param, "'" + item + "' is not TIME_S:" + unit + " (e.g. 0:17,1:19)");
     }
-    if (!(std::isfinite(t) && t >= 0) || (!out.empty() && t <= out.back().first) || (out.empty() && t != 0.0))
-      throw InputError("ramp_program", "'" + spec + "': times must start at 0 and increase");
+    if (!(std::isfinite(t) && t >= 0) || (!out.empty() && t <= out.back().first) || (from_zero && out.empty() && t != 0.0))
+      throw InputError(param, "'" + spec + "': times must " + (from_zero ? "start at 0 and " : "") + "increase");
     out.emplace_back(t, deg);
   }
-  if (out.empty()) throw InputError("ramp_program", "is empty; expected TIME_S:DEG,...");
+  if (out.empty()) throw InputError(param, std::string("is empty; expected TIME_S:") + unit + ",...");
   return out;
 }
 
@@ -206,6 +207,9 @@ void add_run(CLI::App& parent) {
   auto seed = std::make_shared<std::uint64_t>(1);
   auto noise = std::make_shared<std::string>("on");
   auto rate = std::make_shared<double>(1000.0);
+  auto p0_profile = std::make_shared<std::string>();
+  auto hole_open_s = std::make_shared<double>(-1.0);
+  auto hole_d_in = std::make_shared<double>(0.2);
   cmd->add_option("--ramp-program", *spec, "ramp commands TIME_S:DEG,... from t = 0 (a step list)")->required();
   cmd->add_option("--duration", *duration, "seconds to run (default: the last step + 1 s)");
   cmd->add_option("--seed", *seed, "seed of every random stream")->capture_default_str();
@@ -213,9 +217,12 @@ void add_run(CLI::App& parent) {
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_option("--rate-hz", *rate, "sampling rate: 1000 (Ch V-VI) or 10000 (Ch IV)")
       ->check(CLI::IsMember({1000.0, 10000.0}))->capture_default_str();
+  cmd->add_option("--p0-profile", *p0_profile, "disturbance II: P0 set point TIME_S:PSIA,... (smoothsteps between)");
+  cmd->add_option("--hole-open-s", *hole_open_s, "disturbance I: open the 13.258 in tap at this time");
+  cmd->add_option("--hole-diameter-in", *hole_d_in, "the tap's diameter")->capture_default_str();
   cmd->add_option("-o,--output", *out, "HDF5 file to write")->required();
   add_common(cmd, *a);
-  cmd->callback([a, spec, out, duration, seed, noise, rate] {
+  cmd->callback([a, spec, out, duration, seed, noise, rate, p0_profile, hole_open_s, hole_d_in] {
     sim::PlantConfig cfg;
     cfg.actuator.sample_period_s = 1.0 / *rate;
     cfg.transducers.sample_rate_hz = *rate;
@@ -226,14 +233,20 @@ void add_run(CLI::App& parent) {
       cfg.forcing.throat_sigma = 0.004;
       cfg.forcing.throat_tau_s = 0.010;
     }
-    const auto prog = parse_program(*spec);
+    const auto prog = parse_pairs(*spec, "ramp_program", "DEG", true);
+    if (!p0_profile->empty()) cfg.p0_profile.points = parse_pairs(*p0_profile, "p0_profile", "PSIA", false);
+    if (*hole_open_s >= 0.0) {
+      cfg.hole.open_time_s = *hole_open_s;
+      cfg.flow.bleed.diameter_in = *hole_d_in;
+      sim::validate(cfg.flow);
+    }
     for (const auto& [t, deg] : prog) check_ramp(cfg.flow, deg, "ramp_program");
     const double t_end = *duration > 0 ? *duration : prog.back().first + 1.0;
     if (!(t_end > 0 && t_end <= 600)) throw InputError("duration", std::to_string(t_end) + " s is out of range; expected 0 < duration <= 600");
     sim::Plant plant(cfg);
     plant.reset(prog.front().second);
     const auto n = static_cast<std::size_t>(std::llround(t_end / cfg.actuator.sample_period_s));
-    std::vector<double> t_s, cmd_deg, phi, phi_meas, x_le, p_bp, p0, formed, unstarted, p_st, volts;
+    std::vector<double> t_s, cmd_deg, phi, phi_meas, x_le, p_bp, p0, formed, unstarted, p_st, volts, bleed;
     std::vector<std::int32_t> counts;
     std::size_t seg = 0;
     const auto wall0 = std::chrono::steady_clock::now();
@@ -252,6 +265,7 @@ void add_run(CLI::App& parent) {
       p0.push_back(tr.p0_psia);
       formed.push_back(tr.formed ? 1.0 : 0.0);
       unstarted.push_back(tr.unstarted ? 1.0 : 0.0);
+      bleed.push_back(tr.mdot_bleed_kg_s);
       p_st.insert(p_st.end(), tr.p_station_psia.begin(), tr.p_station_psia.end());
       volts.insert(volts.end(), fr.volts.begin(), fr.volts.end());
       counts.insert(counts.end(), fr.counts.begin(), fr.counts.end());
@@ -267,6 +281,8 @@ void add_run(CLI::App& parent) {
     h5.attribute("t0_R", a->t0_R);
     h5.attribute("sample_rate_hz", 1.0 / cfg.actuator.sample_period_s);
     h5.attribute("calibration", a->calibration);
+    h5.attribute("p0_profile", *p0_profile);
+    h5.attribute("hole_open_s", *hole_open_s);
     h5.write("time_s", t_s);
     h5.write("actuator/phi_cmd_deg", cmd_deg);
     h5.write("actuator/phi_deg", phi);
@@ -276,6 +292,7 @@ void add_run(CLI::App& parent) {
     h5.write("truth/p0_psia", p0);
     h5.write("truth/formed", formed);
     h5.write("truth/unstarted", unstarted);
+    h5.write("truth/mdot_bleed_kg_s", bleed);
     h5.write("truth/p_station_psia", p_st, sim::kStations);
     h5.write("readings/volts", volts, sim::kDaqChannels);
     h5.write("readings/counts", counts, sim::kDaqChannels);

@@ -13,9 +13,10 @@ namespace stc::sim {
 /// The flow's inputs: the actuator's angle inside the current sample interval, the P0 set point.
 class Plant::Inputs final : public FlowInputs {
  public:
-  Inputs(const DelayedRampActuator& act, double p0_psia, const P0Profile& profile,
+  Inputs(const DelayedRampActuator& act, double p0_psia, const P0Profile& profile, const HoleConfig& hole,
          const std::optional<OrnsteinUhlenbeck>& throat, const std::optional<OrnsteinUhlenbeck>& p0)
-      : act_(act), p0_(p0_psia), profile_(profile), throat_(throat), p0_noise_(p0) {}
+      : act_(act), p0_(p0_psia), profile_(profile), hole_(hole), throat_(throat), p0_noise_(p0) {}
+  double hole_open(double t_s) const override { return hole_.opening(t_s); }
   double phi_deg(double t_s) const override {
     // CVODE evaluates inside [t_k, t_{k+1}] only (a stop time at every sample); the mode logic asks at t_{k+1}.
     const double lo = act_.interval_begin_s(), hi = act_.interval_end_s();
@@ -31,6 +32,7 @@ class Plant::Inputs final : public FlowInputs {
   const DelayedRampActuator& act_;
   double p0_;
   const P0Profile& profile_;
+  const HoleConfig& hole_;
   const std::optional<OrnsteinUhlenbeck>& throat_;
   const std::optional<OrnsteinUhlenbeck>& p0_noise_;
 };
@@ -48,10 +50,18 @@ double P0Profile::at(double t_s, double fallback_psia) const {
   return points.back().second;
 }
 
+double HoleConfig::opening(double t_s) const {
+  if (open_time_s < 0.0 || t_s <= open_time_s) return 0.0;
+  if (t_s >= open_time_s + open_duration_s) return 1.0;
+  const double s = (t_s - open_time_s) / open_duration_s;
+  return s * s * (3.0 - 2.0 * s);
+}
+
 Plant::Plant(const PlantConfig& config)
     : cfg_(config),
       actuator_(config.actuator),
-      inputs_(std::make_unique<Inputs>(actuator_, config.op.p0_psia, cfg_.p0_profile, throat_noise_, p0_noise_)),
+      inputs_(std::make_unique<Inputs>(actuator_, config.op.p0_psia, cfg_.p0_profile, cfg_.hole, throat_noise_,
+                                       p0_noise_)),
       flow_(std::make_unique<CapturedFlow>(config.flow)) {
   for (std::size_t k = 0; k < cfg_.p0_profile.points.size(); ++k) {
     const auto& [t, p] = cfg_.p0_profile.points[k];

@@ -35,8 +35,17 @@ struct P0Profile {
   double at(double t_s, double fallback_psia) const;
 };
 
+/// Disturbance I (§6.7.1): the top-wall tap (flow.bleed: x, diameter) opened by hand at open_time_s, the
+/// opening growing over open_duration_s by a C¹ smoothstep. A negative time: the hole stays shut.
+struct HoleConfig {
+  double open_time_s = -1.0;
+  double open_duration_s = 0.05;
+  double opening(double t_s) const;
+};
+
 struct PlantConfig {
   FlowConfig flow;
+  HoleConfig hole;
   RampActuatorParams actuator;
   OperatingPoint op;
   ForcingConfig forcing;

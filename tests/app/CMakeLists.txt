@@ -67,3 +67,5 @@ stc_cli_test(plant_run_bad_angle 2 "--ramp-program: 40 is out of range" "^$"
   plant run --ramp-program 0:17,1:40 -o /tmp/never.h5)
 add_test(NAME cli.plant_run_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plant_run_determinism.sh $<TARGET_FILE:stc>)
 set_tests_properties(cli.plant_run_determinism PROPERTIES LABELS cli)
+stc_cli_test(plant_run_bad_p0_profile 2 "--p0-profile: '3:20,2:19': times must increase" "^$"
+  plant run --ramp-program 0:17 --p0-profile 3:20,2:19 -o /tmp/never.h5)
