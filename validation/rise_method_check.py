@@ -5,13 +5,14 @@ lands) on a plant-only run, against the plant's truth at the shadowgraph's 500 f
 The run: e.g. a run like 4.10 — the ramp through an APRBS of angles after formation:
     stc plant run --rate-hz 10000 --p0-psia 23.64 --t0-R 520 --ramp-program "$(validation/rise_method_check.py --program)" -o r.h5"""
 import argparse
-import sys
 
 import numpy as np
+import os
+import sys
 
-SLOPE = [4.7394, 4.9021, 5.7951, 4.3487, 6.2412, 5.1196, 3.5097, 3.7868, 3.8929, 4.2829, 3.5510, 6.3234, 4.6602, 5.2613, 5.6273]
-ICPT = [0.0676, -1.1905, 1.9487, 1.2576, -0.7847, -0.6420, -0.3441, -0.3241, 0.9003, 0.2102, 0.1951, 2.7777, 0.7994, 1.9285, -1.2128]
-X = np.array([2.566 + 1.188 * i for i in range(14)])
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ""))  # validation/rig_tables.py
+from rig_tables import X_IN as X, station_psia  # noqa: E402
+
 # App D's APRBS (REFERENCE.md): the first 30 levels from state [1, 0, 0, 0] with c = [1, -1, 1, 2].
 APRBS = [1, 0, 0, 3, 0, 2, 0, 4, 1, 1, 4, 2, 1, 0, 4, 4, 2, 2, 2, 0, 4, 0, 0, 4, 2, 3, 0, 2, 4, 3]
 LEVELS_DEG = [16.0, 17.0, 18.0, 19.0, 19.5]  # five ramp angles inside the range that keeps the LE in view
@@ -52,7 +53,7 @@ f = h5py.File(a.run, "r")
 rate = float(f.attrs["sample_rate_hz"])
 t = f["time_s"][:]
 volts = f["readings/volts"][:]
-p = np.column_stack([SLOPE[i] * volts[:, i] + ICPT[i] for i in range(14)])
+p = station_psia(volts)
 x_true = f["truth/x_le_in"][:]
 x_meas = np.array([rise_le(row) for row in p])
 step = int(round(rate / 500.0))  # the shadowgraph's 500 frames/s

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "sim/flow/interpolate.hpp"
 #include "sim/flow/leading_edge.hpp"
 #include "sim/flow/tare_profile.hpp"
 #include "sim/gas/isentropic.hpp"
@@ -13,16 +14,6 @@
 
 namespace stc::sim {
 namespace {
-
-/// Linear interpolation of a cell-centred quantity at x (solver units).
-double interpolate(const std::vector<double>& xc, const std::vector<double>& v, double x) {
-  auto it = std::upper_bound(xc.begin(), xc.end(), x);
-  if (it == xc.begin()) return v.front();
-  if (it == xc.end()) return v.back();
-  const auto j = static_cast<std::size_t>(it - xc.begin());
-  const double w = (x - xc[j - 1]) / (xc[j] - xc[j - 1]);
-  return (1.0 - w) * v[j - 1] + w * v[j];
-}
 
 void accumulate(IntegratorStats& into, const IntegratorStats& s) {
   into.steps += s.steps;
@@ -221,7 +212,7 @@ FlowTruth CapturedFlow::truth() const {
   }
   const auto& xc = geo.x_cell();
   for (std::size_t s = 0; s < kStations; ++s)
-    tr.p_station_psia[s] = sc.p_psia(interpolate(xc, p, geo.nondim(kStationX_in[s])));
+    tr.p_station_psia[s] = sc.p_psia(interpolate_linear(xc, p, geo.nondim(kStationX_in[s])));
   tr.p_bp_psia = tr.p_station_psia[kBackPressureStation];
 
   // LE: the steepest compression ahead of the first supersonic → subsonic crossing downstream of the throat

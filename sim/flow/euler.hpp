@@ -43,6 +43,16 @@ inline void hllc_flux(const Prim& l, const Prim& r, double g, double f[3]) {
   for (int v = 0; v < 3; ++v) f[v] = fk[v] + sk * (ustar[v] - uk[v]);
 }
 
+/// The state behind a normal shock standing in the supersonic state q of Mach number `mach` (Rankine–Hugoniot);
+/// its Mach number goes to *m_behind when given. The outlet boundaries use it while the flow reaching them is
+/// still supersonic.
+inline Prim behind_normal_shock(const Prim& q, double mach, double g, double* m_behind = nullptr) {
+  const double m2 = mach * mach;
+  const double r = (g + 1.0) * m2 / ((g - 1.0) * m2 + 2.0);
+  if (m_behind != nullptr) *m_behind = std::sqrt((1.0 + 0.5 * (g - 1.0) * m2) / (g * m2 - 0.5 * (g - 1.0)));
+  return {q.rho * r, q.u / r, q.p * (1.0 + 2.0 * g / (g + 1.0) * (m2 - 1.0))};
+}
+
 /// van Albada's smooth limited slope from the left and right differences (per unit length). Smooth (kind
 /// to Newton), symmetric, and zero at extrema; eps keeps it defined where both differences vanish.
 inline double van_albada(double dl, double dr, double eps) {

@@ -126,12 +126,7 @@ RhsStatus FlowRhs::rhs(double t, const double* y, double* ydot) const {
     euler::Prim qa = qn;
     const double mn = qn.u / euler::sound_speed(qn, g);
     double m_post = 0.0;  // Mach number behind that shock (0: the approach is subsonic)
-    if (mn > 1.0) {
-      const double mn2 = mn * mn;
-      const double r = (g + 1.0) * mn2 / (gm1 * mn2 + 2.0);
-      qa = {qn.rho * r, qn.u / r, qn.p * (1.0 + 2.0 * g / (g + 1.0) * (mn2 - 1.0))};
-      m_post = std::sqrt((1.0 + 0.5 * gm1 * mn2) / (g * mn2 - 0.5 * gm1));
-    }
+    if (mn > 1.0) qa = euler::behind_normal_shock(qn, mn, g, &m_post);
     const double aa = euler::sound_speed(qa, g);
     const double jp = qa.u + 2.0 * aa / gm1;
     const double s = qa.p / std::pow(qa.rho, g);
@@ -161,11 +156,7 @@ RhsStatus FlowRhs::rhs(double t, const double* y, double* ydot) const {
     // runs upstream). A lower exit pressure cannot be imposed on supersonic outflow: extrapolate.
     euler::Prim qa = qn;
     const double mn = qn.u / euler::sound_speed(qn, g);
-    if (mn > 1.0) {
-      const double mn2 = mn * mn;
-      const double r = (g + 1.0) * mn2 / (gm1 * mn2 + 2.0);
-      qa = {qn.rho * r, qn.u / r, qn.p * (1.0 + 2.0 * g / (g + 1.0) * (mn2 - 1.0))};
-    }
+    if (mn > 1.0) qa = euler::behind_normal_shock(qn, mn, g);
     if (mn <= 1.0 || p_exit_nd_ > qa.p) {
       const double aa = euler::sound_speed(qa, g);
       const double s = qa.p / std::pow(qa.rho, g);

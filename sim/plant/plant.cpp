@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "sim/flow/captured_flow.hpp"
+#include "sim/flow/interpolate.hpp"
 #include "sim/forcing/seed.hpp"
 
 namespace stc::sim {
@@ -118,14 +119,7 @@ void Plant::sample_transducers() {
   std::size_t j = static_cast<std::size_t>(it - pr.x_in.begin());
   j = j >= 2 ? j - 2 : 0;
   const double q1 = 0.5 * g * pr.p_psia[j] * pr.mach[j] * pr.mach[j];
-  auto p_at = [&pr](double x_in) {  // the quasi-1D wall pressure, linear between cell centres
-    auto k = std::upper_bound(pr.x_in.begin(), pr.x_in.end(), x_in);
-    if (k == pr.x_in.begin()) return pr.p_psia.front();
-    if (k == pr.x_in.end()) return pr.p_psia.back();
-    const auto b = static_cast<std::size_t>(k - pr.x_in.begin());
-    const double w = (x_in - pr.x_in[b - 1]) / (pr.x_in[b] - pr.x_in[b - 1]);
-    return (1.0 - w) * pr.p_psia[b - 1] + w * pr.p_psia[b];
-  };
+  auto p_at = [&pr](double x_in) { return interpolate_linear(pr.x_in, pr.p_psia, x_in); };
   frame_ = chain_->sample(p_at, {tr.formed ? tr.x_le_in : 1e9, q1, tr.p0_psia, cfg_.op.t0_R, phi_meas_deg()});
 }
 

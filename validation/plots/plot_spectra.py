@@ -9,15 +9,16 @@ import argparse
 import h5py
 import matplotlib
 import numpy as np
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # validation/rig_tables.py
+from rig_tables import X_IN as X, station_psia  # noqa: E402
 from scipy.signal import welch
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-# Table G.1 (amplifier/sensor rows 1..15): pressure = slope * volts + intercept
-SLOPE = [4.7394, 4.9021, 5.7951, 4.3487, 6.2412, 5.1196, 3.5097, 3.7868, 3.8929, 4.2829, 3.5510, 6.3234, 4.6602, 5.2613, 5.6273]
-ICPT = [0.0676, -1.1905, 1.9487, 1.2576, -0.7847, -0.6420, -0.3441, -0.3241, 0.9003, 0.2102, 0.1951, 2.7777, 0.7994, 1.9285, -1.2128]
-X = [2.566 + 1.188 * i for i in range(14)]
 
 ap = argparse.ArgumentParser()
 ap.add_argument("run")
@@ -29,7 +30,7 @@ rate = float(f.attrs["sample_rate_hz"])
 t = f["time_s"][:]
 keep = t >= a.skip
 volts = f["readings/volts"][:][keep]
-p = np.column_stack([SLOPE[i] * volts[:, i] + ICPT[i] for i in range(14)])
+p = station_psia(volts)
 x_le = f["truth/x_le_in"][:][keep]
 x_mean = float(np.mean(x_le))
 fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))

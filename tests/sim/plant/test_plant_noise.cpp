@@ -8,8 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "scenarios/flow_calibration.hpp"
-#include "sim/plant/plant.hpp"
+#include "tests/sim/plant/rig_config.hpp"
 
 namespace stc::sim {
 namespace {
@@ -17,9 +16,7 @@ namespace {
 constexpr double kD_in = 2.5;
 
 PlantConfig noisy(std::uint64_t seed) {
-  PlantConfig cfg;
-  cfg.flow = scenario::calibrated_flow_config();
-  cfg.op = {23.41, 512.0};
+  PlantConfig cfg = testing::rig_config();
   cfg.forcing.throat_sigma = 0.004;  // PHYSICS.md §6: σ ≈ 0.4 % with τ 10–20 ms gives 0.3–0.5 D
   cfg.forcing.throat_tau_s = 0.010;
   cfg.forcing.seed = seed;

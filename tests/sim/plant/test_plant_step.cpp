@@ -8,8 +8,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "scenarios/flow_calibration.hpp"
-#include "sim/plant/plant.hpp"
+#include "tests/sim/plant/rig_config.hpp"
 #include "sim/transducers/calibration.hpp"
 
 namespace stc::sim {
@@ -24,9 +23,7 @@ int t63_index(const std::vector<double>& v) {
 }
 
 TEST(PlantStep, RampStepResponseTimesAndPbpLead) {
-  PlantConfig cfg;
-  cfg.flow = scenario::calibrated_flow_config();
-  cfg.op = {23.41, 512.0};
+  PlantConfig cfg = testing::rig_config();
   Plant plant(cfg);
   plant.reset(17.0);
   for (int k = 0; k < 2000; ++k) plant.step(17.0);  // settle (formation, then the LE's lag)
@@ -61,9 +58,7 @@ TEST(PlantStep, TransducerReadingsFollowTheWallPressure) {
   // What the DAQ reads, turned back into psia by Table G.1 (as the rig's LabVIEW did), is the quasi-1D wall
   // pressure at each station within the fluctuations (≤ 3 % of q₁ ≈ 0.25 psi downstream), the gain error
   // (0.5 %) and the quantisation: 0.6 psi is ≈ 4 σ of the largest of them.
-  PlantConfig cfg;
-  cfg.flow = scenario::calibrated_flow_config();
-  cfg.op = {23.41, 512.0};
+  PlantConfig cfg = testing::rig_config();
   Plant plant(cfg);
   plant.reset(17.0);
   for (int k = 0; k < 1000; ++k) plant.step(17.0);
@@ -84,9 +79,7 @@ namespace {
 TEST(PlantStep, LargeStepUnstartsTheDuct) {
   // Past the static data's 20°: the throat is too small for any train in the duct, the shock runs into the
   // nozzle and the unstart flag says so (PHYSICS.md §7).
-  PlantConfig cfg;
-  cfg.flow = scenario::calibrated_flow_config();
-  cfg.op = {23.41, 512.0};
+  PlantConfig cfg = testing::rig_config();
   Plant plant(cfg);
   plant.reset(17.0);
   for (int k = 0; k < 800; ++k) plant.step(17.0);
@@ -110,9 +103,7 @@ TEST(PlantStep, LoweringP0MovesTheLeadingEdgeUpstream) {
   // Disturbance II (§6.7.2): P0 lowered by hand during the run. Lower P0 is a lower Reynolds number, more
   // friction (C_f ∝ Re^−0.2) and, at a fixed ramp, a train further upstream (Eq 5.16 vs 5.18 at 17°:
   // 9.3 vs 13.2 in).
-  PlantConfig cfg;
-  cfg.flow = scenario::calibrated_flow_config();
-  cfg.op = {23.41, 512.0};
+  PlantConfig cfg = testing::rig_config();
   cfg.p0_profile.points = {{1.0, 23.41}, {2.0, 19.5}};
   Plant plant(cfg);
   plant.reset(17.0);
