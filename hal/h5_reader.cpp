@@ -1,0 +1,102 @@
+#include "hal/h5_reader.hpp"
+
+#include <H5Cpp.h>
+
+#include "core/error.hpp"
+
+namespace stc::hal {
+
+struct H5Reader::Impl {
+  std::string path;
+  H5::H5File file;
+  explicit Impl(const std::string& p) : path(p), file(p, H5F_ACC_RDONLY) {}
+
+  [[noreturn]] void missing(const std::string& what, const std::string& name) const {
+    throw InputError("file", "no " + what + " '" + name + "' in '" + path + "'");
+  }
+};
+
+H5Reader::H5Reader(const std::string& path) {
+  H5::Exception::dontPrint();
+  try {
+    impl_ = std::make_unique<Impl>(path);
+  } catch (const H5::Exception&) {
+    throw InputError("file", "cannot open '" + path + "' as an HDF5 run log (missing, unreadable or not HDF5)");
+  }
+}
+
+H5Reader::~H5Reader() = default;
+
+const std::string& H5Reader::path() const { return impl_->path; }
+
+bool H5Reader::has(const std::string& name) const {
+  // Walk the path one link at a time: H5Lexists on "a/b" fails when "a" itself is absent.
+  hid_t loc = impl_->file.getId();
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t slash = name.find('/', start);
+    const std::string prefix = name.substr(0, slash);
+    if (H5Lexists(loc, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  return H5Oexists_by_name(loc, name.c_str(), H5P_DEFAULT) > 0 &&
+         impl_->file.childObjType(name) == H5O_TYPE_DATASET;
+}
+
+H5Table H5Reader::read(const std::string& name) const {
+  if (!has(name)) impl_->missing("dataset", name);
+  H5::DataSet ds = impl_->file.openDataSet(name);
+  H5::DataSpace space = ds.getSpace();
+  const int rank = space.getSimpleExtentNdims();
+  if (rank < 1 || rank > 2)
+    throw InputError("file", "dataset '" + name + "' in '" + impl_->path + "' is not 1-D or 2-D");
+  hsize_t dims[2] = {0, 1};
+  space.getSimpleExtentDims(dims);
+  H5Table t;
+  t.rows = dims[0];
+  t.columns = rank == 2 ? dims[1] : 1;
+  t.values.resize(t.rows * t.columns);
+  if (!t.values.empty()) ds.read(t.values.data(), H5::PredType::NATIVE_DOUBLE);  // HDF5 converts integers
+  return t;
+}
+
+std::vector<double> H5Reader::read_vector(const std::string& name) const {
+  H5Table t = read(name);
+  if (t.columns != 1)
+    throw InputError("file", "dataset '" + name + "' in '" + impl_->path + "' has " + std::to_string(t.columns) +
+                                 " columns, expected one");
+  return std::move(t.values);
+}
+
+std::vector<double> H5Reader::read_column(const std::string& name, std::size_t column) const {
+  const H5Table t = read(name);
+  if (column >= t.columns)
+    throw InputError("file", "dataset '" + name + "' in '" + impl_->path + "' has no column " +
+                                 std::to_string(column) + " (it has " + std::to_string(t.columns) + ")");
+  std::vector<double> out(t.rows);
+  for (std::size_t r = 0; r < t.rows; ++r) out[r] = t.at(r, column);
+  return out;
+}
+
+bool H5Reader::has_attribute(const std::string& name) const {
+  return impl_->file.openGroup("/").attrExists(name);
+}
+
+std::string H5Reader::attribute_string(const std::string& name) const {
+  if (!has_attribute(name)) impl_->missing("attribute", name);
+  H5::Attribute a = impl_->file.openGroup("/").openAttribute(name);
+  std::string value;
+  a.read(a.getStrType(), value);
+  return value;
+}
+
+double H5Reader::attribute_number(const std::string& name) const {
+  if (!has_attribute(name)) impl_->missing("attribute", name);
+  H5::Attribute a = impl_->file.openGroup("/").openAttribute(name);
+  double v = 0;
+  a.read(H5::PredType::NATIVE_DOUBLE, &v);
+  return v;
+}
+
+}  // namespace stc::hal
