@@ -14,9 +14,10 @@
 #include "app/report.hpp"
 #include "core/error.hpp"
 #include "scenarios/flow_calibration.hpp"
-#include "sim/flow/captured_flow.hpp"
+#include "sim/flow/make_flow_solver.hpp"
 #include "sim/flow/steady.hpp"
 #include "sim/plant/plant.hpp"
+#include "sim/plant/ramp_step_bench.hpp"
 #include "hal/h5_writer.hpp"
 #include "stc_version.hpp"
 
@@ -29,6 +30,8 @@ struct PlantArgs {
   int cells = 0;  // 0: the calibration file's grid
   std::string calibration = scenario::default_calibration_path();
   double max_time_s = sim::SteadyCriteria{}.max_time_s;
+  std::string solver;  // empty: the calibration file's (fitted unless it says otherwise)
+  int fitted_cells = 0;  // 0: the calibration's
   bool json = false;
 };
 
@@ -40,12 +43,19 @@ void add_common(CLI::App* cmd, PlantArgs& a) {
   cmd->add_option("--calibration", a.calibration, "plant calibration file")->capture_default_str();
   cmd->add_option("--max-time-s", a.max_time_s, "give up if not steady after this much simulated time")
       ->capture_default_str();
+  cmd->add_option("--solver", a.solver, "flow solver: fitted (the leading shock fitted, default) or captured "
+                                        "(the reference)")->check(CLI::IsMember({"fitted", "captured"}));
+  cmd->add_option("--fitted-cells", a.fitted_cells, "fitted solver: cells from the shock to the hinge "
+                                                    "(default: the calibration's)");
   cmd->add_flag("--json", a.json, "print one JSON object");
 }
 
 sim::FlowConfig flow_config(const PlantArgs& a) {
   sim::FlowConfig c = scenario::calibrated_flow_config(a.calibration);
   if (a.cells != 0) c.grid.cells = a.cells;
+  if (a.fitted_cells != 0) c.fitted.cells = a.fitted_cells;
+  if (a.solver == "captured") c.solver = sim::SolverKind::captured;
+  if (a.solver == "fitted") c.solver = sim::SolverKind::fitted;
   sim::validate(c);
   return c;
 }
@@ -110,7 +120,8 @@ void add_steady(CLI::App& plant) {
   cmd->callback([a, phi, prof] {
     const sim::FlowConfig cfg = flow_config(*a);
     check_ramp(cfg, *phi, "ramp_deg");
-    sim::CapturedFlow flow(cfg);
+    const auto solver = sim::make_flow_solver(cfg);
+    sim::FlowSolver& flow = *solver;
     sim::ConstantInputs in(*phi, a->p0_psia);
     sim::SteadyCriteria crit;
     crit.max_time_s = a->max_time_s;
@@ -147,7 +158,8 @@ void add_static_map(CLI::App& plant) {
     const sim::FlowConfig cfg = flow_config(*a);
     const auto phis = parse_range(*spec);
     for (double p : phis) check_ramp(cfg, p, "ramp_deg");
-    sim::CapturedFlow flow(cfg);
+    const auto solver = sim::make_flow_solver(cfg);
+    sim::FlowSolver& flow = *solver;
     sim::ConstantInputs in(0.0, a->p0_psia);
     sim::SteadyCriteria crit;
     crit.max_time_s = a->max_time_s;
@@ -197,6 +209,14 @@ std::vector<std::pair<double, double>> parse_pairs(const std::string& spec, cons
   return out;
 }
 
+/// The plant's default forcing (noise on): σ 0.4 %, τ 10 ms on the throat area.
+void apply_noise(sim::PlantConfig& cfg, const std::string& noise) {
+  if (noise == "on") {
+    cfg.forcing.throat_sigma = 0.004;
+    cfg.forcing.throat_tau_s = 0.010;
+  }
+}
+
 void add_run(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("run", "a plant-only run: a ramp program through the actuator, noise on, "
                                           "readings and truth written to HDF5");
@@ -229,10 +249,7 @@ void add_run(CLI::App& parent) {
     cfg.flow = flow_config(*a);
     cfg.op = {a->p0_psia, a->t0_R};
     cfg.forcing.seed = *seed;
-    if (*noise == "on") {
-      cfg.forcing.throat_sigma = 0.004;
-      cfg.forcing.throat_tau_s = 0.010;
-    }
+    apply_noise(cfg, *noise);
     const auto prog = parse_pairs(*spec, "ramp_program", "DEG", true);
     if (!p0_profile->empty()) cfg.p0_profile.points = parse_pairs(*p0_profile, "p0_profile", "PSIA", false);
     if (*hole_open_s >= 0.0) {
@@ -306,6 +323,48 @@ void add_run(CLI::App& parent) {
   });
 }
 
+void add_bench(CLI::App& parent) {
+  auto* cmd = parent.add_subcommand("bench", "the plant's speed: the 17 -> 19 deg ramp step from a settled state "
+                                            "(actuator, forcing, flow and transducers), one core");
+  auto a = std::make_shared<PlantArgs>();
+  auto noise = std::make_shared<std::string>("on");
+  auto duration = std::make_shared<double>(2.0);
+  auto seed = std::make_shared<std::uint64_t>(1);
+  cmd->add_option("--noise", *noise, "throat-area forcing (sigma 0.4 %, tau 10 ms) on or off")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  cmd->add_option("--duration", *duration, "timed seconds after the step")->capture_default_str();
+  cmd->add_option("--seed", *seed, "seed of every random stream")->capture_default_str();
+  add_common(cmd, *a);
+  cmd->callback([a, noise, duration, seed] {
+    if (!(*duration >= 0.1 && *duration <= 600))
+      throw InputError("duration", std::to_string(*duration) + " s is out of range; expected 0.1 <= duration <= 600");
+    sim::PlantConfig cfg;
+    cfg.flow = flow_config(*a);
+    cfg.op = {a->p0_psia, a->t0_R};
+    cfg.forcing.seed = *seed;
+    apply_noise(cfg, *noise);
+    sim::RampStepBench b;
+    b.duration_s = *duration;
+    const auto res = sim::run_ramp_step_bench(cfg, b);
+    Report r;
+    r.add("solver", res.solver);
+    r.add("cells", static_cast<long long>(res.cells));
+    r.add("noise", *noise);
+    r.add("duration_s", *duration);
+    r.add("rtf", res.rtf);
+    r.add("wall_s", res.wall_s);
+    r.add("steps", static_cast<long long>(res.steps));
+    r.add("newton_failures", static_cast<long long>(res.newton_failures));
+    r.add("error_test_failures", static_cast<long long>(res.error_test_failures));
+    r.add("rhs_evals", static_cast<long long>(res.rhs_evals));
+    r.add("x_le_before_in", res.x_le_before_in);
+    r.add("x_le_mean_in", res.x_le_mean_in);
+    r.add("x_le_rms_in", res.x_le_rms_in);
+    r.add("t63_ms", res.t63_ms);
+    r.print(std::cout, a->json);
+  });
+}
+
 }  // namespace
 
 void add_plant_commands(CLI::App& app) {
@@ -314,6 +373,7 @@ void add_plant_commands(CLI::App& app) {
   add_steady(*plant);
   add_static_map(*plant);
   add_run(*plant);
+  add_bench(*plant);
 }
 
 }  // namespace stc::app

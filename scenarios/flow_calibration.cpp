@@ -13,7 +13,22 @@ std::string default_calibration_path() {
 
 void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
   const YamlNode root = YamlNode::load_file(path);
-  root.only_keys({"grid", "geometry", "friction", "ramp", "dispersion", "residuals", "summary"});
+  root.only_keys({"solver", "fitted", "grid", "geometry", "friction", "ramp", "dispersion", "residuals", "summary"});
+  if (root.has("solver")) {
+    const YAML::Node n = root.node()["solver"];
+    const std::string name = n.IsScalar() ? n.as<std::string>() : "";
+    if (name == "fitted") c.solver = sim::SolverKind::fitted;
+    else if (name == "captured") c.solver = sim::SolverKind::captured;
+    else root.fail("solver", "expected 'fitted' or 'captured'");
+  }
+  if (root.has("fitted")) {
+    const auto f = root.child("fitted");
+    f.only_keys({"cells", "m_plus", "form_offset_in", "swallow_offset_in"});
+    c.fitted.cells = f.integer("cells", c.fitted.cells);
+    c.fitted.m_plus = f.number("m_plus", c.fitted.m_plus);
+    c.fitted.form_offset_in = f.number("form_offset_in", c.fitted.form_offset_in);
+    c.fitted.swallow_offset_in = f.number("swallow_offset_in", c.fitted.swallow_offset_in);
+  }
   if (root.has("grid")) {
     const auto g = root.child("grid");
     g.only_keys({"cells", "nozzle_refinement"});

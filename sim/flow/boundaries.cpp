@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/gas/isentropic.hpp"
+
 namespace stc::sim::boundary {
 
 euler::Prim stagnation_inflow(double p0, double t0, double j_minus, double g) {
@@ -57,6 +59,31 @@ double outlet_area_ratio(double a_eff, double p_tank, double p0_interior, double
   if (r >= 1.0) return 1e6;  // no through-flow: the boundary Mach number goes to zero
   const double mt = std::sqrt(2.0 / (g - 1.0) * (std::pow(r, -(g - 1.0) / g) - 1.0));
   return choked * area_ratio_of(mt, g);
+}
+
+double orifice_flux(double r, double g) {
+  const double critical = std::pow(2.0 / (g + 1.0), g / (g - 1.0));
+  if (r <= critical) return gas::mass_flow_parameter(1.0, g);
+  if (r >= 1.0) return 0.0;
+  return std::sqrt(2.0 * g / (g - 1.0) * (std::pow(r, 2.0 / g) - std::pow(r, (g + 1.0) / g)));
+}
+
+RampOutflow ramp_outflow(const euler::Prim& qa, double a_eff, double p_tank, double g, double mb_guess) {
+  const double gm1 = g - 1.0;
+  const double aa = euler::sound_speed(qa, g);
+  const double jp = qa.u + 2.0 * aa / gm1;
+  const double s = qa.p / std::pow(qa.rho, g);
+  // Choked first; if the tank is high enough to unchoke the throat, the subsonic-nozzle area ratio from
+  // the boundary state's own total pressure (one fixed-point pass: the correction is small and smooth).
+  double mb = subsonic_mach_from_area_ratio(1.0 / a_eff, g, mb_guess);
+  euler::Prim q = compact_nozzle_outflow(mb, jp, s, g);
+  const double p0_b = q.p * std::pow(1.0 + 0.5 * gm1 * mb * mb, g / gm1);
+  const double ratio = outlet_area_ratio(a_eff, p_tank, p0_b, g);
+  if (ratio != 1.0 / a_eff) {
+    mb = subsonic_mach_from_area_ratio(ratio, g, mb);
+    q = compact_nozzle_outflow(mb, jp, s, g);
+  }
+  return {q, mb};
 }
 
 }  // namespace stc::sim::boundary

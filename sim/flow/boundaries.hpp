@@ -21,4 +21,16 @@ euler::Prim compact_nozzle_outflow(double m_b, double j_plus, double entropy, do
 /// choking point.
 double outlet_area_ratio(double a_eff, double p_tank, double p0_interior, double g);
 
+/// Mass flux through an orifice per unit area and upstream total pressure / √T0, for the pressure ratio
+/// r = p_downstream / p0_upstream: Γ while choked, 0 at r ≥ 1 (the bleed hole).
+double orifice_flux(double r, double g);
+
+/// The ramp throat as the duct's outlet (PHYSICS.md §4): the compact choked nozzle of A_t,eff/A = a_eff
+/// fed by the subsonic approach state `qa`, unchoking into the tank at p_tank when the tank is high.
+struct RampOutflow {
+  euler::Prim q;  ///< the boundary state
+  double m_b;     ///< its Mach number (the next call's warm start)
+};
+RampOutflow ramp_outflow(const euler::Prim& qa, double a_eff, double p_tank, double g, double mb_guess);
+
 }  // namespace stc::sim::boundary

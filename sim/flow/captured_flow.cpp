@@ -8,26 +8,12 @@
 #include "core/units.hpp"
 #include "sim/flow/interpolate.hpp"
 #include "sim/flow/leading_edge.hpp"
+#include "sim/flow/solver_support.hpp"
 #include "sim/flow/tare_profile.hpp"
 #include "sim/gas/isentropic.hpp"
 #include "sim/gas/normal_shock.hpp"
 
 namespace stc::sim {
-namespace {
-
-void accumulate(IntegratorStats& into, const IntegratorStats& s) {
-  into.steps += s.steps;
-  into.rhs_evals += s.rhs_evals;
-  into.rhs_evals_jac += s.rhs_evals_jac;
-  into.jac_evals += s.jac_evals;
-  into.lin_setups += s.lin_setups;
-  into.newton_iters += s.newton_iters;
-  into.newton_conv_fails += s.newton_conv_fails;
-  into.err_test_fails += s.err_test_fails;
-  into.root_evals += s.root_evals;
-}
-
-}  // namespace
 
 IntegratorOptions CapturedFlow::default_options() {
   IntegratorOptions o;
@@ -66,10 +52,7 @@ void CapturedFlow::restore(const FlowSnapshot& snap) {
 }
 
 void CapturedFlow::reset(const OperatingPoint& op) {
-  if (!(op.p0_psia > 0.0 && op.p0_psia <= 100.0))
-    throw InputError("p0_psia", std::to_string(op.p0_psia) + " is out of range; expected 0 < p0_psia <= 100");
-  if (!(op.t0_R > 300.0 && op.t0_R < 800.0))
-    throw InputError("t0_R", std::to_string(op.t0_R) + " is out of range; expected 300 < t0_R < 800");
+  validate_operating_point(op);
   if (inputs_ == nullptr) throw std::logic_error("CapturedFlow::reset: no inputs set");
   op_ = op;
   const Geometry& geo = rhs_.geometry();
@@ -115,15 +98,7 @@ void CapturedFlow::restart_integrator(double t_nd, const std::vector<double>& y)
 
 void CapturedFlow::advance_to(double t_s) {
   if (!integrator_) throw std::logic_error("CapturedFlow::advance_to before reset");
-  try {
-    integrator_->advance_to(rhs_.scales().time_nd(t_s));
-  } catch (const IntegratorError& e) {
-    // The integrator runs in solver time (units of L_ref/a_ref): report the failure in seconds.
-    const Scales& sc = rhs_.scales();
-    throw IntegratorError(e.flag(), e.flag_name(), sc.time_s(e.t()), sc.time_s(e.h()),
-                          e.detail() + " [CVODE's own times are in solver units of " +
-                              std::to_string(sc.t_ref_s * 1e3) + " ms]");
-  }
+  advance_in_seconds(*integrator_, rhs_.scales(), t_s);
   update_outlet_mode(t_s);
 }
 

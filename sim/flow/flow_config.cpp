@@ -54,6 +54,12 @@ void validate(const FlowConfig& c) {
           c.grid.cells, "40 <= cells <= 4000");
   require(c.grid.nozzle_refinement >= 1 && c.grid.nozzle_refinement <= 10, "nozzle_refinement",
           c.grid.nozzle_refinement, "1 <= nozzle_refinement <= 10");
+  const auto& f = c.fitted;
+  require(f.cells >= FittedConfig::kMinCells && f.cells <= FittedConfig::kMaxCells, "fitted.cells", f.cells,
+          "10 <= fitted.cells <= 2000");
+  require(f.m_plus < 1.0, "m_plus", f.m_plus, "m_plus < 1 (<= 0: the full jump)");
+  require(f.swallow_offset_in > 0 && f.form_offset_in > f.swallow_offset_in && f.form_offset_in < 10,
+          "form_offset_in", f.form_offset_in, "swallow_offset_in < form_offset_in < 10 in, both > 0");
   require(c.gamma > 1 && c.gamma <= 1.7, "gamma", c.gamma, "1 < gamma <= 1.7");
   require(c.rtol > 0 && c.rtol < 0.1, "rtol", c.rtol, "0 < rtol < 0.1");
   require(c.atol > 0, "atol", c.atol, "> 0");

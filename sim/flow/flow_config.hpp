@@ -80,7 +80,29 @@ struct GridConfig {
   static constexpr int kMaxCells = 4000;
 };
 
+/// Which solver computes the duct flow (PHYSICS.md §8, §8b).
+enum class SolverKind {
+  fitted,    ///< the leading shock fitted (sim/flow/fitted_flow.hpp): smooth RHS, the default
+  captured,  ///< the shock captured on a fixed grid (sim/flow/captured_flow.hpp): the reference
+};
+
+/// The shock-fitted solver (PHYSICS.md §8b). Its upstream region is exact (no grid); only the subsonic
+/// region between the shock and the hinge has cells.
+struct FittedConfig {
+  int cells = 60;                  ///< N_d, cells from the fitted shock to the hinge (ALE mesh)
+  /// M⁺: the fitted discontinuity takes the flow only to this Mach number relative to the shock (mass and
+  /// energy conserved); the dispersion downstream carries the rest of the compression, as in the captured
+  /// solver, whose own jump is partial. ≤ 0: the full Rankine–Hugoniot jump.
+  double m_plus = 0.95;
+  double form_offset_in = 1.0;     ///< at formation the shock enters this far upstream of the hinge
+  double swallow_offset_in = 0.25; ///< a shock that reaches this far from the hinge is swallowed
+  static constexpr int kMinCells = 10;
+  static constexpr int kMaxCells = 2000;
+};
+
 struct FlowConfig {
+  SolverKind solver = SolverKind::fitted;
+  FittedConfig fitted;
   GeometryConfig geometry;
   RampThroatConfig ramp;
   FrictionConfig friction;

@@ -6,7 +6,6 @@
 #include "core/units.hpp"
 #include "sim/flow/boundaries.hpp"
 #include "sim/gas/isentropic.hpp"
-#include "sim/gas/reynolds.hpp"
 
 namespace stc::sim {
 
@@ -31,9 +30,8 @@ FlowRhs::FlowRhs(const FlowConfig& config, const Geometry& geometry)
 
 void FlowRhs::set_operating_point(const Scales& scales, double p0_nominal_psia, double t0_R) {
   sc_ = scales;
-  p0_nominal_psia_ = p0_nominal_psia;
   t0_nd_ = units::rankine_to_kelvin(t0_R) / sc_.t_ref_K;
-  re_nominal_per_ft_ = gas::unit_reynolds_isentropic(p0_nominal_psia, t0_R).re_per_ft;
+  laws_ = RigLaws(cfg_, p0_nominal_psia, t0_R);
   nu0_nd_ = cfg_.dispersion.enabled ? cfg_.dispersion.nu0_m2_s / (sc_.a_ref * sc_.l_ref_m) : 0.0;
   const double l3 = sc_.l_ref_m * sc_.l_ref_m * sc_.l_ref_m;
   // V dP/dt = γ R T0 ṁ in solver units: dp/dt = γ T0 (L³/V) ṁ (the inflow carries the stagnation enthalpy).
@@ -44,25 +42,10 @@ void FlowRhs::set_operating_point(const Scales& scales, double p0_nominal_psia, 
 }
 
 double FlowRhs::ramp_area_ratio(double phi_deg, double throat_noise, double p0_psia) const {
-  const auto& r = cfg_.ramp;
-  double cd = r.cd, chord = r.chord_in;
-  if (r.cd_re_exponent != 0.0 || r.chord_re_exponent != 0.0) {
-    const double re_rel = re_nominal_per_ft_ * (p0_psia / p0_nominal_psia_) / cfg_.friction.re_ref_per_ft;
-    cd *= std::pow(re_rel, r.cd_re_exponent);
-    chord *= std::pow(re_rel, r.chord_re_exponent);
-  }
-  const double blockage = chord / cfg_.geometry.height_in * std::sin(units::deg_to_rad(phi_deg));
-  const double dphi = phi_deg - r.phi_ref_deg;
-  return cd * (1.0 - blockage) * (1.0 + throat_noise) - r.k2_per_deg2 * dphi * dphi;
+  return laws_.ramp_area_ratio(phi_deg, throat_noise, p0_psia);
 }
 
-double FlowRhs::friction_coefficient(double p0_psia) const {
-  const auto& f = cfg_.friction;
-  if (!f.enabled) return 0.0;
-  if (f.cf_constant) return f.cf_ref;
-  const double re = re_nominal_per_ft_ * (p0_psia / p0_nominal_psia_);
-  return f.cf_ref * std::pow(re / f.re_ref_per_ft, f.re_exponent);
-}
+double FlowRhs::friction_coefficient(double p0_psia) const { return laws_.friction_coefficient(p0_psia); }
 
 euler::Prim FlowRhs::primitive(const double* y, int i) const {
   const double inv_a = 1.0 / geo_.area_cell()[static_cast<std::size_t>(i)];
@@ -76,14 +59,6 @@ namespace {
 
 bool physical(const euler::Prim& q) {
   return q.rho > 0.0 && q.p > 0.0 && std::isfinite(q.rho) && std::isfinite(q.u) && std::isfinite(q.p);
-}
-
-/// Mass flux through an orifice per unit area and upstream total pressure / √T0 (Γ when choked).
-double orifice_function(double r, double g) {
-  const double critical = std::pow(2.0 / (g + 1.0), g / (g - 1.0));
-  if (r <= critical) return gas::mass_flow_parameter(1.0, g);
-  if (r >= 1.0) return 0.0;
-  return std::sqrt(2.0 * g / (g - 1.0) * (std::pow(r, 2.0 / g) - std::pow(r, (g + 1.0) / g)));
 }
 
 }  // namespace
@@ -127,20 +102,9 @@ RhsStatus FlowRhs::rhs(double t, const double* y, double* ydot) const {
     const double mn = qn.u / euler::sound_speed(qn, g);
     double m_post = 0.0;  // Mach number behind that shock (0: the approach is subsonic)
     if (mn > 1.0) qa = euler::behind_normal_shock(qn, mn, g, &m_post);
-    const double aa = euler::sound_speed(qa, g);
-    const double jp = qa.u + 2.0 * aa / gm1;
-    const double s = qa.p / std::pow(qa.rho, g);
-    // Choked first; if the tank is high enough to unchoke the throat, the subsonic-nozzle area ratio from
-    // the boundary state's own total pressure (one fixed-point pass: the correction is small and smooth).
-    double mb = boundary::subsonic_mach_from_area_ratio(1.0 / aeff, g, mb_guess_);
-    qout = boundary::compact_nozzle_outflow(mb, jp, s, g);
-    const double p_tank = y[tank_index()];
-    const double p0_b = qout.p * std::pow(1.0 + 0.5 * gm1 * mb * mb, g / gm1);
-    const double ratio = boundary::outlet_area_ratio(aeff, p_tank, p0_b, g);
-    if (ratio != 1.0 / aeff) {
-      mb = boundary::subsonic_mach_from_area_ratio(ratio, g, mb);
-      qout = boundary::compact_nozzle_outflow(mb, jp, s, g);
-    }
+    const boundary::RampOutflow out = boundary::ramp_outflow(qa, aeff, y[tank_index()], g, mb_guess_);
+    qout = out.q;
+    const double mb = out.m_b;
     mb_guess_ = mb;
     // A throat wide enough to pass the flow behind that shock swallows it: the outflow stays supersonic.
     // At m_b = m_post the two branches give the same flux (Rankine–Hugoniot), so the switch is continuous.
@@ -251,10 +215,10 @@ RhsStatus FlowRhs::rhs(double t, const double* y, double* ydot) const {
       const double area = open * cfg_.bleed.cd * hole_area_nd_;
       double mdot, h0;
       if (p_amb_nd_ >= q.p) {  // air leaks in with the ambient stagnation enthalpy
-        mdot = area * p_amb_nd_ / std::sqrt(t_amb_nd_) * orifice_function(q.p / p_amb_nd_, g);
+        mdot = area * p_amb_nd_ / std::sqrt(t_amb_nd_) * boundary::orifice_flux(q.p / p_amb_nd_, g);
         h0 = g / gm1 * t_amb_nd_;
       } else {  // the duct vents: static conditions drive it, the flow's own enthalpy leaves
-        mdot = -area * q.p / std::sqrt(q.p / q.rho) * orifice_function(p_amb_nd_ / q.p, g);
+        mdot = -area * q.p / std::sqrt(q.p / q.rho) * boundary::orifice_flux(p_amb_nd_ / q.p, g);
         h0 = euler::total_enthalpy(q, g);
       }
       double* r = ydot + cell_offset(bleed_cell_);

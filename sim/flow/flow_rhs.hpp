@@ -13,6 +13,7 @@
 #include "sim/flow/flow_config.hpp"
 #include "sim/flow/flow_inputs.hpp"
 #include "sim/flow/geometry.hpp"
+#include "sim/flow/rig_laws.hpp"
 #include "sim/flow/scales.hpp"
 #include "sim/integrator/ode_system.hpp"
 
@@ -83,7 +84,7 @@ class FlowRhs final : public OdeSystem {
   double gamma_;
   double sub_factor_;
   double nu0_nd_ = 0, chamber_coef_ = 0, tank_coef_ = 0, astar_nd_ = 0, gamma_choke_ = 0;
-  double re_nominal_per_ft_ = 0, p0_nominal_psia_ = 0;
+  RigLaws laws_;
   double t0_nd_ = 1.0;
   double p_exit_nd_ = 0.5;
   int bleed_cell_ = -1;

@@ -20,9 +20,6 @@ double nozzle_area_ratio(const GeometryConfig& g, double x) {
   return a_star + (g.inlet_area_ratio - a_star) * 0.5 * (1.0 + std::cos(pi * s));
 }
 
-namespace {
-
-/// χ(x): 0 in the nozzle, a cosine rise over `onset`, 1, a cosine fall to 0 at the hinge over `margin`.
 double dispersion_mask(const FlowConfig& c, double x_in) {
   const double pi = std::numbers::pi;
   const double onset = c.dispersion.onset_in, margin = c.dispersion.end_margin_in;
@@ -33,8 +30,6 @@ double dispersion_mask(const FlowConfig& c, double x_in) {
   if (margin > 0.0 && x_in > xh - margin) chi *= 0.5 * (1.0 + std::cos(pi * (x_in - (xh - margin)) / margin));
   return chi;
 }
-
-}  // namespace
 
 Geometry::Geometry(const FlowConfig& c) : n_(c.grid.cells) {
   const auto& g = c.geometry;

@@ -13,6 +13,10 @@ namespace stc::sim {
 /// The nozzle contour A(x)/A_T: cosine blends with zero slope at the entry, the throat and the exit.
 double nozzle_area_ratio(const GeometryConfig& g, double x_in);
 
+/// χ(x) of the dispersion (PHYSICS.md §2): 0 in the nozzle, a cosine rise over dispersion.onset_in, 1, a
+/// cosine fall to 0 at the hinge over dispersion.end_margin_in.
+double dispersion_mask(const FlowConfig& config, double x_in);
+
 class Geometry {
  public:
   Geometry(const FlowConfig& config);

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "sim/flow/captured_flow.hpp"
+#include "sim/flow/make_flow_solver.hpp"
 #include "sim/flow/interpolate.hpp"
 #include "sim/forcing/seed.hpp"
 
@@ -63,7 +63,7 @@ Plant::Plant(const PlantConfig& config)
       actuator_(config.actuator),
       inputs_(std::make_unique<Inputs>(actuator_, config.op.p0_psia, cfg_.p0_profile, cfg_.hole, throat_noise_,
                                        p0_noise_)),
-      flow_(std::make_unique<CapturedFlow>(config.flow)) {
+      flow_(make_flow_solver(config.flow)) {
   for (std::size_t k = 0; k < cfg_.p0_profile.points.size(); ++k) {
     const auto& [t, p] = cfg_.p0_profile.points[k];
     if (!(std::isfinite(t) && std::isfinite(p) && p > 0.0 && p <= 100.0) ||

@@ -1,0 +1,237 @@
+#include "sim/flow/fitted_flow.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/units.hpp"
+#include "sim/flow/captured_flow.hpp"
+#include "sim/flow/interpolate.hpp"
+#include "sim/flow/make_flow_solver.hpp"
+#include "sim/flow/solver_support.hpp"
+#include "sim/flow/tare_profile.hpp"
+#include "sim/gas/isentropic.hpp"
+#include "sim/gas/normal_shock.hpp"
+
+namespace stc::sim {
+
+std::unique_ptr<FlowSolver> make_flow_solver(const FlowConfig& config) {
+  if (config.solver == SolverKind::captured) return std::make_unique<CapturedFlow>(config);
+  return std::make_unique<FittedFlow>(config);
+}
+
+IntegratorOptions FittedFlow::default_options() {
+  IntegratorOptions o = CapturedFlow::default_options();
+  // The smooth RHS keeps the Newton matrix good for long: set it up again only when γ = h·l0 has changed
+  // by 100 % (CVODE's default 30 % made the set-ups the largest cost under noise; PHYSICS.md §8b).
+  o.delta_gamma_max_lsetup = 1.0;
+  return o;
+}
+
+FittedFlow::FittedFlow(const FlowConfig& config, const IntegratorOptions& options)
+    : cfg_((validate(config), config)), rhs_(cfg_), opts_(options) {
+  opts_.rtol = cfg_.rtol;
+  opts_.atol = cfg_.atol;
+  scratch_.resize(rhs_.size());
+}
+
+FittedFlow::~FittedFlow() = default;
+
+void FittedFlow::set_inputs(const FlowInputs* inputs) {
+  inputs_ = inputs;
+  rhs_.set_inputs(inputs);
+}
+
+void FittedFlow::reset(const OperatingPoint& op) {
+  validate_operating_point(op);
+  if (inputs_ == nullptr) throw std::logic_error("FittedFlow::reset: no inputs set");
+  op_ = op;
+  const double l_ref_m = units::in_to_m(rhs_.x_in(1.0));
+  const Scales sc = Scales::from(op.p0_psia, op.t0_R, l_ref_m);
+  rhs_.set_operating_point(sc, op.p0_psia, op.t0_R);
+  rhs_.set_outlet_mode(OutletMode::supersonic);
+  const double cf = rhs_.friction_coefficient(op.p0_psia);
+  const double g = cfg_.gamma;
+  const double m_hinge = tare_mach(cfg_, cf, cfg_.geometry.x_hinge_in);
+  a_swallow_ = m_hinge > 1.0 ? 1.0 / gas::a_astar(gas::normal_shock(m_hinge, g).m2, g) : 1.0;
+  p_tare_station1_nd_ = tare_p_over_p0(cfg_, cf, kStationX_in[0]);
+
+  // The started tare flow: the chamber at P0, no train; the parked cells hold the state a train would
+  // start from, so that the state vector is always physical.
+  std::vector<double> y(rhs_.size());
+  y[FittedRhs::kChamber] = 1.0;
+  y[static_cast<std::size_t>(rhs_.tank_index())] = sc.p_nd(cfg_.volumes.tank_p_initial_psia);
+  rhs_.form_train(0.0, y.data(), cfg_.fitted.form_offset_in);
+  carried_ = {};
+  restart_integrator(0.0, y);
+}
+
+bool FittedFlow::diagnose() const {
+  if (!diag_valid_) {
+    diag_ok_ = rhs_.evaluate_for_diagnostics(integrator_->time(), integrator_->state().data(), scratch_.data()) ==
+               RhsStatus::ok;
+    diag_valid_ = true;
+  }
+  return diag_ok_;
+}
+
+void FittedFlow::restart_integrator(double t_nd, const std::vector<double>& y) {
+  invalidate();
+  if (integrator_) {
+    accumulate(carried_, integrator_->stats());
+    integrator_->reinit(t_nd, y);
+  } else {
+    integrator_ = std::make_unique<CvodeIntegrator>(rhs_, t_nd, y, opts_);
+  }
+}
+
+void FittedFlow::advance_to(double t_s) {
+  if (!integrator_) throw std::logic_error("FittedFlow::advance_to before reset");
+  const Scales& sc = rhs_.scales();
+  invalidate();
+  while (true) {
+    const double reached = advance_in_seconds(*integrator_, sc, t_s);
+    if (!integrator_->root_found()) break;
+    // The shock reached the hinge: swallowed. The duct is supersonic to the hinge from here on.
+    rhs_.set_outlet_mode(OutletMode::supersonic);
+    const std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
+    restart_integrator(sc.time_nd(reached), y);
+    if (reached >= t_s) break;
+  }
+  update_outlet_mode(t_s);
+}
+
+void FittedFlow::update_outlet_mode(double t_s) {
+  if (rhs_.outlet_mode() != OutletMode::supersonic) return;
+  // Formation, as in the captured solver: the 2-D ramp shock (φ ≥ φ_form) and a throat too small for the
+  // flow behind a normal shock at the hinge. The shock then enters at the hinge and runs upstream.
+  const double phi = inputs_->phi_deg(t_s);
+  const bool too_small = rhs_.ramp_area_ratio(phi, 0.0, inputs_->p0_set_psia(t_s)) < a_swallow_;
+  if (!(phi >= cfg_.ramp.phi_form_deg && too_small)) return;
+  std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
+  rhs_.set_outlet_mode(OutletMode::choked);
+  rhs_.form_train(integrator_->time(), y.data(), cfg_.fitted.form_offset_in);
+  restart_integrator(integrator_->time(), y);
+}
+
+void FittedFlow::restart() {
+  if (!integrator_) return;
+  update_outlet_mode(time_s());
+  const std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
+  restart_integrator(integrator_->time(), y);
+}
+
+FlowSnapshot FittedFlow::snapshot() const {
+  if (!integrator_) throw std::logic_error("FittedFlow::snapshot before reset");
+  return {op_, time_s(), static_cast<int>(rhs_.outlet_mode()),
+          std::vector<double>(integrator_->state().begin(), integrator_->state().end())};
+}
+
+void FittedFlow::restore(const FlowSnapshot& snap) {
+  if (snap.y.size() != rhs_.size())
+    throw std::invalid_argument("FittedFlow::restore: snapshot of a different solver or grid");
+  reset(snap.op);
+  rhs_.set_outlet_mode(static_cast<OutletMode>(snap.outlet_mode));
+  restart_integrator(rhs_.scales().time_nd(snap.t_s), snap.y);
+  carried_ = {};
+}
+
+double FittedFlow::time_s() const { return integrator_ ? rhs_.scales().time_s(integrator_->time()) : 0.0; }
+
+IntegratorStats FittedFlow::stats() const {
+  IntegratorStats s = integrator_ ? integrator_->stats() : IntegratorStats{};
+  accumulate(s, carried_);
+  return s;
+}
+
+double FittedFlow::shock_x_in() const {
+  if (!integrator_ || rhs_.outlet_mode() != OutletMode::choked) return cfg_.geometry.x_hinge_in;
+  return rhs_.x_in(integrator_->state()[FittedRhs::kShock]);
+}
+
+FlowTruth FittedFlow::truth() const {
+  FlowTruth tr;
+  if (!integrator_) return tr;
+  if (truth_valid_) return truth_cache_;
+  const Scales& sc = rhs_.scales();
+  const double* y = integrator_->state().data();
+  const double t = integrator_->time();
+  tr.t_s = time_s();
+  if (!diagnose())
+    throw std::runtime_error("flow state is not physical at t = " + std::to_string(tr.t_s) + " s");
+  const auto& d = rhs_.diagnostics();
+  tr.mdot_in_kg_s = sc.mdot_kg_s(d.mdot_in);
+  tr.mdot_out_kg_s = sc.mdot_kg_s(d.mdot_out);
+  tr.mdot_bleed_kg_s = sc.mdot_kg_s(d.mdot_bleed);
+  tr.a_eff = d.a_eff;
+  tr.p0_psia = sc.p_psia(y[FittedRhs::kChamber]);
+  tr.p_tank_psia = sc.p_psia(y[static_cast<std::size_t>(rhs_.tank_index())]);
+  const bool formed = rhs_.outlet_mode() == OutletMode::choked;
+  const double x_s = formed ? y[FittedRhs::kShock] : rhs_.x_hinge();
+
+  // Wall pressures: the exact upstream flow ahead of the shock; behind it, the post-jump state at x_s,
+  // the cell centres and the outlet state at the hinge (never an interpolation across the jump).
+  nodes_x_.clear();
+  nodes_p_.clear();
+  if (formed) {
+    nodes_x_.push_back(x_s);
+    nodes_p_.push_back(d.post.p);
+    for (int j = 0; j < rhs_.cells(); ++j) {
+      nodes_x_.push_back(rhs_.cell_x(y, j));
+      nodes_p_.push_back(rhs_.primitive(y, j).p);
+    }
+    nodes_x_.push_back(rhs_.x_hinge());
+    nodes_p_.push_back(d.outlet.p);
+  }
+  std::array<double, kStations> xs{};
+  std::array<euler::Prim, kStations> up{};
+  std::size_t n_up = 0;  // the stations ahead of the shock (ascending x)
+  for (std::size_t s = 0; s < kStations; ++s) {
+    xs[s] = rhs_.nondim(kStationX_in[s]);
+    if (!formed || xs[s] < x_s) n_up = s + 1;
+  }
+  rhs_.upstream_states(t, y, xs.data(), n_up, up.data());
+  for (std::size_t s = 0; s < kStations; ++s)
+    tr.p_station_psia[s] = sc.p_psia(s < n_up ? up[s].p : interpolate_linear(nodes_x_, nodes_p_, xs[s]));
+  tr.p_bp_psia = tr.p_station_psia[kBackPressureStation];
+  tr.x_le_in = rhs_.x_in(x_s);
+  tr.formed = formed;
+  tr.unstarted = (formed && tr.x_le_in < 0.5) || tr.p_station_psia[0] > 1.5 * sc.p_psia(p_tare_station1_nd_);
+  truth_cache_ = tr;
+  truth_valid_ = true;
+  return tr;
+}
+
+FlowProfile FittedFlow::profile() const {
+  FlowProfile pr;
+  if (!integrator_) return pr;
+  const Scales& sc = rhs_.scales();
+  const double* y = integrator_->state().data();
+  const double t = integrator_->time();
+  const double g = cfg_.gamma;
+  const bool formed = rhs_.outlet_mode() == OutletMode::choked;
+  const double x_s = formed ? y[FittedRhs::kShock] : rhs_.x_hinge();
+  auto push = [&](double x_nd, const euler::Prim& q) {
+    pr.x_in.push_back(rhs_.x_in(x_nd));
+    pr.p_psia.push_back(sc.p_psia(q.p));
+    pr.mach.push_back(q.u / euler::sound_speed(q, g));
+    pr.rho_kg_m3.push_back(q.rho * sc.rho_ref);
+    pr.u_m_s.push_back(q.u * sc.a_ref);
+  };
+  // Upstream every 0.5 in from the nozzle throat (the converging part is the chamber's business here), and
+  // the pre-shock state at x_s itself.
+  nodes_x_.clear();
+  for (double x_in = cfg_.geometry.x_throat_in; rhs_.nondim(x_in) < x_s; x_in += 0.5) nodes_x_.push_back(rhs_.nondim(x_in));
+  nodes_x_.push_back(x_s);
+  std::vector<euler::Prim> up(nodes_x_.size());
+  rhs_.upstream_states(t, y, nodes_x_.data(), nodes_x_.size(), up.data());
+  for (std::size_t k = 0; k < up.size(); ++k) push(nodes_x_[k], up[k]);
+  if (formed) {
+    if (diagnose()) push(x_s, rhs_.diagnostics().post);
+    for (int j = 0; j < rhs_.cells(); ++j) push(rhs_.cell_x(y, j), rhs_.primitive(y, j));
+  }
+  return pr;
+}
+
+}  // namespace stc::sim

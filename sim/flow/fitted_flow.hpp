@@ -1,0 +1,62 @@
+#pragma once
+// The shock-fitted quasi-1D solver (PHYSICS.md §8b): FittedRhs integrated by CVODE (BDF ≤ 2, band Jacobian
+// by difference quotients, a stop at every sample instant). Formation is switched between steps as in the
+// captured solver; a swallow is a CVODE root (the shock reaching the hinge), after which the duct is
+// supersonic to the hinge until the next formation.
+#include <memory>
+#include <vector>
+
+#include "sim/flow/fitted_rhs.hpp"
+#include "sim/flow/flow_solver.hpp"
+
+namespace stc::sim {
+
+class FittedFlow final : public FlowSolver {
+ public:
+  explicit FittedFlow(const FlowConfig& config, const IntegratorOptions& options = default_options());
+  ~FittedFlow() override;
+
+  void reset(const OperatingPoint& op) override;
+  void advance_to(double t_s) override;
+  void set_inputs(const FlowInputs* inputs) override;
+  void restart() override;
+  FlowSnapshot snapshot() const override;
+  void restore(const FlowSnapshot& snap) override;
+  FlowTruth truth() const override;
+  FlowProfile profile() const override;
+  double time_s() const override;
+  IntegratorStats stats() const override;
+  int cells() const override { return rhs_.cells(); }
+  const char* name() const override { return "fitted"; }
+
+  OutletMode outlet_mode() const { return rhs_.outlet_mode(); }
+  double swallow_area_ratio() const { return a_swallow_; }
+  double shock_x_in() const;  ///< x_s; the hinge when no train is formed
+  const FittedRhs& rhs() const { return rhs_; }
+
+  /// BDF order 2, rtol 1e-4, set-up every 50 steps, Jacobian every 200 (as the captured solver).
+  static IntegratorOptions default_options();
+
+ private:
+  void update_outlet_mode(double t_s);
+  void restart_integrator(double t_nd, const std::vector<double>& y);
+
+  FlowConfig cfg_;
+  FittedRhs rhs_;
+  IntegratorOptions opts_;
+  std::unique_ptr<CvodeIntegrator> integrator_;
+  const FlowInputs* inputs_ = nullptr;
+  OperatingPoint op_{};
+  double a_swallow_ = 0.0;
+  double p_tare_station1_nd_ = 0.0;
+  IntegratorStats carried_{};
+  /// The diagnostics RHS of the current state, evaluated once however often truth() and profile() ask
+  /// (the plant asks both every sample); any change of the state invalidates it.
+  bool diagnose() const;
+  void invalidate() { diag_valid_ = false; truth_valid_ = false; }
+  mutable bool diag_valid_ = false, diag_ok_ = false, truth_valid_ = false;
+  mutable FlowTruth truth_cache_{};
+  mutable std::vector<double> scratch_, nodes_x_, nodes_p_;
+};
+
+}  // namespace stc::sim

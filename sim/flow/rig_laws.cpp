@@ -1,0 +1,36 @@
+#include "sim/flow/rig_laws.hpp"
+
+#include <cmath>
+
+#include "core/units.hpp"
+#include "sim/gas/reynolds.hpp"
+
+namespace stc::sim {
+
+RigLaws::RigLaws(const FlowConfig& c, double p0_nominal_psia, double t0_R)
+    : ramp_(c.ramp), friction_(c.friction), height_in_(c.geometry.height_in),
+      re_nominal_per_ft_(gas::unit_reynolds_isentropic(p0_nominal_psia, t0_R).re_per_ft),
+      p0_nominal_psia_(p0_nominal_psia) {}
+
+double RigLaws::ramp_area_ratio(double phi_deg, double throat_noise, double p0_psia) const {
+  const auto& r = ramp_;
+  double cd = r.cd, chord = r.chord_in;
+  if (r.cd_re_exponent != 0.0 || r.chord_re_exponent != 0.0) {
+    const double re_rel = re_nominal_per_ft_ * (p0_psia / p0_nominal_psia_) / friction_.re_ref_per_ft;
+    cd *= std::pow(re_rel, r.cd_re_exponent);
+    chord *= std::pow(re_rel, r.chord_re_exponent);
+  }
+  const double blockage = chord / height_in_ * std::sin(units::deg_to_rad(phi_deg));
+  const double dphi = phi_deg - r.phi_ref_deg;
+  return cd * (1.0 - blockage) * (1.0 + throat_noise) - r.k2_per_deg2 * dphi * dphi;
+}
+
+double RigLaws::friction_coefficient(double p0_psia) const {
+  const auto& f = friction_;
+  if (!f.enabled) return 0.0;
+  if (f.cf_constant) return f.cf_ref;
+  const double re = re_nominal_per_ft_ * (p0_psia / p0_nominal_psia_);
+  return f.cf_ref * std::pow(re / f.re_ref_per_ft, f.re_exponent);
+}
+
+}  // namespace stc::sim

@@ -1,0 +1,28 @@
+#pragma once
+// The empirical laws both flow solvers share (PHYSICS.md §3–§4), evaluated at the regulator's set point: the
+// ramp throat's effective area and the Fanning friction coefficient, each scaled with the Reynolds number
+// Re ∝ P0 (fixed T0) relative to the operating point's.
+#include "sim/flow/flow_config.hpp"
+
+namespace stc::sim {
+
+class RigLaws {
+ public:
+  RigLaws() = default;
+  /// The operating point's set point and T0 fix the nominal Reynolds number.
+  RigLaws(const FlowConfig& config, double p0_nominal_psia, double t0_R);
+
+  /// A_t,eff / A = C_d ρ^m (1 − (L_r ρ^n / D) sin φ)(1 + n_A) − k₂ (φ − φ_ref)², ρ = Re/Re_ref.
+  double ramp_area_ratio(double phi_deg, double throat_noise, double p0_psia) const;
+  /// C_f = cf_ref (Re/Re_ref)^re_exponent (or cf_ref when cf_constant; 0 when friction is off).
+  double friction_coefficient(double p0_psia) const;
+  double re_nominal_per_ft() const { return re_nominal_per_ft_; }
+
+ private:
+  RampThroatConfig ramp_{};
+  FrictionConfig friction_{};
+  double height_in_ = 2.5;
+  double re_nominal_per_ft_ = 0, p0_nominal_psia_ = 1;
+};
+
+}  // namespace stc::sim
