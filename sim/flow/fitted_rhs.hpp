@@ -78,6 +78,9 @@ class FittedRhs final : public OdeSystem {
   double x_hinge() const { return x_hinge_; }
   double x_swallow() const { return x_hinge_ - nondim(cfg_.fitted.swallow_offset_in); }
 
+  /// The post-jump state for shock speed s from the pre-shock state q1 (relative Mach M⁺, or the full
+  /// Rankine–Hugoniot jump when fitted.m_plus ≤ 0).
+  euler::Prim jump(const euler::Prim& q1, double s) const;
   double ramp_area_ratio(double phi_deg, double noise, double p0_psia) const {
     return laws_.ramp_area_ratio(phi_deg, noise, p0_psia);
   }
@@ -97,8 +100,6 @@ class FittedRhs final : public OdeSystem {
   UpstreamConditions upstream_conditions(double t_s, const double* y, double x_s, double* mdot_hole) const;
   double hole_mass_flow(double open, const euler::Prim& q) const;  ///< + in, − out (and its enthalpy below)
   double hole_cdf(double x) const;  ///< the fraction of the hole's source kernel upstream of x
-  /// The post-jump state for shock speed s from the pre-shock state q1 (relative Mach M⁺ or full jump).
-  euler::Prim jump(const euler::Prim& q1, double s) const;
   double solve_shock_speed(const euler::Prim& q1, double j_minus) const;
 
   FlowConfig cfg_;

@@ -93,7 +93,7 @@ struct FittedConfig {
   /// M⁺: the fitted discontinuity takes the flow only to this Mach number relative to the shock (mass and
   /// energy conserved); the dispersion downstream carries the rest of the compression, as in the captured
   /// solver, whose own jump is partial. ≤ 0: the full Rankine–Hugoniot jump.
-  double m_plus = 0.95;
+  double m_plus = 0.99;
   double form_offset_in = 1.0;     ///< at formation the shock enters this far upstream of the hinge
   double swallow_offset_in = 0.25; ///< a shock that reaches this far from the hinge is swallowed
   static constexpr int kMinCells = 10;

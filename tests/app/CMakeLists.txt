@@ -55,7 +55,7 @@ stc_cli_test(plant_calibration_missing 2 "--file: cannot open" "^$"
   plant steady --ramp-deg 17 --calibration /nonexistent.yaml)
 # A tare steady state is quick: check the JSON keys of the issue.
 stc_cli_test(plant_steady_tare 0 ""
-  "\"x_le_in\": .*\"p_bp_psia\": .*\"p_bp_over_p0\": .*\"unstarted\"|\"unstarted\": .*\"mdot_in_kg_s\": .*\"mdot_out_kg_s\": .*\"cells\": 200.*\"rtf\": "
+  "\"x_le_in\": .*\"p_bp_psia\": .*\"p_bp_over_p0\": .*\"unstarted\"|\"unstarted\": .*\"mdot_in_kg_s\": .*\"mdot_out_kg_s\": .*\"cells\": [0-9]+.*\"solver\": \"fitted\".*\"rtf\": "
   plant steady --ramp-deg 0 --json)
 
 # `stc plant run`: a bad ramp program is refused; the same seed gives a byte-identical HDF5 file.

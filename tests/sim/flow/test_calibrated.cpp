@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "scenarios/flow_calibration.hpp"
-#include "sim/flow/captured_flow.hpp"
+#include "sim/flow/make_flow_solver.hpp"
 #include "sim/flow/steady.hpp"
 #include "validation/dissertation_maps.hpp"
 
@@ -15,9 +15,23 @@ namespace {
 
 using validation::kEq5_18;
 
-TEST(CalibratedPlant, RaisedRampFollowsEq5_18) {
-  const FlowConfig c = scenario::calibrated_flow_config();
-  CapturedFlow flow(c);
+/// Both solvers carry the one calibration: every check here holds for each.
+class CalibratedPlant : public ::testing::TestWithParam<SolverKind> {
+ protected:
+  FlowConfig config() const {
+    FlowConfig c = scenario::calibrated_flow_config();
+    c.solver = GetParam();
+    return c;
+  }
+};
+
+std::string solver_name(const ::testing::TestParamInfo<SolverKind>& info) {
+  return info.param == SolverKind::fitted ? "fitted" : "captured";
+}
+
+TEST_P(CalibratedPlant, RaisedRampFollowsEq5_18) {
+  const auto solver = make_flow_solver(config());
+  FlowSolver& flow = *solver;
   ConstantInputs in(0.0, kEq5_18.p0_psia);
   const std::vector<double> phis = {8.0, 12.0, 15.0, 17.0, 19.0, 20.0, 22.0};
   const auto res = static_map(flow, in, {kEq5_18.p0_psia, kEq5_18.t0_R}, phis);
@@ -45,19 +59,14 @@ TEST(CalibratedPlant, RaisedRampFollowsEq5_18) {
   }
 }
 
-}  // namespace
-}  // namespace stc::sim
-
-namespace stc::sim {
-namespace {
-
-TEST(CalibratedPlant, OpeningTheHoleMovesTheLeadingEdgeUpstream) {
+TEST_P(CalibratedPlant, OpeningTheHoleMovesTheLeadingEdgeUpstream) {
   // Disturbance I (§6.7.1): the top-wall tap at 13.258 in opened with the LE downstream of it. Air leaks in
   // (the duct is below ambient), the mass flow behind the hole grows, and the train moves upstream
   // (PHYSICS.md §2: ≈ 0.5 % of the tunnel mass flow moves it ≈ 1.5 D). Mass is conserved with the bleed.
-  FlowConfig c = scenario::calibrated_flow_config();
+  FlowConfig c = config();
   c.bleed.diameter_in = 0.2;
-  CapturedFlow flow(c);
+  const auto solver = make_flow_solver(c);
+  FlowSolver& flow = *solver;
   ConstantInputs in(0.0, kEq5_18.p0_psia);
   const auto closed = static_map(flow, in, {kEq5_18.p0_psia, kEq5_18.t0_R}, {15.5}).front();
   ASSERT_TRUE(closed.converged);
@@ -72,6 +81,9 @@ TEST(CalibratedPlant, OpeningTheHoleMovesTheLeadingEdgeUpstream) {
   EXPECT_LT(open.truth.x_le_in, closed.truth.x_le_in - 1.0) << "bleed " << bleed_fraction;
   EXPECT_NEAR((open.truth.mdot_in_kg_s + open.truth.mdot_bleed_kg_s) / open.truth.mdot_out_kg_s, 1.0, 0.001);
 }
+
+INSTANTIATE_TEST_SUITE_P(Solvers, CalibratedPlant, ::testing::Values(SolverKind::fitted, SolverKind::captured),
+                         solver_name);
 
 }  // namespace
 }  // namespace stc::sim
