@@ -353,6 +353,7 @@ void add_bench(CLI::App& parent) {
     r.add("duration_s", *duration);
     r.add("rtf", res.rtf);
     r.add("wall_s", res.wall_s);
+    r.add("rtf_cpu", res.rtf_cpu);
     r.add("steps", static_cast<long long>(res.steps));
     r.add("newton_failures", static_cast<long long>(res.newton_failures));
     r.add("error_test_failures", static_cast<long long>(res.error_test_failures));

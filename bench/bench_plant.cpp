@@ -1,75 +1,46 @@
-// Real-time factor of the captured quasi-1D plant (PHYSICS.md §8): the 17 → 19° ramp step (through the
-// actuator's Eq 3.1 step response) from a settled state at P0 23.64 psia, T0 520 °R, 2 s of simulated time
-// with a stop at every 1 ms sample, at the default grid N and at 2N. One core. Counters: rtf (simulated s
-// per wall s), CVODE steps, Newton convergence failures, error-test failures, the LE's t63.
+// Real-time factor of the whole plant (issue: plant part 3; PHYSICS.md §8, §8b): the 17 → 19° ramp step at
+// P0 23.64 psia, T0 520 °R (Re ≈ 7.1e6/ft) through the actuator, the smooth forcing, the flow and the
+// transducer chain at 1 kHz, from a state settled for 1.5 s at 17°; 2 s timed after the step. Both solvers,
+// noise off and on (throat area σ 0.4 %, τ 10 ms), at their default grids and at 2× and 4×. One core.
 //   build/default/bench/stc_bench_plant --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
-#include <chrono>
-#include <cmath>
-#include <map>
-
 #include "scenarios/flow_calibration.hpp"
-#include "sim/flow/captured_flow.hpp"
-#include "sim/flow/step_inputs.hpp"
-#include "sim/flow/steady.hpp"
+#include "sim/plant/ramp_step_bench.hpp"
 
 namespace {
 
 using namespace stc::sim;
 
-constexpr double kP0 = 23.64, kT0 = 520.0, kDuration = 2.0, kTick = 1e-3;
-
-/// The calibrated plant (data/plant_calibration.yaml) at the given grid.
-FlowConfig config_for(int cells) {
-  FlowConfig c = stc::scenario::calibrated_flow_config();
-  c.grid.cells = cells;
-  return c;
-}
-
-/// The settled 17° state, computed once per grid (not timed).
-const FlowSnapshot& settled(int cells) {
-  static std::map<int, FlowSnapshot> cache;
-  auto it = cache.find(cells);
-  if (it != cache.end()) return it->second;
-  CapturedFlow flow(config_for(cells));
-  ConstantInputs in(17.0, kP0);
-  static_map(flow, in, {kP0, kT0}, {17.0});
-  return cache.emplace(cells, flow.snapshot()).first->second;
-}
-
-void BM_CapturedRampStep(benchmark::State& state) {
-  const int cells = static_cast<int>(state.range(0));
-  const FlowSnapshot& snap = settled(cells);
-  double wall = 0, t63 = 0;
-  IntegratorStats st{};
-  for (auto _ : state) {
-    CapturedFlow flow(config_for(cells));
-    RampStepInputs in(17.0, 19.0, snap.t_s, kP0);
-    flow.set_inputs(&in);
-    flow.restore(snap);
-    const double x0 = flow.truth().x_le_in;
-    std::vector<double> x;
-    const auto w0 = std::chrono::steady_clock::now();
-    for (int k = 1; k <= static_cast<int>(kDuration / kTick); ++k) {
-      flow.advance_to(snap.t_s + k * kTick);
-      x.push_back(flow.truth().x_le_in);
-    }
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-    st = flow.stats();
-    for (std::size_t k = 0; k < x.size(); ++k)
-      if (std::fabs(x[k] - x0) >= 0.632 * std::fabs(x.back() - x0)) {
-        t63 = (static_cast<double>(k + 1) * kTick - RampStepInputs::kDelay_s) * 1e3;
-        break;
-      }
+/// Args: solver (0 fitted, 1 captured), noise (0/1), grid multiple (1, 2, 4).
+void BM_PlantRampStep(benchmark::State& state) {
+  PlantConfig cfg;
+  cfg.flow = stc::scenario::calibrated_flow_config();
+  const bool captured = state.range(0) == 1;
+  cfg.flow.solver = captured ? SolverKind::captured : SolverKind::fitted;
+  const int mult = static_cast<int>(state.range(2));
+  if (captured) cfg.flow.grid.cells *= mult;
+  else cfg.flow.fitted.cells *= mult;
+  if (state.range(1) == 1) {
+    cfg.forcing.throat_sigma = 0.004;
+    cfg.forcing.throat_tau_s = 0.010;
   }
-  state.counters["rtf"] = kDuration * static_cast<double>(state.iterations()) / wall;
-  state.counters["steps"] = static_cast<double>(st.steps);
-  state.counters["newton_fail"] = static_cast<double>(st.newton_conv_fails);
-  state.counters["err_fail"] = static_cast<double>(st.err_test_fails);
-  state.counters["t63_ms"] = t63;
+  RampStepBenchResult r;
+  for (auto _ : state) r = run_ramp_step_bench(cfg);
+  state.SetLabel(r.solver + (state.range(1) ? " noise" : " no-noise"));
+  state.counters["cells"] = r.cells;
+  state.counters["rtf"] = r.rtf;
+  state.counters["rtf_cpu"] = r.rtf_cpu;
+  state.counters["steps"] = static_cast<double>(r.steps);
+  state.counters["newton_fail"] = static_cast<double>(r.newton_failures);
+  state.counters["err_fail"] = static_cast<double>(r.error_test_failures);
+  state.counters["t63_ms"] = r.t63_ms;
+  state.counters["x_le_rms_in"] = r.x_le_rms_in;
+  state.counters["us_per_sample"] = 1e6 * r.wall_s / (2.0 * 1000.0);
 }
-BENCHMARK(BM_CapturedRampStep)->Arg(200)->Arg(400)
+BENCHMARK(BM_PlantRampStep)
+    ->ArgsProduct({{0}, {0, 1}, {1, 2, 4}})
+    ->ArgsProduct({{1}, {0, 1}, {1, 2}})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

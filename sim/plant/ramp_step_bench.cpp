@@ -1,6 +1,7 @@
 #include "sim/plant/ramp_step_bench.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <vector>
 
@@ -19,12 +20,17 @@ RampStepBenchResult run_ramp_step_bench(const PlantConfig& config, const RampSte
   r.x_le_before_in = plant.truth().x_le_in;
   const IntegratorStats s0 = plant.flow().stats();
   std::vector<double> x(static_cast<std::size_t>(n_run));
+  timespec c0{}, c1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
   const auto w0 = std::chrono::steady_clock::now();
   for (long k = 0; k < n_run; ++k) {
     plant.step(b.phi1_deg);
     x[static_cast<std::size_t>(k)] = plant.truth().x_le_in;  // the truth, as a logged run reads it
   }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
+  r.cpu_s = static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-9 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
+  r.rtf_cpu = b.duration_s / r.cpu_s;
   const IntegratorStats s1 = plant.flow().stats();
   r.rtf = b.duration_s / r.wall_s;
   r.steps = s1.steps - s0.steps;
