@@ -3,3 +3,7 @@
 find_package(Ceres REQUIRED)
 add_executable(calibrate_static calibrate_static.cpp)
 target_link_libraries(calibrate_static PRIVATE stc_sim stc_version CLI11::CLI11 Ceres::ceres OpenMP::OpenMP_CXX stc_warnings)
+
+# Fitted vs captured solver on the calibrated static maps (BENCHMARKS.md, issue plant part 3).
+add_executable(solver_comparison solver_comparison.cpp)
+target_link_libraries(solver_comparison PRIVATE stc_sim stc_scenarios CLI11::CLI11 OpenMP::OpenMP_CXX stc_warnings)
