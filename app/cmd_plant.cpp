@@ -18,6 +18,8 @@
 #include "sim/flow/steady.hpp"
 #include "sim/plant/plant.hpp"
 #include "sim/plant/ramp_step_bench.hpp"
+#include "sim/plant/run_sequence.hpp"
+#include "sim/plant/shadowgraph.hpp"
 #include "hal/h5_writer.hpp"
 #include "stc_version.hpp"
 
@@ -230,6 +232,11 @@ void add_run(CLI::App& parent) {
   auto p0_profile = std::make_shared<std::string>();
   auto hole_open_s = std::make_shared<double>(-1.0);
   auto hole_d_in = std::make_shared<double>(0.2);
+  auto sequence = std::make_shared<std::string>("off");
+  const sim::RunSequenceConfig seq_defaults;
+  auto ambient_s = std::make_shared<double>(seq_defaults.ambient_s);
+  auto vacuum_s = std::make_shared<double>(seq_defaults.vacuum_s);
+  auto tare_s = std::make_shared<double>(seq_defaults.tare_s);
   cmd->add_option("--ramp-program", *spec, "ramp commands TIME_S:DEG,... from t = 0 (a step list)")->required();
   cmd->add_option("--duration", *duration, "seconds to run (default: the last step + 1 s)");
   cmd->add_option("--seed", *seed, "seed of every random stream")->capture_default_str();
@@ -242,7 +249,14 @@ void add_run(CLI::App& parent) {
   cmd->add_option("--hole-diameter-in", *hole_d_in, "the tap's diameter")->capture_default_str();
   cmd->add_option("-o,--output", *out, "HDF5 file to write")->required();
   add_common(cmd, *a);
-  cmd->callback([a, spec, out, duration, seed, noise, rate, p0_profile, hole_open_s, hole_d_in] {
+  cmd->add_option("--sequence", *sequence, "the run sequence of Sec 3.2.1 first (ambient, vacuum valve, tare flow "
+                                          "with the ramp down); the ramp program's times then count from the "
+                                          "deployment")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  cmd->add_option("--ambient-s", *ambient_s, "run sequence: ambient readings, s")->capture_default_str();
+  cmd->add_option("--vacuum-s", *vacuum_s, "run sequence: vacuum valve open before the flow, s")->capture_default_str();
+  cmd->add_option("--tare-s", *tare_s, "run sequence: tare flow with the ramp down, s")->capture_default_str();
+  cmd->callback([a, spec, out, duration, seed, noise, rate, p0_profile, hole_open_s, hole_d_in, sequence, ambient_s,
+                 vacuum_s, tare_s] {
     sim::PlantConfig cfg;
     cfg.actuator.sample_period_s = 1.0 / *rate;
     cfg.transducers.sample_rate_hz = *rate;
@@ -260,29 +274,46 @@ void add_run(CLI::App& parent) {
     for (const auto& [t, deg] : prog) check_ramp(cfg.flow, deg, "ramp_program");
     const double t_end = *duration > 0 ? *duration : prog.back().first + 1.0;
     if (!(t_end > 0 && t_end <= 600)) throw InputError("duration", std::to_string(t_end) + " s is out of range; expected 0 < duration <= 600");
-    sim::Plant plant(cfg);
-    plant.reset(prog.front().second);
-    const auto n = static_cast<std::size_t>(std::llround(t_end / cfg.actuator.sample_period_s));
+    sim::RunSequenceConfig sc;
+    if (*sequence == "on") {
+      sc.ambient_s = *ambient_s;
+      sc.vacuum_s = *vacuum_s;
+      sc.tare_s = *tare_s;
+    } else {
+      sc.ambient_s = sc.vacuum_s = sc.tare_s = 0.0;  // the run starts from the started tare flow
+      sc.tare_ramp_deg = prog.front().second;        // with the ramp at rest at the first command
+    }
+    sim::RunSequence run(cfg, sc);
+    sim::Shadowgraph camera({}, *rate);
+    run.reset();
+    const double t_deploy = run.deploy_time_s();
+    const auto n = static_cast<std::size_t>(std::llround((t_deploy + t_end) / cfg.actuator.sample_period_s));
     std::vector<double> t_s, cmd_deg, phi, phi_meas, x_le, p_bp, p0, formed, unstarted, p_st, volts, bleed;
-    std::vector<std::int32_t> counts;
+    std::vector<double> optical_t_s, optical_x_in;
+    std::vector<std::int32_t> counts, phase;
     std::size_t seg = 0;
     const auto wall0 = std::chrono::steady_clock::now();
     for (std::size_t k = 0; k < n; ++k) {
-      const double t = static_cast<double>(k) * cfg.actuator.sample_period_s;
+      const double t = static_cast<double>(k) * cfg.actuator.sample_period_s - t_deploy;  // program time
       while (seg + 1 < prog.size() && prog[seg + 1].first <= t + 1e-12) ++seg;
-      plant.step(prog[seg].second);
-      const auto tr = plant.truth();
-      const auto& fr = plant.read();
-      t_s.push_back(plant.time_s());
-      cmd_deg.push_back(prog[seg].second);
-      phi.push_back(plant.phi_deg());
-      phi_meas.push_back(plant.phi_meas_deg());
+      run.step(prog[seg].second);
+      const auto tr = run.truth();
+      const auto& fr = run.read();
+      t_s.push_back(run.time_s());
+      cmd_deg.push_back(run.phase() == sim::RunPhase::deployed ? prog[seg].second : sc.tare_ramp_deg);
+      phi.push_back(run.phi_deg());
+      phi_meas.push_back(run.phi_meas_deg());
       x_le.push_back(tr.x_le_in);
       p_bp.push_back(tr.p_bp_psia);
       p0.push_back(tr.p0_psia);
       formed.push_back(tr.formed ? 1.0 : 0.0);
       unstarted.push_back(tr.unstarted ? 1.0 : 0.0);
       bleed.push_back(tr.mdot_bleed_kg_s);
+      phase.push_back(static_cast<std::int32_t>(run.phase()));
+      if (camera.frame_at(static_cast<long>(k) + 1)) {
+        optical_t_s.push_back(run.time_s());
+        optical_x_in.push_back(camera.observe(tr.x_le_in, tr.formed));
+      }
       p_st.insert(p_st.end(), tr.p_station_psia.begin(), tr.p_station_psia.end());
       volts.insert(volts.end(), fr.volts.begin(), fr.volts.end());
       counts.insert(counts.end(), fr.counts.begin(), fr.counts.end());
@@ -300,6 +331,8 @@ void add_run(CLI::App& parent) {
     h5.attribute("calibration", a->calibration);
     h5.attribute("p0_profile", *p0_profile);
     h5.attribute("hole_open_s", *hole_open_s);
+    h5.attribute("sequence", *sequence);
+    h5.attribute("deploy_time_s", t_deploy);
     h5.write("time_s", t_s);
     h5.write("actuator/phi_cmd_deg", cmd_deg);
     h5.write("actuator/phi_deg", phi);
@@ -310,6 +343,9 @@ void add_run(CLI::App& parent) {
     h5.write("truth/formed", formed);
     h5.write("truth/unstarted", unstarted);
     h5.write("truth/mdot_bleed_kg_s", bleed);
+    h5.write("truth/phase", phase);
+    h5.write("optical/time_s", optical_t_s);
+    h5.write("optical/x_le_in", optical_x_in);
     h5.write("truth/p_station_psia", p_st, sim::kStations);
     h5.write("readings/volts", volts, sim::kDaqChannels);
     h5.write("readings/counts", counts, sim::kDaqChannels);
@@ -317,7 +353,7 @@ void add_run(CLI::App& parent) {
     r.add("output", *out);
     r.add("samples", static_cast<long long>(n));
     r.add("duration_s", t_end);
-    r.add("rtf", t_end / wall);
+    r.add("rtf", (t_deploy + t_end) / wall);
     r.add("x_le_final_in", x_le.back());
     r.print(std::cout, a->json);
   });

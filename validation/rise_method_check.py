@@ -15,7 +15,10 @@ from rig_tables import X_IN as X, station_psia  # noqa: E402
 
 # App D's APRBS (REFERENCE.md): the first 30 levels from state [1, 0, 0, 0] with c = [1, -1, 1, 2].
 APRBS = [1, 0, 0, 3, 0, 2, 0, 4, 1, 1, 4, 2, 1, 0, 4, 4, 2, 2, 2, 0, 4, 0, 0, 4, 2, 3, 0, 2, 4, 3]
-LEVELS_DEG = [16.0, 17.0, 18.0, 19.0, 19.5]  # five ramp angles inside the range that keeps the LE in view
+# Five ramp angles inside the range that keeps the LE in view of the floor stations (≤ 17.26 in) through the
+# noise's excursions (±D): at 16° the LE sits at 15.2 in and its excursions leave the station range, where App H's
+# "no crossing → 0" rule turns each such frame into a 15-in error.
+LEVELS_DEG = [16.5, 17.0, 18.0, 19.0, 19.5]
 
 
 def program():
@@ -61,3 +64,7 @@ sel = np.where(t >= a.skip)[0][::step]
 e = x_meas[sel] - x_true[sel]
 print(f"{len(sel)} frames at 500/s after {a.skip} s: e_RMS {np.sqrt(np.mean(e ** 2)):.3f} in, bias {np.mean(e):+.3f} in; "
       f"truth range {x_true[sel].min():.2f}..{x_true[sel].max():.2f} in")
+view = x_true[sel] <= X[12]
+ev = e[view]
+print(f"  frames with the truth inside the floor stations (<= {X[12]:.2f} in): {view.sum()}, e_RMS {np.sqrt(np.mean(ev ** 2)):.3f} in, "
+      f"bias {np.mean(ev):+.3f} in; outside: {(~view).sum()}")

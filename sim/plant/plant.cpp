@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.hpp"
@@ -80,7 +81,7 @@ Plant::Plant(const PlantConfig& config)
 
 Plant::~Plant() = default;
 
-void Plant::reset(double command_deg) {
+void Plant::reset(double command_deg, bool keep_transducers) {
   actuator_.reset(0.0, command_deg);
   // Fresh, reproducible streams at every reset (the same seed gives the same run).
   const auto& f = cfg_.forcing;
@@ -93,7 +94,8 @@ void Plant::reset(double command_deg) {
     p0_noise_.emplace(OrnsteinUhlenbeckParams{f.p0_sigma, f.p0_tau_s, 1e-3, 0.0, 4096},
                       derive_seed(f.seed, stream::kP0Regulator));
   generate_forcing(1e-3);
-  chain_ = std::make_unique<TransducerChain>(cfg_.transducers, derive_seed(f.seed, stream::kTransducers));
+  if (!keep_transducers || !chain_)
+    chain_ = std::make_unique<TransducerChain>(cfg_.transducers, derive_seed(f.seed, stream::kTransducers));
   flow_->reset(cfg_.op);
   flow_->restart();  // the formation switch sees the ramp's angle
 }
@@ -121,6 +123,11 @@ void Plant::sample_transducers() {
   const double q1 = 0.5 * g * pr.p_psia[j] * pr.mach[j] * pr.mach[j];
   auto p_at = [&pr](double x_in) { return interpolate_linear(pr.x_in, pr.p_psia, x_in); };
   frame_ = chain_->sample(p_at, {tr.formed ? tr.x_le_in : 1e9, q1, tr.p0_psia, cfg_.op.t0_R, phi_meas_deg()});
+}
+
+void Plant::sample_without_flow(double p_psia, double t0_R) {
+  if (!chain_) throw std::logic_error("Plant::sample_without_flow before reset");
+  frame_ = chain_->sample([p_psia](double) { return p_psia; }, {1e9, 0.0, p_psia, t0_R, phi_meas_deg()});
 }
 
 double Plant::time_s() const { return flow_->time_s(); }

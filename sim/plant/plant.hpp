@@ -66,8 +66,13 @@ class Plant {
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
 
-  /// The started tare flow at the operating point, the ramp at rest under `command_deg`, t = 0.
-  void reset(double command_deg);
+  /// The started tare flow at the operating point, the ramp at rest under `command_deg`, t = 0. The
+  /// transducer chain starts afresh (new streams, new gain errors) unless `keep_transducers`: the run
+  /// sequence starts the flow after the ambient phase with the same transducers.
+  void reset(double command_deg, bool keep_transducers = false);
+  /// A sample without flow (the run sequence's ambient and vacuum phases): every port and P0 at p_psia, T0 at
+  /// t0_R, the transducers' own noise and errors on top.
+  void sample_without_flow(double p_psia, double t0_R);
   /// One sample: the command issued at t_k is held (through the delay) and the plant advances to t_{k+1},
   /// where the transducers are sampled.
   void step(double command_deg);
