@@ -34,6 +34,7 @@ struct PlantArgs {
   double max_time_s = sim::SteadyCriteria{}.max_time_s;
   std::string solver;  // empty: the calibration file's (fitted unless it says otherwise)
   int fitted_cells = 0;  // 0: the calibration's
+  double rtol = 0.0;     // 0: FlowConfig's (1e-4)
   bool json = false;
 };
 
@@ -49,6 +50,7 @@ void add_common(CLI::App* cmd, PlantArgs& a) {
                                         "(the reference)")->check(CLI::IsMember({"fitted", "captured"}));
   cmd->add_option("--fitted-cells", a.fitted_cells, "fitted solver: cells from the shock to the hinge "
                                                     "(default: the calibration's)");
+  cmd->add_option("--rtol", a.rtol, "CVODE relative tolerance (default: 1e-3 fitted, 1e-4 captured)");
   cmd->add_flag("--json", a.json, "print one JSON object");
 }
 
@@ -56,6 +58,7 @@ sim::FlowConfig flow_config(const PlantArgs& a) {
   sim::FlowConfig c = scenario::calibrated_flow_config(a.calibration);
   if (a.cells != 0) c.grid.cells = a.cells;
   if (a.fitted_cells != 0) c.fitted.cells = a.fitted_cells;
+  if (a.rtol != 0.0) c.rtol = c.fitted.rtol = a.rtol;
   if (a.solver == "captured") c.solver = sim::SolverKind::captured;
   if (a.solver == "fitted") c.solver = sim::SolverKind::fitted;
   sim::validate(c);

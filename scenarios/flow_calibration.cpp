@@ -23,7 +23,8 @@ void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
   }
   if (root.has("fitted")) {
     const auto f = root.child("fitted");
-    f.only_keys({"cells", "m_plus", "form_offset_in", "swallow_offset_in"});
+    f.only_keys({"cells", "m_plus", "form_offset_in", "swallow_offset_in", "rtol"});
+    c.fitted.rtol = f.number("rtol", c.fitted.rtol);
     c.fitted.cells = f.integer("cells", c.fitted.cells);
     c.fitted.m_plus = f.number("m_plus", c.fitted.m_plus);
     c.fitted.form_offset_in = f.number("form_offset_in", c.fitted.form_offset_in);

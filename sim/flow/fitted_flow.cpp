@@ -31,7 +31,7 @@ IntegratorOptions FittedFlow::default_options() {
 
 FittedFlow::FittedFlow(const FlowConfig& config, const IntegratorOptions& options)
     : cfg_((validate(config), config)), rhs_(cfg_), opts_(options) {
-  opts_.rtol = cfg_.rtol;
+  opts_.rtol = cfg_.fitted.rtol;
   opts_.atol = cfg_.atol;
   scratch_.resize(rhs_.size());
 }

@@ -57,6 +57,7 @@ void validate(const FlowConfig& c) {
   const auto& f = c.fitted;
   require(f.cells >= FittedConfig::kMinCells && f.cells <= FittedConfig::kMaxCells, "fitted.cells", f.cells,
           "10 <= fitted.cells <= 2000");
+  require(f.rtol > 0 && f.rtol < 0.1, "fitted.rtol", f.rtol, "0 < rtol < 0.1");
   require(f.m_plus < 1.0, "m_plus", f.m_plus, "m_plus < 1 (<= 0: the full jump)");
   require(f.swallow_offset_in > 0 && f.form_offset_in > f.swallow_offset_in && f.form_offset_in < 10,
           "form_offset_in", f.form_offset_in, "swallow_offset_in < form_offset_in < 10 in, both > 0");

@@ -96,6 +96,11 @@ struct FittedConfig {
   double m_plus = 0.99;
   double form_offset_in = 1.0;     ///< at formation the shock enters this far upstream of the hinge
   double swallow_offset_in = 0.25; ///< a shock that reaches this far from the hinge is swallowed
+  /// CVODE's relative tolerance for this solver (FlowConfig::rtol is the captured solver's). Against a 1e-5
+  /// reference on a noisy APRBS run, 1e-3 moves the LE trajectory by 0.018 in rms (0.1 in at most) and P_BP
+  /// by 0.045 % rms; 1e-4 by 0.003 in and 0.007 %. With noise on, 1e-3 lets CVODE take the 1 ms sample as its
+  /// step (≈ 1 step per sample instead of 4) and so runs as fast as without noise (BENCHMARKS.md).
+  double rtol = 1e-3;
   static constexpr int kMinCells = 10;
   static constexpr int kMaxCells = 2000;
 };
@@ -111,7 +116,7 @@ struct FlowConfig {
   VolumesConfig volumes;
   GridConfig grid;
   double gamma = 1.4;
-  double rtol = 1e-4;
+  double rtol = 1e-4;              ///< the captured solver's (the fitted one has fitted.rtol)
   double atol = 1e-6;              ///< of the reference scales (P0, ρ0, a0)
 };
 
