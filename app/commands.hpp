@@ -9,5 +9,7 @@ namespace stc::app {
 
 void add_gas_commands(CLI::App& app);
 void add_plant_commands(CLI::App& app);
+void add_measure_commands(CLI::App& app);
+void add_identify_commands(CLI::App& app);
 
 }  // namespace stc::app

@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
   app.fallthrough(false);
   stc::app::add_gas_commands(app);
   stc::app::add_plant_commands(app);
+  stc::app::add_measure_commands(app);
+  stc::app::add_identify_commands(app);
 
   try {
     app.parse(argc, argv);

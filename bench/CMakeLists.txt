@@ -12,3 +12,11 @@ target_link_libraries(stc_bench_plant PRIVATE stc_sim stc_scenarios benchmark::b
 # The transducer chain's per-sample cost (14 stations at 10 kHz).
 add_executable(stc_bench_transducers bench_transducers.cpp)
 target_link_libraries(stc_bench_transducers PRIVATE stc_sim benchmark::benchmark_main stc_warnings)
+
+# System identification (controller/sysid): an ARX(2,2,1) fit on 10,000 samples, one-step prediction, the 25-order search.
+add_executable(stc_bench_sysid bench_sysid.cpp)
+target_link_libraries(stc_bench_sysid PRIVATE stc_sysid benchmark::benchmark_main stc_warnings)
+
+# The leading-edge methods of Ch IV (controller/measure): ns per 1 kHz sample, 14 stations, each method.
+add_executable(stc_bench_measure bench_measure.cpp)
+target_link_libraries(stc_bench_measure PRIVATE stc_measure benchmark::benchmark_main stc_warnings)

@@ -69,3 +69,46 @@ add_test(NAME cli.plant_run_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan
 set_tests_properties(cli.plant_run_determinism PROPERTIES LABELS cli)
 stc_cli_test(plant_run_bad_p0_profile 2 "--p0-profile: '3:20,2:19': times must increase" "^$"
   plant run --ramp-program 0:17 --p0-profile 3:20,2:19 -o /tmp/never.h5)
+
+# `stc identify` (system identification, controller/sysid): exact ARX data from tests/vectors/sysid_arx.csv
+# (poles 0.8 and 0.7), the APRBS program, and bad data refused with exit 2 naming the problem.
+set(sysid_vec ${PROJECT_SOURCE_DIR}/tests/vectors)
+stc_cli_test(identify_csv 0 "" "\"dominant_pole\": 0\\.8000000000.*\"one_step_e_rms\": [0-9.]+e-1[0-9]"
+  identify --data ${sysid_vec}/sysid_arx.csv --input phi_meas --static-order 1 --t-start-s 0 -o ${CMAKE_CURRENT_BINARY_DIR}/identify_csv.yaml --json)
+stc_cli_test(identify_aprbs 0 "" "^0:17,0\\.1:16,0\\.2:16,0\\.3:19,0\\.4:16,0\\.5:18,0\\.6:16,0\\.7:20,0\\.8:17,0\\.9:17$"
+  identify aprbs --duration-s 1)
+stc_cli_test(identify_aprbs_json 0 "" "\"period\": 624, \"maximal\": true" identify aprbs --json)
+stc_cli_test(identify_nan 2 "--data: .*sysid_nan\\.csv:302: column 'x_meas': NaN or inf" "^$"
+  identify --data ${sysid_vec}/sysid_nan.csv --input phi_meas -o /tmp/never.yaml)
+stc_cli_test(identify_constant 2 "--data: the input is constant" "^$"
+  identify --data ${sysid_vec}/sysid_constant.csv --input phi_meas --t-start-s 0 -o /tmp/never.yaml)
+# Five input levels cannot determine a quintic: the first stage is rank-deficient.
+stc_cli_test(identify_rank_deficient 2 "--data: rank-deficient regressors \\(rank 11 of 13\\)" "^$"
+  identify --data ${sysid_vec}/sysid_arx.csv --input phi_meas --t-start-s 0 --static-order 5 -o /tmp/never.yaml)
+stc_cli_test(identify_short 2 "--data: .*too short: 20 samples" "^$"
+  identify --data ${sysid_vec}/sysid_short.csv --input phi_meas --t-start-s 0 -o /tmp/never.yaml)
+stc_cli_test(identify_unknown_column 2 "--input: no column 'phi' in .*; expected one of t_s, phi_meas, x_meas" "^$"
+  identify --data ${sysid_vec}/sysid_arx.csv --input phi -o /tmp/never.yaml)
+stc_cli_test(identify_missing_data 2 "--data: missing" "^$" identify --input phi_meas -o /tmp/never.yaml)
+stc_cli_test(identify_bad_terms 2 "--terms: .*expected y\\(k-L\\) with L >= 1" "^$"
+  identify --data ${sysid_vec}/sysid_arx.csv --input phi_meas --terms "y(k),u(k-1)" -o /tmp/never.yaml)
+
+# `stc measure`: bad input is refused before anything runs; on a short plant run (ramp down 0.3 s = the tare,
+# then 17.5 deg) every method is scored and the JSON carries each method's e_RMS and bias.
+stc_cli_test(measure_help 0 "" "Table 4.2" measure --help)
+stc_cli_test(measure_bad_method 2 "--method: 'rise_60' is unknown; expected all, p_sum, rise_25" "^$"
+  measure /nonexistent.h5 --method rise_60)
+stc_cli_test(measure_missing_file 2 "--file: cannot open '/nonexistent.h5'" "^$" measure /nonexistent.h5)
+stc_cli_test(measure_bad_stations 2 "--stations" "^$" measure /nonexistent.h5 --stations even)
+set(measure_run ${CMAKE_CURRENT_BINARY_DIR}/measure_fixture.h5)
+add_test(NAME cli.measure_fixture COMMAND $<TARGET_FILE:stc> plant run --ramp-program 0:0,0.3:17.5 --duration 1.6
+         --seed 5 -o ${measure_run})
+set_tests_properties(cli.measure_fixture PROPERTIES LABELS cli FIXTURES_SETUP measure_run)
+stc_cli_test(measure_json 0 ""
+  "^\\{\"run\": .*\"tare_stations\": 14, .*\"rise_50_e_rms_in\": 0\\.[0-9]+, \"rise_50_e_rms_pct_d\": .*\"ratio_150_e_rms_in\": 0\\.[0-9]+, .*\"sigma_excluded_frac\": 0\\}$"
+  measure ${measure_run} --json)
+stc_cli_test(measure_one_method 0 "" "rise_50 +0\\.[0-9]+ " measure ${measure_run} --method rise_50)
+stc_cli_test(measure_bad_tare 2 "--tare-s: the run has 5 tare samples" "^$" measure ${measure_run} --tare-s 0.1:0.105)
+stc_cli_test(measure_bad_from 2 "--from-s: no frame" "^$" measure ${measure_run} --from-s 100)
+set_tests_properties(cli.measure_json cli.measure_one_method cli.measure_bad_tare cli.measure_bad_from
+                     PROPERTIES FIXTURES_REQUIRED measure_run)

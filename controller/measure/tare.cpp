@@ -1,0 +1,40 @@
+#include "controller/measure/tare.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+
+namespace stc::control {
+
+TareEstimator::TareEstimator(const ScreenConfig& screen) : screen_(screen) { reset(); }
+
+void TareEstimator::reset() {
+  screen_.reset();
+  sum_.fill(0.0);
+  good_.fill(0);
+  n_ = 0;
+}
+
+void TareEstimator::add(const Sample& s) {
+  const StationMask failed = screen_.update(s.p_psia);
+  ++n_;
+  for (std::size_t i = 0; i < kStations; ++i) {
+    if (has_station(failed, i)) continue;
+    sum_[i] += s.p_psia[i];
+    ++good_[i];
+  }
+}
+
+Tare TareEstimator::result(double min_fraction) const {
+  require_param(std::isfinite(min_fraction) && min_fraction > 0 && min_fraction <= 1, "min_fraction", min_fraction,
+                "0 < min_fraction <= 1");
+  Tare t;
+  for (std::size_t i = 0; i < kStations; ++i) {
+    t.samples[i] = good_[i];
+    if (good_[i] > 0 && static_cast<double>(good_[i]) >= min_fraction * static_cast<double>(n_))
+      t.p_psia[i] = sum_[i] / static_cast<double>(good_[i]);
+  }
+  return t;
+}
+
+}  // namespace stc::control

@@ -1,0 +1,249 @@
+#include "scenarios/model_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "scenarios/yaml_input.hpp"
+
+namespace stc::scenario {
+namespace {
+
+constexpr const char* kFormat = "stc-model-1";
+
+std::string num(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+void emit_list(YAML::Emitter& e, const std::vector<double>& v) {
+  e << YAML::Flow << YAML::BeginSeq;
+  for (double x : v) e << num(x);
+  e << YAML::EndSeq;
+}
+
+std::vector<double> read_list(const std::string& file, const YamlNode& parent, const std::string& key) {
+  if (!parent.has(key)) parent.fail(key, "missing; expected a list of numbers");
+  const YAML::Node n = parent.node()[key];
+  if (!n.IsSequence()) parent.fail(key, "expected a list of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    double v = 0.0;
+    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v) || !std::isfinite(v))
+      throw YamlError(file, n[i].Mark(), parent.path() + "." + key + "[" + std::to_string(i) + "]",
+                      "expected a finite number");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::string read_string(const YamlNode& parent, const std::string& key, const std::string& fallback) {
+  if (!parent.has(key)) return fallback;
+  const YAML::Node n = parent.node()[key];
+  if (!n.IsScalar()) parent.fail(key, "expected a string");
+  return n.Scalar();
+}
+
+}  // namespace
+
+std::string file_hash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("data", "cannot open '" + path + "'");
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  char buf[65536];
+  while (in) {
+    in.read(buf, sizeof buf);
+    for (std::streamsize i = 0; i < in.gcount(); ++i) {
+      h ^= static_cast<unsigned char>(buf[i]);
+      h *= 0x100000001b3ULL;
+    }
+  }
+  char out[32];
+  std::snprintf(out, sizeof out, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+void write_model_file(const std::string& path, const ModelFile& m) {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  e << YAML::Key << "format" << YAML::Value << kFormat;
+  e << YAML::Key << "sample_time_s" << YAML::Value << num(m.sample_time_s);
+  e << YAML::Key << "input" << YAML::Value << YAML::BeginMap << YAML::Key << "name" << YAML::Value << m.input
+    << YAML::Key << "unit" << YAML::Value << m.input_unit << YAML::EndMap;
+  e << YAML::Key << "output" << YAML::Value << YAML::BeginMap << YAML::Key << "name" << YAML::Value << m.output
+    << YAML::Key << "unit" << YAML::Value << m.output_unit << YAML::EndMap;
+  e << YAML::Key << "static" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "coefficients" << YAML::Comment("u_NL = c0 + c1 v + c2 v^2 + ...") << YAML::Value;
+  emit_list(e, m.static_coefficients);
+  e << YAML::Key << "input_range" << YAML::Value;
+  emit_list(e, {m.static_input_min, m.static_input_max});
+  e << YAML::Key << "method" << YAML::Value << m.static_method;
+  e << YAML::EndMap;
+  e << YAML::Key << "inverse" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "coefficients" << YAML::Comment("v = d0 + d1 u_NL + d2 u_NL^2 + ... (regressed separately)")
+    << YAML::Value;
+  emit_list(e, m.inverse_coefficients);
+  e << YAML::EndMap;
+  e << YAML::Key << "dynamic" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "type" << YAML::Value << m.dynamic_type;
+  if (m.dynamic_type == "arx") {
+    e << YAML::Key << "na" << YAML::Value << m.orders.na << YAML::Key << "nb" << YAML::Value << m.orders.nb
+      << YAML::Key << "nk" << YAML::Value << m.orders.nk;
+  }
+  e << YAML::Key << "terms" << YAML::Comment("y(k) = sum of coefficient * term; y output, u = u_NL") << YAML::Value
+    << YAML::Flow << YAML::BeginSeq;
+  for (const auto& t : m.terms) e << t.name();
+  e << YAML::EndSeq;
+  e << YAML::Key << "coefficients" << YAML::Value;
+  emit_list(e, m.coefficients);
+  if (!m.ci95.empty()) {
+    e << YAML::Key << "ci95" << YAML::Comment("95 % half-widths") << YAML::Value;
+    emit_list(e, m.ci95);
+  }
+  e << YAML::Key << "dominant_pole" << YAML::Value << num(m.dominant_pole);
+  e << YAML::Key << "dc_gain" << YAML::Value << num(m.dc_gain);
+  e << YAML::EndMap;
+  e << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap;
+  auto files = [&](const char* key, const std::vector<std::pair<std::string, std::string>>& v) {
+    e << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+    for (const auto& [p, h] : v)
+      e << YAML::BeginMap << YAML::Key << "path" << YAML::Value << p << YAML::Key << "hash" << YAML::Value << h
+        << YAML::EndMap;
+    e << YAML::EndSeq;
+  };
+  files("data", m.data);
+  files("validation_data", m.validation_data);
+  e << YAML::Key << "output_source" << YAML::Value << m.output_source;
+  e << YAML::Key << "t_start_s" << YAML::Value << num(m.t_start_s);
+  e << YAML::Key << "t_end_s" << YAML::Value << num(m.t_end_s);
+  e << YAML::Key << "samples" << YAML::Value << m.samples;
+  e << YAML::Key << "metrics" << YAML::Comment("horizon: 1 one-step, 0 free run (simulation)") << YAML::Value
+    << YAML::BeginMap;
+  for (const auto& mm : m.metrics) {
+    e << YAML::Key << mm.name << YAML::Value << YAML::Flow << YAML::BeginMap;
+    e << YAML::Key << "horizon" << YAML::Value << mm.metrics.horizon;
+    e << YAML::Key << "samples" << YAML::Value << mm.metrics.samples;
+    e << YAML::Key << "e_rms" << YAML::Value << num(mm.metrics.e_rms);
+    e << YAML::Key << "bias" << YAML::Value << num(mm.metrics.bias);
+    e << YAML::Key << "fit_percent" << YAML::Value << num(mm.metrics.fit_percent);
+    e << YAML::EndMap;
+  }
+  e << YAML::EndMap;
+  e << YAML::Key << "stc_version" << YAML::Value << m.stc_version;
+  e << YAML::Key << "git_revision" << YAML::Value << m.git_revision;
+  e << YAML::EndMap;
+  e << YAML::EndMap;
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  out << "# stc identification model (stc identify): a Hammerstein model u_NL = static(v), y = dynamic(u_NL)\n"
+      << e.c_str() << "\n";
+  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+}
+
+ModelFile read_model_file(const std::string& path) {
+  const YamlNode root = YamlNode::load_file(path);
+  if (!root.node().IsMap()) throw YamlError(path, root.node().Mark(), "", "expected a map (a MODEL.yaml file)");
+  root.only_keys({"format", "sample_time_s", "input", "output", "static", "inverse", "dynamic", "provenance"});
+  if (read_string(root, "format", "") != kFormat) root.fail("format", std::string("expected '") + kFormat + "'");
+  ModelFile m;
+  m.sample_time_s = root.number("sample_time_s");
+  if (!(m.sample_time_s > 0.0)) root.fail("sample_time_s", "expected a sample time > 0");
+  for (const char* k : {"input", "output"}) {
+    const YamlNode n = root.child(k);
+    n.only_keys({"name", "unit"});
+    (std::string(k) == "input" ? m.input : m.output) = read_string(n, "name", "");
+    (std::string(k) == "input" ? m.input_unit : m.output_unit) = read_string(n, "unit", "");
+  }
+  const YamlNode st = root.child("static");
+  st.only_keys({"coefficients", "input_range", "method"});
+  m.static_coefficients = read_list(path, st, "coefficients");
+  if (m.static_coefficients.empty()) st.fail("coefficients", "is empty; expected at least c0");
+  if (st.has("input_range")) {
+    const auto r = read_list(path, st, "input_range");
+    if (r.size() != 2) st.fail("input_range", "expected [min, max]");
+    m.static_input_min = r[0];
+    m.static_input_max = r[1];
+  }
+  m.static_method = read_string(st, "method", "two_stage");
+  const YamlNode inv = root.child("inverse");
+  inv.only_keys({"coefficients"});
+  m.inverse_coefficients = read_list(path, inv, "coefficients");
+  if (m.inverse_coefficients.empty()) inv.fail("coefficients", "is empty; expected at least d0");
+  const YamlNode dyn = root.child("dynamic");
+  dyn.only_keys({"type", "na", "nb", "nk", "terms", "coefficients", "ci95", "dominant_pole", "dc_gain"});
+  m.dynamic_type = read_string(dyn, "type", "");
+  if (m.dynamic_type != "arx" && m.dynamic_type != "narx") dyn.fail("type", "expected arx or narx");
+  if (m.dynamic_type == "arx") m.orders = {dyn.integer("na", 2), dyn.integer("nb", 2), dyn.integer("nk", 1)};
+  if (!dyn.has("terms") || !dyn.node()["terms"].IsSequence()) dyn.fail("terms", "expected a list of terms such as y(k-1)");
+  const YAML::Node terms = dyn.node()["terms"];
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    try {
+      if (!terms[i].IsScalar()) throw InputError("terms", "expected a term such as y(k-1)");
+      m.terms.push_back(control::parse_term(terms[i].Scalar()));
+    } catch (const InputError& e) {
+      throw YamlError(path, terms[i].Mark(), "dynamic.terms[" + std::to_string(i) + "]", e.message());
+    }
+  }
+  m.coefficients = read_list(path, dyn, "coefficients");
+  if (m.coefficients.size() != m.terms.size() || m.terms.empty())
+    dyn.fail("coefficients", std::to_string(m.coefficients.size()) + " coefficients for " +
+                                 std::to_string(m.terms.size()) + " terms; expected one per term");
+  if (dyn.has("ci95")) {
+    m.ci95 = read_list(path, dyn, "ci95");
+    if (m.ci95.size() != m.coefficients.size()) dyn.fail("ci95", "expected one half-width per coefficient");
+  }
+  m.dominant_pole = dyn.number("dominant_pole", 0.0);
+  m.dc_gain = dyn.number("dc_gain", 0.0);
+  if (root.has("provenance")) {
+    const YamlNode pv = root.child("provenance");
+    pv.only_keys({"data", "validation_data", "output_source", "t_start_s", "t_end_s", "samples", "metrics",
+                  "stc_version", "git_revision"});
+    for (const char* key : {"data", "validation_data"}) {
+      if (!pv.has(key)) continue;
+      const YAML::Node l = pv.node()[key];
+      if (!l.IsSequence()) pv.fail(key, "expected a list of {path, hash}");
+      for (std::size_t i = 0; i < l.size(); ++i) {
+        const YamlNode f(path, l[i], pv.path() + "." + key + "[" + std::to_string(i) + "]");
+        f.only_keys({"path", "hash"});
+        (std::string(key) == "data" ? m.data : m.validation_data)
+            .emplace_back(read_string(f, "path", ""), read_string(f, "hash", ""));
+      }
+    }
+    m.output_source = read_string(pv, "output_source", "");
+    m.t_start_s = pv.number("t_start_s", 0.0);
+    m.t_end_s = pv.number("t_end_s", 0.0);
+    m.samples = static_cast<std::size_t>(pv.integer("samples", 0));
+    m.stc_version = read_string(pv, "stc_version", "");
+    m.git_revision = read_string(pv, "git_revision", "");
+    if (pv.has("metrics")) {
+      const YamlNode mt = pv.child("metrics");
+      for (const auto& kv : mt.node()) {
+        const std::string name = kv.first.as<std::string>();
+        const YamlNode e = mt.child(name);
+        e.only_keys({"horizon", "samples", "e_rms", "bias", "fit_percent"});
+        ModelMetrics mm;
+        mm.name = name;
+        mm.metrics.horizon = static_cast<std::size_t>(e.integer("horizon", 1));
+        mm.metrics.samples = static_cast<std::size_t>(e.integer("samples", 0));
+        mm.metrics.e_rms = e.number("e_rms");
+        mm.metrics.bias = e.number("bias", 0.0);
+        mm.metrics.fit_percent = e.number("fit_percent", 0.0);
+        m.metrics.push_back(mm);
+      }
+    }
+  }
+  return m;
+}
+
+control::HammersteinModel hammerstein(const ModelFile& m) {
+  return control::HammersteinModel(control::StaticPolynomial(m.static_coefficients),
+                                   control::StaticPolynomial(m.inverse_coefficients),
+                                   control::NarxModel(m.terms, m.coefficients));
+}
+
+}  // namespace stc::scenario
