@@ -14,7 +14,7 @@ foreach(part gas integrator flow actuator forcing transducers plant)
   add_subdirectory(sim/${part})
 endforeach()
 
-foreach(part measure sysid design)
+foreach(part measure sysid design stack)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/controller/${part}/CMakeLists.txt)
     add_subdirectory(controller/${part})
   endif()

@@ -1,0 +1,131 @@
+#include "controller/stack/control_stack.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "controller/design/pole_placement.hpp"
+#include "controller/design/state_space.hpp"
+#include "core/error.hpp"
+
+namespace stc::control {
+namespace {
+
+double p1_tare_of(const Tare* tare) { return tare != nullptr ? tare->p_psia[0] : 0.0; }
+
+}  // namespace
+
+ControlStack::ControlStack(const StackConfig& c, const Tare* tare)
+    : cfg_(c), estimator_(make_estimator(c.estimator, c.measure, tare)), unstart_(c.unstart, p1_tare_of(tare)) {
+  require_param(c.ki >= 0.0 && c.ki < 1.0, "ki", c.ki, "0 <= ki < 1 (per sample)");
+  require_param(c.delay_samples >= 0 && c.delay_samples <= 1000, "delay_samples", c.delay_samples, "0..1000");
+  require_param(c.samples_per_set >= 1 && c.samples_per_set <= 1000, "samples_per_set", c.samples_per_set, "1..1000");
+  require_param(c.phi_min_deg < c.phi_max_deg, "phi_max_deg", c.phi_max_deg, "> phi_min_deg");
+  require_param(c.rate_max_deg_s >= 0.0, "rate_max_deg_s", c.rate_max_deg_s, ">= 0 (0: none)");
+  if (c.shock_a.size() > 2 || c.shock_b.size() > 2 || c.ramp_a.size() > 2 || c.ramp_b.size() > 2)
+    throw InputError("model", "the Ch VI stack takes second-order ARX models (Eq 3.2, 5.24-5.26); expected na, nb <= 2");
+  const StateSpace shock = companion_from_arx(c.shock_a, c.shock_b);
+  const StateSpace ramp = companion_from_arx(c.ramp_a, c.ramp_b);
+  if (shock.order() != 2 || ramp.order() != 2)
+    throw InputError("model", "expected second-order shock-train and ramp models");
+  as_ = shock.a;
+  bs_ = shock.b;
+  cs_ = shock.c;
+  ar_ = ramp.a;
+  br_ = ramp.b;
+  cr_ = ramp.c;
+  k_db_ = ackermann(series(ramp, shock));  // Eq 6.30
+  l_s_ = observer_gain(shock);              // Eq 6.31–6.32
+  l_r_ = observer_gain(ramp);
+  // The u_I range the command limits can reach (the map need not be monotone: sample it).
+  u_lo_ = u_hi_ = c.forward(c.phi_min_deg);
+  for (int i = 1; i <= 400; ++i) {
+    const double u = c.forward(c.phi_min_deg + (c.phi_max_deg - c.phi_min_deg) * i / 400.0);
+    u_lo_ = std::min(u_lo_, u);
+    u_hi_ = std::max(u_hi_, u);
+  }
+  // The ramp observer's input v(k − d): the command issued d samples ago (d ≥ 1: the command computed at
+  // sample k acts from k + 1 at the earliest).
+  delay_.assign(static_cast<std::size_t>(std::max(c.delay_samples, 1)), c.safe_deg);
+  engage(c.safe_deg);
+}
+
+void ControlStack::engage(double phi_cmd_deg) noexcept {
+  phi_cmd_ = phi_cmd_deg;
+  u_i_ = std::clamp(cfg_.forward(phi_cmd_deg), u_lo_, u_hi_);
+  // Observers at the steady state of a constant input, x = (I − A)⁻¹ B u.
+  const Eigen::Vector2d xs = (Eigen::Matrix2d::Identity() - as_).fullPivLu().solve(bs_ * cfg_.forward(phi_cmd_deg));
+  const Eigen::Vector2d xr = (Eigen::Matrix2d::Identity() - ar_).fullPivLu().solve(br_ * phi_cmd_deg);
+  xs_ = xs.allFinite() ? xs : Eigen::Vector2d::Zero();
+  xr_ = xr.allFinite() ? xr : Eigen::Vector2d::Zero();
+  std::fill(delay_.begin(), delay_.end(), phi_cmd_deg);
+  delay_head_ = 0;
+  k_ = 0;
+  estimator_->reset();
+}
+
+StackOutput ControlStack::step(const Sample& s, double x_des_in) noexcept {
+  StackOutput out;
+  const double x_meas = estimator_->update(s);
+  if (estimator_->flags() != 0) out.flags |= kStackMeasureFlags;
+  out.x_meas_in = x_meas;
+  const double phi_meas = s.phi_meas_deg;
+
+  // Observers (Eq 6.31), one step with this sample's measurements.
+  const double v_delayed = delay_[delay_head_];  // the command issued delay_samples ago
+  const double u_nl_meas = std::isfinite(phi_meas) ? cfg_.forward(phi_meas) : cfg_.forward(v_delayed);
+  out.residual_x_in = x_meas - cs_ * xs_;
+  out.residual_phi_deg = (std::isfinite(phi_meas) ? phi_meas : cr_ * xr_) - cr_ * xr_;
+  xs_ = as_ * xs_ + bs_ * u_nl_meas + l_s_ * out.residual_x_in;
+  xr_ = ar_ * xr_ + br_ * v_delayed + l_r_ * out.residual_phi_deg;
+  out.xs_hat = {xs_(0), xs_(1)};
+  out.xr_hat = {xr_(0), xr_(1)};
+
+  // Integral loop in u_NL units, held inside what the limits can reach (anti-windup).
+  u_i_ += cfg_.ki * (x_des_in - x_meas);
+  if (u_i_ < u_lo_ || u_i_ > u_hi_) {
+    u_i_ = std::clamp(u_i_, u_lo_, u_hi_);
+    out.flags |= kStackWindup;
+  }
+  out.u_i = u_i_;
+  if (cfg_.variant == StackVariant::literal) {
+    Eigen::Vector4d x;
+    x << xs_, xr_;
+    out.u_db = -(k_db_ * x)(0);
+  }
+  const double u = out.u_i + out.u_db;
+
+  // The command: inverse map, limits, rate limit; issued at set boundaries, held between them.
+  double phi = phi_cmd_;
+  const bool boundary = k_ % static_cast<std::uint64_t>(cfg_.samples_per_set) == 0;
+  if (boundary) {
+    phi = cfg_.inverse(u);
+    if (!std::isfinite(phi)) phi = phi_cmd_;
+    if (cfg_.rate_max_deg_s > 0.0) {
+      const double dt = static_cast<double>(cfg_.samples_per_set) / cfg_.measure.sample_rate_hz;
+      const double step_max = cfg_.rate_max_deg_s * dt;
+      if (std::fabs(phi - phi_cmd_) > step_max) {
+        phi = phi_cmd_ + std::copysign(step_max, phi - phi_cmd_);
+        out.flags |= kStackRateLimited;
+      }
+    }
+    if (phi < cfg_.phi_min_deg || phi > cfg_.phi_max_deg) {
+      phi = std::clamp(phi, cfg_.phi_min_deg, cfg_.phi_max_deg);
+      out.flags |= kStackClipped;
+    }
+  } else {
+    out.flags |= kStackHeld;
+  }
+  if (unstart_.update(s, x_meas)) {
+    phi = cfg_.safe_deg;
+    out.flags |= kStackUnstart;
+  }
+  phi_cmd_ = phi;
+  out.phi_cmd_deg = phi;
+  // The delay line: the slot just read (v(k − d)) takes this command, read again as v at step k + d.
+  delay_[delay_head_] = phi;
+  delay_head_ = (delay_head_ + 1) % delay_.size();
+  ++k_;
+  return out;
+}
+
+}  // namespace stc::control
