@@ -11,5 +11,6 @@ void add_gas_commands(CLI::App& app);
 void add_plant_commands(CLI::App& app);
 void add_measure_commands(CLI::App& app);
 void add_identify_commands(CLI::App& app);
+void add_design_commands(CLI::App& app);
 
 }  // namespace stc::app

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   stc::app::add_plant_commands(app);
   stc::app::add_measure_commands(app);
   stc::app::add_identify_commands(app);
+  stc::app::add_design_commands(app);
 
   try {
     app.parse(argc, argv);

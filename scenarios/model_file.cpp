@@ -27,27 +27,6 @@ void emit_list(YAML::Emitter& e, const std::vector<double>& v) {
   e << YAML::EndSeq;
 }
 
-std::vector<double> read_list(const std::string& file, const YamlNode& parent, const std::string& key) {
-  if (!parent.has(key)) parent.fail(key, "missing; expected a list of numbers");
-  const YAML::Node n = parent.node()[key];
-  if (!n.IsSequence()) parent.fail(key, "expected a list of numbers");
-  std::vector<double> out;
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    double v = 0.0;
-    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v) || !std::isfinite(v))
-      throw YamlError(file, n[i].Mark(), parent.path() + "." + key + "[" + std::to_string(i) + "]",
-                      "expected a finite number");
-    out.push_back(v);
-  }
-  return out;
-}
-
-std::string read_string(const YamlNode& parent, const std::string& key, const std::string& fallback) {
-  if (!parent.has(key)) return fallback;
-  const YAML::Node n = parent.node()[key];
-  if (!n.IsScalar()) parent.fail(key, "expected a string");
-  return n.Scalar();
-}
 
 }  // namespace
 
@@ -149,34 +128,34 @@ ModelFile read_model_file(const std::string& path) {
   const YamlNode root = YamlNode::load_file(path);
   if (!root.node().IsMap()) throw YamlError(path, root.node().Mark(), "", "expected a map (a MODEL.yaml file)");
   root.only_keys({"format", "sample_time_s", "input", "output", "static", "inverse", "dynamic", "provenance"});
-  if (read_string(root, "format", "") != kFormat) root.fail("format", std::string("expected '") + kFormat + "'");
+  if (root.text("format", "") != kFormat) root.fail("format", std::string("expected '") + kFormat + "'");
   ModelFile m;
   m.sample_time_s = root.number("sample_time_s");
   if (!(m.sample_time_s > 0.0)) root.fail("sample_time_s", "expected a sample time > 0");
   for (const char* k : {"input", "output"}) {
     const YamlNode n = root.child(k);
     n.only_keys({"name", "unit"});
-    (std::string(k) == "input" ? m.input : m.output) = read_string(n, "name", "");
-    (std::string(k) == "input" ? m.input_unit : m.output_unit) = read_string(n, "unit", "");
+    (std::string(k) == "input" ? m.input : m.output) = n.text("name", "");
+    (std::string(k) == "input" ? m.input_unit : m.output_unit) = n.text("unit", "");
   }
   const YamlNode st = root.child("static");
   st.only_keys({"coefficients", "input_range", "method"});
-  m.static_coefficients = read_list(path, st, "coefficients");
+  m.static_coefficients = st.numbers("coefficients");
   if (m.static_coefficients.empty()) st.fail("coefficients", "is empty; expected at least c0");
   if (st.has("input_range")) {
-    const auto r = read_list(path, st, "input_range");
+    const auto r = st.numbers("input_range");
     if (r.size() != 2) st.fail("input_range", "expected [min, max]");
     m.static_input_min = r[0];
     m.static_input_max = r[1];
   }
-  m.static_method = read_string(st, "method", "two_stage");
+  m.static_method = st.text("method", "two_stage");
   const YamlNode inv = root.child("inverse");
   inv.only_keys({"coefficients"});
-  m.inverse_coefficients = read_list(path, inv, "coefficients");
+  m.inverse_coefficients = inv.numbers("coefficients");
   if (m.inverse_coefficients.empty()) inv.fail("coefficients", "is empty; expected at least d0");
   const YamlNode dyn = root.child("dynamic");
   dyn.only_keys({"type", "na", "nb", "nk", "terms", "coefficients", "ci95", "dominant_pole", "dc_gain"});
-  m.dynamic_type = read_string(dyn, "type", "");
+  m.dynamic_type = dyn.text("type", "");
   if (m.dynamic_type != "arx" && m.dynamic_type != "narx") dyn.fail("type", "expected arx or narx");
   if (m.dynamic_type == "arx") m.orders = {dyn.integer("na", 2), dyn.integer("nb", 2), dyn.integer("nk", 1)};
   if (!dyn.has("terms") || !dyn.node()["terms"].IsSequence()) dyn.fail("terms", "expected a list of terms such as y(k-1)");
@@ -189,12 +168,12 @@ ModelFile read_model_file(const std::string& path) {
       throw YamlError(path, terms[i].Mark(), "dynamic.terms[" + std::to_string(i) + "]", e.message());
     }
   }
-  m.coefficients = read_list(path, dyn, "coefficients");
+  m.coefficients = dyn.numbers("coefficients");
   if (m.coefficients.size() != m.terms.size() || m.terms.empty())
     dyn.fail("coefficients", std::to_string(m.coefficients.size()) + " coefficients for " +
                                  std::to_string(m.terms.size()) + " terms; expected one per term");
   if (dyn.has("ci95")) {
-    m.ci95 = read_list(path, dyn, "ci95");
+    m.ci95 = dyn.numbers("ci95");
     if (m.ci95.size() != m.coefficients.size()) dyn.fail("ci95", "expected one half-width per coefficient");
   }
   m.dominant_pole = dyn.number("dominant_pole", 0.0);
@@ -211,15 +190,15 @@ ModelFile read_model_file(const std::string& path) {
         const YamlNode f(path, l[i], pv.path() + "." + key + "[" + std::to_string(i) + "]");
         f.only_keys({"path", "hash"});
         (std::string(key) == "data" ? m.data : m.validation_data)
-            .emplace_back(read_string(f, "path", ""), read_string(f, "hash", ""));
+            .emplace_back(f.text("path", ""), f.text("hash", ""));
       }
     }
-    m.output_source = read_string(pv, "output_source", "");
+    m.output_source = pv.text("output_source", "");
     m.t_start_s = pv.number("t_start_s", 0.0);
     m.t_end_s = pv.number("t_end_s", 0.0);
     m.samples = static_cast<std::size_t>(pv.integer("samples", 0));
-    m.stc_version = read_string(pv, "stc_version", "");
-    m.git_revision = read_string(pv, "git_revision", "");
+    m.stc_version = pv.text("stc_version", "");
+    m.git_revision = pv.text("git_revision", "");
     if (pv.has("metrics")) {
       const YamlNode mt = pv.child("metrics");
       for (const auto& kv : mt.node()) {

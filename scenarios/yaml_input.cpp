@@ -52,6 +52,31 @@ double YamlNode::number(const std::string& key) const {
 
 double YamlNode::number(const std::string& key, double fallback) const { return has(key) ? number(key) : fallback; }
 
+std::vector<double> YamlNode::numbers(const std::string& key) const {
+  if (!has(key)) fail(key, "missing; expected a list of numbers");
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence()) throw YamlError(file_, n.Mark(), sub(key), "expected a list of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    double v = 0.0;
+    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v) || !std::isfinite(v))
+      throw YamlError(file_, n[i].Mark(), sub(key) + "[" + std::to_string(i) + "]", "expected a finite number");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<double> YamlNode::numbers(const std::string& key, const std::vector<double>& fallback) const {
+  return has(key) ? numbers(key) : fallback;
+}
+
+std::string YamlNode::text(const std::string& key, const std::string& fallback) const {
+  if (!has(key)) return fallback;
+  const YAML::Node n = node_[key];
+  if (!n.IsScalar()) throw YamlError(file_, n.Mark(), sub(key), "expected a string");
+  return n.Scalar();
+}
+
 int YamlNode::integer(const std::string& key, int fallback) const {
   if (!has(key)) return fallback;
   const YAML::Node n = node_[key];

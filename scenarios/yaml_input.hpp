@@ -7,6 +7,7 @@
 
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -32,12 +33,18 @@ class YamlNode {
   double number(const std::string& key) const;   ///< required finite number
   double number(const std::string& key, double fallback) const;
   int integer(const std::string& key, int fallback) const;
+  /// A required list of finite numbers; each bad entry is located (`key[i]`).
+  std::vector<double> numbers(const std::string& key) const;
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback) const;
+  /// A scalar as text (fallback when absent); a map or list is an error.
+  std::string text(const std::string& key, const std::string& fallback) const;
   /// Every key of this map must be one of `allowed` (a misspelt key is an error, not silently ignored).
   void only_keys(std::initializer_list<const char*> allowed) const;
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
 
   const YAML::Node& node() const { return node_; }
   const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
 
  private:
   std::string sub(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
