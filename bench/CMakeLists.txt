@@ -20,3 +20,7 @@ target_link_libraries(stc_bench_sysid PRIVATE stc_sysid benchmark::benchmark_mai
 # The leading-edge methods of Ch IV (controller/measure): ns per 1 kHz sample, 14 stations, each method.
 add_executable(stc_bench_measure bench_measure.cpp)
 target_link_libraries(stc_bench_measure PRIVATE stc_measure benchmark::benchmark_main stc_warnings)
+
+# The control stack's per-sample step (controller/stack, issue 8).
+add_executable(stc_bench_stack bench_stack.cpp)
+target_link_libraries(stc_bench_stack PRIVATE stc_stack benchmark::benchmark_main stc_warnings)

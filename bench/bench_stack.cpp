@@ -1,0 +1,46 @@
+// The control stack's step (issue 8: ≤ 1 µs): the 50 %-rise measurement on 14 stations, the two observers,
+// the integral loop, the inverse map and the limits, per 1 kHz sample, both variants.
+//   build/default/bench/stc_bench_stack
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "controller/stack/control_stack.hpp"
+
+namespace {
+
+using namespace stc::control;
+
+std::vector<Sample> samples() {
+  std::vector<Sample> out;
+  for (int k = 0; k < 4096; ++k) {
+    const double x_le = 9.0 + 3.0 * std::sin(0.003 * k);
+    Sample s;
+    for (std::size_t i = 0; i < kStations; ++i) {
+      const double z = std::clamp((kRigStationX_in[i] - x_le + 2.5) / 5.0, 0.0, 1.0);
+      s.p_psia[i] = 4.0 + 10.0 * z + 1e-3 * std::sin(0.7 * k + static_cast<double>(i));
+    }
+    s.phi_meas_deg = 17.0 + 0.01 * std::sin(0.01 * k);
+    out.push_back(s);
+  }
+  return out;
+}
+
+void BM_StackStep(benchmark::State& state) {
+  StackConfig c;
+  c.variant = state.range(0) == 0 ? StackVariant::rig : StackVariant::literal;
+  ControlStack stack(c, nullptr);
+  stack.engage(17.0);
+  const auto in = samples();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const StackOutput o = stack.step(in[k++ & 4095], 10.0);
+    benchmark::DoNotOptimize(o.phi_cmd_deg);
+  }
+  state.SetLabel(state.range(0) == 0 ? "rig" : "literal");
+}
+BENCHMARK(BM_StackStep)->Arg(0)->Arg(1);
+
+}  // namespace
