@@ -1,5 +1,6 @@
 #include "sim/flow/rig_laws.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/units.hpp"
@@ -21,7 +22,10 @@ double RigLaws::ramp_area_ratio(double phi_deg, double throat_noise, double p0_p
     chord *= std::pow(re_rel, r.chord_re_exponent);
   }
   const double blockage = chord / height_in_ * std::sin(units::deg_to_rad(phi_deg));
-  const double dphi = phi_deg - r.phi_ref_deg;
+  // The k₂ blockage belongs to the separated flow over a raised ramp: it was fitted over 9–20° and is held at
+  // its formation-angle value below φ_form. (Extrapolated to a flat ramp it would close the throat by 9 % and
+  // make a started duct impossible to restart by retracting the ramp.)
+  const double dphi = std::max(phi_deg, r.phi_form_deg) - r.phi_ref_deg;
   return cd * (1.0 - blockage) * (1.0 + throat_noise) - r.k2_per_deg2 * dphi * dphi;
 }
 

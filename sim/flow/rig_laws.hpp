@@ -12,7 +12,7 @@ class RigLaws {
   /// The operating point's set point and T0 fix the nominal Reynolds number.
   RigLaws(const FlowConfig& config, double p0_nominal_psia, double t0_R);
 
-  /// A_t,eff / A = C_d ρ^m (1 − (L_r ρ^n / D) sin φ)(1 + n_A) − k₂ (φ − φ_ref)², ρ = Re/Re_ref.
+  /// A_t,eff / A = C_d ρ^m (1 − (L_r ρ^n / D) sin φ)(1 + n_A) − k₂ (max(φ, φ_form) − φ_ref)², ρ = Re/Re_ref.
   double ramp_area_ratio(double phi_deg, double throat_noise, double p0_psia) const;
   /// C_f = cf_ref (Re/Re_ref)^re_exponent (or cf_ref when cf_constant; 0 when friction is off).
   double friction_coefficient(double p0_psia) const;

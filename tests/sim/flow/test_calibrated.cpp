@@ -82,6 +82,30 @@ TEST_P(CalibratedPlant, OpeningTheHoleMovesTheLeadingEdgeUpstream) {
   EXPECT_NEAR((open.truth.mdot_in_kg_s + open.truth.mdot_bleed_kg_s) / open.truth.mdot_out_kg_s, 1.0, 0.001);
 }
 
+TEST_P(CalibratedPlant, UnstartThenRetractingTheRampRestartsTheDuct) {
+  // PHYSICS.md §7: a large ramp step unstarts the duct (the flag says so); retracting the ramp restarts it —
+  // the train is swallowed and the started tare flow returns.
+  const auto solver = make_flow_solver(config());
+  FlowSolver& flow = *solver;
+  ConstantInputs in(0.0, kEq5_18.p0_psia);
+  ASSERT_TRUE(static_map(flow, in, {kEq5_18.p0_psia, kEq5_18.t0_R}, {17.0}).front().truth.formed);
+  auto run_until = [&](auto done, double max_s) {
+    double t = flow.time_s();
+    for (int k = 0; k < static_cast<int>(max_s * 1000); ++k) {
+      t += 1e-3;
+      flow.advance_to(t);
+      if (done(flow.truth())) return true;
+    }
+    return false;
+  };
+  in.set_phi_deg(23.0);
+  flow.restart();
+  EXPECT_TRUE(run_until([](const FlowTruth& t) { return t.unstarted; }, 1.0));
+  in.set_phi_deg(0.0);
+  flow.restart();
+  EXPECT_TRUE(run_until([](const FlowTruth& t) { return !t.formed && !t.unstarted; }, 1.0));
+}
+
 INSTANTIATE_TEST_SUITE_P(Solvers, CalibratedPlant, ::testing::Values(SolverKind::fitted, SolverKind::captured),
                          solver_name);
 

@@ -150,11 +150,8 @@ TEST(FittedFlow, GridConvergedAtTheDefaultCells) {
 }
 
 TEST(FittedFlow, LoweredRampSwallowsTheTrainAtTheRoot) {
-  // Without the k₂ blockage term (whose quadratic extrapolation keeps A_t,eff below the swallow limit at
-  // every angle of the shipped calibration) the lowered ramp opens the throat past the swallow limit.
-  FlowConfig c = calibrated(SolverKind::fitted);
-  c.ramp.k2_per_deg2 = 0.0;
-  FittedFlow flow(c);
+  // The lowered ramp opens the throat past the swallow limit (the k₂ blockage is held below φ_form).
+  FittedFlow flow(calibrated(SolverKind::fitted));
   ConstantInputs in(0.0, kP0);
   const auto formed = static_map(flow, in, {kP0, kT0}, {17.0}).front();
   ASSERT_TRUE(formed.truth.formed);
