@@ -12,7 +12,8 @@ namespace stc::control {
 struct UnstartConfig {
   double p1_over_tare = 1.5;  ///< station 1 above this × its tare (PHYSICS.md §7, as the plant's truth flag)
   double x_le_min_in = 0.5;   ///< a measured LE upstream of this (App H's "no crossing" gives 0)
-  int debounce = 5;           ///< consecutive samples (5 ms at 1 kHz: no false trip on one noisy sample)
+  int debounce = 50;          ///< consecutive samples: 50 ms at 1 kHz. The LE wanders ±D, so a set point near 4 in
+                              ///< puts station 1 (2.57 in) behind it for tens of ms; an unstart persists
 };
 
 class UnstartDetector {

@@ -110,7 +110,11 @@ TEST(ControlStack, UnstartLatchesTheSafeAngleUntilReset) {
   s.phi_meas_deg = 17.0;
   for (int k = 0; k < 10; ++k) EXPECT_EQ(stack.step(s, 10.0).flags & kStackUnstart, 0u);
   s.p_psia[0] = 6.5;  // > 1.5 × the tare at station 1
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(stack.step(s, 10.0).flags & kStackUnstart, 0u) << k;  // debounce 5
+  for (int k = 0; k < 30; ++k) EXPECT_EQ(stack.step(s, 10.0).flags & kStackUnstart, 0u) << k;
+  s.p_psia[0] = 4.0;  // a passing excursion (the LE wandering past station 1) resets the count
+  EXPECT_EQ(stack.step(s, 10.0).flags & kStackUnstart, 0u);
+  s.p_psia[0] = 6.5;
+  for (int k = 0; k < c.unstart.debounce - 1; ++k) EXPECT_EQ(stack.step(s, 10.0).flags & kStackUnstart, 0u) << k;
   StackOutput o = stack.step(s, 10.0);
   EXPECT_NE(o.flags & kStackUnstart, 0u);
   EXPECT_EQ(o.phi_cmd_deg, 0.0);
