@@ -3,11 +3,19 @@
 JOBS   ?= $(shell nproc)
 STC    := build/default/app/stc
 CTEST_ARGS ?=
+# Debian's python3 (python3-h5py, python3-matplotlib), not a pyenv or venv one that may lack them.
+PYTHON ?= $(shell test -x /usr/bin/python3 && echo /usr/bin/python3 || echo python3)
+RUN_DIR := build/default/runs
 
 .PHONY: run test asan-test deps configure build clean
 
+# The default scenario: its run log and its plot, then their paths.
 run: build
-	$(STC) gas isentropic --mach 1.8
+	@mkdir -p $(RUN_DIR)
+	$(STC) run scenarios/library/default.yaml -o $(RUN_DIR)/default.h5
+	@$(PYTHON) validation/plot_run.py $(RUN_DIR)/default.h5 -o $(RUN_DIR)/default.png > /dev/null
+	@echo "run log: $(RUN_DIR)/default.h5"
+	@echo "plot:    $(RUN_DIR)/default.png"
 
 test: build
 	ctest --preset default -j $(JOBS) $(CTEST_ARGS)

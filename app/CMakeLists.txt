@@ -1,6 +1,13 @@
 # The `stc` command: thin, parses arguments and calls the libraries.
 add_library(stc_app_commands STATIC report.cpp cmd_gas.cpp cmd_plant.cpp cmd_identify.cpp cmd_measure.cpp cmd_design.cpp)
 target_link_libraries(stc_app_commands PUBLIC stc_sim stc_scenarios stc_hal stc_controller CLI11::CLI11 PRIVATE stc_version stc_warnings)
+# `stc run|replay|export|summary` (the HAL/loop issue) and what they share with `stc plant run` and stc-rig.
+target_sources(stc_app_commands PRIVATE cmd_run.cpp run_scenario.cpp)
+target_link_libraries(stc_app_commands PUBLIC stc_hal stc_control)
 
 add_executable(stc main.cpp)
 target_link_libraries(stc PRIVATE stc_app_commands stc_version stc_warnings)
+
+# stc-rig: the same loop and control stack on the backend STC_DAQ chose at compile time (sim or comedi).
+add_executable(stc-rig rig_main.cpp)
+target_link_libraries(stc-rig PRIVATE stc_app_commands stc_version stc_warnings)

@@ -12,5 +12,6 @@ void add_plant_commands(CLI::App& app);
 void add_measure_commands(CLI::App& app);
 void add_identify_commands(CLI::App& app);
 void add_design_commands(CLI::App& app);
+void add_run_commands(CLI::App& app);  ///< run, replay, export, summary
 
 }  // namespace stc::app

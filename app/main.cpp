@@ -8,6 +8,8 @@
 #include <string>
 
 #include "app/commands.hpp"
+#include "app/run_scenario.hpp"
+#include "scenarios/yaml_input.hpp"
 #include "core/error.hpp"
 #include "stc_version.hpp"
 
@@ -46,6 +48,7 @@ int main(int argc, char** argv) {
   stc::app::add_measure_commands(app);
   stc::app::add_identify_commands(app);
   stc::app::add_design_commands(app);
+  stc::app::add_run_commands(app);
 
   try {
     app.parse(argc, argv);
@@ -56,6 +59,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << command_path(app) << ": " << e.what() << " (see --help)\n";
+    return kExitUsage;
+  } catch (const stc::app::ExitWith& e) {  // a run that stopped (signal, fault): its message is printed
+    return e.code;
+  } catch (const stc::scenario::YamlError& e) {  // "file:line:column: key.path: what" names its own place
+    std::cerr << command_path(app) << ": " << e.message() << "\n";
     return kExitUsage;
   } catch (const stc::InputError& e) {
     std::cerr << command_path(app) << ": " << option_name(e.param()) << ": " << e.message() << "\n";

@@ -3,7 +3,7 @@
 # folder; stc_controller gathers them.
 add_library(stc_controller INTERFACE)
 target_link_libraries(stc_controller INTERFACE stc_core Eigen3::Eigen)
-foreach(part measure sysid design stack)
+foreach(part measure sysid design stack control)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
     target_link_libraries(stc_controller INTERFACE stc_${part})

@@ -7,3 +7,6 @@ target_compile_definitions(stc_scenarios PRIVATE STC_DATA_DIR="${PROJECT_SOURCE_
 # MODEL.yaml (system identification results, `stc identify`): reads and writes the controller's sysid types.
 target_sources(stc_scenarios PRIVATE model_file.cpp controller_file.cpp)
 target_link_libraries(stc_scenarios PUBLIC stc_controller)
+# The scenario schema and loader (the HAL/loop issue): fills the config structs of sim/, controller/ and hal/.
+target_sources(stc_scenarios PRIVATE scenario.cpp rig_file.cpp)
+target_link_libraries(stc_scenarios PUBLIC stc_control stc_hal)

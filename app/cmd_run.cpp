@@ -1,0 +1,284 @@
+// `stc run SCENARIO.yaml` (the sim backend), `stc replay RUN.h5`, `stc export RUN.h5 --csv DIR`,
+// `stc summary RUN.h5 [--json]`.
+#include <CLI/CLI.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "app/report.hpp"
+#include "app/run_scenario.hpp"
+#include "core/error.hpp"
+#include "hal/clock.hpp"
+#include "hal/h5_reader.hpp"
+#include "hal/replay_daq.hpp"
+#include "hal/run_metrics.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace stc::app {
+namespace {
+
+void add_if_finite(Report& r, const std::string& k, double v) {
+  if (std::isfinite(v)) r.add(k, v);
+}
+
+void report_run(const scenario::Scenario& s, const RunResult& res, bool json) {
+  const auto& st = res.summary.stats;
+  Report r;
+  r.add("scenario", s.name);
+  r.add("log", res.log_path);
+  r.add("samples", static_cast<long long>(res.summary.samples));
+  r.add("duration_s", static_cast<double>(res.summary.samples) / s.sample_rate_hz);
+  r.add("stop_reason", std::string(hal::to_string(res.summary.reason)));
+  r.add("exit_code", static_cast<long long>(res.summary.exit_code()));
+  r.add("final_command_deg", res.summary.final_command.phi_cmd_deg);
+  r.add("wall_s", res.summary.wall_s);
+  if (res.summary.wall_s > 0) r.add("rtf", static_cast<double>(res.summary.samples) / s.sample_rate_hz / res.summary.wall_s);
+  r.add("overruns", static_cast<long long>(st.overruns));
+  if (st.sets) {
+    r.add("wall_exec_mean_us_per_set", st.wall_exec_s.mean() * 1e6);
+    r.add("wall_exec_max_us_per_set", st.wall_exec_s.max * 1e6);
+    r.add("wake_latency_max_us", st.wake_latency_s.max * 1e6);
+  }
+  r.print(std::cout, json);
+}
+
+void add_run(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run", "run a YAML scenario on the simulated plant; writes an HDF5 run log");
+  auto file = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto check = std::make_shared<bool>(false);
+  auto schema = std::make_shared<bool>(false);
+  auto json = std::make_shared<bool>(false);
+  auto no_progress = std::make_shared<bool>(false);
+  cmd->add_option("scenario", *file, "the scenario file (scenarios/library/*.yaml)");
+  cmd->add_option("-o,--output", *out, "the run log (default: the scenario's output.log, runs/NAME.h5)");
+  cmd->add_flag("--check", *check, "validate the scenario and exit (nothing runs, nothing is written)");
+  cmd->add_flag("--schema", *schema, "print every scenario key (Markdown) and exit");
+  cmd->add_flag("--json", *json, "print one JSON object");
+  cmd->add_flag("--no-progress", *no_progress, "no progress bar (it is shown only on a terminal anyway)");
+  cmd->callback([=] {
+    if (*schema) {
+      std::cout << scenario::scenario_reference();
+      return;
+    }
+    if (file->empty()) throw InputError("scenario", "missing; give a scenario file (see scenarios/library/)");
+    const scenario::Scenario s = scenario::load_scenario(*file);
+    if (*check) {
+      Report r;
+      r.add("scenario", s.name);
+      r.add("valid", true);
+      r.add("samples", static_cast<long long>(s.samples()));
+      r.add("controller", std::string(s.controller == scenario::ControllerMode::integral ? "integral" : "open_loop"));
+      r.print(std::cout, *json);
+      return;
+    }
+    RunOptions o;
+    o.log_path = *out;
+    o.progress = !*no_progress && isatty(STDERR_FILENO);
+    const RunResult res = run_sim(s, o);
+    report_run(s, res, *json);
+    if (res.summary.exit_code() != 0) {
+      std::cerr << "stc run: stopped (" << hal::to_string(res.summary.reason)
+                << (res.summary.signal ? std::string(" ") + (res.summary.signal == SIGINT ? "SIGINT" : "SIGTERM") : "")
+                << ") after " << res.summary.samples << " samples; ramp commanded to "
+                << res.summary.final_command.phi_cmd_deg << " deg; log finalised: " << res.log_path << "\n";
+      throw ExitWith{res.summary.exit_code()};
+    }
+  });
+}
+
+void add_replay(CLI::App& app) {
+  auto* cmd = app.add_subcommand("replay", "play a run log's readings back through its scenario's controller "
+                                           "(the replay backend) and compare the commands bit for bit");
+  auto file = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("log", *file, "the recorded run log")->required();
+  cmd->add_option("-o,--output", *out, "the replay's own run log (default: a temporary file, removed)");
+  cmd->add_flag("--json", *json, "print one JSON object");
+  cmd->callback([=] {
+    hal::H5Reader rd(*file);
+    if (!rd.has_attribute("scenario")) throw InputError("log", "'" + *file + "' carries no scenario text");
+    const scenario::Scenario s = scenario::parse_scenario(rd.attribute_string("scenario"), *file + ":scenario");
+    hal::ReplayDaq daq(*file);
+    scenario::Scenario sr = s;
+    sr.duration_s = static_cast<double>(daq.samples()) / s.sample_rate_hz;  // what was recorded (a stopped run too)
+    hal::VirtualClock clock;
+    RunOptions o;
+    const bool temp = out->empty();
+    o.log_path = temp ? (std::filesystem::temp_directory_path() / ("stc_replay_" + std::to_string(getpid()) + ".h5")).string() : *out;
+    o.signals = false;
+    const RunResult res = run_with(sr, daq, clock, o);
+    if (temp) std::filesystem::remove(o.log_path);
+    const auto& rec = daq.recorded_commands_deg();
+    const auto& got = daq.written_commands_deg();
+    long long first = -1, mismatches = 0;
+    for (std::size_t i = 0; i < rec.size(); ++i) {
+      const bool same = i < got.size() && std::memcmp(&rec[i], &got[i], sizeof(double)) == 0;
+      if (!same) {
+        ++mismatches;
+        if (first < 0) first = static_cast<long long>(i);
+      }
+    }
+    Report r;
+    r.add("log", *file);
+    r.add("samples", static_cast<long long>(rec.size()));
+    r.add("replayed", static_cast<long long>(got.size()));
+    r.add("mismatches", mismatches);
+    r.add("first_mismatch", first);
+    r.add("identical", mismatches == 0);
+    r.print(std::cout, *json);
+    (void)res;
+    if (mismatches) throw std::runtime_error("the replayed commands differ from the recorded ones (first at sample " + std::to_string(first) + ")");
+  });
+}
+
+/// The run log's datasets, in the log's order (hal/run_log.hpp), for export.
+const std::vector<std::string>& log_datasets() {
+  static const std::vector<std::string> d = {
+      "time_s", "readings/volts", "readings/counts", "sample/p_psia", "sample/p0_psia", "sample/t0_R",
+      "actuator/phi_meas_deg", "actuator/phi_cmd_deg", "control/x_des_in", "control/x_meas_in", "control/flags",
+      "control/le_flags", "loop/flags", "loop/wake_latency_s", "loop/exec_s", "truth/x_le_in", "truth/p_bp_psia",
+      "truth/p0_psia", "truth/mdot_bleed_kg_s", "truth/formed", "truth/unstarted", "truth/p_station_psia",
+      "actuator/phi_deg"};
+  return d;
+}
+
+std::string fmt17(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+void add_export(CLI::App& app) {
+  auto* cmd = app.add_subcommand("export", "write a run log as CSV: DIR/samples.csv (one row per sample), "
+                                           "DIR/attributes.csv, DIR/scenario.yaml");
+  auto file = std::make_shared<std::string>();
+  auto dir = std::make_shared<std::string>();
+  cmd->add_option("log", *file, "the run log")->required();
+  cmd->add_option("--csv", *dir, "the folder to write (created)")->required();
+  cmd->callback([=] {
+    hal::H5Reader rd(*file);
+    std::vector<std::string> header;
+    std::vector<hal::H5Table> cols;
+    std::size_t rows = 0;
+    for (const auto& name : log_datasets()) {
+      if (!rd.has(name)) continue;
+      hal::H5Table t = rd.read(name);
+      std::string base = name;
+      for (char& c : base)
+        if (c == '/') c = '.';
+      if (t.columns == 1) header.push_back(base);
+      else
+        for (std::size_t c = 0; c < t.columns; ++c) header.push_back(base + "." + std::to_string(c + 1));
+      rows = cols.empty() ? t.rows : std::min(rows, t.rows);
+      cols.push_back(std::move(t));
+    }
+    if (cols.empty()) throw InputError("log", "'" + *file + "' has none of the run log's datasets");
+    std::filesystem::create_directories(*dir);
+    const std::string csv = (std::filesystem::path(*dir) / "samples.csv").string();
+    std::ofstream o(csv);
+    if (!o) throw std::runtime_error("cannot write '" + csv + "'");
+    for (std::size_t i = 0; i < header.size(); ++i) o << (i ? "," : "") << header[i];
+    o << "\n";
+    for (std::size_t r = 0; r < rows; ++r) {
+      bool first = true;
+      for (const auto& t : cols)
+        for (std::size_t c = 0; c < t.columns; ++c) {
+          o << (first ? "" : ",") << fmt17(t.at(r, c));
+          first = false;
+        }
+      o << "\n";
+    }
+    std::ofstream a((std::filesystem::path(*dir) / "attributes.csv").string());
+    a << "name,value\n";
+    for (const char* k : {"stc_version", "git_revision", "scenario_name", "family", "backend", "solver", "calibration",
+                          "controller", "measurement", "stop_reason", "clock", "overrun_policy"})
+      if (rd.has_attribute(k)) {
+        std::string v = rd.attribute_string(k);
+        a << k << ",\"" << v << "\"\n";
+      }
+    for (const char* k : {"seed", "sample_rate_hz", "samples_per_set", "duration_s", "p0_psia", "t0_R", "samples",
+                          "exit_code", "final_command_deg", "overruns", "skipped_sets", "late_wakes", "io_errors"})
+      if (rd.has_attribute(k)) a << k << "," << fmt17(rd.attribute_number(k)) << "\n";
+    if (rd.has_attribute("scenario")) {
+      std::ofstream y((std::filesystem::path(*dir) / "scenario.yaml").string());
+      y << rd.attribute_string("scenario");
+    }
+    Report r;
+    r.add("csv", csv);
+    r.add("rows", static_cast<long long>(rows));
+    r.add("columns", static_cast<long long>(header.size()));
+    r.print(std::cout, false);
+  });
+}
+
+void add_summary(CLI::App& app) {
+  auto* cmd = app.add_subcommand("summary", "metrics of a run log: e_RMS against x_Des and against the truth, "
+                                            "overshoot, settling, overruns, unstarts");
+  auto file = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("log", *file, "the run log")->required();
+  cmd->add_flag("--json", *json, "print one JSON object");
+  cmd->callback([=] {
+    hal::H5Reader rd(*file);
+    const auto t = rd.read_vector("time_s");
+    const double rate = rd.has_attribute("sample_rate_hz") ? rd.attribute_number("sample_rate_hz") : 1000.0;
+    auto opt = [&](const char* n) { return rd.has(n) ? rd.read_vector(n) : std::vector<double>(t.size(), NAN); };
+    const auto xdes = opt("control/x_des_in"), xmeas = opt("control/x_meas_in"), xtrue = opt("truth/x_le_in");
+    Report r;
+    r.add("log", *file);
+    if (rd.has_attribute("scenario_name")) r.add("scenario", rd.attribute_string("scenario_name"));
+    r.add("samples", static_cast<long long>(t.size()));
+    r.add("duration_s", static_cast<double>(t.size()) / rate);
+    add_if_finite(r, "e_rms_meas_vs_des_in", hal::e_rms(xmeas, xdes));
+    add_if_finite(r, "e_rms_truth_vs_des_in", hal::e_rms(xtrue, xdes));
+    add_if_finite(r, "e_rms_meas_vs_truth_in", hal::e_rms(xmeas, xtrue));
+    const bool has_meas = rd.has("control/x_meas_in") && std::any_of(xmeas.begin(), xmeas.end(), [](double v) { return std::isfinite(v); });
+    const auto steps = hal::step_responses(xdes, has_meas ? xmeas : xtrue, 1.0 / rate);
+    double os = 0.0, settle = 0.0;
+    bool all_settled = !steps.empty();
+    std::vector<std::vector<double>> rows;
+    for (const auto& s : steps) {
+      os = std::max(os, s.overshoot);
+      if (std::isfinite(s.settling_s)) settle = std::max(settle, s.settling_s);
+      else all_settled = false;
+      rows.push_back({static_cast<double>(s.index) / rate, s.from_in, s.to_in, 100.0 * s.overshoot,
+                      std::isfinite(s.settling_s) ? s.settling_s : -1.0});
+    }
+    r.add("steps", static_cast<long long>(steps.size()));
+    if (!steps.empty()) {
+      r.add("overshoot_max_pct", 100.0 * os);
+      r.add("settling_max_s", settle);
+      r.add("all_settled", all_settled);
+    }
+    for (const char* k : {"overruns", "skipped_sets", "late_wakes", "io_errors", "exit_code", "final_command_deg"})
+      if (rd.has_attribute(k)) r.add(k, rd.attribute_number(k));
+    if (rd.has_attribute("stop_reason")) r.add("stop_reason", rd.attribute_string("stop_reason"));
+    if (rd.has("truth/unstarted")) r.add("unstarts", static_cast<long long>(hal::rising_edges(rd.read_vector("truth/unstarted"))));
+    if (!rows.empty()) r.add_table("step_responses", {"t_s", "from_in", "to_in", "overshoot_pct", "settling_s"}, rows);
+    r.print(std::cout, *json);
+  });
+}
+
+}  // namespace
+
+void add_run_commands(CLI::App& app) {
+  add_run(app);
+  add_replay(app);
+  add_export(app);
+  add_summary(app);
+}
+
+}  // namespace stc::app

@@ -1,0 +1,47 @@
+#pragma once
+// What `stc run`, `stc plant run`, `stc replay` and `stc-rig` share: a validated Scenario turned into a
+// controller, a loop configuration and a run log, run through some Daq on some clock.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "controller/control/controller.hpp"
+#include "hal/run_log.hpp"
+#include "hal/run_loop.hpp"
+#include "hal/sim_daq.hpp"
+#include "scenarios/scenario.hpp"
+
+namespace stc::app {
+
+std::unique_ptr<control::Controller> make_controller(const scenario::Scenario& s);
+hal::LoopConfig loop_config(const scenario::Scenario& s);
+hal::SimDaqConfig sim_daq_config(const scenario::Scenario& s);
+/// The log's creation attributes: version, revision, scenario (text, file, name, family), seed, rates, the
+/// backend, the calibration.
+hal::Attributes log_attributes(const scenario::Scenario& s, const std::string& backend);
+
+struct RunOptions {
+  std::string log_path;          ///< "" : the scenario's output.log
+  bool progress = false;         ///< a progress bar on stderr (the caller checks that it is a terminal)
+  bool signals = true;           ///< SIGINT/SIGTERM stop the run (safe state, log finalised)
+  hal::Attributes extra;         ///< more creation attributes
+};
+
+struct RunResult {
+  hal::RunSummary summary;
+  std::string log_path;
+  std::uint64_t rows = 0;
+  double x_le_last_in = 0.0;  ///< the truth at the last sample (simulated runs)
+};
+
+/// Creates the log (its folder too), runs the loop, finishes the log with the loop's statistics.
+RunResult run_with(const scenario::Scenario& s, hal::Daq& daq, hal::Clock& clock, const RunOptions& o);
+/// The sim backend on the scenario's clock (virtual or realtime).
+RunResult run_sim(const scenario::Scenario& s, const RunOptions& o);
+
+/// Thrown by a subcommand to end `stc` with this exit code after its message (main catches it).
+struct ExitWith {
+  int code;
+};
+
+}  // namespace stc::app

@@ -1,0 +1,52 @@
+#pragma once
+// The `sim` backend: the in-process plant (sim::Plant) behind the Daq interface. It has no clock of its own —
+// the loop's clock decides whether it runs as fast as possible (virtual) or paced by CLOCK_MONOTONIC. Each
+// read() advances the plant one sample per Reading, holding the command the actuator buffer gives for that
+// sample: the commands written after set s play over set s + 1, as the rig's actuator computer played the
+// previous 20 commands while LabVIEW computed the next (§6.6). With `set_boundary_glitch` the first sample of
+// each set still holds the previous set's last command (the buffer is swapped one sample late): the
+// deterministic per-set effect that puts the residual lines at exactly 1000/N Hz (REFERENCE.md, Table 6.6).
+#include <array>
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include "hal/channel_map.hpp"
+#include "hal/daq.hpp"
+#include "sim/plant/plant.hpp"
+
+namespace stc::hal {
+
+struct SimDaqConfig {
+  sim::PlantConfig plant;
+  std::size_t samples_per_set = 1;
+  bool set_boundary_glitch = false;
+  ChannelMap channels{};
+};
+
+class SimDaq final : public Daq {
+ public:
+  explicit SimDaq(const SimDaqConfig& config);
+  std::string_view name() const noexcept override { return "sim"; }
+  double period_s() const noexcept override { return cfg_.plant.actuator.sample_period_s; }
+  void start(const control::Command& initial) override;
+  IoStatus read(std::span<Reading> out, std::span<Truth> truth) noexcept override;
+  IoStatus write(std::span<const control::Command> commands) noexcept override;
+  void emergency(const control::Command& c) noexcept override;
+  void stop() noexcept override {}
+  bool has_truth() const noexcept override { return true; }
+
+  sim::Plant& plant() { return *plant_; }
+  double last_applied_deg() const noexcept { return last_applied_deg_; }  ///< the last command the plant held
+
+ private:
+  SimDaqConfig cfg_;
+  std::unique_ptr<sim::Plant> plant_;
+  std::vector<double> ao_;  // the commands of the current set
+  double last_applied_deg_ = 0.0;
+  std::atomic<bool> emergency_{false};
+  std::atomic<double> emergency_deg_{0.0};
+  bool failed_ = false;
+};
+
+}  // namespace stc::hal

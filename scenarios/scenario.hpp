@@ -1,0 +1,79 @@
+#pragma once
+// A scenario (DESIGN.md, "Scenarios, logs, reports"): one YAML file that says everything a run needs —
+// operating point, run sequence, ramp program, x_Des schedule, controller, measurement, disturbances, noise
+// and seeds, duration, rates, samples per set, loop policy and outputs. The schema lives in code
+// (scenario_keys(): every key with its type, default and meaning; `stc run --schema` prints it, README links
+// it); unknown keys, duplicate keys, wrong types, missing required keys and out-of-range values are
+// YamlErrors "file:line:column: key.path: expected …" (exit 2) thrown before anything runs. The loader fills
+// the config structs of sim/, controller/ and hal/; it runs nothing.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "controller/control/controller.hpp"
+#include "hal/run_loop.hpp"
+#include "sim/plant/plant.hpp"
+
+namespace stc::scenario {
+
+enum class ControllerMode { open_loop, integral };
+enum class ClockMode { virtual_clock, realtime };
+
+struct Scenario {
+  std::string file;  ///< where it was read from ("" when built in code)
+  std::string text;  ///< the YAML text itself (the run log carries it)
+  std::string name, description, family;
+  std::uint64_t seed = 1;
+  double duration_s = 0.0;
+  double sample_rate_hz = 1000.0;
+  std::size_t samples_per_set = 1;
+  bool set_boundary_glitch = false;
+  double re_per_ft = 0.0;  ///< when the operating point was given as a Reynolds number (else 0)
+
+  sim::PlantConfig plant;   ///< flow (calibrated), actuator, transducers, forcing, hole, P0 profile, op
+  std::string calibration;  ///< the calibration file used
+  std::string solver;       ///< fitted | captured
+
+  std::string ramp_kind;          ///< constant | steps | stairs | aprbs
+  control::RampProgram ramp;      ///< the whole command program from t = 0 (tare included), deg
+  control::RampProgram x_des;     ///< (t_s, in); empty when none
+  ControllerMode controller = ControllerMode::open_loop;
+  control::IntegralConfig integral;
+  std::string measurement = "rise_50";  ///< a controller/measure method name, or "none"
+  double safe_angle_deg = 0.0;
+
+  ClockMode clock = ClockMode::virtual_clock;
+  hal::OverrunPolicy overrun_policy = hal::OverrunPolicy::warn;
+  unsigned overrun_limit = 10;
+  double watchdog_s = 0.0;
+  int fifo_priority = 0;
+  bool lock_memory = false;
+
+  std::string log_path;  ///< output.log (relative paths are relative to the working directory)
+  bool log_truth = true;
+
+  std::uint64_t samples() const;  ///< duration × rate
+  control::OpenLoopConfig open_loop() const;
+};
+
+/// Reads and validates a scenario file.
+Scenario load_scenario(const std::string& file);
+/// The same from text; `file` names it in errors.
+Scenario parse_scenario(const std::string& text, const std::string& file);
+
+/// One key of the schema: `path` ("plant.solver"), its type, its default ("" = required or none) and what it
+/// means (with units and range).
+struct KeyDoc {
+  const char* path;
+  const char* type;
+  const char* default_value;
+  const char* doc;
+};
+const std::vector<KeyDoc>& scenario_keys();
+/// The schema as a Markdown table (what `stc run --schema` prints).
+std::string scenario_reference();
+
+/// The measurement methods a scenario may name (those that need no tare; "none" for no estimator).
+std::vector<std::string> scenario_measurement_methods();
+
+}  // namespace stc::scenario

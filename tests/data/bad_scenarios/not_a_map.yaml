@@ -1,0 +1,3 @@
+# expect: expected a map of scenario keys
+- name: bad
+- duration_s: 2

@@ -1,0 +1,165 @@
+// The scenario loader: values land in the config structs as the schema says (checked against numbers
+// derived by hand: App D's APRBS sequence, REFERENCE.md's Reynolds number, the stairs of runs 5.1-5.8),
+// every key of the schema is documented, every committed scenario loads.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <set>
+
+#include "app/run_scenario.hpp"
+#include "hal/replay_daq.hpp"
+#include "scenarios/rig_file.hpp"
+#include "scenarios/scenario.hpp"
+#include "scenarios/yaml_input.hpp"
+
+namespace stc::scenario {
+namespace {
+
+TEST(Scenario, DefaultsAndRequiredKeys) {
+  const Scenario s = parse_scenario("name: x\nduration_s: 1.5\n", "x.yaml");
+  EXPECT_EQ(s.samples(), 1500u);
+  EXPECT_EQ(s.sample_rate_hz, 1000.0);
+  EXPECT_EQ(s.samples_per_set, 1u);
+  EXPECT_EQ(s.plant.op.p0_psia, 23.64);
+  EXPECT_EQ(s.plant.op.t0_R, 520.0);
+  EXPECT_EQ(s.ramp, (control::RampProgram{{0.0, 0.0}}));
+  EXPECT_EQ(s.plant.forcing.throat_sigma, 0.004);
+  EXPECT_EQ(s.controller, ControllerMode::open_loop);
+  EXPECT_EQ(s.measurement, "rise_50");
+  EXPECT_EQ(s.log_path, "runs/x.h5");
+  EXPECT_EQ(s.plant.actuator.sample_period_s, 1e-3);
+  EXPECT_EQ(s.plant.transducers.sample_rate_hz, 1000.0);
+  EXPECT_THROW(parse_scenario("duration_s: 1\n", "x.yaml"), YamlError);
+}
+
+TEST(Scenario, AprbsFollowsAppendixD) {
+  // REFERENCE.md: from [1, 0, 0, 0] the symbols are 1,0,0,3,0,2,0,4,...; levels 16..20 deg map 0..4.
+  const Scenario s = parse_scenario(
+      "name: a\nduration_s: 3\nrun_sequence: {tare_s: 2}\nramp_program: {type: aprbs, hold_s: 0.1}\n", "a.yaml");
+  ASSERT_GE(s.ramp.size(), 9u);
+  const std::vector<double> want = {16 + 1, 16 + 0, 16 + 0, 16 + 3, 16 + 0, 16 + 2, 16 + 0, 16 + 4};
+  EXPECT_EQ(s.ramp[0], (std::pair<double, double>{0.0, 0.0}));  // the tare
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_NEAR(s.ramp[i + 1].first, 2.0 + 0.1 * static_cast<double>(i), 1e-12);
+    EXPECT_EQ(s.ramp[i + 1].second, want[i]) << i;
+  }
+}
+
+TEST(Scenario, StairsOfTheStaticMapRuns) {
+  const Scenario s = parse_scenario(
+      "name: s\nduration_s: 14\nrun_sequence: {tare_s: 2}\n"
+      "ramp_program: {type: stairs, start_deg: 9, stop_deg: 20, step_deg: 0.5, dwell_s: 0.5}\n",
+      "s.yaml");
+  ASSERT_EQ(s.ramp.size(), 1u + 23u);  // the tare and 9, 9.5, ..., 20
+  EXPECT_EQ(s.ramp[1], (std::pair<double, double>{2.0, 9.0}));
+  EXPECT_EQ(s.ramp.back(), (std::pair<double, double>{2.0 + 22 * 0.5, 20.0}));
+}
+
+TEST(Scenario, ReynoldsNumberSetsP0) {
+  // REFERENCE.md: P0 24.45 psia, T0 520 R give Re ≈ 7.2e6 /ft (App A, R = 53.35); Re ∝ P0 at fixed T0.
+  const Scenario s = parse_scenario("name: r\nduration_s: 1\noperating_point: {re_per_ft: 7.2e6, t0_R: 520}\n", "r.yaml");
+  EXPECT_NEAR(s.plant.op.p0_psia, 24.45, 0.25);
+  const Scenario h = parse_scenario("name: r\nduration_s: 1\noperating_point: {re_per_ft: 3.6e6, t0_R: 520}\n", "r.yaml");
+  EXPECT_DOUBLE_EQ(h.plant.op.p0_psia * 2.0, s.plant.op.p0_psia);
+}
+
+TEST(Scenario, ScheduleAndDisturbances) {
+  const Scenario s = parse_scenario(
+      "name: d\nduration_s: 20\nx_des: {schedule_in: [4, 8, 6], start_s: 3, dwell_s: 2}\n"
+      "controller: {mode: integral, ki_deg_per_in_s: 2, start_s: 3}\n"
+      "disturbances:\n  hole: {open_s: 6}\n  p0_profile: [[5, 23], [7, 20]]\n"
+      "samples_per_set: 20\nset_boundary_glitch: true\nloop: {overrun_policy: safe, overrun_limit: 4}\n",
+      "d.yaml");
+  EXPECT_EQ(s.x_des, (control::RampProgram{{0.0, 4.0}, {5.0, 8.0}, {7.0, 6.0}}));
+  EXPECT_EQ(s.controller, ControllerMode::integral);
+  EXPECT_EQ(s.integral.ki_deg_per_in_s, 2.0);
+  EXPECT_EQ(s.plant.hole.open_time_s, 6.0);
+  EXPECT_EQ(s.plant.flow.bleed.diameter_in, 0.2);
+  EXPECT_EQ(s.plant.p0_profile.points.size(), 2u);
+  EXPECT_EQ(s.samples_per_set, 20u);
+  EXPECT_TRUE(s.set_boundary_glitch);
+  EXPECT_EQ(s.overrun_policy, hal::OverrunPolicy::safe);
+  EXPECT_EQ(s.overrun_limit, 4u);
+}
+
+TEST(Scenario, ErrorsNameFileLineColumnAndKey) {
+  try {
+    parse_scenario("name: e\nduration_s: 2\nplant:\n  cells: 5\n", "e.yaml");
+    FAIL();
+  } catch (const YamlError& e) {
+    EXPECT_EQ(e.message(), "e.yaml:4:10: plant.cells: 5 is out of range; expected 40 <= cells <= 4000");
+    EXPECT_EQ(e.param(), "plant.cells");
+  }
+}
+
+TEST(Scenario, EveryKeyIsDocumentedOnce) {
+  const std::string ref = scenario_reference();
+  std::set<std::string> seen;
+  for (const auto& k : scenario_keys()) {
+    EXPECT_TRUE(seen.insert(k.path).second) << k.path;
+    EXPECT_NE(ref.find(std::string("`") + k.path + "`"), std::string::npos) << k.path;
+    EXPECT_GT(std::string(k.doc).size(), 5u) << k.path;
+  }
+}
+
+TEST(Scenario, EveryCommittedScenarioLoads) {
+  std::size_t n = 0;
+  std::set<std::string> families;
+  for (const auto& e : std::filesystem::directory_iterator(STC_SOURCE_DIR "/scenarios/library")) {
+    if (e.path().extension() != ".yaml") continue;
+    const Scenario s = load_scenario(e.path().string());
+    EXPECT_GT(s.samples(), 0u);
+    if (!s.family.empty()) families.insert(s.family);
+    ++n;
+  }
+  EXPECT_EQ(families.size(), 14u + 23u + 24u);  // 4.1-4.14, 5.1-5.23, 6.1-6.24
+  EXPECT_EQ(n, families.size() + 1);            // and the default
+}
+
+TEST(RigFile, ChannelMapAndCalibration) {
+  const hal::ComediConfig c = parse_rig_file(
+      "device: /dev/comedi3\nanalog_output: {channel: 1, volts_per_deg: 0.5}\n", "rig.yaml");
+  EXPECT_EQ(c.device, "/dev/comedi3");
+  EXPECT_EQ(c.ao_channel, 1u);
+  EXPECT_EQ(c.ai_channel[16], 16u);
+  EXPECT_EQ(c.channels.scale[0].per_volt, 4.7394);
+  EXPECT_THROW(parse_rig_file("analog_input: {channels: [{channel: 0}]}\n", "rig.yaml"), YamlError);
+  EXPECT_THROW(parse_rig_file("devise: x\n", "rig.yaml"), YamlError);
+  const hal::ComediConfig ex = load_rig_file(STC_SOURCE_DIR "/scenarios/rig/pxi6259.yaml");
+  EXPECT_EQ(ex.device, "/dev/comedi0");
+}
+
+/// A closed-loop run through the sim backend, then through the replay backend: the commands come back bit
+/// for bit (they depend on every reading through x_Meas); the same run twice gives the same bytes.
+TEST(ScenarioRun, ReplayReproducesTheCommandsBitForBit) {
+  const Scenario s = load_scenario(STC_SOURCE_DIR "/tests/scenarios/data/closed_sets.yaml");
+  const std::string p = (std::filesystem::temp_directory_path() / "stc_test_closed_sets.h5").string();
+  app::RunOptions o;
+  o.log_path = p;
+  o.signals = false;
+  const app::RunResult r = app::run_sim(s, o);
+  EXPECT_EQ(r.summary.reason, hal::StopReason::completed);
+  EXPECT_EQ(r.rows, 600u);
+  hal::ReplayDaq replay(p);
+  hal::VirtualClock clock;
+  app::RunOptions o2 = o;
+  o2.log_path = p + ".replay.h5";
+  app::run_with(s, replay, clock, o2);
+  const auto& rec = replay.recorded_commands_deg();
+  const auto& got = replay.written_commands_deg();
+  ASSERT_EQ(rec.size(), 600u);
+  ASSERT_EQ(got.size(), 600u);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < rec.size(); ++i) {
+    EXPECT_EQ(std::memcmp(&rec[i], &got[i], sizeof(double)), 0) << i;
+    moved += rec[i] != 17.0;
+  }
+  EXPECT_GT(moved, 100u);  // the loop did act: the commands are not the program's constant 17 deg
+  std::filesystem::remove(p);
+  std::filesystem::remove(o2.log_path);
+}
+
+}  // namespace
+}  // namespace stc::scenario
