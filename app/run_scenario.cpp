@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "controller/measure/le_estimator.hpp"
+#include "controller/stack/stack_controller.hpp"
 #include "core/error.hpp"
 #include "hal/clock.hpp"
 #include "hal/realtime.hpp"
@@ -23,6 +24,8 @@ std::unique_ptr<control::Controller> make_controller(const scenario::Scenario& s
     mc.sample_rate_hz = s.sample_rate_hz;
     est = control::make_estimator(s.measurement, mc, nullptr);
   }
+  if (s.controller == scenario::ControllerMode::stack)
+    return std::make_unique<control::StackController>(s.open_loop(), s.stack, s.integral.start_s, s.tare_end_s);
   if (s.controller == scenario::ControllerMode::integral)
     return std::make_unique<control::IntegralController>(s.open_loop(), s.integral, std::move(est));
   return std::make_unique<control::OpenLoopController>(s.open_loop(), std::move(est));
@@ -66,7 +69,9 @@ hal::Attributes log_attributes(const scenario::Scenario& s, const std::string& b
   a.add("solver", s.solver);
   a.add("calibration", s.calibration);
   a.add("backend", backend);
-  a.add("controller", std::string(s.controller == scenario::ControllerMode::integral ? "integral" : "open_loop"));
+  a.add("controller", std::string(s.controller == scenario::ControllerMode::integral ? "integral"
+                                  : s.controller == scenario::ControllerMode::stack  ? "stack"
+                                                                                     : "open_loop"));
   a.add("measurement", s.measurement);
   a.add("safe_angle_deg", s.safe_angle_deg);
   return a;

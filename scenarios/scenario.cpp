@@ -11,6 +11,7 @@
 
 #include "controller/measure/le_estimator.hpp"
 #include "controller/sysid/aprbs.hpp"
+#include "scenarios/controller_file.hpp"
 #include "scenarios/flow_calibration.hpp"
 #include "scenarios/yaml_input.hpp"
 #include "sim/gas/reynolds.hpp"
@@ -63,7 +64,9 @@ const std::vector<KeyDoc>& scenario_keys() {
       {"x_des.dwell_s", "number", "2", "time per set point of schedule_in, 0.01 <= dwell <= 60"},
       {"x_des.start_s", "number", "0", "when schedule_in starts (before: its first value)"},
       {"controller", "map", "", "what computes the ramp command"},
-      {"controller.mode", "open_loop | integral", "open_loop", "open_loop plays ramp_program; integral closes the loop on x_Meas after start_s"},
+      {"controller.mode", "open_loop | integral | stack", "open_loop", "open_loop plays ramp_program; integral closes a plain integral loop on x_Meas after start_s; stack runs the Ch VI control stack (controller/stack) after start_s"},
+      {"controller.file", "path", "", "stack: a CONTROLLER.yaml (stc design), relative to the scenario file"},
+      {"controller.stack", "map", "", "stack: the keys of CONTROLLER.yaml's controller map, inline (README, Control)"},
       {"controller.ki_deg_per_in_s", "number", "1.5", "integral: dphi/dt = ki (x_Meas - x_Des), 0 <= ki <= 100"},
       {"controller.phi_min_deg", "number", "9", "integral: lowest command, deg"},
       {"controller.phi_max_deg", "number", "21", "integral: highest command, deg"},
@@ -462,11 +465,34 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.integral.start_s = tare_s;
   if (root.has("controller")) {
     const Node c = root.child("controller");
-    const std::string mode = c.choice("mode", "open_loop", {"open_loop", "integral"});
-    s.controller = mode == "integral" ? ControllerMode::integral : ControllerMode::open_loop;
+    const std::string mode = c.choice("mode", "open_loop", {"open_loop", "integral", "stack"});
+    s.controller = mode == "integral" ? ControllerMode::integral
+                   : mode == "stack"  ? ControllerMode::stack
+                                      : ControllerMode::open_loop;
     if (s.controller == ControllerMode::open_loop)
       for (const char* k : {"ki_deg_per_in_s", "phi_min_deg", "phi_max_deg", "start_s"})
-        if (c.has(k)) c.fail(c.get(k), c.sub(k), "applies to mode integral only");
+        if (c.has(k)) c.fail(c.get(k), c.sub(k), "applies to mode integral or stack only");
+    if (s.controller != ControllerMode::stack)
+      for (const char* k : {"file", "stack"})
+        if (c.has(k)) c.fail(c.get(k), c.sub(k), "applies to mode stack only");
+    if (s.controller == ControllerMode::integral || s.controller == ControllerMode::open_loop) {
+    } else if (c.has("file") == c.has("stack")) {
+      c.fail(c.n, c.path, "mode stack needs exactly one of file (a CONTROLLER.yaml) or stack (the same keys inline)");
+    } else if (c.has("file")) {
+      const YAML::Node f = c.get("file");
+      if (!f.IsScalar()) c.fail(f, c.sub("file"), "expected a path");
+      std::filesystem::path path = f.Scalar();
+      if (path.is_relative() && !file.empty()) path = std::filesystem::path(file).parent_path() / path;
+      if (!std::filesystem::exists(path)) c.fail(f, c.sub("file"), "'" + path.string() + "' does not exist; expected a CONTROLLER.yaml");
+      s.stack = read_controller_file(path.string());
+    } else {
+      const YAML::Node st = c.get("stack");
+      if (!st.IsMap()) c.fail(st, c.sub("stack"), "expected a map");
+      s.stack = parse_stack_config(YamlNode(file, st, c.sub("stack")));
+    }
+    for (const char* k : {"ki_deg_per_in_s", "phi_min_deg", "phi_max_deg"})
+      if (s.controller == ControllerMode::stack && c.has(k))
+        c.fail(c.get(k), c.sub(k), "applies to mode integral only (the stack's gains and limits are in its file)");
     s.integral.ki_deg_per_in_s = c.number("ki_deg_per_in_s", 1.5, 0.0, 100.0, "0 <= ki_deg_per_in_s <= 100");
     s.integral.phi_min_deg = c.number("phi_min_deg", 9.0, 0.0, phi_max, angle);
     s.integral.phi_max_deg = c.number("phi_max_deg", 21.0, 0.0, phi_max, angle);
@@ -478,6 +504,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (root.has("measurement")) {
     const Node m = root.child("measurement");
     s.measurement = m.choice("method", "rise_50", scenario_measurement_methods());
+  }
+  s.tare_end_s = tare_s;
+  if (s.controller == ControllerMode::stack) {
+    s.stack.measure.sample_rate_hz = s.sample_rate_hz;
+    if (s.x_des.empty()) root.fail(root.get("controller"), "x_des", "missing; the control stack needs an x_des schedule");
   }
   if (s.controller == ControllerMode::integral) {
     if (s.measurement == "none")

@@ -11,12 +11,13 @@
 #include <vector>
 
 #include "controller/control/controller.hpp"
+#include "controller/stack/control_stack.hpp"
 #include "hal/run_loop.hpp"
 #include "sim/plant/plant.hpp"
 
 namespace stc::scenario {
 
-enum class ControllerMode { open_loop, integral };
+enum class ControllerMode { open_loop, integral, stack };
 enum class ClockMode { virtual_clock, realtime };
 
 struct Scenario {
@@ -39,6 +40,8 @@ struct Scenario {
   control::RampProgram x_des;     ///< (t_s, in); empty when none
   ControllerMode controller = ControllerMode::open_loop;
   control::IntegralConfig integral;
+  control::StackConfig stack;   ///< mode stack: from controller.file or inline controller.stack
+  double tare_end_s = 0.0;      ///< the end of the run sequence's tare (run_sequence.tare_s)
   std::string measurement = "rise_50";  ///< a controller/measure method name, or "none"
   double safe_angle_deg = 0.0;
 

@@ -39,3 +39,9 @@ else()
            -- $<TARGET_FILE:stc-rig> ${CMAKE_CURRENT_SOURCE_DIR}/data/rig_short.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/rig_short.h5 --json)
   set_tests_properties(cli.rig_sim_short PROPERTIES LABELS cli)
 endif()
+# The control stack in the loop: replaying reproduces its commands bit for bit; a CONTROLLER.yaml loads.
+add_test(NAME cli.run_stack_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:stc>
+         ${CMAKE_CURRENT_SOURCE_DIR}/data/stack_sets.yaml)
+add_test(NAME cli.run_stack_file COMMAND ${stc_cli} 0 "" "stop_reason +completed"
+         -- $<TARGET_FILE:stc> run ${CMAKE_CURRENT_SOURCE_DIR}/data/stack_file.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/stack_file.h5)
+set_tests_properties(cli.run_stack_replay cli.run_stack_file PROPERTIES LABELS cli)

@@ -1,0 +1,59 @@
+#include "controller/stack/stack_controller.hpp"
+
+#include <algorithm>
+
+#include "core/error.hpp"
+
+namespace stc::control {
+
+StackController::StackController(const OpenLoopConfig& program, const StackConfig& stack, double start_s,
+                                 double tare_end_s)
+    : open_(program), cfg_(stack), start_tick_(tick_of(start_s, program.sample_period_s)),
+      tare_begin_tick_(tick_of(std::max(0.0, tare_end_s - std::min(1.0, 0.5 * tare_end_s)), program.sample_period_s)),
+      tare_end_tick_(tick_of(tare_end_s, program.sample_period_s)), tare_est_(stack.measure.screen) {
+  require_param(start_s >= tare_end_s, "start_s", start_s, "at or after the end of the tare");
+  // Refuse bad stack parameters now, not at the engagement tick.
+  const ControlStack check(cfg_, tare_end_s > 0.0 ? &tare_ : nullptr);
+  (void)check;
+}
+
+void StackController::reset() noexcept {
+  open_.reset();
+  tare_est_.reset();
+  stack_.reset();
+  k_ = 0;
+  last_ = {};
+  est_ = {};
+}
+
+Command StackController::step(const Sample& s, double x_des_in) noexcept {
+  Command c;
+  if (k_ >= tare_begin_tick_ && k_ < tare_end_tick_) tare_est_.add(s);
+  if (k_ < start_tick_) {
+    c = open_.step(s, x_des_in);
+  } else {
+    if (!stack_) {
+      tare_ = tare_est_.result();
+      try {  // validated at construction; only an allocation failure can throw here
+        stack_ = std::make_unique<ControlStack>(cfg_, tare_end_tick_ > 0 ? &tare_ : nullptr);
+      } catch (...) {
+        c = open_.safe_command();
+        c.request_safe = true;
+        ++k_;
+        return c;
+      }
+      stack_->engage(last_cmd_deg_);
+    }
+    last_ = stack_->step(s, x_des_in);
+    c.phi_cmd_deg = last_.phi_cmd_deg;
+    if (last_.flags & kStackClipped) c.flags |= kCmdClipped;
+    if (last_.flags & kStackUnstart) c.flags |= kCmdSafe;
+    est_.x_meas_in = last_.x_meas_in;
+    est_.le_flags = last_.flags;
+  }
+  last_cmd_deg_ = c.phi_cmd_deg;
+  ++k_;
+  return c;
+}
+
+}  // namespace stc::control
