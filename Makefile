@@ -7,7 +7,7 @@ CTEST_ARGS ?=
 PYTHON ?= $(shell test -x /usr/bin/python3 && echo /usr/bin/python3 || echo python3)
 RUN_DIR := build/default/runs
 
-.PHONY: run test asan-test deps configure build clean
+.PHONY: run test rig-test asan-test deps configure build clean
 
 # The default scenario: its run log and its plot, then their paths.
 run: build
@@ -17,8 +17,15 @@ run: build
 	@echo "run log: $(RUN_DIR)/default.h5"
 	@echo "plot:    $(RUN_DIR)/default.png"
 
-test: build
+test: build rig-test
 	ctest --preset default -j $(JOBS) $(CTEST_ARGS)
+
+# The rig build (STC_DAQ=comedi, preset rig-comedi): stc-rig and the comedi backend's tests against the fake
+# device, plus the missing-board error. Only what that build adds is built and run here.
+rig-test: deps
+	@cmake --preset rig-comedi >/dev/null
+	@cmake --build --preset rig-comedi -j $(JOBS) --target stc-rig test_hal_comedi
+	cd build/rig-comedi && ctest -j $(JOBS) -R "^(Comedi|cli\.rig_)" $(CTEST_ARGS)
 
 asan-test: deps
 	cmake --preset asan >/dev/null
