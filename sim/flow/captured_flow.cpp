@@ -11,7 +11,6 @@
 #include "sim/flow/solver_support.hpp"
 #include "sim/flow/tare_profile.hpp"
 #include "sim/gas/isentropic.hpp"
-#include "sim/gas/normal_shock.hpp"
 
 namespace stc::sim {
 
@@ -37,9 +36,7 @@ CapturedFlow::~CapturedFlow() = default;
 void CapturedFlow::set_inputs(const FlowInputs* inputs) { inputs_ = inputs; rhs_.set_inputs(inputs); }
 
 FlowSnapshot CapturedFlow::snapshot() const {
-  if (!integrator_) throw std::logic_error("CapturedFlow::snapshot before reset");
-  return {op_, time_s(), static_cast<int>(rhs_.outlet_mode()),
-          std::vector<double>(integrator_->state().begin(), integrator_->state().end())};
+  return integration_.snapshot(op_, rhs_.scales(), static_cast<int>(rhs_.outlet_mode()), "CapturedFlow");
 }
 
 void CapturedFlow::restore(const FlowSnapshot& snap) {
@@ -48,7 +45,7 @@ void CapturedFlow::restore(const FlowSnapshot& snap) {
   reset(snap.op);  // scales, swallow limit, tare reference
   rhs_.set_outlet_mode(static_cast<OutletMode>(snap.outlet_mode));
   restart_integrator(rhs_.scales().time_nd(snap.t_s), snap.y);
-  carried_ = {};
+  integration_.forget_history();
 }
 
 void CapturedFlow::reset(const OperatingPoint& op) {
@@ -80,34 +77,31 @@ void CapturedFlow::reset(const OperatingPoint& op) {
   }
   y[static_cast<std::size_t>(rhs_.tank_index())] = sc.p_nd(cfg_.volumes.tank_p_initial_psia);
 
-  const double m_hinge = tare_mach(cfg_, cf, cfg_.geometry.x_hinge_in);
-  a_swallow_ = m_hinge > 1.0 ? 1.0 / gas::a_astar(gas::normal_shock(m_hinge, g).m2, g) : 1.0;
+  a_swallow_ = sim::swallow_area_ratio(cfg_, cf);
   p_tare_station1_nd_ = tare_p_over_p0(cfg_, cf, kStationX_in[0]);
-  carried_ = {};
   restart_integrator(0.0, y);
+  integration_.forget_history();  // a new run: not the statistics of the last
+}
+
+void CapturedFlow::restart_here() {
+  integration_.restart_here();
 }
 
 void CapturedFlow::restart_integrator(double t_nd, const std::vector<double>& y) {
-  if (integrator_) {
-    accumulate(carried_, integrator_->stats());
-    integrator_->reinit(t_nd, y);
-  } else {
-    integrator_ = std::make_unique<CvodeIntegrator>(rhs_, t_nd, y, opts_);
-  }
+  integration_.start(rhs_, opts_, t_nd, y);
 }
 
 void CapturedFlow::advance_to(double t_s) {
-  if (!integrator_) throw std::logic_error("CapturedFlow::advance_to before reset");
-  advance_in_seconds(*integrator_, rhs_.scales(), t_s);
+  if (!integration_) throw std::logic_error("CapturedFlow::advance_to before reset");
+  advance_in_seconds(*integration_, rhs_.scales(), t_s);
   update_outlet_mode(t_s);
 }
 
 void CapturedFlow::impose_exit_pressure(double p_psia) {
-  if (!integrator_) throw std::logic_error("CapturedFlow::impose_exit_pressure before reset");
+  if (!integration_) throw std::logic_error("CapturedFlow::impose_exit_pressure before reset");
   rhs_.set_exit_pressure(rhs_.scales().p_nd(p_psia));
   rhs_.set_outlet_mode(OutletMode::fixed_pressure);
-  const std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
-  restart_integrator(integrator_->time(), y);
+  restart_here();
 }
 
 void CapturedFlow::update_outlet_mode(double t_s) {
@@ -122,31 +116,25 @@ void CapturedFlow::update_outlet_mode(double t_s) {
   if (next == OutletMode::choked && !too_small) next = OutletMode::supersonic;
   if (next == rhs_.outlet_mode()) return;
   rhs_.set_outlet_mode(next);
-  const std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
-  restart_integrator(integrator_->time(), y);
+  restart_here();
 }
 
 void CapturedFlow::restart() {
-  if (!integrator_) return;
+  if (!integration_) return;
   update_outlet_mode(time_s());
-  const std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
-  restart_integrator(integrator_->time(), y);
+  restart_here();
 }
 
-double CapturedFlow::time_s() const { return integrator_ ? rhs_.scales().time_s(integrator_->time()) : 0.0; }
+double CapturedFlow::time_s() const { return integration_.time_s(rhs_.scales()); }
 
-IntegratorStats CapturedFlow::stats() const {
-  IntegratorStats s = integrator_ ? integrator_->stats() : IntegratorStats{};
-  accumulate(s, carried_);
-  return s;
-}
+IntegratorStats CapturedFlow::stats() const { return integration_.stats(); }
 
 FlowProfile CapturedFlow::profile() const {
   FlowProfile pr;
-  if (!integrator_) return pr;
+  if (!integration_) return pr;
   const Geometry& geo = rhs_.geometry();
   const Scales& sc = rhs_.scales();
-  const double* y = integrator_->state().data();
+  const double* y = integration_->state().data();
   const double g = cfg_.gamma;
   for (int i = 0; i < geo.cells(); ++i) {
     const euler::Prim q = rhs_.primitive(y, i);
@@ -161,14 +149,14 @@ FlowProfile CapturedFlow::profile() const {
 
 FlowTruth CapturedFlow::truth() const {
   FlowTruth tr;
-  if (!integrator_) return tr;
+  if (!integration_) return tr;
   const Geometry& geo = rhs_.geometry();
   const Scales& sc = rhs_.scales();
-  const double* y = integrator_->state().data();
+  const double* y = integration_->state().data();
   const double g = cfg_.gamma;
   tr.t_s = time_s();
   // Boundary fluxes of the current state.
-  if (rhs_.evaluate_for_diagnostics(integrator_->time(), y, scratch_.data()) != RhsStatus::ok)
+  if (rhs_.evaluate_for_diagnostics(integration_->time(), y, scratch_.data()) != RhsStatus::ok)
     throw std::runtime_error("flow state is not physical at t = " + std::to_string(tr.t_s) + " s");
   const auto& d = rhs_.diagnostics();
   tr.mdot_in_kg_s = sc.mdot_kg_s(d.mdot_in);

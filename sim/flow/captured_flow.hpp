@@ -7,6 +7,7 @@
 
 #include "sim/flow/flow_rhs.hpp"
 #include "sim/flow/flow_solver.hpp"
+#include "sim/flow/solver_support.hpp"
 
 namespace stc::sim {
 
@@ -43,16 +44,16 @@ class CapturedFlow final : public FlowSolver {
  private:
   void update_outlet_mode(double t_s);
   void restart_integrator(double t_nd, const std::vector<double>& y);
+  void restart_here();  ///< re-initialise at the current state (a mode switch)
 
   FlowConfig cfg_;
   FlowRhs rhs_;
   IntegratorOptions opts_;
-  std::unique_ptr<CvodeIntegrator> integrator_;
+  FlowIntegration integration_;
   const FlowInputs* inputs_ = nullptr;
   OperatingPoint op_{};
   double a_swallow_ = 0.0;
   double p_tare_station1_nd_ = 0.0;
-  IntegratorStats carried_{};            // stats of integrators replaced by a mode switch
   mutable std::vector<double> scratch_;  // a ydot for diagnostics
 };
 

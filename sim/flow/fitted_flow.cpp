@@ -12,7 +12,6 @@
 #include "sim/flow/solver_support.hpp"
 #include "sim/flow/tare_profile.hpp"
 #include "sim/gas/isentropic.hpp"
-#include "sim/gas/normal_shock.hpp"
 
 namespace stc::sim {
 
@@ -52,9 +51,7 @@ void FittedFlow::reset(const OperatingPoint& op) {
   rhs_.set_operating_point(sc, op.p0_psia, op.t0_R);
   rhs_.set_outlet_mode(OutletMode::supersonic);
   const double cf = rhs_.friction_coefficient(op.p0_psia);
-  const double g = cfg_.gamma;
-  const double m_hinge = tare_mach(cfg_, cf, cfg_.geometry.x_hinge_in);
-  a_swallow_ = m_hinge > 1.0 ? 1.0 / gas::a_astar(gas::normal_shock(m_hinge, g).m2, g) : 1.0;
+  a_swallow_ = sim::swallow_area_ratio(cfg_, cf);
   p_tare_station1_nd_ = tare_p_over_p0(cfg_, cf, kStationX_in[0]);
 
   // The started tare flow: the chamber at P0, no train; the parked cells hold the state a train would
@@ -63,39 +60,39 @@ void FittedFlow::reset(const OperatingPoint& op) {
   y[FittedRhs::kChamber] = 1.0;
   y[static_cast<std::size_t>(rhs_.tank_index())] = sc.p_nd(cfg_.volumes.tank_p_initial_psia);
   rhs_.form_train(0.0, y.data(), cfg_.fitted.form_offset_in);
-  carried_ = {};
   restart_integrator(0.0, y);
+  integration_.forget_history();  // a new run: not the statistics of the last
 }
 
 bool FittedFlow::diagnose() const {
   if (!diag_valid_) {
-    diag_ok_ = rhs_.evaluate_for_diagnostics(integrator_->time(), integrator_->state().data(), scratch_.data()) ==
+    diag_ok_ = rhs_.evaluate_for_diagnostics(integration_->time(), integration_->state().data(), scratch_.data()) ==
                RhsStatus::ok;
     diag_valid_ = true;
   }
   return diag_ok_;
 }
 
+void FittedFlow::restart_here() {
+  invalidate();
+  integration_.restart_here();
+}
+
 void FittedFlow::restart_integrator(double t_nd, const std::vector<double>& y) {
   invalidate();
-  if (integrator_) {
-    accumulate(carried_, integrator_->stats());
-    integrator_->reinit(t_nd, y);
-  } else {
-    integrator_ = std::make_unique<CvodeIntegrator>(rhs_, t_nd, y, opts_);
-  }
+  integration_.start(rhs_, opts_, t_nd, y);
 }
 
 void FittedFlow::advance_to(double t_s) {
-  if (!integrator_) throw std::logic_error("FittedFlow::advance_to before reset");
+  if (!integration_) throw std::logic_error("FittedFlow::advance_to before reset");
   const Scales& sc = rhs_.scales();
   invalidate();
   while (true) {
-    const double reached = advance_in_seconds(*integrator_, sc, t_s);
-    if (!integrator_->root_found()) break;
+    const double reached = advance_in_seconds(*integration_, sc, t_s);
+    if (!integration_->root_found()) break;
     // The shock reached the hinge: swallowed. The duct is supersonic to the hinge from here on.
     rhs_.set_outlet_mode(OutletMode::supersonic);
-    const std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
+    const std::vector<double> y(integration_->state().begin(), integration_->state().end());
     restart_integrator(sc.time_nd(reached), y);
     if (reached >= t_s) break;
   }
@@ -109,23 +106,20 @@ void FittedFlow::update_outlet_mode(double t_s) {
   const double phi = inputs_->phi_deg(t_s);
   const bool too_small = rhs_.ramp_area_ratio(phi, 0.0, inputs_->p0_set_psia(t_s)) < a_swallow_;
   if (!(phi >= cfg_.ramp.phi_form_deg && too_small)) return;
-  std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
+  std::vector<double> y(integration_->state().begin(), integration_->state().end());
   rhs_.set_outlet_mode(OutletMode::choked);
-  rhs_.form_train(integrator_->time(), y.data(), cfg_.fitted.form_offset_in);
-  restart_integrator(integrator_->time(), y);
+  rhs_.form_train(integration_->time(), y.data(), cfg_.fitted.form_offset_in);
+  restart_integrator(integration_->time(), y);
 }
 
 void FittedFlow::restart() {
-  if (!integrator_) return;
+  if (!integration_) return;
   update_outlet_mode(time_s());
-  const std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
-  restart_integrator(integrator_->time(), y);
+  restart_here();
 }
 
 FlowSnapshot FittedFlow::snapshot() const {
-  if (!integrator_) throw std::logic_error("FittedFlow::snapshot before reset");
-  return {op_, time_s(), static_cast<int>(rhs_.outlet_mode()),
-          std::vector<double>(integrator_->state().begin(), integrator_->state().end())};
+  return integration_.snapshot(op_, rhs_.scales(), static_cast<int>(rhs_.outlet_mode()), "FittedFlow");
 }
 
 void FittedFlow::restore(const FlowSnapshot& snap) {
@@ -134,29 +128,25 @@ void FittedFlow::restore(const FlowSnapshot& snap) {
   reset(snap.op);
   rhs_.set_outlet_mode(static_cast<OutletMode>(snap.outlet_mode));
   restart_integrator(rhs_.scales().time_nd(snap.t_s), snap.y);
-  carried_ = {};
+  integration_.forget_history();
 }
 
-double FittedFlow::time_s() const { return integrator_ ? rhs_.scales().time_s(integrator_->time()) : 0.0; }
+double FittedFlow::time_s() const { return integration_.time_s(rhs_.scales()); }
 
-IntegratorStats FittedFlow::stats() const {
-  IntegratorStats s = integrator_ ? integrator_->stats() : IntegratorStats{};
-  accumulate(s, carried_);
-  return s;
-}
+IntegratorStats FittedFlow::stats() const { return integration_.stats(); }
 
 double FittedFlow::shock_x_in() const {
-  if (!integrator_ || rhs_.outlet_mode() != OutletMode::choked) return cfg_.geometry.x_hinge_in;
-  return rhs_.x_in(integrator_->state()[FittedRhs::kShock]);
+  if (!integration_ || rhs_.outlet_mode() != OutletMode::choked) return cfg_.geometry.x_hinge_in;
+  return rhs_.x_in(integration_->state()[FittedRhs::kShock]);
 }
 
 FlowTruth FittedFlow::truth() const {
   FlowTruth tr;
-  if (!integrator_) return tr;
+  if (!integration_) return tr;
   if (truth_valid_) return truth_cache_;
   const Scales& sc = rhs_.scales();
-  const double* y = integrator_->state().data();
-  const double t = integrator_->time();
+  const double* y = integration_->state().data();
+  const double t = integration_->time();
   tr.t_s = time_s();
   if (!diagnose())
     throw std::runtime_error("flow state is not physical at t = " + std::to_string(tr.t_s) + " s");
@@ -205,10 +195,10 @@ FlowTruth FittedFlow::truth() const {
 
 FlowProfile FittedFlow::profile() const {
   FlowProfile pr;
-  if (!integrator_) return pr;
+  if (!integration_) return pr;
   const Scales& sc = rhs_.scales();
-  const double* y = integrator_->state().data();
-  const double t = integrator_->time();
+  const double* y = integration_->state().data();
+  const double t = integration_->time();
   const double g = cfg_.gamma;
   const bool formed = rhs_.outlet_mode() == OutletMode::choked;
   const double x_s = formed ? y[FittedRhs::kShock] : rhs_.x_hinge();

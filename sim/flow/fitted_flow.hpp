@@ -8,6 +8,7 @@
 
 #include "sim/flow/fitted_rhs.hpp"
 #include "sim/flow/flow_solver.hpp"
+#include "sim/flow/solver_support.hpp"
 
 namespace stc::sim {
 
@@ -40,16 +41,16 @@ class FittedFlow final : public FlowSolver {
  private:
   void update_outlet_mode(double t_s);
   void restart_integrator(double t_nd, const std::vector<double>& y);
+  void restart_here();  ///< re-initialise at the current state (a mode switch)
 
   FlowConfig cfg_;
   FittedRhs rhs_;
   IntegratorOptions opts_;
-  std::unique_ptr<CvodeIntegrator> integrator_;
+  FlowIntegration integration_;
   const FlowInputs* inputs_ = nullptr;
   OperatingPoint op_{};
   double a_swallow_ = 0.0;
   double p_tare_station1_nd_ = 0.0;
-  IntegratorStats carried_{};
   /// The diagnostics RHS of the current state, evaluated once however often truth() and profile() ask
   /// (the plant asks both every sample); any change of the state invalidates it.
   bool diagnose() const;

@@ -42,14 +42,8 @@ FittedRhs::FittedRhs(const FlowConfig& config)
 
 void FittedRhs::set_operating_point(const Scales& scales, double p0_nominal_psia, double t0_R) {
   sc_ = scales;
-  t0_nd_ = units::rankine_to_kelvin(t0_R) / sc_.t_ref_K;
   laws_ = RigLaws(cfg_, p0_nominal_psia, t0_R);
-  nu0_nd_ = cfg_.dispersion.enabled ? cfg_.dispersion.nu0_m2_s / (sc_.a_ref * sc_.l_ref_m) : 0.0;
-  const double l3 = sc_.l_ref_m * sc_.l_ref_m * sc_.l_ref_m;
-  chamber_coef_ = g_ * t0_nd_ * l3 / cfg_.volumes.chamber_m3;
-  tank_coef_ = cfg_.volumes.tank_m3 > 0.0 ? g_ * t0_nd_ * l3 / cfg_.volumes.tank_m3 : 0.0;
-  p_amb_nd_ = sc_.p_nd(cfg_.bleed.p_ambient_psia);
-  t_amb_nd_ = units::rankine_to_kelvin(cfg_.bleed.t_ambient_R) / sc_.t_ref_K;
+  k_ = LumpedCoefficients::from(cfg_, sc_, t0_R);
 }
 
 FittedRhs::Geo FittedRhs::geometry_at(double x) const {
@@ -72,13 +66,13 @@ double FittedRhs::hole_cdf(double x) const {
 double FittedRhs::hole_mass_flow(double open, const euler::Prim& q) const {
   const double g = g_;
   const double area = open * cfg_.bleed.cd * hole_area_nd_;
-  if (p_amb_nd_ >= q.p) return area * p_amb_nd_ / std::sqrt(t_amb_nd_) * boundary::orifice_flux(q.p / p_amb_nd_, g);
-  return -area * q.p / std::sqrt(q.p / q.rho) * boundary::orifice_flux(p_amb_nd_ / q.p, g);
+  if (k_.p_amb_nd >= q.p) return area * k_.p_amb_nd / std::sqrt(k_.t_amb_nd) * boundary::orifice_flux(q.p / k_.p_amb_nd, g);
+  return -area * q.p / std::sqrt(q.p / q.rho) * boundary::orifice_flux(k_.p_amb_nd / q.p, g);
 }
 
-UpstreamConditions FittedRhs::upstream_conditions(double t_s, const double* y, double x_s,
+UpstreamConditions FittedRhs::upstream_conditions(double t_s, double cf, const double* y, double x_s,
                                                   double* mdot_hole) const {
-  UpstreamConditions c{y[kChamber], t0_nd_, laws_.friction_coefficient(inputs_->p0_set_psia(t_s)), 0.0};
+  UpstreamConditions c{y[kChamber], k_.t0_nd, cf, 0.0};
   *mdot_hole = 0.0;
   if (hole_area_nd_ > 0.0) {
     const double open = inputs_->hole_open(t_s);
@@ -158,7 +152,8 @@ void FittedRhs::upstream_states(double t, const double* y, const double* x, std:
   const double x_s = mode_ == OutletMode::choked ? y[kShock] : x_hinge_;
   const double keep = m_hole_guess_;
   double mdot_hole = 0.0;
-  const UpstreamConditions c = upstream_conditions(t_s, y, std::max(x_s, x[n - 1]), &mdot_hole);
+  const double cf = laws_.friction_coefficient(inputs_->p0_set_psia(t_s));
+  const UpstreamConditions c = upstream_conditions(t_s, cf, y, std::max(x_s, x[n - 1]), &mdot_hole);
   m_hole_guess_ = keep;
   double m = up_.exit_mach();
   for (std::size_t k = 0; k < n; ++k) out[k] = up_.state_at(x[k], c, &m);
@@ -201,22 +196,24 @@ RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
   const double t_s = sc_.time_s(t);
   const double p0c = y[kChamber];
   if (!(p0c > 0.0) || !std::isfinite(p0c)) return RhsStatus::recoverable;
-  const double p_set = sc_.p_nd(inputs_->p0_set_psia(t_s));
-  const double mdot_in = up_.nozzle_mass_flow(p0c, t0_nd_);
+  const double p_set_psia = inputs_->p0_set_psia(t_s);  // once per call: the plant's is a forcing evaluation
+  const double p_set = sc_.p_nd(p_set_psia);
+  const double mdot_in = up_.nozzle_mass_flow(p0c, k_.t0_nd);
   // The regulator supplies the choked flow of the nozzle at the set point: the chamber lags P0_set.
-  ydot[kChamber] = chamber_coef_ * (up_.nozzle_mass_flow(p_set, t0_nd_) - mdot_in);
+  ydot[kChamber] = k_.chamber_coef * (up_.nozzle_mass_flow(p_set, k_.t0_nd) - mdot_in);
   diag_.mdot_in = mdot_in;
-  diag_.cf = laws_.friction_coefficient(inputs_->p0_set_psia(t_s));
+  const double cf = laws_.friction_coefficient(p_set_psia);
+  diag_.cf = cf;
 
   if (mode_ != OutletMode::choked) {
     // No train: the duct is supersonic to the hinge and the cells are parked.
     std::fill(ydot + 1, ydot + tank_index(), 0.0);
     double mdot_hole = 0.0;
-    (void)upstream_conditions(t_s, y, x_hinge_, &mdot_hole);
+    (void)upstream_conditions(t_s, cf, y, x_hinge_, &mdot_hole);
     diag_.mdot_bleed = mdot_hole;
     diag_.mdot_out = mdot_in + mdot_hole;
     diag_.a_eff = diag_.m_b = diag_.shock_speed = 0.0;
-    ydot[tank_index()] = tank_coef_ * diag_.mdot_out;
+    ydot[tank_index()] = k_.tank_coef * diag_.mdot_out;
     return RhsStatus::ok;
   }
 
@@ -232,7 +229,7 @@ RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
 
   // The shock: the upstream state at x_s, and the speed that matches the characteristic from downstream.
   double mdot_hole_up = 0.0;
-  const UpstreamConditions uc = upstream_conditions(t_s, y, x_s, &mdot_hole_up);
+  const UpstreamConditions uc = upstream_conditions(t_s, cf, y, x_s, &mdot_hole_up);
   const euler::Prim q1 = up_.state_at(x_s, uc, &m_shock_guess_);
   if (!physical(q1)) return RhsStatus::recoverable;
   const double two_gm1 = 2.0 / gm1;
@@ -285,14 +282,14 @@ RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
     double fr[3];
     euler::hllc_flux(ql, qr, g, fr);  // in the face's frame (HLLC is Galilean invariant)
     double f[3] = {fr[0], fr[1] + wf * fr[0], fr[2] + wf * fr[1] + 0.5 * wf * wf * fr[0]};  // F − wU, lab frame
-    if (nu0_nd_ > 0.0) {
+    if (k_.nu0_nd > 0.0) {
       const double chi = dispersion_mask(cfg_, x_in(x_f));
       if (chi > 0.0) {
         const euler::Prim &a = w_[static_cast<std::size_t>(fc - 1)], &b = w_[static_cast<std::size_t>(fc)];
         const double ma = std::fabs(a.u) / euler::sound_speed(a, g);
         const double mb = std::fabs(b.u) / euler::sound_speed(b, g);
         const double sw = 0.5 * (1.0 - std::tanh((0.5 * (ma + mb) - disp.mach_switch) / disp.mach_width));
-        const double coef = four_thirds * 0.5 * (a.rho + b.rho) * nu0_nd_ * chi * sw / h;
+        const double coef = four_thirds * 0.5 * (a.rho + b.rho) * k_.nu0_nd * chi * sw / h;
         f[1] -= coef * (b.u - a.u);
         f[2] -= coef * (euler::total_enthalpy(b, g) - euler::total_enthalpy(a, g));
       }
@@ -303,7 +300,7 @@ RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
 
   // The hinge: the compact choked ramp throat (the approach is subsonic behind a fitted shock).
   const double phi = inputs_->phi_deg(t_s);
-  const double aeff = laws_.ramp_area_ratio(phi, inputs_->throat_noise(t_s), inputs_->p0_set_psia(t_s));
+  const double aeff = laws_.ramp_area_ratio(phi, inputs_->throat_noise(t_s), p_set_psia);
   euler::Prim qa = w_[static_cast<std::size_t>(n_ - 1)];
   const double mn = qa.u / euler::sound_speed(qa, g);
   if (mn > 1.0) qa = euler::behind_normal_shock(qa, mn, g);
@@ -321,7 +318,6 @@ RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
   diag_.outlet = out.q;
 
   // Cells: flux difference, geometric source p ΔA, friction; per unit ξ (× N).
-  const double cf = diag_.cf;
   const double n_d = static_cast<double>(n_);
   const bool in_nozzle = x_in(x_s) < 0.0;
   for (int j = 0; j < n_; ++j) {
@@ -349,7 +345,7 @@ RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
         if (wgt <= 0.0) continue;
         const euler::Prim& q = w_[static_cast<std::size_t>(j)];
         const double mdot = wgt * hole_mass_flow(open, q);
-        const double h0 = mdot >= 0.0 ? g / gm1 * t_amb_nd_ : euler::total_enthalpy(q, g);
+        const double h0 = mdot >= 0.0 ? g / gm1 * k_.t_amb_nd : euler::total_enthalpy(q, g);
         double* r = ydot + cell_offset(j);
         r[0] += mdot * n_d;
         r[2] += mdot * h0 * n_d;
@@ -361,7 +357,7 @@ RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
   ydot[kShock] = s;
   diag_.mdot_bleed = mdot_hole_up + mdot_hole_down;
   diag_.mdot_out = flux_[3 * static_cast<std::size_t>(n_)];
-  ydot[tank_index()] = tank_coef_ * diag_.mdot_out;
+  ydot[tank_index()] = k_.tank_coef * diag_.mdot_out;
   for (std::size_t j = 0, m = size(); j < m; ++j)
     if (!std::isfinite(ydot[j])) return RhsStatus::recoverable;
   return RhsStatus::ok;

@@ -97,7 +97,7 @@ class FittedRhs final : public OdeSystem {
     double area, perimeter, friction_mask;
   };
   Geo geometry_at(double x) const;
-  UpstreamConditions upstream_conditions(double t_s, const double* y, double x_s, double* mdot_hole) const;
+  UpstreamConditions upstream_conditions(double t_s, double cf, const double* y, double x_s, double* mdot_hole) const;
   double hole_mass_flow(double open, const euler::Prim& q) const;  ///< + in, − out (and its enthalpy below)
   double hole_cdf(double x) const;  ///< the fraction of the hole's source kernel upstream of x
   double solve_shock_speed(const euler::Prim& q1, double j_minus) const;
@@ -110,8 +110,8 @@ class FittedRhs final : public OdeSystem {
   OutletMode mode_ = OutletMode::supersonic;
   int n_;
   double g_, l_ref_in_, area_ts_, x_hinge_;
-  double nu0_nd_ = 0, chamber_coef_ = 0, tank_coef_ = 0, t0_nd_ = 1.0;
-  double x_hole_ = 0, hole_width_ = 0, hole_area_nd_ = 0, p_amb_nd_ = 0, t_amb_nd_ = 0;
+  LumpedCoefficients k_;
+  double x_hole_ = 0, hole_width_ = 0, hole_area_nd_ = 0;
   // Scratch, sized once; warm starts of the three scalar solves.
   mutable std::vector<euler::Prim> w_;
   mutable std::vector<double> slope_, flux_;

@@ -30,15 +30,8 @@ FlowRhs::FlowRhs(const FlowConfig& config, const Geometry& geometry)
 
 void FlowRhs::set_operating_point(const Scales& scales, double p0_nominal_psia, double t0_R) {
   sc_ = scales;
-  t0_nd_ = units::rankine_to_kelvin(t0_R) / sc_.t_ref_K;
   laws_ = RigLaws(cfg_, p0_nominal_psia, t0_R);
-  nu0_nd_ = cfg_.dispersion.enabled ? cfg_.dispersion.nu0_m2_s / (sc_.a_ref * sc_.l_ref_m) : 0.0;
-  const double l3 = sc_.l_ref_m * sc_.l_ref_m * sc_.l_ref_m;
-  // V dP/dt = γ R T0 ṁ in solver units: dp/dt = γ T0 (L³/V) ṁ (the inflow carries the stagnation enthalpy).
-  chamber_coef_ = gamma_ * t0_nd_ * l3 / cfg_.volumes.chamber_m3;
-  tank_coef_ = cfg_.volumes.tank_m3 > 0.0 ? gamma_ * t0_nd_ * l3 / cfg_.volumes.tank_m3 : 0.0;
-  p_amb_nd_ = sc_.p_nd(cfg_.bleed.p_ambient_psia);
-  t_amb_nd_ = units::rankine_to_kelvin(cfg_.bleed.t_ambient_R) / sc_.t_ref_K;
+  k_ = LumpedCoefficients::from(cfg_, sc_, t0_R);
 }
 
 double FlowRhs::ramp_area_ratio(double phi_deg, double throat_noise, double p0_psia) const {
@@ -83,7 +76,7 @@ RhsStatus FlowRhs::rhs(double t, const double* y, double* ydot) const {
   // Inlet: stagnation chamber, J− from the first cell.
   const euler::Prim& q0 = w_[2];
   const double jm = q0.u - 2.0 * euler::sound_speed(q0, g) / gm1;
-  const euler::Prim qin = boundary::stagnation_inflow(p0c, t0_nd_, jm, g);
+  const euler::Prim qin = boundary::stagnation_inflow(p0c, k_.t0_nd, jm, g);
   w_[0] = w_[1] = qin;
 
   // Outlet at the hinge.
@@ -162,12 +155,12 @@ RhsStatus FlowRhs::rhs(double t, const double* y, double* ydot) const {
     const euler::Prim ql = reconstruct(fc - 1, xf[fi]);
     const euler::Prim qr = reconstruct(fc, xf[fi]);
     euler::hllc_flux(ql, qr, g, f);
-    if (nu0_nd_ > 0.0 && chi[fi] > 0.0) {
+    if (k_.nu0_nd > 0.0 && chi[fi] > 0.0) {
       const euler::Prim &a = w_[fi + 1], &b = w_[fi + 2];  // cells fc−1 and fc
       const double ma = std::fabs(a.u) / euler::sound_speed(a, g);
       const double mb = std::fabs(b.u) / euler::sound_speed(b, g);
       const double sw = 0.5 * (1.0 - std::tanh((0.5 * (ma + mb) - disp.mach_switch) / disp.mach_width));
-      const double nu = nu0_nd_ * chi[fi] * sw;
+      const double nu = k_.nu0_nd * chi[fi] * sw;
       const double rho_f = 0.5 * (a.rho + b.rho);
       const double h = xc[fi] - xc[fi - 1];
       const double coef = four_thirds * rho_f * nu / h;
@@ -214,11 +207,11 @@ RhsStatus FlowRhs::rhs(double t, const double* y, double* ydot) const {
       const euler::Prim& q = w_[ib + 2];
       const double area = open * cfg_.bleed.cd * hole_area_nd_;
       double mdot, h0;
-      if (p_amb_nd_ >= q.p) {  // air leaks in with the ambient stagnation enthalpy
-        mdot = area * p_amb_nd_ / std::sqrt(t_amb_nd_) * boundary::orifice_flux(q.p / p_amb_nd_, g);
-        h0 = g / gm1 * t_amb_nd_;
+      if (k_.p_amb_nd >= q.p) {  // air leaks in with the ambient stagnation enthalpy
+        mdot = area * k_.p_amb_nd / std::sqrt(k_.t_amb_nd) * boundary::orifice_flux(q.p / k_.p_amb_nd, g);
+        h0 = g / gm1 * k_.t_amb_nd;
       } else {  // the duct vents: static conditions drive it, the flow's own enthalpy leaves
-        mdot = -area * q.p / std::sqrt(q.p / q.rho) * boundary::orifice_flux(p_amb_nd_ / q.p, g);
+        mdot = -area * q.p / std::sqrt(q.p / q.rho) * boundary::orifice_flux(k_.p_amb_nd / q.p, g);
         h0 = euler::total_enthalpy(q, g);
       }
       double* r = ydot + cell_offset(bleed_cell_);
@@ -235,9 +228,9 @@ RhsStatus FlowRhs::rhs(double t, const double* y, double* ydot) const {
   diag_.inlet = qin;
   diag_.outlet = qout;
   diag_.cf = cf;
-  const double mdot_supply = gamma_choke_ * astar_nd_ * sc_.p_nd(inputs_->p0_set_psia(t_s)) / std::sqrt(t0_nd_);
-  ydot[kChamber] = chamber_coef_ * (mdot_supply - diag_.mdot_in);
-  ydot[tank_index()] = tank_coef_ * diag_.mdot_out;
+  const double mdot_supply = gamma_choke_ * astar_nd_ * sc_.p_nd(inputs_->p0_set_psia(t_s)) / std::sqrt(k_.t0_nd);
+  ydot[kChamber] = k_.chamber_coef * (mdot_supply - diag_.mdot_in);
+  ydot[tank_index()] = k_.tank_coef * diag_.mdot_out;
 
   for (std::size_t j = 0, m = size(); j < m; ++j)
     if (!std::isfinite(ydot[j])) return RhsStatus::recoverable;

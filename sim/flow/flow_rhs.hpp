@@ -83,12 +83,12 @@ class FlowRhs final : public OdeSystem {
   int n_;
   double gamma_;
   double sub_factor_;
-  double nu0_nd_ = 0, chamber_coef_ = 0, tank_coef_ = 0, astar_nd_ = 0, gamma_choke_ = 0;
+  LumpedCoefficients k_;
+  double astar_nd_ = 0, gamma_choke_ = 0;
   RigLaws laws_;
-  double t0_nd_ = 1.0;
   double p_exit_nd_ = 0.5;
   int bleed_cell_ = -1;
-  double hole_area_nd_ = 0, p_amb_nd_ = 0, t_amb_nd_ = 0;
+  double hole_area_nd_ = 0;
   // Scratch, sized once (rhs() is const and allocation-free; one FlowRhs per thread).
   mutable std::vector<euler::Prim> w_;       // cells with two ghosts each side
   mutable std::vector<double> slope_;        // 3 per cell (per unit length)

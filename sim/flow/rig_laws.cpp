@@ -4,9 +4,23 @@
 #include <cmath>
 
 #include "core/units.hpp"
+#include "sim/flow/scales.hpp"
 #include "sim/gas/reynolds.hpp"
 
 namespace stc::sim {
+
+LumpedCoefficients LumpedCoefficients::from(const FlowConfig& c, const Scales& sc, double t0_R) {
+  LumpedCoefficients k;
+  const double g = c.gamma;
+  k.t0_nd = units::rankine_to_kelvin(t0_R) / sc.t_ref_K;
+  k.nu0_nd = c.dispersion.enabled ? c.dispersion.nu0_m2_s / (sc.a_ref * sc.l_ref_m) : 0.0;
+  const double l3 = sc.l_ref_m * sc.l_ref_m * sc.l_ref_m;
+  k.chamber_coef = g * k.t0_nd * l3 / c.volumes.chamber_m3;
+  k.tank_coef = c.volumes.tank_m3 > 0.0 ? g * k.t0_nd * l3 / c.volumes.tank_m3 : 0.0;
+  k.p_amb_nd = sc.p_nd(c.bleed.p_ambient_psia);
+  k.t_amb_nd = units::rankine_to_kelvin(c.bleed.t_ambient_R) / sc.t_ref_K;
+  return k;
+}
 
 RigLaws::RigLaws(const FlowConfig& c, double p0_nominal_psia, double t0_R)
     : ramp_(c.ramp), friction_(c.friction), height_in_(c.geometry.height_in),

@@ -6,6 +6,16 @@
 
 namespace stc::sim {
 
+struct Scales;
+
+/// The operating point's constants of the right-hand sides, in solver units: T0, the dispersion's ν0, the
+/// chamber's and the tank's dp/dt per unit mass flow (V dP/dt = γ R T0 ṁ: dp/dt = γ T0 (L³/V) ṁ, the inflow
+/// carrying the stagnation enthalpy; 0 for an infinite tank), and the bleed's ambient.
+struct LumpedCoefficients {
+  double t0_nd = 1.0, nu0_nd = 0.0, chamber_coef = 0.0, tank_coef = 0.0, p_amb_nd = 0.0, t_amb_nd = 0.0;
+  static LumpedCoefficients from(const FlowConfig& config, const Scales& scales, double t0_R);
+};
+
 class RigLaws {
  public:
   RigLaws() = default;

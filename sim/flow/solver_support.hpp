@@ -1,7 +1,12 @@
 #pragma once
-// What both flow solvers do the same way around their CVODE integrator: statistics carried across the
-// re-initialisations of a mode switch, and CVODE failures reported in seconds rather than solver units.
+// What both flow solvers do the same way around their CVODE integrator: one integration that the mode
+// switches (formation, swallow) re-initialise, with the statistics of the earlier re-initialisations carried;
+// CVODE failures reported in seconds rather than solver units; the operating points either accepts.
+#include <memory>
+#include <span>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "sim/flow/flow_solver.hpp"
@@ -22,6 +27,45 @@ inline void accumulate(IntegratorStats& into, const IntegratorStats& s) {
   into.err_test_fails += s.err_test_fails;
   into.root_evals += s.root_evals;
 }
+
+/// The integration of one flow RHS. The system and options are fixed at the first start().
+class FlowIntegration {
+ public:
+  /// Starts (the first time) or re-initialises at (t_nd, y); the ended integration's statistics are kept.
+  void start(const OdeSystem& sys, const IntegratorOptions& options, double t_nd, std::span<const double> y) {
+    if (integrator_) {
+      accumulate(carried_, integrator_->stats());
+      integrator_->reinit(t_nd, y);
+    } else {
+      integrator_ = std::make_unique<CvodeIntegrator>(sys, t_nd, y, options);
+    }
+  }
+  /// Re-initialises at the current time and state: after a switch that the RHS sees as a discontinuity.
+  void restart_here() {
+    const std::vector<double> y(integrator_->state().begin(), integrator_->state().end());
+    accumulate(carried_, integrator_->stats());
+    integrator_->reinit(integrator_->time(), y);
+  }
+  void forget_history() { carried_ = {}; }
+  explicit operator bool() const { return integrator_ != nullptr; }
+  CvodeIntegrator& operator*() const { return *integrator_; }
+  CvodeIntegrator* operator->() const { return integrator_.get(); }
+
+  IntegratorStats stats() const {
+    IntegratorStats s = integrator_ ? integrator_->stats() : IntegratorStats{};
+    accumulate(s, carried_);
+    return s;
+  }
+  double time_s(const Scales& sc) const { return integrator_ ? sc.time_s(integrator_->time()) : 0.0; }
+  FlowSnapshot snapshot(const OperatingPoint& op, const Scales& sc, int outlet_mode, const char* who) const {
+    if (!integrator_) throw std::logic_error(std::string(who) + "::snapshot before reset");
+    return {op, time_s(sc), outlet_mode, std::vector<double>(integrator_->state().begin(), integrator_->state().end())};
+  }
+
+ private:
+  std::unique_ptr<CvodeIntegrator> integrator_;
+  IntegratorStats carried_{};
+};
 
 /// The operating points either solver accepts (InputError naming the key otherwise).
 inline void validate_operating_point(const OperatingPoint& op) {

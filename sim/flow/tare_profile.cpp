@@ -5,6 +5,7 @@
 #include "sim/flow/geometry.hpp"
 #include "sim/gas/fanno.hpp"
 #include "sim/gas/isentropic.hpp"
+#include "sim/gas/normal_shock.hpp"
 
 namespace stc::sim {
 
@@ -28,6 +29,11 @@ double tare_p_over_p0(const FlowConfig& c, double cf, double x_in) {
   if (x_in < 0.0) return gas::p_p0(m, c.gamma);
   const double m_exit = tare_mach(c, cf, 0.0);
   return gas::p_p0(m_exit, c.gamma) * gas::fanno(m, c.gamma).p_pstar / gas::fanno(m_exit, c.gamma).p_pstar;
+}
+
+double swallow_area_ratio(const FlowConfig& c, double cf) {
+  const double m_hinge = tare_mach(c, cf, c.geometry.x_hinge_in);
+  return m_hinge > 1.0 ? 1.0 / gas::a_astar(gas::normal_shock(m_hinge, c.gamma).m2, c.gamma) : 1.0;
 }
 
 std::vector<double> tare_mach(const FlowConfig& c, double cf, const std::vector<double>& x_in) {

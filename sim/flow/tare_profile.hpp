@@ -16,6 +16,10 @@ double tare_mach(const FlowConfig& config, double cf, double x_in);
 /// p_p0(M_exit)·(p/p*)(M)/(p/p*)(M_exit) (Fanno: T0 constant, p0 falls).
 double tare_p_over_p0(const FlowConfig& config, double cf, double x_in);
 
+/// A_t,eff/A above which a formed train is swallowed: the ramp throat passes the flow behind a normal shock
+/// at the hinge, 1/(A/A*)(M2(M_hinge)) with M_hinge from this flow; 1 when the hinge flow is not supersonic.
+double swallow_area_ratio(const FlowConfig& config, double cf);
+
 /// The same at several positions.
 std::vector<double> tare_mach(const FlowConfig& config, double cf, const std::vector<double>& x_in);
 
