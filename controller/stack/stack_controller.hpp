@@ -22,7 +22,6 @@ class StackController final : public Controller {
   Command step(const Sample& s, double x_des_in) noexcept override;
   Command safe_command() const noexcept override { return open_.safe_command(); }
   const Estimates& estimates() const noexcept override { return est_; }
-  const StackOutput& last() const noexcept { return last_; }
 
  private:
   OpenLoopController open_;

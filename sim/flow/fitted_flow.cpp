@@ -135,11 +135,6 @@ double FittedFlow::time_s() const { return integration_.time_s(rhs_.scales()); }
 
 IntegratorStats FittedFlow::stats() const { return integration_.stats(); }
 
-double FittedFlow::shock_x_in() const {
-  if (!integration_ || rhs_.outlet_mode() != OutletMode::choked) return cfg_.geometry.x_hinge_in;
-  return rhs_.x_in(integration_->state()[FittedRhs::kShock]);
-}
-
 FlowTruth FittedFlow::truth() const {
   FlowTruth tr;
   if (!integration_) return tr;

@@ -32,7 +32,6 @@ class FittedFlow final : public FlowSolver {
 
   OutletMode outlet_mode() const { return rhs_.outlet_mode(); }
   double swallow_area_ratio() const { return a_swallow_; }
-  double shock_x_in() const;  ///< x_s; the hinge when no train is formed
   const FittedRhs& rhs() const { return rhs_; }
 
   /// BDF order 2, rtol 1e-4, set-up every 50 steps, Jacobian every 200 (as the captured solver).

@@ -29,7 +29,6 @@ class UpstreamFlow {
   /// The choked nozzle's mass flow Γ A* P0/√T0.
   double nozzle_mass_flow(double p0, double t0) const;
   double exit_mach() const { return m_exit_; }
-  double x_hole() const { return x_hole_; }
 
   /// Supersonic M with 4fL*/D(M) = f (Newton from `guess`, to a few ulp).
   static double fanno_supersonic_mach(double f, double g, double guess);
