@@ -3,6 +3,7 @@
 // deadbeat observers L_s, L_r — written as CONTROLLER.yaml for the control stack.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -22,6 +23,7 @@ struct DesignArgs {
   double ki = control::StackConfig{}.ki;
   int delay = control::StackConfig{}.delay_samples;
   int per_set = 1;
+  double phi_min_deg = NAN, phi_max_deg = NAN;  // NaN: the model's static input range, else 9 / 21 (Table 3.x)
   bool json = false;
 };
 
@@ -58,6 +60,10 @@ void add_design_commands(CLI::App& app) {
   cmd->add_option("--delay-samples", a->delay, "command to ramp-model input delay")->capture_default_str();
   cmd->add_option("--samples-per-set", a->per_set, "commands issued every N samples (Table 6.6)")->capture_default_str();
   cmd->add_option("--estimator", a->estimator, "the LE measurement method")->capture_default_str();
+  cmd->add_option("--phi-min-deg", a->phi_min_deg, "lowest command (default: the model's static input range, "
+                                                   "else 9)");
+  cmd->add_option("--phi-max-deg", a->phi_max_deg, "highest command (default: the model's static input range, "
+                                                   "else 21)");
   cmd->add_option("-o,--output", a->out, "CONTROLLER.yaml to write")->required();
   cmd->add_flag("--json", a->json, "print one JSON object");
   cmd->callback([a] {
@@ -68,6 +74,10 @@ void add_design_commands(CLI::App& app) {
     c.ki = a->ki;
     c.delay_samples = a->delay;
     c.samples_per_set = a->per_set;
+    // A map fitted on a branch (stc plant static-map --fit) says where the loop may command.
+    const bool ranged = m.static_input_max > m.static_input_min;
+    c.phi_min_deg = std::isfinite(a->phi_min_deg) ? a->phi_min_deg : ranged ? m.static_input_min : 9.0;
+    c.phi_max_deg = std::isfinite(a->phi_max_deg) ? a->phi_max_deg : ranged ? m.static_input_max : 21.0;
     c.forward = control::StaticPolynomial(m.static_coefficients);
     c.inverse = control::StaticPolynomial(m.inverse_coefficients);
     arx_of(m, c.shock_a, c.shock_b, "model");

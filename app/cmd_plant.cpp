@@ -12,8 +12,10 @@
 
 #include "app/commands.hpp"
 #include "app/report.hpp"
+#include "controller/sysid/static_branch.hpp"
 #include "core/error.hpp"
 #include "scenarios/flow_calibration.hpp"
+#include "scenarios/model_file.hpp"
 #include "sim/flow/make_flow_solver.hpp"
 #include "sim/flow/steady.hpp"
 #include "sim/plant/plant.hpp"
@@ -153,13 +155,52 @@ void add_steady(CLI::App& plant) {
   });
 }
 
+struct MapFitArgs {
+  std::string out, dynamics;
+  double x_min_in = 2.5;
+};
+
+/// The control nonlinearity of this operating point as MODEL.yaml: the steady map's monotone branch fitted
+/// (controller/sysid/static_branch.hpp), the dynamics of `dynamics` kept, the branch as the input range (stc
+/// design takes it as the command limits).
+void write_map_model(const MapFitArgs& f, const PlantArgs& a, const std::vector<double>& phi,
+                     const std::vector<double>& x, Report& r) {
+  if (f.dynamics.empty()) throw InputError("dynamics", "is required with --fit (the MODEL.yaml whose ARX to keep)");
+  const control::StaticBranchFit b = control::fit_static_branch(phi, x, f.x_min_in);
+  scenario::ModelFile m = scenario::read_model_file(f.dynamics);
+  m.static_coefficients = b.forward.polynomial.coefficients();
+  m.inverse_coefficients = b.inverse.polynomial.coefficients();
+  m.static_input_min = b.phi_lo_deg;
+  m.static_input_max = b.phi_hi_deg;
+  m.static_method = "steady_map";
+  m.output_source = "steady truth/x_le_in of `stc plant static-map` at P0 " + std::to_string(a.p0_psia) +
+                    " psia, T0 " + std::to_string(a.t0_R) + " R; dynamics from " + f.dynamics;
+  m.data.push_back({f.dynamics, scenario::file_hash(f.dynamics)});
+  m.stc_version = stc::kVersion;
+  m.git_revision = stc::kGitRevision;
+  scenario::write_model_file(f.out, m);
+  r.add("model", f.out);
+  r.add("branch_phi_lo_deg", b.phi_lo_deg);
+  r.add("branch_phi_hi_deg", b.phi_hi_deg);
+  r.add("branch_x_hi_in", b.x_hi_in);
+  r.add("branch_x_lo_in", b.x_lo_in);
+  r.add("forward_e_rms_in", b.forward.e_rms);
+  r.add("inverse_e_rms_deg", b.inverse.e_rms);
+}
+
 void add_static_map(CLI::App& plant) {
   auto* cmd = plant.add_subcommand("static-map", "x_LE(phi) and P_BP(phi), the ramp raised step by step from the tare");
   auto a = std::make_shared<PlantArgs>();
   auto spec = std::make_shared<std::string>();
+  auto fit = std::make_shared<MapFitArgs>();
   cmd->add_option("--ramp-deg", *spec, "angles START:STOP:STEP (deg), raised in this order")->required();
+  cmd->add_option("--fit", fit->out, "also fit the control nonlinearity (x(phi) and its inverse on the monotone "
+                                     "branch) and write it as MODEL.yaml with the ARX of --dynamics");
+  cmd->add_option("--dynamics", fit->dynamics, "--fit: the MODEL.yaml whose ARX (shock-train dynamics) to keep");
+  cmd->add_option("--x-min-in", fit->x_min_in, "--fit: the branch ends where x_LE falls to this (the unstart side)")
+      ->capture_default_str();
   add_common(cmd, *a);
-  cmd->callback([a, spec] {
+  cmd->callback([a, spec, fit] {
     const sim::FlowConfig cfg = flow_config(*a);
     const auto phis = parse_range(*spec);
     for (double p : phis) check_ramp(cfg, p, "ramp_deg");
@@ -183,8 +224,16 @@ void add_static_map(CLI::App& plant) {
                       t.unstarted ? 1.0 : 0.0, res[k].converged ? 1.0 : 0.0});
     }
     r.add_table("map", {"ramp_deg", "x_le_in", "p_bp_psia", "p_bp_over_p0", "formed", "unstarted", "converged"}, rows);
+    if (!all) {
+      r.print(std::cout, a->json);
+      throw std::runtime_error("some points did not reach a steady state (converged = 0)");
+    }
+    if (!fit->out.empty()) {
+      std::vector<double> x;
+      for (const auto& p : res) x.push_back(p.truth.x_le_in);
+      write_map_model(*fit, *a, phis, x, r);
+    }
     r.print(std::cout, a->json);
-    if (!all) throw std::runtime_error("some points did not reach a steady state (converged = 0)");
   });
 }
 

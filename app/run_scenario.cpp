@@ -22,10 +22,12 @@ std::unique_ptr<control::Controller> make_controller(const scenario::Scenario& s
   if (s.measurement != "none") {
     control::MeasureConfig mc;
     mc.sample_rate_hz = s.sample_rate_hz;
+    mc.edges = s.edges;
     est = control::make_estimator(s.measurement, mc, nullptr);
   }
   if (s.controller == scenario::ControllerMode::stack)
-    return std::make_unique<control::StackController>(s.open_loop(), s.stack, s.integral.start_s, s.tare_end_s);
+    return std::make_unique<control::StackController>(s.open_loop(), s.stack, s.integral.start_s, s.tare_end_s,
+                                                      s.open_s);
   if (s.controller == scenario::ControllerMode::integral)
     return std::make_unique<control::IntegralController>(s.open_loop(), s.integral, std::move(est));
   return std::make_unique<control::OpenLoopController>(s.open_loop(), std::move(est));
@@ -49,6 +51,7 @@ hal::SimDaqConfig sim_daq_config(const scenario::Scenario& s) {
   c.plant = s.plant;
   c.samples_per_set = s.samples_per_set;
   c.set_boundary_glitch = s.set_boundary_glitch;
+  c.glitch_deg = s.glitch_deg;
   return c;
 }
 

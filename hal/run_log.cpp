@@ -38,6 +38,9 @@ constexpr Column kColumns[] = {
     {"loop/flags", Kind::i32, 1, false},
     {"loop/wake_latency_s", Kind::f64, 1, false},
     {"loop/exec_s", Kind::f64, 1, false},
+    {"control/residual_x_in", Kind::f64, 1, false},
+    {"control/residual_phi_deg", Kind::f64, 1, false},
+    {"control/u_i", Kind::f64, 1, false},
     {"truth/x_le_in", Kind::f64, 1, true},
     {"truth/p_bp_psia", Kind::f64, 1, true},
     {"truth/p0_psia", Kind::f64, 1, true},
@@ -48,7 +51,7 @@ constexpr Column kColumns[] = {
     {"actuator/phi_deg", Kind::f64, 1, true},
 };
 constexpr std::size_t kNumColumns = sizeof(kColumns) / sizeof(kColumns[0]);
-constexpr std::size_t kFirstTruth = 15;
+constexpr std::size_t kFirstTruth = 18;
 
 /// One chunk of rows, column by column (each column's values row-major).
 struct Chunk {
@@ -236,17 +239,20 @@ struct RunLog::Impl {
     puti(12, static_cast<std::int32_t>(r.loop_flags));
     put(13, r.wake_latency_s);
     put(14, r.exec_s);
+    put(15, r.estimates.residual_x_in);
+    put(16, r.estimates.residual_phi_deg);
+    put(17, r.estimates.u_i);
     if (ncols > kFirstTruth) {
       static const Truth none{};
       const Truth& t = r.truth ? *r.truth : none;
-      put(15, t.x_le_in);
-      put(16, t.p_bp_psia);
-      put(17, t.p0_psia);
-      put(18, t.mdot_bleed_kg_s);
-      puti(19, t.formed ? 1 : 0);
-      puti(20, t.unstarted ? 1 : 0);
-      std::memcpy(&ch.f64[21][i * control::kStations], t.p_station_psia.data(), sizeof(double) * control::kStations);
-      put(22, t.phi_deg);
+      put(18, t.x_le_in);
+      put(19, t.p_bp_psia);
+      put(20, t.p0_psia);
+      put(21, t.mdot_bleed_kg_s);
+      puti(22, t.formed ? 1 : 0);
+      puti(23, t.unstarted ? 1 : 0);
+      std::memcpy(&ch.f64[24][i * control::kStations], t.p_station_psia.data(), sizeof(double) * control::kStations);
+      put(25, t.phi_deg);
     }
     if (++ch.rows == cfg.chunk_rows) hand_off();
   }

@@ -9,7 +9,9 @@
 //   actuator/phi_meas_deg        the measured ramp angle;  actuator/phi_cmd_deg  the command computed from
 //                                this sample (played by the actuator over the next set)
 //   control/x_des_in, control/x_meas_in (the controller's LE estimate, NaN when it has none),
-//   control/flags (control::CommandFlag bits), control/le_flags (the estimator's LeFlag bits)
+//   control/flags (control::CommandFlag bits), control/le_flags (the estimator's LeFlag bits),
+//   control/residual_x_in, control/residual_phi_deg (the observers' measurement − output, Tables 6.4–6.6),
+//   control/u_i (the integral state, u_NL units); NaN where the controller has none
 //   loop/flags (hal::LoopFlag bits), loop/wake_latency_s, loop/exec_s (the sample's set, loop clock)
 //   truth/... (simulated runs): x_le_in, p_bp_psia, p0_psia, mdot_bleed_kg_s, formed, unstarted (int32),
 //   truth/p_station_psia [n × 14]; actuator/phi_deg (the ramp's true angle)

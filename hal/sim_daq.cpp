@@ -26,15 +26,19 @@ IoStatus SimDaq::read(std::span<Reading> out, std::span<Truth> truth) noexcept {
   IoStatus status = IoStatus::ok;
   for (std::size_t j = 0; j < out.size(); ++j) {
     double cmd = ao_[j % ao_.size()];
-    if (cfg_.set_boundary_glitch && j == 0) cmd = last_applied_deg_;
-    if (emergency_.load(std::memory_order_relaxed)) cmd = emergency_deg_.load(std::memory_order_relaxed);
+    double held = cmd;  // what the output holds after this sample (the glitch's dip is not held)
+    if (cfg_.set_boundary_glitch && j == 0) {
+      held = last_applied_deg_;
+      cmd = held - cfg_.glitch_deg;
+    }
+    if (emergency_.load(std::memory_order_relaxed)) cmd = held = emergency_deg_.load(std::memory_order_relaxed);
     try {
       plant_->step(cmd);
     } catch (...) {  // a solver failure: the device is gone, the loop goes safe
       failed_ = true;
       return IoStatus::device_error;
     }
-    last_applied_deg_ = cmd;
+    last_applied_deg_ = held;
     const sim::DaqFrame& f = plant_->read();
     Reading& r = out[j];
     r.volts = f.volts;

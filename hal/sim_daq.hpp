@@ -4,8 +4,13 @@
 // read() advances the plant one sample per Reading, holding the command the actuator buffer gives for that
 // sample: the commands written after set s play over set s + 1, as the rig's actuator computer played the
 // previous 20 commands while LabVIEW computed the next (§6.6). With `set_boundary_glitch` the first sample of
-// each set still holds the previous set's last command (the buffer is swapped one sample late): the
-// deterministic per-set effect that puts the residual lines at exactly 1000/N Hz (REFERENCE.md, Table 6.6).
+// each set still holds the previous set's last command (the buffer is swapped one sample late) and the output
+// dips by `glitch_deg` for that sample (the analog output re-armed at each set). Holding alone is not enough:
+// its effect is proportional to the set-to-set change of a command that wanders about zero mean, which puts a
+// notch at 1000/N Hz with sidebands ≈ 2 Hz either side (measured on run 6.13: the residual's power at 50 Hz
+// 1/100 of that at 47.5 and 52.5 Hz). A dip of fixed sign is the deterministic per-set effect that puts the
+// residual lines at exactly 1000/N Hz (REFERENCE.md, Table 6.6); 0.5° through the actuator's ≈ 0.012°/° first
+// response gives φ residuals of the 0.006° of Table 6.5.
 #include <array>
 #include <atomic>
 #include <memory>
@@ -21,6 +26,7 @@ struct SimDaqConfig {
   sim::PlantConfig plant;
   std::size_t samples_per_set = 1;
   bool set_boundary_glitch = false;
+  double glitch_deg = 0.5;  ///< the dip of the glitch sample, deg
   ChannelMap channels{};
 };
 

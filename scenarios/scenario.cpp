@@ -29,7 +29,8 @@ const std::vector<KeyDoc>& scenario_keys() {
       {"duration_s", "number", "", "required; simulated seconds, 0 < duration_s <= 600"},
       {"sample_rate_hz", "1000 | 10000", "1000", "the DAQ rate: 1 kHz (Ch V-VI, the control loop) or 10 kHz (Ch IV)"},
       {"samples_per_set", "integer", "1", "I/O in sets of N samples (Table 6.6: 20, 30, 40, 60), 1 <= N <= 1000"},
-      {"set_boundary_glitch", "bool", "false", "the first sample of each set holds the previous set's last command"},
+      {"set_boundary_glitch", "bool", "false", "the first sample of each set holds the previous set's last command, dipped by set_boundary_glitch_deg"},
+      {"set_boundary_glitch_deg", "number", "0.5", "the glitch's dip, 0 <= deg <= 5"},
       {"operating_point", "map", "", "the stagnation conditions"},
       {"operating_point.p0_psia", "number", "23.64", "P0 set point, psia, 5 <= p0_psia <= 30 (exclusive with re_per_ft)"},
       {"operating_point.re_per_ft", "number", "", "unit Reynolds number of the test section (App A, isentropic M 1.8), 1e6 <= re <= 1e7; sets P0"},
@@ -67,6 +68,8 @@ const std::vector<KeyDoc>& scenario_keys() {
       {"controller.mode", "open_loop | integral | stack", "open_loop", "open_loop plays ramp_program; integral closes a plain integral loop on x_Meas after start_s; stack runs the Ch VI control stack (controller/stack) after start_s"},
       {"controller.file", "path", "", "stack: a CONTROLLER.yaml (stc design), relative to the scenario file"},
       {"controller.stack", "map", "", "stack: the keys of CONTROLLER.yaml's controller map, inline (README, Control)"},
+      {"controller.ki", "number", "the file's", "stack: the integral gain per sample in u_NL units, replacing the file's (Table 6.1: 0.005, 0.0075, 0.01), 0 <= ki <= 1"},
+      {"controller.open_s", "number", "never", "stack: the loop opens at this time and the command is held (the control-off runs of §6.7); the stack goes on measuring for the log"},
       {"controller.ki_deg_per_in_s", "number", "1.5", "integral: dphi/dt = ki (x_Meas - x_Des), 0 <= ki <= 100"},
       {"controller.phi_min_deg", "number", "9", "integral: lowest command, deg"},
       {"controller.phi_max_deg", "number", "21", "integral: highest command, deg"},
@@ -74,6 +77,9 @@ const std::vector<KeyDoc>& scenario_keys() {
       {"controller.safe_angle_deg", "number", "0", "the safe state's ramp angle (0: retracted)"},
       {"measurement", "map", "", "the leading-edge estimate the controller runs (logged as control/x_meas_in)"},
       {"measurement.method", "string", "rise_50", "rise_25|rise_50|rise_75|sigma|psd_25|psd_50|psd_75|p_sum|p_bp|none"},
+      {"measurement.no_crossing_in", "number", "0", "App H's edge rule: no station reaches the level (0 there; a closed loop holding the LE near the P_BP port wants a position just downstream of it, e.g. 19)"},
+      {"measurement.at_first_station_in", "number", "24", "App H's edge rule: the first station already reaches the level"},
+      {"measurement.min_rise_ratio", "number", "0", "rise methods: P_max / P_1 below this means no shock in view (→ no_crossing_in); 0 off (App H), 1.6 for closed loops"},
       {"disturbances", "map", "", "Disturbances I and II (§6.7)"},
       {"disturbances.hole", "map", "", "Disturbance I: the top-wall tap at 13.258 in opened"},
       {"disturbances.hole.open_s", "number", "", "required in hole; when it opens, 0 <= t < duration_s"},
@@ -387,6 +393,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     root.fail(root.get("sample_rate_hz"), "sample_rate_hz", fmt(s.sample_rate_hz) + " is out of range; expected 1000 or 10000");
   s.samples_per_set = static_cast<std::size_t>(root.integer("samples_per_set", 1, 1, 1000, "1 <= samples_per_set <= 1000"));
   s.set_boundary_glitch = root.boolean("set_boundary_glitch", false);
+  s.glitch_deg = root.number("set_boundary_glitch_deg", 0.5, 0.0, 5.0, "0 <= set_boundary_glitch_deg <= 5");
 
   // The plant: calibration first, then the keys that override it.
   std::string calib = default_calibration_path();
@@ -490,6 +497,12 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       if (!st.IsMap()) c.fail(st, c.sub("stack"), "expected a map");
       s.stack = parse_stack_config(YamlNode(file, st, c.sub("stack")));
     }
+    if (s.controller != ControllerMode::stack)
+      for (const char* k : {"ki", "open_s"})
+        if (c.has(k)) c.fail(c.get(k), c.sub(k), "applies to mode stack only");
+    if (s.controller == ControllerMode::stack) {
+      s.stack.ki = c.number("ki", s.stack.ki, 0.0, 1.0, "0 <= ki <= 1 (per sample)");
+    }
     for (const char* k : {"ki_deg_per_in_s", "phi_min_deg", "phi_max_deg"})
       if (s.controller == ControllerMode::stack && c.has(k))
         c.fail(c.get(k), c.sub(k), "applies to mode integral only (the stack's gains and limits are in its file)");
@@ -499,15 +512,20 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     if (!(s.integral.phi_min_deg < s.integral.phi_max_deg))
       c.fail(c.has("phi_max_deg") ? c.get("phi_max_deg") : c.n, c.sub("phi_max_deg"), "must exceed phi_min_deg (" + fmt(s.integral.phi_min_deg) + ")");
     s.integral.start_s = c.number("start_s", tare_s, 0.0, s.duration_s, "0 <= start_s <= duration_s");
+    s.open_s = c.number("open_s", s.open_s, s.integral.start_s, s.duration_s, "start_s <= open_s <= duration_s");
     s.safe_angle_deg = c.number("safe_angle_deg", 0.0, 0.0, phi_max, angle);
   }
   if (root.has("measurement")) {
     const Node m = root.child("measurement");
     s.measurement = m.choice("method", "rise_50", scenario_measurement_methods());
+    s.edges.no_crossing_in = m.number("no_crossing_in", 0.0, -10.0, 40.0, "-10 <= no_crossing_in <= 40 in");
+    s.edges.at_first_station_in = m.number("at_first_station_in", 24.0, -10.0, 40.0, "-10 <= at_first_station_in <= 40 in");
+    s.edges.min_rise_ratio = m.number("min_rise_ratio", 0.0, 0.0, 10.0, "0 (off) or a ratio up to 10");
   }
   s.tare_end_s = tare_s;
   if (s.controller == ControllerMode::stack) {
     s.stack.measure.sample_rate_hz = s.sample_rate_hz;
+    s.stack.measure.edges = s.edges;
     if (s.x_des.empty()) root.fail(root.get("controller"), "x_des", "missing; the control stack needs an x_des schedule");
   }
   if (s.controller == ControllerMode::integral) {

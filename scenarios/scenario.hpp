@@ -7,6 +7,7 @@
 // YamlErrors "file:line:column: key.path: expected …" (exit 2) thrown before anything runs. The loader fills
 // the config structs of sim/, controller/ and hal/; it runs nothing.
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ struct Scenario {
   double sample_rate_hz = 1000.0;
   std::size_t samples_per_set = 1;
   bool set_boundary_glitch = false;
+  double glitch_deg = 0.5;
   double re_per_ft = 0.0;  ///< when the operating point was given as a Reynolds number (else 0)
 
   sim::PlantConfig plant;   ///< flow (calibrated), actuator, transducers, forcing, hole, P0 profile, op
@@ -42,7 +44,9 @@ struct Scenario {
   control::IntegralConfig integral;
   control::StackConfig stack;   ///< mode stack: from controller.file or inline controller.stack
   double tare_end_s = 0.0;      ///< the end of the run sequence's tare (run_sequence.tare_s)
+  double open_s = std::numeric_limits<double>::infinity();  ///< stack: controller.open_s (the loop opens)
   std::string measurement = "rise_50";  ///< a controller/measure method name, or "none"
+  control::EdgeRule edges;              ///< measurement.{no_crossing_in, at_first_station_in, min_rise_ratio}
   double safe_angle_deg = 0.0;
 
   ClockMode clock = ClockMode::virtual_clock;

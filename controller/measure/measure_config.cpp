@@ -33,6 +33,10 @@ void validate(const MeasureConfig& c) {
   require_param(std::isfinite(c.edges.no_crossing_in), "no_crossing_in", c.edges.no_crossing_in, "a finite position");
   require_param(std::isfinite(c.edges.at_first_station_in), "at_first_station_in", c.edges.at_first_station_in,
                 "a finite position");
+  require_param(std::isfinite(c.edges.min_rise_ratio) && c.edges.min_rise_ratio >= 0, "min_rise_ratio",
+                c.edges.min_rise_ratio, "a ratio >= 0 (0: off)");
+  require_param(c.edges.subsonic_p1_over_p0 > 0 && c.edges.subsonic_p1_over_p0 < 1, "subsonic_p1_over_p0",
+                c.edges.subsonic_p1_over_p0, "0 < ratio < 1");
   require_param(std::isfinite(c.sample_rate_hz) && c.sample_rate_hz > 0 && c.sample_rate_hz <= 1e6,
                 "sample_rate_hz", c.sample_rate_hz, "0 < sample_rate_hz <= 1e6");
 }

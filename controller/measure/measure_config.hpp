@@ -35,6 +35,17 @@ struct ScreenConfig {
 struct EdgeRule {
   double no_crossing_in = 0.0;
   double at_first_station_in = 24.0;
+  /// Not App H (0 turns it off, the default): the pressure-rise method always finds its level, because P_max is
+  /// taken over whatever the stations read. With the LE downstream of the last used station the only "rise" is
+  /// the supersonic (Fanno) one, a few tens of per cent over the array, and the 50 % level lands mid-duct — a
+  /// closed loop holding the LE near the P_BP port then sees a jump of ≈ 8 in. With min_rise_ratio > 0 a sample
+  /// whose P_max / P_1 is below it has no shock in view: no_crossing_in (kLeNoCrossing). A normal shock at
+  /// M 1.5–1.8 gives 2.5–3.6, the Fanno rise over the array ≈ 1.3, so 1.6 separates them with margin.
+  /// A flat array is also what the LE upstream of station 1 gives (the whole array subsonic), so the two are
+  /// told apart by P_1 / P0 when P0 is read: above `subsonic_p1_over_p0` it is at_first_station_in (the
+  /// supersonic core has p/P0 ≈ 0.17–0.21 over the array, the flow behind a M 1.8 normal shock 0.63).
+  double min_rise_ratio = 0.0;
+  double subsonic_p1_over_p0 = 0.35;
 };
 
 struct MeasureConfig {

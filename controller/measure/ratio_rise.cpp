@@ -72,6 +72,12 @@ double RiseEstimator::update(const Sample& s) {
   const double p1 = s.p_psia[act[0]];
   double pmax = p1;
   for (std::size_t j = 1; j < n; ++j) pmax = std::max(pmax, s.p_psia[act[j]]);
+  // No shock in view (EdgeRule::min_rise_ratio): the rise over the array is the supersonic one.
+  if (pmax < cfg_.edges.min_rise_ratio * p1) {
+    if (std::isfinite(s.p0_psia) && s.p0_psia > 0 && p1 > cfg_.edges.subsonic_p1_over_p0 * s.p0_psia)
+      return finish(cfg_.edges.at_first_station_in, kLeFirstStation | ex_flag, excluded);  // all subsonic
+    return finish(cfg_.edges.no_crossing_in, kLeNoCrossing | ex_flag, excluded);
+  }
   const double level = p1 + p_.xi * (pmax - p1);
   const Located r = first_crossing(s.p_psia, cfg_.stations.x_in, act, n, level, cfg_.edges);
   return finish(r.x_in, r.flags | ex_flag, excluded);

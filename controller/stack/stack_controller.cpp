@@ -1,17 +1,22 @@
 #include "controller/stack/stack_controller.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 
 #include "core/error.hpp"
 
 namespace stc::control {
 
 StackController::StackController(const OpenLoopConfig& program, const StackConfig& stack, double start_s,
-                                 double tare_end_s)
+                                 double tare_end_s, double open_s)
     : open_(program), cfg_(stack), start_tick_(tick_of(start_s, program.sample_period_s)),
       tare_begin_tick_(tick_of(std::max(0.0, tare_end_s - std::min(1.0, 0.5 * tare_end_s)), program.sample_period_s)),
-      tare_end_tick_(tick_of(tare_end_s, program.sample_period_s)), tare_est_(stack.measure.screen) {
+      tare_end_tick_(tick_of(tare_end_s, program.sample_period_s)),
+      open_tick_(std::isfinite(open_s) ? tick_of(open_s, program.sample_period_s) : UINT64_MAX),
+      tare_est_(stack.measure.screen) {
   require_param(start_s >= tare_end_s, "start_s", start_s, "at or after the end of the tare");
+  require_param(!(open_s < start_s), "open_s", open_s, "at or after start_s");
   // Refuse bad stack parameters now, not at the engagement tick.
   const ControlStack check(cfg_, tare_end_s > 0.0 ? &tare_ : nullptr);
   (void)check;
@@ -45,11 +50,14 @@ Command StackController::step(const Sample& s, double x_des_in) noexcept {
       stack_->engage(last_cmd_deg_);
     }
     last_ = stack_->step(s, x_des_in);
-    c.phi_cmd_deg = last_.phi_cmd_deg;
+    c.phi_cmd_deg = k_ >= open_tick_ ? last_cmd_deg_ : last_.phi_cmd_deg;  // open loop: held
     if (last_.flags & kStackClipped) c.flags |= kCmdClipped;
     if (last_.flags & kStackUnstart) c.flags |= kCmdSafe;
     est_.x_meas_in = last_.x_meas_in;
     est_.le_flags = last_.flags;
+    est_.residual_x_in = last_.residual_x_in;
+    est_.residual_phi_deg = last_.residual_phi_deg;
+    est_.u_i = last_.u_i;
   }
   last_cmd_deg_ = c.phi_cmd_deg;
   ++k_;

@@ -3,8 +3,11 @@
 // `start_s` it plays the scenario's open-loop program (tare, deployment) and averages the tare over the last
 // second of the tare phase; at start_s it builds the stack on that tare (its only allocation after
 // construction: the measurement methods copy the tare) and engages it at the current command, bumplessly.
-// An unstart latches the stack's safe angle; the run goes on so that the restart is logged.
+// An unstart latches the stack's safe angle; the run goes on so that the restart is logged. From `open_s` on
+// the loop is open (§6.7's "control off" runs): the command is held at its value then, the stack goes on
+// measuring and observing for the log.
 #include <cstdint>
+#include <limits>
 #include <memory>
 
 #include "controller/control/controller.hpp"
@@ -16,7 +19,8 @@ namespace stc::control {
 class StackController final : public Controller {
  public:
   /// `tare_end_s`: the end of the tare phase (0: none; the ratio methods then cannot be used).
-  StackController(const OpenLoopConfig& program, const StackConfig& stack, double start_s, double tare_end_s);
+  StackController(const OpenLoopConfig& program, const StackConfig& stack, double start_s, double tare_end_s,
+                  double open_s = std::numeric_limits<double>::infinity());
   std::string_view name() const noexcept override { return "stack"; }
   void reset() noexcept override;
   Command step(const Sample& s, double x_des_in) noexcept override;
@@ -26,7 +30,7 @@ class StackController final : public Controller {
  private:
   OpenLoopController open_;
   StackConfig cfg_;
-  std::uint64_t start_tick_, tare_begin_tick_, tare_end_tick_;
+  std::uint64_t start_tick_, tare_begin_tick_, tare_end_tick_, open_tick_;
   TareEstimator tare_est_;
   Tare tare_{};
   std::unique_ptr<ControlStack> stack_;

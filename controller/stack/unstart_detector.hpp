@@ -12,8 +12,11 @@ namespace stc::control {
 struct UnstartConfig {
   double p1_over_tare = 1.5;  ///< station 1 above this × its tare (PHYSICS.md §7, as the plant's truth flag)
   double x_le_min_in = 0.5;   ///< a measured LE upstream of this (App H's "no crossing" gives 0)
-  int debounce = 50;          ///< consecutive samples: 50 ms at 1 kHz. The LE wanders ±D, so a set point near 4 in
-                              ///< puts station 1 (2.57 in) behind it for tens of ms; an unstart persists
+  /// Consecutive samples: 250 ms at 1 kHz. The LE wanders ±D, so a set point near 4 in puts station 1 (2.57 in)
+  /// behind it now and then: on the plant at Re 4.5e6/ft (run 6.10) a 50-sample debounce tripped on such an
+  /// excursion within 0.5 s of engaging, with the duct started. An unstart persists (the ramp must come down far
+  /// below its angle to restart, PHYSICS.md §7), so waiting 250 ms costs nothing but the latency of the retract.
+  int debounce = 250;
 };
 
 class UnstartDetector {

@@ -6,7 +6,7 @@ if(NOT TARGET Ceres::ceres)
   find_package(Ceres REQUIRED)
 endif()
 add_library(stc_sysid STATIC
-  aprbs.cpp least_squares.cpp terms.cpp polynomial.cpp narx.cpp frols.cpp hammerstein.cpp metrics.cpp
+  aprbs.cpp least_squares.cpp terms.cpp polynomial.cpp static_branch.cpp narx.cpp frols.cpp hammerstein.cpp metrics.cpp
   transfer_function.cpp continuous_fit.cpp order_search.cpp signal_table.cpp)
 target_link_libraries(stc_sysid PUBLIC stc_core Eigen3::Eigen PRIVATE Ceres::ceres OpenMP::OpenMP_CXX stc_warnings)
 # Results must not depend on the number of threads: the order searches parallelise over models (each fit

@@ -1,8 +1,9 @@
 # Run 6.8 (Table 6.2). x_Des 9.75 and 12.75 in, measurement vs optical.
 # Generated once from the dissertation's tables; edit freely (stc run --schema lists every key).
-# controller: the integral stand-in until the control stack (issue 8). The dissertation's K_I acts on the inverse-map
-# input; here ki is in deg/(in s), scaled 1.0 / 1.5 / 2.0 for K_I 0.005 / 0.0075 / 0.01 (runs 6.1-6.3).
 # P0 from Re: 3.26e-6 psia per 1/ft (Table 5.1's ratio; the tables' Re came from the measured tare).
+# controller: the Ch VI stack, variant rig (the integral loop through the inverse static map, the observers
+# logged), designed by `stc design` from the plant's own map at Re 7.0e6/ft (controllers/plant_re7.0.yaml; how it
+# was made: validation/make_controllers.sh). measurement: x_Meas with edge rules a closed loop can use (README).
 name: run-6.8
 family: "6.8"
 description: "x_Des 9.75 and 12.75 in, measurement vs optical"
@@ -17,5 +18,5 @@ x_des:
   schedule_in: [9.75, 12.75]
   start_s: 3.0
   dwell_s: 4.0
-controller: {mode: integral, ki_deg_per_in_s: 1.5, phi_min_deg: 9, phi_max_deg: 21, start_s: 3.0}
-measurement: {method: rise_50}
+controller: {mode: stack, file: controllers/plant_re7.0.yaml, start_s: 3.0}
+measurement: {method: rise_50, no_crossing_in: 19.0, at_first_station_in: 1.5, min_rise_ratio: 1.6}

@@ -114,7 +114,7 @@ set_tests_properties(cli.measure_json cli.measure_one_method cli.measure_bad_tar
                      PROPERTIES FIXTURES_REQUIRED measure_run)
 
 # `stc design` (Ch VI): the dissertation's model (Eq 5.19, 5.23, 5.26) gives K_DB of Eq 6.30 and L of Eq 6.32.
-set(design_model ${PROJECT_SOURCE_DIR}/tests/data/models/eq5_26.yaml)
+set(design_model ${PROJECT_SOURCE_DIR}/data/models/hutzler_eq5_26.yaml)
 stc_cli_test(design_eq6_30 0 ""
   "\"k_db_1\": 10\\.611[0-9]*, \"k_db_2\": 30\\.384[0-9]*, \"k_db_3\": -0\\.3356[0-9]*, \"k_db_4\": 2\\.368[0-9]*, \"l_s_1\": 35\\.682[0-9]*, \"l_s_2\": 34\\.681[0-9]*, \"l_r_1\": 60\\.376[0-9]*, \"l_r_2\": 85\\.029"
   design --model ${design_model} -o ${CMAKE_CURRENT_BINARY_DIR}/design_eq6_30.yaml --json)

@@ -114,8 +114,9 @@ TEST(Scenario, EveryCommittedScenarioLoads) {
     if (!s.family.empty()) families.insert(s.family);
     ++n;
   }
-  EXPECT_EQ(families.size(), 14u + 23u + 24u);  // 4.1-4.14, 5.1-5.23, 6.1-6.24
-  EXPECT_EQ(n, families.size() + 1);            // and the default
+  // 4.1-4.14, 5.1-5.23, 6.1-6.24, Fig 6.17 (on and off share a family), the unstart protection.
+  EXPECT_EQ(families.size(), 14u + 23u + 24u + 1u + 1u);
+  EXPECT_EQ(n, families.size() + 2);  // fig6.17 has two files; and the default (no family)
 }
 
 TEST(RigFile, ChannelMapAndCalibration) {

@@ -110,6 +110,31 @@ TEST(EdgeRules, NoCrossingAndCrossingAtStationOne) {
   EXPECT_EQ(rise.update(s), 24.0);
   EXPECT_EQ(rise.flags(), kLeFirstStation);
 
+  // min_rise_ratio: a Fanno-like rise of 30 % over the array (no shock in view). App H's rule (off) puts the
+  // 50 % level between the stations where the linear rise passes 4.6 psia; with the ratio 1.6 it is "no shock
+  // seen". A real shock (14/4 = 3.5) still locates as before.
+  MeasureConfig cr;
+  cr.edges.no_crossing_in = 19.0;
+  cr.edges.min_rise_ratio = 1.6;
+  RiseEstimator off(MeasureConfig{}, RiseParams{0.5}), on(cr, RiseParams{0.5});
+  for (std::size_t i = 0; i < kStations; ++i) s.p_psia[i] = 4.0 * (1.0 + 0.3 * (X[i] - X[0]) / (X[13] - X[0]));
+  const double mid = X[0] + 0.5 * (X[13] - X[0]);  // where a linear rise reaches its 50 % level
+  EXPECT_NEAR(off.update(s), mid, 1e-9);
+  EXPECT_EQ(off.flags(), kLeOk);
+  EXPECT_EQ(on.update(s), 19.0);
+  EXPECT_EQ(on.flags(), kLeNoCrossing);
+  // The same flat array at subsonic pressures (P_1 / P0 = 0.5 > 0.35): the LE is upstream of station 1.
+  cr.edges.at_first_station_in = 1.5;
+  RiseEstimator sub(cr, RiseParams{0.5});
+  s.p0_psia = 8.0;
+  EXPECT_EQ(sub.update(s), 1.5);
+  EXPECT_EQ(sub.flags(), kLeFirstStation);
+  s.p0_psia = 20.0;  // P_1 / P0 = 0.2: the supersonic core
+  EXPECT_EQ(sub.update(s), 19.0);
+  const RampProfile shock{10.0};
+  EXPECT_NEAR(on.update(shock.sample()), 10.0, 1e-9);
+  EXPECT_EQ(on.flags(), kLeOk);
+
   // Configured values replace App H's.
   MeasureConfig c;
   c.edges = {20.0, 1.0};

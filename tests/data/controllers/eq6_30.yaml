@@ -29,7 +29,7 @@ design:
   controllability_condition: 2636.403776151522
   observability_condition_shock_train: 20.101683383370503
   observability_condition_ramp: 2.588441256291347
-  model: tests/data/models/eq5_26.yaml
+  model: data/models/hutzler_eq5_26.yaml
   model_hash: fnv1a64:fbf128e47986703a
   stc_version: 0.1.0
   git_revision: ""
