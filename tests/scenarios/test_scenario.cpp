@@ -84,6 +84,39 @@ TEST(Scenario, ScheduleAndDisturbances) {
   EXPECT_EQ(s.overrun_limit, 4u);
 }
 
+TEST(Scenario, StackOverridesEdgeRulesAndGlitch) {
+  const std::string stack =
+      "controller:\n  mode: stack\n  ki: 0.005\n  open_s: 5.5\n  start_s: 3\n  stack: {ki: 0.0075, phi_min_deg: 11}\n";
+  const Scenario s = parse_scenario(
+      "name: k\nduration_s: 8\nx_des: {steps: [[0, 12]]}\n" + stack +
+          "measurement: {method: rise_50, no_crossing_in: 19, at_first_station_in: 1.5, min_rise_ratio: 1.6}\n"
+          "set_boundary_glitch: true\nset_boundary_glitch_deg: 0.25\n",
+      "k.yaml");
+  EXPECT_EQ(s.stack.ki, 0.005);  // the scenario's gain replaces the controller's
+  EXPECT_EQ(s.stack.phi_min_deg, 11.0);
+  EXPECT_EQ(s.open_s, 5.5);
+  EXPECT_EQ(s.edges.no_crossing_in, 19.0);
+  EXPECT_EQ(s.edges.at_first_station_in, 1.5);
+  EXPECT_EQ(s.edges.min_rise_ratio, 1.6);
+  EXPECT_EQ(s.stack.measure.edges.min_rise_ratio, 1.6);  // the stack's estimator gets them
+  EXPECT_EQ(s.glitch_deg, 0.25);
+  // Defaults: App H's rules, no opening.
+  const Scenario d = parse_scenario("name: d\nduration_s: 2\n", "d.yaml");
+  EXPECT_EQ(d.edges.no_crossing_in, 0.0);
+  EXPECT_EQ(d.edges.min_rise_ratio, 0.0);
+  EXPECT_TRUE(std::isinf(d.open_s));
+  // ki and open_s belong to the stack; open_s cannot precede start_s.
+  EXPECT_THROW(parse_scenario("name: e\nduration_s: 8\nx_des: {steps: [[0, 12]]}\n"
+                              "controller: {mode: integral, ki: 0.01}\n", "e.yaml"), YamlError);
+  try {
+    parse_scenario("name: e\nduration_s: 8\nx_des: {steps: [[0, 12]]}\n"
+                   "controller: {mode: stack, start_s: 3, open_s: 2, stack: {ki: 0.0075}}\n", "e.yaml");
+    FAIL();
+  } catch (const YamlError& e) {
+    EXPECT_EQ(e.param(), "controller.open_s");
+  }
+}
+
 TEST(Scenario, ErrorsNameFileLineColumnAndKey) {
   try {
     parse_scenario("name: e\nduration_s: 2\nplant:\n  cells: 5\n", "e.yaml");

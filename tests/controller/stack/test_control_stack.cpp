@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "controller/stack/control_stack.hpp"
+#include "controller/stack/stack_controller.hpp"
 #include "core/error.hpp"
 #include "tests/controller/stack/surrogate.hpp"
 
@@ -170,6 +171,38 @@ TEST(ControlStack, BadParametersAreRefused) {
   c = StackConfig{};
   c.shock_a = {0.5, 0.2, 0.1};
   EXPECT_THROW(ControlStack(c, nullptr), stc::InputError);
+}
+
+}  // namespace
+}  // namespace stc::control
+
+namespace stc::control {
+namespace {
+
+TEST(StackController, OpenSHoldsTheCommandTheStackGoesOnMeasuring) {
+  // Engaged at 0.1 s at 17° with the LE measured far downstream of x_Des: the integral raises the command
+  // (after the observers' delay it moves every sample); from open_s = 0.3 s the command stays where it was and
+  // x_Meas is still reported (§6.7's control-off runs).
+  OpenLoopConfig prog;
+  prog.program = {{0.0, 17.0}};
+  StackConfig cfg;
+  StackController c(prog, cfg, 0.1, 0.0, 0.3);
+  Sample s;
+  for (std::size_t i = 0; i < kStations; ++i) s.p_psia[i] = kRigStationX_in[i] < 14.0 ? 4.0 : 12.0;
+  s.p0_psia = 23.0;
+  s.phi_meas_deg = 17.0;
+  double at_open = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    s.p_psia[0] = 4.0 + 1e-3 * (k % 2);  // a live channel (the stuck-station screen would exclude a frozen one)
+    const Command cmd = c.step(s, 8.0);
+    if (k == 299) at_open = cmd.phi_cmd_deg;
+    if (k >= 300) {
+      EXPECT_EQ(cmd.phi_cmd_deg, at_open) << k;
+      EXPECT_TRUE(std::isfinite(c.estimates().x_meas_in));
+    }
+  }
+  EXPECT_GT(at_open, 17.0);  // the loop did act before it opened
+  EXPECT_THROW(StackController(prog, cfg, 0.3, 0.0, 0.2), InputError);
 }
 
 }  // namespace
