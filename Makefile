@@ -7,7 +7,7 @@ CTEST_ARGS ?=
 PYTHON ?= $(shell test -x /usr/bin/python3 && echo /usr/bin/python3 || echo python3)
 RUN_DIR := build/default/runs
 
-.PHONY: run test rig-test asan-test deps configure build clean
+.PHONY: run test rig-test asan-test validate deps configure build clean
 
 # The default scenario: its run log and its plot, then their paths.
 run: build
@@ -26,6 +26,12 @@ rig-test: deps
 	@cmake --preset rig-comedi >/dev/null
 	@cmake --build --preset rig-comedi -j $(JOBS) --target stc-rig test_hal_comedi
 	cd build/rig-comedi && ctest -j $(JOBS) -R "^(Comedi|cli\.rig_)" $(CTEST_ARGS)
+
+# The validation report (issue 9): the dissertation's tables reproduced from simulation, beside its numbers, with
+# figures, errata and the plant calibration residuals → validation/report/REPORT.md (≈ 10 minutes on 2 cores).
+validate: build
+	$(PYTHON) validation/report/make_report.py --stc $(STC)
+	@echo "report: validation/report/REPORT.md"
 
 asan-test: deps
 	cmake --preset asan >/dev/null

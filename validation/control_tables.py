@@ -78,7 +78,9 @@ class Log:
 
 
 def moving_mean(x, n):
-    return np.convolve(x, np.ones(n) / n, mode="same")
+    """Centred n-sample mean; near the ends, the mean of the samples there are (no zero padding)."""
+    k = np.ones(n)
+    return np.convolve(x, k, mode="same") / np.convolve(np.ones_like(x), k, mode="same")
 
 
 def overshoot_pct(log, x, t_step, x_from, x_to, t_end):
