@@ -30,7 +30,7 @@ rig-test: deps
 # The validation report (issue 9): the dissertation's tables reproduced from simulation, beside its numbers, with
 # figures, errata and the plant calibration residuals → validation/report/REPORT.md (≈ 10 minutes on 2 cores).
 validate: build
-	$(PYTHON) validation/report/make_report.py --stc $(STC)
+	$(PYTHON) validation/report/make_report.py --stc $(STC) --fresh
 	@echo "report: validation/report/REPORT.md"
 
 asan-test: deps

@@ -13,3 +13,10 @@ add_test(NAME validation.control_tables
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/control_tables.py --stc $<TARGET_FILE:stc>
                  --out ${CMAKE_BINARY_DIR}/validation/control)
 set_tests_properties(validation.control_tables PROPERTIES LABELS validation TIMEOUT 900)
+
+# The whole validation report (issue 9; `make validate` writes it to validation/report/REPORT.md): Ch IV-V tables,
+# errata, calibration residuals and the Ch VI tables above, ~3 minutes from scratch.
+add_test(NAME validation.report
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/make_report.py --stc $<TARGET_FILE:stc> --fresh
+                 --out ${CMAKE_BINARY_DIR}/validation/report_out)
+set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 1800)

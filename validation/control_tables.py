@@ -44,8 +44,9 @@ class Runner:
             tag += "-quiet"
         path = src
         if text != open(src).read():
-            # The copy sits beside the original so that controller.file stays relative to the library.
-            fd, path = tempfile.mkstemp(prefix=f".{tag}-", suffix=".yaml", dir=LIB)
+            # The copy lives in the output folder; its controller file is named by absolute path.
+            text = re.sub(r"file: (controllers/\S+?\.yaml)", lambda m: "file: " + os.path.join(LIB, m.group(1)), text)
+            fd, path = tempfile.mkstemp(prefix=f"{tag}-", suffix=".yaml", dir=self.work)
             with os.fdopen(fd, "w") as f:
                 f.write(text)
         log = os.path.join(self.work, tag + ".h5")

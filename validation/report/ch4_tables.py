@@ -1,0 +1,119 @@
+#!/usr/bin/python3
+"""Ch IV on the simulated plant: Table 4.2 (12 LE methods on runs 4.9 and 4.10, 10 kHz), §4.2's half array on
+run 4.10 and Table 4.3 (rise 50 % on runs 4.12–4.14), each beside the dissertation's numbers.
+    validation/report/ch4_tables.py [--stc build/default/app/stc] [--out DIR]
+Runs scenarios/library/4.{9,10,12,13,14}.yaml, scores them with `stc measure` and writes DIR/ch4_tables.md."""
+import os
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import common as C  # noqa: E402
+
+# Table 4.2: method → (stc name, run 4.9, run 4.10); None = N/A in the dissertation.
+TABLE_4_2 = [
+    ("P_sum (Eq 4.16)", "p_sum", 0.27, 0.34),
+    ("pressure rise 50 %", "rise_50", 0.30, 0.23),
+    ("pressure ratio (printed \"50 %\"; ratio 1.5)", "ratio_150", 0.30, 0.48),
+    ("PSD Ψ_RMS (printed \"125 %\"; ξ 25 %)", "psd_25", 0.46, 0.38),
+    ("P_BP (Eq 4.17)", "p_bp", 0.79, None),
+    ("σ (std. deviation)", "sigma", 1.10, None),
+]
+OTHER = ["rise_25", "rise_75", "ratio_125", "ratio_175", "psd_50", "psd_75"]
+TABLE_4_3 = [("4.12", 7.20e6, 0.23), ("4.13", 6.04e6, 0.43), ("4.14", 4.94e6, 0.39)]
+HALF = (0.23, 0.40)  # §4.2: run 4.10 rise 50 %, all / every other transducer
+
+
+def re_of(ctx, family):
+    with h5py.File(ctx.log(family), "r") as f:
+        p0, t0 = float(f.attrs["p0_psia"]), float(f.attrs["t0_R"])
+    return ctx.js(["gas", "reynolds", "--p0-psia", p0, "--t0-R", t0])["re_per_ft"]
+
+
+def plot_series(ctx, family, series_csv, methods, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    a = np.genfromtxt(series_csv, delimiter=",", names=True)
+    fig, ax = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
+    ax[0].plot(a["t_s"], a["x_true_in"], "k", lw=1.2, label="truth (500 frames/s)")
+    for m in methods:
+        ax[0].plot(a["t_s"], a[m], lw=0.7, label=m)
+        ax[1].plot(a["t_s"], a[m] - a["x_true_in"], lw=0.6, label=m)
+    ax[0].set_ylabel("x_LE, in")
+    ax[0].legend(fontsize=7, ncol=3)
+    ax[1].set_ylabel("error, in")
+    ax[1].set_xlabel("t, s")
+    ax[1].axhline(0, color="k", lw=0.5)
+    ax[0].set_title(f"run {family}: LE methods vs truth")
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def build(ctx):
+    ctx.run(["4.9", "4.10", "4.12", "4.13", "4.14"])
+    m = {}
+    for fam in ("4.9", "4.10"):
+        m[fam] = ctx.measure(fam, series=os.path.join(ctx.work, f"series{fam}.csv"))
+    half = ctx.measure("4.10", method="rise_50", stations="odd")
+    md = ["## Ch IV — leading-edge measurement\n",
+          "Scenarios `scenarios/library/4.9.yaml` (steps 17.5/19 deg) and `4.10.yaml` (APRBS 16–20 deg), both "
+          "at 10 kHz and P0 24.45 psia, scored by `stc measure RUN --json` against the plant's LE at 500 frames/s "
+          "(the shadowgraph stand-in). e_RMS in inches.\n",
+          "### Table 4.2 — e_RMS by method\n"]
+    rows = []
+    for label, name, d49, d410 in TABLE_4_2:
+        rows.append((f"{label}, run 4.9", d49, m["4.9"][f"{name}_e_rms_in"],
+                     f"bias {m['4.9'][f'{name}_bias_in']:+.2f}"))
+        rows.append((f"{label}, run 4.10", d410 if d410 is not None else "N/A", m["4.10"][f"{name}_e_rms_in"],
+                     f"bias {m['4.10'][f'{name}_bias_in']:+.2f}"))
+    md.append(C.table(rows))
+    md.append("\nThe other interpolation levels (not in Table 4.2; the text says 50 % rise was best, §4.1):\n")
+    rows = [(f"{n}, run {fam}", "—", m[fam][f"{n}_e_rms_in"], f"bias {m[fam][f'{n}_bias_in']:+.2f}")
+            for n in OTHER for fam in ("4.9", "4.10")]
+    md.append(C.table(rows))
+    md.append("\n### §4.2 — half the transducers (run 4.10, rise 50 %)\n")
+    md.append(C.table([("all 14 stations (47.6 % D)", HALF[0], m["4.10"]["rise_50_e_rms_in"]),
+                       ("odd stations (95 % D)", HALF[1], half["rise_50_e_rms_in"]),
+                       ("ratio odd/all", HALF[1] / HALF[0], half["rise_50_e_rms_in"] / m["4.10"]["rise_50_e_rms_in"])]))
+    md.append("\n### Table 4.3 — real-time rise 50 % across Re (runs 4.12–4.14)\n")
+    rows = []
+    for fam, re_d, e_d in TABLE_4_3:
+        r = ctx.measure(fam, method="rise_50")
+        re_o = re_of(ctx, fam)
+        rows.append((f"run {fam}: Re /ft (dissertation {re_d:.2e}, ours {re_o:.2e})", e_d, r["rise_50_e_rms_in"],
+                     f"bias {r['rise_50_bias_in']:+.2f}, truth {r['truth_min_in']:.1f}–{r['truth_max_in']:.1f} in"))
+    md.append(C.table(rows))
+    for fam, meths in (("4.9", ["rise_50", "p_sum", "ratio_150", "psd_25"]), ("4.10", ["rise_50", "p_sum", "p_bp"])):
+        png = f"ch4_run{fam}.png"
+        plot_series(ctx, fam, os.path.join(ctx.work, f"series{fam}.csv"), meths, os.path.join(ctx.out, png))
+        md.append(f"\n![run {fam}: LE methods vs truth]({png})\n")
+    e49 = {n: m["4.9"][f"{n}_e_rms_in"] for _, n, _, _ in TABLE_4_2}
+    md.append(
+        "\n**Where ours differs.** The dissertation's own scatter is about ±0.1 in for the array methods (0.23–0.48 "
+        "in between runs and across Re). The ratio method matches (within 0.06 in). Rise 50 % is 0.15–0.2 in "
+        f"worse ({e49['rise_50']:.2f} in on 4.9) with a +0.3 in bias: the plant's shock foot is steeper than the "
+        "rig's, so the 50 % level lies about 0.3 in behind the shock, and the LE wanders about ±D quickly "
+        "(throat forcing σ 0.004, τ 10 ms). σ is better than the rig's 1.10 in. PSD degrades on the APRBS run: "
+        "its 512-sample window lags the 0.1 s level changes. P_sum (Eq 4.16) and P_BP (Eq 4.17) are the rig's "
+        "polynomials (Re 7.58e6/ft), used unchanged. The plant's P_BP(x_LE) is not Eq 4.17's: P_BP is pinned at "
+        "the supersonic static pressure while the LE is behind station 14 (`stc plant static-map` prints one "
+        "P_BP for 11–14°). So P_BP's several-inch error measures the plant's map against the rig's, not the "
+        "method. In Table 4.3, run 4.12's 0.77 in comes from the 20° APRBS level driving the LE to ≈ 2 in "
+        "(near-unstart excursions, truth range in the note). Runs 4.13 and 4.14 are within 0.15 in. Our Re is "
+        "0.3–0.4e6 below the printed one, because `stc gas reynolds` uses the isentropic static pressure and "
+        "Table 4.1 the measured tare.\n")
+    return "\n".join(md)
+
+
+def main():
+    a = C.parse_args(__doc__)
+    ctx = C.Ctx(a.stc, a.out, a.jobs)
+    C.write_md(a.out, "ch4_tables.md", build(ctx))
+
+
+if __name__ == "__main__":
+    main()

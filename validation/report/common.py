@@ -1,0 +1,211 @@
+"""Shared helpers of the Ch IV/V report runners: running library scenarios, reading run logs, calling
+`stc measure` / `stc identify`, one-step predictions and markdown tables."""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import h5py
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+LIB = os.path.join(ROOT, "scenarios", "library")
+HERE = os.path.dirname(os.path.abspath(__file__))
+D_IN = 2.5
+DEFAULT_STC = os.path.join(ROOT, "build", "default", "app", "stc")
+DEFAULT_WORK = os.path.join(ROOT, "build", "default", "validation", "report")
+T_FROM_S = 2.6  # tare 2 s + the deployment transient: model windows start here (run time)
+
+
+def parse_args(doc, extra=None):
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--stc", default=DEFAULT_STC)
+    ap.add_argument("--out", default=DEFAULT_WORK, help="folder for markdown, figures and run logs")
+    ap.add_argument("--jobs", type=int, default=2)
+    if extra:
+        extra(ap)
+    a = ap.parse_args()
+    a.stc = os.path.abspath(a.stc)
+    return a
+
+
+class Ctx:
+    """The stc binary, a work folder (run logs under WORK/runs, figures under OUT) and a run cache."""
+
+    def __init__(self, stc, out, jobs=2, work=None):
+        self.stc = os.path.abspath(stc)
+        self.out = os.path.abspath(out)
+        self.work = os.path.abspath(work or os.path.join(DEFAULT_WORK, "runs"))
+        self.jobs = jobs
+        os.makedirs(self.out, exist_ok=True)
+        os.makedirs(self.work, exist_ok=True)
+
+    def sh(self, args, check=True):
+        for attempt in range(6):  # the shared binary may be relinked by another build: retry briefly
+            try:
+                p = subprocess.run([self.stc] + [str(a) for a in args], capture_output=True, text=True)
+            except OSError:
+                time.sleep(10)
+                continue
+            if p.returncode in (126, 127) or "Text file busy" in p.stderr:
+                time.sleep(10)
+                continue
+            break
+        if check and p.returncode != 0:
+            raise RuntimeError(f"stc {' '.join(map(str, args))}: rc {p.returncode}: {p.stderr.strip()[-400:]}")
+        return p
+
+    def js(self, args):
+        return json.loads(self.sh(list(args) + ["--json"]).stdout)
+
+    def log(self, family):
+        return os.path.join(self.work, f"r{family}.h5")
+
+    def run(self, families):
+        """Runs scenarios/library/FAMILY.yaml for each family not already logged (in parallel)."""
+        todo = [f for f in families if not os.path.exists(self.log(f))]
+
+        def one(f):
+            tmp = self.log(f) + ".part"
+            self.sh(["run", os.path.join(LIB, f + ".yaml"), "-o", tmp, "--no-progress"])
+            os.replace(tmp, self.log(f))
+
+        with ThreadPoolExecutor(max_workers=max(1, self.jobs)) as ex:
+            list(ex.map(one, todo))
+        return {f: self.log(f) for f in families}
+
+    def measure(self, family, method="all", stations="all", series=None, frame_rate=None):
+        args = ["measure", self.log(family), "--method", method, "--stations", stations]
+        if series:
+            args += ["--series", series]
+        if frame_rate:
+            args += ["--frame-rate-hz", frame_rate]
+        return self.js(args)
+
+    def csv(self, family, x_source="control", stations="all"):
+        """The run decimated to 1 kHz as a CSV for `stc identify`: t_s, phi_meas, p_bp, p_bp_over_p0, x_meas
+        (x_source control: the run's logged rise_50 estimate; measure: `stc measure --series` with STATIONS),
+        x_true. Returns (path, dict of arrays)."""
+        tag = f"{family}-{x_source}-{stations}"
+        path = os.path.join(self.work, f"c{tag}.csv")
+        with h5py.File(self.log(family), "r") as f:
+            t = f["time_s"][:]
+            rate = float(f.attrs["sample_rate_hz"])
+            step = max(1, int(round(rate / 1000.0)))
+            sl = slice(step - 1, None, step)
+            d = {
+                "t_s": t[sl],
+                "phi_meas": f["actuator/phi_meas_deg"][sl],
+                "p_bp": f["sample/p_psia"][sl, 13],
+                "p0": f["sample/p0_psia"][sl],
+                "x_true": f["truth/x_le_in"][sl],
+                "x_meas": f["control/x_meas_in"][sl],
+                "unstarted": f["truth/unstarted"][sl],
+            }
+        d["p_bp_over_p0"] = d["p_bp"] / d["p0"]
+        if x_source == "measure":
+            ser = os.path.join(self.work, f"s{tag}.csv")
+            self.measure(family, "rise_50", stations, series=ser, frame_rate=1000 if step == 1 else 10000)
+            arr = np.genfromtxt(ser, delimiter=",", names=True)
+            d["x_meas"] = np.interp(d["t_s"], arr["t_s"], arr["rise_50"])
+        keep = d["t_s"] >= T_FROM_S
+        d = {k: v[keep] for k, v in d.items()}
+        if not os.path.exists(path):
+            cols = ["t_s", "phi_meas", "p_bp", "p_bp_over_p0", "x_meas", "x_true"]
+            with open(path, "w", newline="") as fh:
+                w = csv.writer(fh)
+                w.writerow(cols)
+                for row in zip(*[d[c] for c in cols]):
+                    w.writerow([f"{v:.7g}" for v in row])
+        return path, d
+
+    def identify(self, data, inp, validate=(), sweep=False, extra=()):
+        args = ["identify", "--input", inp, "--output", "x_meas", "--t-start-s", "0"]
+        for p in data:
+            args += ["--data", p]
+        for p in validate:
+            args += ["--validate", p]
+        if sweep:
+            args.append("--sweep")
+        name = "m-" + "-".join(os.path.basename(p)[1:-4] for p in data) + f"-{inp}.yaml"
+        args += ["-o", os.path.join(self.work, name)] + list(extra)
+        return self.js(args)
+
+
+def static_eval(model, v):
+    c = {s["power"]: s["forward"] for s in model["static"]}
+    return sum(cv * np.asarray(v) ** p for p, cv in c.items())
+
+
+def term_value(term, y, u, k):
+    """Value of one NARX term string like 'y(k-1)', 'u(k-2)^2' or 'y(k-1)*u(k-1)' at index k (arrays)."""
+    val = 1.0
+    for fac in term.split("*"):
+        fac = fac.strip()
+        power = 1
+        if "^" in fac:
+            fac, pw = fac.split("^")
+            power = int(pw)
+        sig = y if fac[0] == "y" else u
+        lag = int(fac[fac.index("k") + 1:fac.index(")")] or 0)
+        val = val * sig[k + lag] ** power
+    return val
+
+
+def one_step(model, v, x_meas):
+    """One-step predictions x̂(k) from the measured lags (x_meas) and u = f(v): the real-time use of Ch V."""
+    u = static_eval(model, v)
+    terms = [t.strip() for t in model["terms"].split(",")]
+    coef = [c["value"] for c in model["coefficients"]]
+    n0 = 6
+    k = np.arange(n0, len(v))
+    pred = np.zeros(len(k))
+    for t, c in zip(terms, coef):
+        pred += c * term_value(t, x_meas, u, k)
+    return k, pred
+
+
+def e_rms_frames(t, pred_k, pred, truth, frame_dt=0.002):
+    """e_RMS and bias of predictions against the truth at the shadowgraph's 500 frames/s."""
+    tk = t[pred_k]
+    frames = np.arange(np.ceil(tk[0] / frame_dt) * frame_dt, tk[-1], frame_dt)
+    idx = np.searchsorted(tk, frames - 1e-9)
+    idx = idx[idx < len(tk)]
+    e = pred[idx] - truth[pred_k][idx]
+    e = e[np.isfinite(e)]
+    return float(np.sqrt(np.mean(e ** 2))), float(np.mean(e))
+
+
+def fmt(v, nd=2):
+    if v is None or (isinstance(v, float) and not np.isfinite(v)):
+        return "—"
+    if isinstance(v, str):
+        return v
+    return f"{v:.{nd}f}"
+
+
+def table(rows, header=("quantity", "dissertation", "ours", "difference"), nd=2):
+    """Markdown table; rows of (quantity, dissertation, ours[, note]) — the difference is computed."""
+    extra = len(rows[0]) > 3 if rows else False
+    h = list(header) + (["note"] if extra else [])
+    out = ["| " + " | ".join(h) + " |", "|" + "---|" * len(h)]
+    for r in rows:
+        q, dis, our = r[0], r[1], r[2]
+        diff = "—"
+        if isinstance(dis, (int, float)) and isinstance(our, (int, float)) and np.isfinite(dis) and np.isfinite(our):
+            diff = f"{our - dis:+.{nd}f}"
+        cells = [q, fmt(dis, nd), fmt(our, nd), diff] + ([r[3]] if extra else [])
+        out.append("| " + " | ".join(cells) + " |")
+    return "\n".join(out) + "\n"
+
+
+def write_md(out, name, md):
+    path = os.path.join(out, name)
+    with open(path, "w") as f:
+        f.write(md)
+    print(md)
+    print(f"wrote {path}", file=sys.stderr)
