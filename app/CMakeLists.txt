@@ -4,10 +4,21 @@ target_link_libraries(stc_app_commands PUBLIC stc_sim stc_scenarios stc_hal stc_
 # `stc run|replay|export|summary` (the HAL/loop issue) and what they share with `stc plant run` and stc-rig.
 target_sources(stc_app_commands PRIVATE cmd_run.cpp run_scenario.cpp)
 target_link_libraries(stc_app_commands PUBLIC stc_hal stc_control)
+# Campaigns (issue 10) and regression (issue 9): `stc sweep`, `stc regress`; OpenMP over runs.
+target_sources(stc_app_commands PRIVATE campaign.cpp campaign_results.cpp run_metrics_sink.cpp sweep.cpp
+               sweep_executor.cpp cmd_sweep.cpp cmd_regress.cpp)
+target_link_libraries(stc_app_commands PUBLIC OpenMP::OpenMP_CXX)
 
+target_sources(stc_app_commands PRIVATE cli.cpp)
 add_executable(stc main.cpp)
 target_link_libraries(stc PRIVATE stc_app_commands stc_version stc_warnings)
 
 # stc-rig: the same loop and control stack on the backend STC_DAQ chose at compile time (sim or comedi).
 add_executable(stc-rig rig_main.cpp)
 target_link_libraries(stc-rig PRIVATE stc_app_commands stc_version stc_warnings)
+
+# stc-mpi (STC_MPI=ON): the same command line, `stc sweep` spread over MPI ranks (app/sweep_mpi.hpp).
+if(STC_MPI)
+  add_executable(stc-mpi mpi_main.cpp sweep_mpi.cpp)
+  target_link_libraries(stc-mpi PRIVATE stc_app_commands MPI::MPI_CXX stc_version stc_warnings)
+endif()

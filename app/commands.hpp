@@ -7,11 +7,16 @@ class App;
 
 namespace stc::app {
 
+/// The whole `stc` command line; returns the exit code (0, 1 a failure while running, 2 bad input).
+int run_stc(int argc, char** argv);
+
 void add_gas_commands(CLI::App& app);
 void add_plant_commands(CLI::App& app);
 void add_measure_commands(CLI::App& app);
 void add_identify_commands(CLI::App& app);
 void add_design_commands(CLI::App& app);
 void add_run_commands(CLI::App& app);  ///< run, replay, export, summary
+void add_sweep_commands(CLI::App& app);    ///< sweep (merge, diff, show)
+void add_regress_commands(CLI::App& app);  ///< regress
 
 }  // namespace stc::app

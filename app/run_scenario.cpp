@@ -82,15 +82,17 @@ namespace {
 /// Forwards rows to the log and keeps what the report needs.
 class Tee final : public hal::TickSink {
  public:
-  explicit Tee(hal::RunLog& log) : log_(log) {}
+  Tee(hal::RunLog& log, hal::TickSink* observer) : log_(log), observer_(observer) {}
   void append(const hal::TickRecord& r) noexcept override {
     log_.append(r);
+    if (observer_) observer_->append(r);
     if (r.truth) last_x_ = r.truth->x_le_in;
   }
   double last_x() const { return last_x_; }
 
  private:
   hal::RunLog& log_;
+  hal::TickSink* observer_;
   double last_x_ = 0.0;
 };
 
@@ -134,7 +136,7 @@ RunResult run_with(const scenario::Scenario& s, hal::Daq& daq, hal::Clock& clock
   for (const auto& kv : o.extra.number) rc.attributes.add(kv.first, kv.second);
   hal::keep_freed_memory();
   hal::RunLog log(rc);
-  Tee tee(log);
+  Tee tee(log, o.observer);
   Progress bar(o.progress);
   lc.progress = [&bar](std::uint64_t d, std::uint64_t t) { bar(d, t); };
   std::unique_ptr<hal::StopSignals> sig;

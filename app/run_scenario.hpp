@@ -25,6 +25,7 @@ struct RunOptions {
   bool progress = false;         ///< a progress bar on stderr (the caller checks that it is a terminal)
   bool signals = true;           ///< SIGINT/SIGTERM stop the run (safe state, log finalised)
   hal::Attributes extra;         ///< more creation attributes
+  hal::TickSink* observer = nullptr;  ///< also sees every row (a campaign's metrics)
 };
 
 struct RunResult {

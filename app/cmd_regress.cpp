@@ -1,0 +1,184 @@
+// `stc regress CAMPAIGN.yaml --baseline BASELINE.json [--update] [-j N] [--json]` (issue 9): runs a campaign
+// (normally a `runs:` list of short scenarios) and compares each run's metrics with the baseline; a metric has
+// moved when |now − baseline| > abs + rel·|baseline| (per-metric defaults below, overridden by the campaign's
+// `tolerances:`). NaN (a step that never settles, no set point) equals only NaN. Exit 1 on any moved metric or
+// a run missing from either side, with the table of what moved; --update writes the baseline instead.
+#include <CLI/CLI.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/commands.hpp"
+#include "app/report.hpp"
+#include "app/run_scenario.hpp"
+#include "app/sweep.hpp"
+#include "core/error.hpp"
+#include "scenarios/yaml_input.hpp"
+
+namespace stc::app {
+namespace {
+
+/// The compared metrics and their default tolerances. The runs are deterministic (bit for bit on one build),
+/// so the tolerances only absorb what another compiler or libm may move; a 20 % gain change moves far more.
+const std::vector<std::pair<std::string, Tolerance>>& compared() {
+  static const std::vector<std::pair<std::string, Tolerance>> m = {
+      {"e_rms_truth_in", {0.005, 0.02}}, {"e_rms_meas_in", {0.005, 0.02}}, {"overshoot_max_pct", {0.5, 0.05}},
+      {"settling_max_s", {0.02, 0.05}},  {"steady_error_in", {0.01, 0.05}}, {"unstarts", {0.0, 0.0}},
+      {"overruns", {0.0, 0.0}}};
+  return m;
+}
+
+std::string num(double v) { return std::isfinite(v) ? format_double(v) : "null"; }
+std::string cell(double v) {
+  if (!std::isfinite(v)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.5g", v);
+  return b;
+}
+
+struct BaselineRun {
+  std::string label;
+  std::map<std::string, double> metrics;
+};
+
+std::map<std::uint64_t, BaselineRun> read_baseline(const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);  // JSON is YAML
+  } catch (const YAML::BadFile&) {
+    throw InputError("baseline", "cannot open '" + file + "' (write it with --update)");
+  } catch (const YAML::Exception& e) {
+    throw scenario::YamlError(file, e.mark, "", e.msg);
+  }
+  if (!root["runs"] || !root["runs"].IsSequence()) throw scenario::YamlError(file, root.Mark(), "runs", "expected a list of runs");
+  std::map<std::uint64_t, BaselineRun> out;
+  for (const auto& r : root["runs"]) {
+    BaselineRun b;
+    b.label = r["label"] ? r["label"].as<std::string>() : "";
+    for (const auto& [name, tol] : compared()) {
+      const YAML::Node v = r[name];
+      b.metrics[name] = !v || v.IsNull() ? std::numeric_limits<double>::quiet_NaN() : v.as<double>();
+    }
+    out[r["index"].as<std::uint64_t>()] = b;
+  }
+  return out;
+}
+
+void write_baseline(const std::string& file, const Campaign& c, const ResultTable& t) {
+  std::ofstream o(file);
+  if (!o) throw std::runtime_error("cannot write '" + file + "'");
+  o << "{\"campaign\": " << json_quote(c.name) << ",\n \"runs\": [";
+  bool first = true;
+  for (const auto& [i, row] : t.rows) {
+    o << (first ? "\n  " : ",\n  ") << "{\"index\": " << i << ", \"label\": " << json_quote(c.label(i));
+    for (const auto& [name, tol] : compared())
+      for (std::size_t k = 0; k < t.columns.size(); ++k)
+        if (t.columns[k] == name) o << ", \"" << name << "\": " << num(row[k]);
+    o << "}";
+    first = false;
+  }
+  o << "\n ]}\n";
+}
+
+void add_regress(CLI::App& app) {
+  auto* cmd = app.add_subcommand("regress", "run a campaign of scenarios and compare its metrics with a baseline "
+                                            "(exit 1 on a regression, with the table of what moved)");
+  auto file = std::make_shared<std::string>();
+  auto baseline = std::make_shared<std::string>();
+  auto update = std::make_shared<bool>(false);
+  auto threads = std::make_shared<int>(1);
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("campaign", *file, "the campaign (validation/regress/campaign.yaml)")->required();
+  cmd->add_option("--baseline", *baseline, "the baseline metrics (JSON)")->required();
+  cmd->add_flag("--update", *update, "write the baseline from this run instead of comparing");
+  cmd->add_option("-j,--threads", *threads, "OpenMP threads over runs (1 to 256)");
+  cmd->add_flag("--json", *json, "print one JSON object");
+  cmd->callback([=] {
+    if (*threads < 1 || *threads > 256) throw_out_of_range("threads", *threads, "1 <= threads <= 256");
+    const Campaign c = load_campaign(*file);
+    SweepOptions so;
+    so.campaign = *file;
+    so.quiet = true;
+    ThreadExecutor ex(*threads);
+    const SweepResult r = sweep(so, ex);
+    if (*update) {
+      write_baseline(*baseline, c, r.table);
+      std::printf("baseline written: %s (%zu runs)\n", baseline->c_str(), r.table.rows.size());
+      return;
+    }
+    const auto base = read_baseline(*baseline);
+    struct Line {
+      std::string run, metric;
+      double base, now, tol;
+      bool pass;
+    };
+    std::vector<Line> lines;
+    std::size_t failures = 0;
+    auto column = [&](const std::string& n) {
+      for (std::size_t k = 0; k < r.table.columns.size(); ++k)
+        if (r.table.columns[k] == n) return k;
+      throw std::logic_error("no column " + n);
+    };
+    for (const auto& [i, row] : r.table.rows) {
+      const std::string label = c.label(i);
+      auto b = base.find(i);
+      if (b == base.end() || b->second.label != label) {
+        lines.push_back({label, "(run not in the baseline)", NAN, NAN, NAN, false});
+        ++failures;
+        continue;
+      }
+      for (const auto& [name, def] : compared()) {
+        const Tolerance tol = c.tolerances.count(name) ? c.tolerances.at(name) : def;
+        const double was = b->second.metrics.at(name), now = row[column(name)];
+        const double allowed = tol.abs + tol.rel * std::fabs(was);
+        const bool pass = (std::isnan(was) && std::isnan(now)) ||
+                          (std::isfinite(was) && std::isfinite(now) && std::fabs(now - was) <= allowed);
+        if (!pass) ++failures;
+        lines.push_back({label, name, was, now, allowed, pass});
+      }
+    }
+    for (const auto& [i, b] : base)
+      if (!r.table.rows.count(i)) {
+        lines.push_back({b.label, "(run no longer in the campaign)", NAN, NAN, NAN, false});
+        ++failures;
+      }
+    if (*json) {
+      std::cout << "{\"campaign\": " << json_quote(c.name) << ", \"runs\": " << r.table.rows.size()
+                << ", \"failures\": " << failures << ", \"passed\": " << (failures ? "false" : "true") << ", \"moved\": [";
+      bool first = true;
+      for (const auto& l : lines)
+        if (!l.pass) {
+          std::cout << (first ? "" : ", ") << "{\"run\": " << json_quote(l.run) << ", \"metric\": " << json_quote(l.metric)
+                    << ", \"baseline\": " << num(l.base) << ", \"now\": " << num(l.now) << ", \"tolerance\": " << num(l.tol) << "}";
+          first = false;
+        }
+      std::cout << "]}\n";
+    } else {
+      std::printf("%-24s %-20s %12s %12s %12s %12s  %s\n", "run", "metric", "baseline", "now", "delta", "tolerance", "status");
+      for (const auto& l : lines)
+        std::printf("%-24s %-20s %12s %12s %12s %12s  %s\n", l.run.c_str(), l.metric.c_str(), cell(l.base).c_str(),
+                    cell(l.now).c_str(), cell(l.now - l.base).c_str(), cell(l.tol).c_str(), l.pass ? "PASS" : "FAIL");
+      std::string moved;
+      for (const auto& l : lines)
+        if (!l.pass) moved += (moved.empty() ? "" : ", ") + l.run + ":" + l.metric;
+      if (!moved.empty()) std::printf("moved: %s\n", moved.c_str());
+      std::printf("%s: %zu of %zu comparisons moved (%zu runs, %.1f s)\n", failures ? "REGRESSION" : "PASS", failures,
+                  lines.size(), r.table.rows.size(), r.wall_s);
+    }
+    if (failures) throw ExitWith{1};
+  });
+}
+
+}  // namespace
+
+void add_regress_commands(CLI::App& app) { add_regress(app); }
+
+}  // namespace stc::app

@@ -1,0 +1,189 @@
+// `stc sweep CAMPAIGN.yaml -o RESULTS.h5 [-j N] [--shard i/N] [--run K [--log RUN.h5]]`,
+// `stc sweep merge A.h5 B.h5 ... -o ALL.h5`, `stc sweep diff A.h5 B.h5`, `stc sweep show RESULTS.h5`.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/campaign.hpp"
+#include "app/campaign_results.hpp"
+#include "app/commands.hpp"
+#include "app/report.hpp"
+#include "app/run_metrics_sink.hpp"
+#include "app/run_scenario.hpp"
+#include "app/sweep.hpp"
+#include "app/sweep_executor.hpp"
+#include "core/error.hpp"
+
+namespace stc::app {
+namespace {
+
+std::string cell(double v) {
+  if (!std::isfinite(v)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+std::string json_number(double v) { return std::isfinite(v) ? format_double(v) : "null"; }
+
+/// The summary: a row per column (metric or dimension) with mean, p5, p50, p95, worst and the finite count.
+void print_summary(const ResultTable& t, bool json, const std::string& extra_json) {
+  const auto s = summarize(t);
+  if (json) {
+    std::cout << "{\"campaign\": " << json_quote(t.campaign_name) << ", \"runs\": " << t.rows.size()
+              << ", \"campaign_runs\": " << t.campaign_runs << extra_json << ", \"summary\": {";
+    for (std::size_t c = 0; c < t.columns.size(); ++c)
+      std::cout << (c ? ", " : "") << json_quote(t.columns[c]) << ": {\"mean\": " << json_number(s[c].mean)
+                << ", \"p5\": " << json_number(s[c].p5) << ", \"p50\": " << json_number(s[c].p50)
+                << ", \"p95\": " << json_number(s[c].p95) << ", \"worst\": " << json_number(s[c].worst)
+                << ", \"finite\": " << s[c].finite << "}";
+    std::cout << "}}\n";
+    return;
+  }
+  std::printf("campaign %s: %zu of %llu runs\n", t.campaign_name.c_str(), t.rows.size(),
+              static_cast<unsigned long long>(t.campaign_runs));
+  std::printf("%-26s %12s %12s %12s %12s %12s %7s\n", "column", "mean", "p5", "p50", "p95", "worst", "finite");
+  for (std::size_t c = 0; c < t.columns.size(); ++c)
+    std::printf("%-26s %12s %12s %12s %12s %12s %7zu\n", t.columns[c].c_str(), cell(s[c].mean).c_str(),
+                cell(s[c].p5).c_str(), cell(s[c].p50).c_str(), cell(s[c].p95).c_str(), cell(s[c].worst).c_str(),
+                s[c].finite);
+}
+
+struct Shard {
+  std::uint64_t i = 0, n = 1;
+};
+Shard parse_shard(const std::string& s) {
+  Shard sh;
+  if (s.empty()) return sh;
+  unsigned long long i = 0, n = 0;
+  char tail = 0;
+  if (std::sscanf(s.c_str(), "%llu/%llu%c", &i, &n, &tail) != 2 || n == 0 || i >= n)
+    throw InputError("shard", "'" + s + "' is not i/N with 0 <= i < N");
+  sh.i = i;
+  sh.n = n;
+  return sh;
+}
+
+void add_sweep_run(CLI::App& cmd) {
+  auto file = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto shard = std::make_shared<std::string>();
+  auto log = std::make_shared<std::string>();
+  auto threads = std::make_shared<int>(1);
+  auto only = std::make_shared<long long>(-1);
+  auto json = std::make_shared<bool>(false);
+  auto quiet = std::make_shared<bool>(false);
+  cmd.add_option("campaign", *file, "the campaign file (validation/regress/, scenarios/campaigns/)");
+  cmd.add_option("-o,--output", *out, "the results file (HDF5); runs already in it are skipped");
+  cmd.add_option("-j,--threads", *threads, "OpenMP threads over runs (1 to 256)");
+  cmd.add_option("--shard", *shard, "i/N: only the runs whose index is i modulo N (job arrays); merge with `stc sweep merge`");
+  cmd.add_option("--run", *only, "run only this index (a replay of one row, bit for bit)");
+  cmd.add_option("--log", *log, "with --run: also write that run's HDF5 run log");
+  cmd.add_flag("--json", *json, "print the summary as one JSON object");
+  cmd.add_flag("--quiet", *quiet, "no line per finished run on stderr");
+  cmd.callback([=, &cmd] {
+    if (!cmd.get_subcommands().empty()) return;  // merge / diff / show ran
+    if (file->empty()) throw InputError("campaign", "missing; give a campaign file");
+    if (out->empty()) throw InputError("output", "missing; give -o RESULTS.h5");
+    if (*threads < 1 || *threads > 256) throw_out_of_range("threads", *threads, "1 <= threads <= 256");
+    if (!log->empty() && *only < 0) throw InputError("log", "needs --run K (one run's log)");
+    SweepOptions o;
+    o.campaign = *file;
+    o.output = *out;
+    const Shard sh = parse_shard(*shard);
+    o.shard_index = sh.i;
+    o.shard_count = sh.n;
+    o.only = *only;
+    o.log = *log;
+    o.quiet = *quiet;
+    ThreadExecutor local(*threads);
+    SweepExecutor& ex = distributed_executor() ? *distributed_executor() : local;
+    const SweepResult r = sweep(o, ex);
+    if (!ex.coordinator()) return;
+    char extra[160];
+    std::snprintf(extra, sizeof extra, ", \"ran\": %zu, \"skipped\": %zu, \"wall_s\": %s, \"runs_per_s\": %s, \"workers\": %s",
+                  r.ran, r.skipped, json_number(r.wall_s).c_str(), json_number(r.runs_per_s).c_str(),
+                  json_quote(ex.describe()).c_str());
+    print_summary(r.table, *json, extra);
+    if (!*json)
+      std::printf("ran %zu (skipped %zu present) on %s in %.3f s: %.3f runs/s -> %s\n", r.ran, r.skipped,
+                  ex.describe().c_str(), r.wall_s, r.runs_per_s, out->c_str());
+  });
+}
+
+void add_merge(CLI::App& sweep) {
+  auto* cmd = sweep.add_subcommand("merge", "merge results files of one campaign (shards, resumed parts) into one");
+  auto in = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("results", *in, "the results files")->required();
+  cmd->add_option("-o,--output", *out, "the merged file")->required();
+  cmd->add_flag("--json", *json, "print the summary as one JSON object");
+  cmd->callback([=] {
+    std::vector<ResultTable> parts;
+    for (const auto& f : *in) parts.push_back(read_results(f));
+    const ResultTable m = merge_results(parts);
+    write_results(*out, m);
+    print_summary(m, *json, "");
+  });
+}
+
+void add_diff(CLI::App& sweep) {
+  auto* cmd = sweep.add_subcommand("diff", "compare two results files row by row, bit for bit (exit 1 when a row "
+                                           "of A differs from B's or is missing from B)");
+  auto a = std::make_shared<std::string>();
+  auto b = std::make_shared<std::string>();
+  cmd->add_option("a", *a, "results A")->required();
+  cmd->add_option("b", *b, "results B")->required();
+  cmd->callback([=] {
+    const ResultTable ta = read_results(*a), tb = read_results(*b);
+    if (ta.columns != tb.columns) throw std::runtime_error("the files have different columns");
+    std::size_t missing = 0;
+    const std::size_t diff = differing_rows(ta, tb, &missing);
+    std::printf("rows %zu / %zu, differing %zu, missing from B %zu\n", ta.rows.size(), tb.rows.size(), diff, missing);
+    if (diff || missing) throw ExitWith{1};
+  });
+}
+
+void add_show(CLI::App& sweep) {
+  auto* cmd = sweep.add_subcommand("show", "print a results file's summary (and one run's row with --run)");
+  auto f = std::make_shared<std::string>();
+  auto only = std::make_shared<long long>(-1);
+  auto json = std::make_shared<bool>(false);
+  cmd->add_option("results", *f, "the results file")->required();
+  cmd->add_option("--run", *only, "print this run's row");
+  cmd->add_flag("--json", *json, "one JSON object");
+  cmd->callback([=] {
+    const ResultTable t = read_results(*f);
+    if (*only < 0) {
+      print_summary(t, *json, "");
+      return;
+    }
+    auto it = t.rows.find(static_cast<std::uint64_t>(*only));
+    if (it == t.rows.end()) throw InputError("run", std::to_string(*only) + " is not in '" + *f + "'");
+    for (std::size_t c = 0; c < t.columns.size(); ++c) {
+      char b[40];
+      std::snprintf(b, sizeof b, "%.17g", it->second[c]);
+      std::printf("%-26s %s\n", t.columns[c].c_str(), b);
+    }
+  });
+}
+
+}  // namespace
+
+void add_sweep_commands(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sweep", "run a campaign (grid / Monte Carlo / a list of scenarios) over threads, "
+                                          "shards or MPI ranks; one results table with summary statistics");
+  add_merge(*cmd);
+  add_diff(*cmd);
+  add_show(*cmd);
+  add_sweep_run(*cmd);
+}
+
+}  // namespace stc::app

@@ -1,0 +1,84 @@
+#include "app/sweep.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+#include "app/run_metrics_sink.hpp"
+#include "core/error.hpp"
+
+namespace stc::app {
+
+std::vector<std::string> campaign_columns(const Campaign& c) {
+  std::vector<std::string> cols = c.columns();
+  for (const auto& m : metric_names()) cols.push_back(m);
+  return cols;
+}
+
+std::vector<double> campaign_row(const Campaign& c, std::uint64_t index, const std::string& log_path) {
+  const RunSpec spec = run_spec(c, index);
+  std::vector<double> row = spec_columns(c, spec);
+  std::vector<double> m;
+  try {
+    m = run_metrics(build_scenario(c, spec), log_path);
+  } catch (const std::exception& e) {  // a solver failure in one run must not stop the others
+    std::fprintf(stderr, "stc sweep: run %llu failed: %s\n", static_cast<unsigned long long>(index), e.what());
+    m.assign(metric_names().size(), std::numeric_limits<double>::quiet_NaN());
+    m[7] = 1.0;  // exit_code
+  }
+  row.insert(row.end(), m.begin(), m.end());
+  return row;
+}
+
+SweepResult sweep(const SweepOptions& o, SweepExecutor& ex) {
+  const Campaign c = load_campaign(o.campaign);
+  SweepResult res;
+  ResultTable& t = res.table;
+  t.campaign_text = c.text;
+  t.campaign_file = o.campaign;
+  t.campaign_name = c.name;
+  t.campaign_runs = c.size();
+  t.columns = campaign_columns(c);
+  if (o.only >= 0 && static_cast<std::uint64_t>(o.only) >= c.size())
+    throw InputError("run", std::to_string(o.only) + " is out of range; the campaign has " + std::to_string(c.size()) + " runs");
+  std::vector<std::uint64_t> pending;
+  if (ex.coordinator()) {
+    if (o.only < 0 && !o.output.empty() && std::filesystem::exists(o.output)) {
+      ResultTable prev = read_results(o.output);
+      if (prev.campaign_text != t.campaign_text || prev.columns != t.columns)
+        throw InputError("output", "'" + o.output + "' holds the results of another campaign (or another version of this one); "
+                                   "give another -o or remove it");
+      t.rows = std::move(prev.rows);
+    }
+    for (std::uint64_t i = 0; i < c.size(); ++i) {
+      if (o.only >= 0 ? i != static_cast<std::uint64_t>(o.only) : i % o.shard_count != o.shard_index) continue;
+      if (t.rows.count(i)) ++res.skipped;
+      else pending.push_back(i);
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::size_t finished = 0;
+  const std::size_t total = pending.size();
+  ex.run(
+      pending,
+      [&](std::uint64_t i) { return campaign_row(c, i, o.only >= 0 ? o.log : std::string()); },
+      [&](std::uint64_t i, const std::vector<double>& row) {
+        t.rows[i] = row;
+        ++finished;
+        if (!o.output.empty()) write_results(o.output, t);
+        if (!o.quiet) {
+          const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          std::fprintf(stderr, "[%zu/%zu] run %llu (%s) done, %.1f s\n", finished, total,
+                       static_cast<unsigned long long>(i), c.label(i).c_str(), wall);
+        }
+      });
+  res.ran = finished;
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.runs_per_s = res.wall_s > 0 ? static_cast<double>(finished) / res.wall_s : 0.0;
+  if (ex.coordinator() && !o.output.empty() && finished == 0 && !std::filesystem::exists(o.output)) write_results(o.output, t);
+  return res;
+}
+
+}  // namespace stc::app
