@@ -120,3 +120,26 @@ stc_cli_test(design_eq6_30 0 ""
   design --model ${design_model} -o ${CMAKE_CURRENT_BINARY_DIR}/design_eq6_30.yaml --json)
 stc_cli_test(design_missing_model 2 "--model: cannot read|--file|no such|missing" "^$" design --model /nonexistent.yaml -o /tmp/never.yaml)
 stc_cli_test(design_bad_variant 2 "--variant: bogus not in" "^$" design --model ${design_model} --variant bogus -o /tmp/never.yaml)
+
+# Campaigns (issue 10): expansion, seeds, located errors, the results table.
+stc_gtest(test_campaign SOURCES test_campaign.cpp LIBS stc_app_commands)
+target_compile_definitions(test_campaign PRIVATE STC_TEST_APP_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# `stc sweep` (issue 10): threads, shards merged, MPI ranks and one run alone give the same rows bit for bit.
+add_test(NAME cli.sweep_equivalence COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_equivalence.sh $<TARGET_FILE:stc>
+         "$<$<BOOL:${STC_MPI}>:$<TARGET_FILE:stc-mpi>>" ${CMAKE_CURRENT_SOURCE_DIR}/data/small_mc.yaml)
+set_tests_properties(cli.sweep_equivalence PROPERTIES LABELS cli)
+stc_cli_test(sweep_bad_override 2 "bad_override.yaml:4:[0-9]+: controller.ki_deg_per_in_s: run 1 \\(controller.ki_deg_per_in_s = 500\\): .*out of range" "^$"
+  sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_override.yaml -o /tmp/never.h5)
+stc_cli_test(sweep_bad_shard 2 "--shard: '4/4' is not i/N" "^$"
+  sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/small_mc.yaml --shard 4/4 -o /tmp/never.h5)
+stc_cli_test(sweep_bad_run 2 "--run: 8 is out of range; the campaign has 8 runs" "^$"
+  sweep ${CMAKE_CURRENT_SOURCE_DIR}/data/small_mc.yaml --run 8 -o /tmp/never.h5)
+
+# `stc regress` (issue 9): the committed campaign passes against its baseline; a 20 % gain change in a scratch
+# copy fails naming the moved metrics, and passes again once restored.
+set(regress_dir ${PROJECT_SOURCE_DIR}/validation/regress)
+stc_cli_test(regress_baseline 0 "" "PASS: 0 of [0-9]+ comparisons moved"
+  regress ${regress_dir}/campaign.yaml --baseline ${regress_dir}/baseline.json -j 2)
+add_test(NAME cli.regress_gain_change COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regress_gain_change.sh $<TARGET_FILE:stc> ${regress_dir})
+set_tests_properties(cli.regress_gain_change PROPERTIES LABELS cli)

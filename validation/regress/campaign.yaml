@@ -1,0 +1,9 @@
+# The regression campaign of `make test` (issue 9): short closed-loop runs whose metrics (e_RMS, overshoot,
+# settling, steady error, unstarts, overruns) are compared with baseline.json.
+#   build/default/app/stc regress validation/regress/campaign.yaml --baseline validation/regress/baseline.json
+# After an intended change, rewrite the baseline with --update and commit it with the change.
+name: regress
+runs:
+  - integral_step.yaml
+  - stack_step.yaml
+  - integral_hole.yaml
