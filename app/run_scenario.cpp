@@ -47,6 +47,7 @@ hal::LoopConfig loop_config(const scenario::Scenario& s) {
 hal::SimDaqConfig sim_daq_config(const scenario::Scenario& s) {
   hal::SimDaqConfig c;
   c.plant = s.plant;
+  c.reduced = s.reduced;
   c.samples_per_set = s.samples_per_set;
   c.set_boundary_glitch = s.set_boundary_glitch;
   return c;
@@ -67,6 +68,7 @@ hal::Attributes log_attributes(const scenario::Scenario& s, const std::string& b
   a.add("p0_psia", s.plant.op.p0_psia);
   a.add("t0_R", s.plant.op.t0_R);
   a.add("solver", s.solver);
+  a.add("plant_model", s.plant_model);
   a.add("calibration", s.calibration);
   a.add("backend", backend);
   a.add("controller", std::string(s.controller == scenario::ControllerMode::integral ? "integral"

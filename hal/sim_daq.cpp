@@ -9,7 +9,8 @@ namespace stc::hal {
 SimDaq::SimDaq(const SimDaqConfig& config) : cfg_(config) {
   require_param(cfg_.samples_per_set >= 1 && cfg_.samples_per_set <= 1000, "samples_per_set",
                 static_cast<double>(cfg_.samples_per_set), "1 <= samples_per_set <= 1000");
-  plant_ = std::make_unique<sim::Plant>(cfg_.plant);
+  if (cfg_.reduced) plant_ = std::make_unique<sim::ReducedPlant>(cfg_.plant, cfg_.reduced);
+  else plant_ = std::make_unique<sim::Plant>(cfg_.plant);
   ao_.assign(cfg_.samples_per_set, 0.0);
 }
 

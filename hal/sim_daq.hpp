@@ -14,11 +14,13 @@
 #include "hal/channel_map.hpp"
 #include "hal/daq.hpp"
 #include "sim/plant/plant.hpp"
+#include "sim/plant/reduced_plant.hpp"
 
 namespace stc::hal {
 
 struct SimDaqConfig {
   sim::PlantConfig plant;
+  std::shared_ptr<const sim::ReducedModel> reduced;  ///< set: the reduced-order plant instead of the quasi-1D one
   std::size_t samples_per_set = 1;
   bool set_boundary_glitch = false;
   ChannelMap channels{};
@@ -27,7 +29,7 @@ struct SimDaqConfig {
 class SimDaq final : public Daq {
  public:
   explicit SimDaq(const SimDaqConfig& config);
-  std::string_view name() const noexcept override { return "sim"; }
+  std::string_view name() const noexcept override { return cfg_.reduced ? "sim-reduced" : "sim"; }
   double period_s() const noexcept override { return cfg_.plant.actuator.sample_period_s; }
   void start(const control::Command& initial) override;
   IoStatus read(std::span<Reading> out, std::span<Truth> truth) noexcept override;
@@ -36,12 +38,12 @@ class SimDaq final : public Daq {
   void stop() noexcept override {}
   bool has_truth() const noexcept override { return true; }
 
-  sim::Plant& plant() { return *plant_; }
+  sim::SampledPlant& plant() { return *plant_; }
   double last_applied_deg() const noexcept { return last_applied_deg_; }  ///< the last command the plant held
 
  private:
   SimDaqConfig cfg_;
-  std::unique_ptr<sim::Plant> plant_;
+  std::unique_ptr<sim::SampledPlant> plant_;
   std::vector<double> ao_;  // the commands of the current set
   double last_applied_deg_ = 0.0;
   std::atomic<bool> emergency_{false};

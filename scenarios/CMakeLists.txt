@@ -9,4 +9,6 @@ target_sources(stc_scenarios PRIVATE model_file.cpp controller_file.cpp)
 target_link_libraries(stc_scenarios PUBLIC stc_controller)
 # The scenario schema and loader (the HAL/loop issue): fills the config structs of sim/, controller/ and hal/.
 target_sources(stc_scenarios PRIVATE scenario.cpp rig_file.cpp)
+# The reduced-order plant's model file (plant.model: reduced).
+target_sources(stc_scenarios PRIVATE reduced_model_file.cpp)
 target_link_libraries(stc_scenarios PUBLIC stc_control stc_hal)

@@ -12,6 +12,7 @@
 #include "controller/measure/le_estimator.hpp"
 #include "controller/sysid/aprbs.hpp"
 #include "scenarios/controller_file.hpp"
+#include "scenarios/reduced_model_file.hpp"
 #include "scenarios/flow_calibration.hpp"
 #include "scenarios/yaml_input.hpp"
 #include "sim/gas/reynolds.hpp"
@@ -39,6 +40,8 @@ const std::vector<KeyDoc>& scenario_keys() {
       {"plant.calibration", "path", "data/plant_calibration.yaml", "plant calibration file, relative to the scenario's folder"},
       {"plant.cells", "integer", "the calibration's", "finite-volume cells, 40 <= cells <= 4000"},
       {"plant.fitted_cells", "integer", "the calibration's", "fitted solver: cells from the shock to the hinge, 10 <= n <= 1000"},
+      {"plant.model", "quasi1d | reduced", "quasi1d", "quasi1d: the quasi-1D flow (the reference); reduced: the identified Hammerstein/ARX plant with its noise statistics (screening campaigns, >= 1e4 x real time)"},
+      {"plant.reduced_model", "path", "data/reduced_plant.yaml", "model reduced: the reduced plant's file (validation/reduced/make_reduced_model.py), relative to the scenario's folder"},
       {"noise", "map", "", "the plant's stochastic inputs"},
       {"noise.throat_sigma", "number", "0.004", "relative throat-area forcing, 0 <= sigma <= 0.05 (0: off)"},
       {"noise.throat_tau_s", "number", "0.01", "its correlation time, 0.001 <= tau <= 1 s"},
@@ -419,6 +422,18 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     s.solver = pl.choice("solver", "", {"fitted", "captured"});
     cells = static_cast<int>(pl.integer("cells", 0, 40, 4000, "40 <= cells <= 4000"));
     fitted_cells = static_cast<int>(pl.integer("fitted_cells", 0, 10, 1000, "10 <= fitted_cells <= 1000"));
+    s.plant_model = pl.choice("model", "quasi1d", {"quasi1d", "reduced"});
+    if (pl.has("reduced_model")) {
+      if (s.plant_model != "reduced") pl.fail(pl.get("reduced_model"), pl.sub("reduced_model"), "applies to model reduced only");
+      std::filesystem::path r = pl.text("reduced_model", "");
+      if (r.is_relative() && !file.empty()) r = std::filesystem::path(file).parent_path() / r;
+      if (!std::filesystem::exists(r)) pl.fail(pl.get("reduced_model"), pl.sub("reduced_model"), "no such file '" + r.string() + "'");
+      s.reduced_model_file = r.string();
+    }
+  }
+  if (s.plant_model == "reduced") {
+    if (s.reduced_model_file.empty()) s.reduced_model_file = default_reduced_model_path();
+    s.reduced = read_reduced_model(s.reduced_model_file);
   }
   s.calibration = calib;
   s.plant.flow = calibrated_flow_config(calib);

@@ -7,6 +7,7 @@
 // YamlErrors "file:line:column: key.path: expected …" (exit 2) thrown before anything runs. The loader fills
 // the config structs of sim/, controller/ and hal/; it runs nothing.
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "controller/stack/control_stack.hpp"
 #include "hal/run_loop.hpp"
 #include "sim/plant/plant.hpp"
+#include "sim/plant/reduced_plant.hpp"
 
 namespace stc::scenario {
 
@@ -34,6 +36,9 @@ struct Scenario {
   sim::PlantConfig plant;   ///< flow (calibrated), actuator, transducers, forcing, hole, P0 profile, op
   std::string calibration;  ///< the calibration file used
   std::string solver;       ///< fitted | captured
+  std::string plant_model = "quasi1d";  ///< plant.model: quasi1d | reduced
+  std::string reduced_model_file;       ///< model reduced: the file read
+  std::shared_ptr<const sim::ReducedModel> reduced;  ///< model reduced: the identified plant (else null)
 
   std::string ramp_kind;          ///< constant | steps | stairs | aprbs
   control::RampProgram ramp;      ///< the whole command program from t = 0 (tare included), deg

@@ -13,6 +13,7 @@
 #include "sim/flow/flow_config.hpp"
 #include "sim/flow/flow_solver.hpp"
 #include "sim/forcing/ornstein_uhlenbeck.hpp"
+#include "sim/plant/sampled_plant.hpp"
 #include "sim/transducers/transducer_chain.hpp"
 
 namespace stc::sim {
@@ -59,30 +60,30 @@ struct PlantConfig {
   }
 };
 
-class Plant {
+class Plant final : public SampledPlant {
  public:
   explicit Plant(const PlantConfig& config);
-  ~Plant();
+  ~Plant() override;
   Plant(const Plant&) = delete;
   Plant& operator=(const Plant&) = delete;
 
   /// The started tare flow at the operating point, the ramp at rest under `command_deg`, t = 0. The
   /// transducer chain starts afresh (new streams, new gain errors) unless `keep_transducers`: the run
   /// sequence starts the flow after the ambient phase with the same transducers.
-  void reset(double command_deg, bool keep_transducers = false);
+  void reset(double command_deg, bool keep_transducers = false) override;
   /// A sample without flow (the run sequence's ambient and vacuum phases): every port and P0 at p_psia, T0 at
   /// t0_R, the transducers' own noise and errors on top.
   void sample_without_flow(double p_psia, double t0_R);
   /// One sample: the command issued at t_k is held (through the delay) and the plant advances to t_{k+1},
   /// where the transducers are sampled.
-  void step(double command_deg);
+  void step(double command_deg) override;
   /// What the DAQ read at the end of the last step: the 14 transducers, P0 (channel 14), T0, φ_meas.
-  const DaqFrame& read() const { return frame_; }
+  const DaqFrame& read() const override { return frame_; }
   TransducerChain& transducers() { return *chain_; }
 
-  double time_s() const;
-  FlowTruth truth() const { return flow_->truth(); }
-  double phi_deg() const;       ///< the ramp's true angle now
+  double time_s() const override;
+  FlowTruth truth() const override { return flow_->truth(); }
+  double phi_deg() const override;  ///< the ramp's true angle now
   double phi_meas_deg() const;  ///< what its sensor reads now
   const FlowSolver& flow() const { return *flow_; }
 

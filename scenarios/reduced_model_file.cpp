@@ -1,0 +1,71 @@
+#include "scenarios/reduced_model_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "scenarios/model_file.hpp"
+#include "scenarios/yaml_input.hpp"
+
+namespace stc::scenario {
+
+std::string default_reduced_model_path() { return STC_DATA_DIR "/reduced_plant.yaml"; }
+
+std::shared_ptr<const sim::ReducedModel> read_reduced_model(const std::string& path) {
+  const YamlNode root = YamlNode::load_file(path);
+  root.only_keys({"p0_ref_psia", "p0_low_psia", "dynamics_file", "static", "profile", "noise"});
+  auto m = std::make_shared<sim::ReducedModel>();
+  m->p0_ref_psia = root.number("p0_ref_psia");
+  m->p0_low_psia = root.number("p0_low_psia");
+  const YamlNode st = root.child("static");
+  st.only_keys({"phi_deg", "x_le_in", "x_le_hole_in", "x_le_low_p0_in", "formed"});
+  m->phi_deg = st.numbers("phi_deg");
+  m->x_le_in = st.numbers("x_le_in");
+  m->x_le_hole_in = st.numbers("x_le_hole_in");
+  m->x_le_low_p0_in = st.numbers("x_le_low_p0_in");
+  const YamlNode pr = root.child("profile");
+  pr.only_keys({"x_le_in", "p_over_p0", "tare_p_over_p0"});
+  m->profile_x_in = pr.numbers("x_le_in");
+  const YAML::Node rows = pr.node()["p_over_p0"];
+  if (!rows.IsSequence()) pr.fail("p_over_p0", "expected a list of 14-station rows");
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const YAML::Node row = rows[r];
+    const std::string where = pr.path() + ".p_over_p0[" + std::to_string(r) + "]";
+    if (!row.IsSequence() || row.size() != sim::kStations)
+      throw YamlError(path, row.Mark(), where, "expected 14 values (stations 1-14)");
+    std::array<double, sim::kStations> a{};
+    for (std::size_t i = 0; i < sim::kStations; ++i) {
+      double v = 0.0;
+      if (!YAML::convert<double>::decode(row[i], v) || !std::isfinite(v))
+        throw YamlError(path, row[i].Mark(), where + "[" + std::to_string(i) + "]", "expected a finite number");
+      a[i] = v;
+    }
+    m->profile_p_over_p0.push_back(a);
+  }
+  const std::vector<double> tare = pr.numbers("tare_p_over_p0");
+  if (tare.size() != sim::kStations) pr.fail("tare_p_over_p0", "expected 14 values (stations 1-14)");
+  std::copy(tare.begin(), tare.end(), m->tare_p_over_p0.begin());
+  const YamlNode nz = root.child("noise");
+  nz.only_keys({"x_sigma_in", "u_sigma_in", "u_tau_s", "p_sigma_up_rel", "p_sigma_down_rel"});
+  m->u_sigma_in = nz.number("u_sigma_in");
+  m->u_tau_s = nz.number("u_tau_s");
+  m->p_sigma_up_rel = nz.number("p_sigma_up_rel");
+  m->p_sigma_down_rel = nz.number("p_sigma_down_rel");
+  // The dynamics: the ARX of a MODEL.yaml, y(k-1..na) then u(k-nk..) coefficients.
+  std::filesystem::path dyn = root.text("dynamics_file", "");
+  if (dyn.is_relative()) dyn = std::filesystem::path(path).parent_path() / dyn;
+  const ModelFile mf = read_model_file(dyn.string());
+  if (mf.dynamic_type != "arx") root.fail("dynamics_file", "'" + dyn.string() + "' is not an ARX model");
+  const auto na = static_cast<std::size_t>(mf.orders.na), nb = static_cast<std::size_t>(mf.orders.nb);
+  if (mf.coefficients.size() != na + nb) root.fail("dynamics_file", "the ARX has " + std::to_string(mf.coefficients.size()) + " coefficients, expected na + nb");
+  m->a.assign(mf.coefficients.begin(), mf.coefficients.begin() + static_cast<std::ptrdiff_t>(na));
+  m->b.assign(mf.coefficients.begin() + static_cast<std::ptrdiff_t>(na), mf.coefficients.end());
+  m->nk = static_cast<int>(mf.orders.nk);
+  try {
+    m->validate();
+  } catch (const InputError& e) {
+    throw YamlError(path, root.node().Mark(), "", e.message());
+  }
+  return m;
+}
+
+}  // namespace stc::scenario
