@@ -28,3 +28,7 @@ target_link_libraries(stc_bench_stack PRIVATE stc_stack benchmark::benchmark_mai
 # The fixed-rate loop's own overhead per tick (hal/run_loop, the run log's row copy): issue 7 asks <= 5 us.
 add_executable(stc_bench_loop bench_loop.cpp)
 target_link_libraries(stc_bench_loop PRIVATE stc_hal benchmark::benchmark stc_warnings)
+
+# The reduced-order plant (plant.model: reduced): real-time factor per 1 kHz sample (issue 10 asks >= 10,000).
+add_executable(stc_bench_reduced_plant bench_reduced_plant.cpp)
+target_link_libraries(stc_bench_reduced_plant PRIVATE stc_sim stc_scenarios benchmark::benchmark_main stc_warnings)
