@@ -39,11 +39,12 @@ def stairs(path, extra):
         "-o", path, *extra)
     with h5py.File(path, "r") as f:
         t = f["time_s"][:]; x = f["truth/x_le_in"][:]; p = f["truth/p_station_psia"][:]; p0 = f["truth/p0_psia"][:]
-        formed = f["truth/formed"][:]
+        formed = f["truth/formed"][:]; phi_true = f["actuator/phi_deg"][:]
     rows = []
-    for i, phi in enumerate(ANGLES):
+    for i, cmd in enumerate(ANGLES):
         m = (t >= (i + 1) * DWELL - TAIL) & (t < (i + 1) * DWELL - 1e-9)
-        rows.append((phi, x[m].mean(), (p[m] / p0[m, None]).mean(axis=0), formed[m].min()))
+        # the map is against the ramp's true angle (Eq 3.1's DC gain makes it 1.00121 x the command)
+        rows.append((phi_true[m].mean(), x[m].mean(), (p[m] / p0[m, None]).mean(axis=0), formed[m].min()))
     return rows
 
 base = stairs(f"{a.work}/stairs.h5", [])
@@ -110,7 +111,7 @@ with open(a.out, "w") as o:
     o.write(f"p0_low_psia: {P0_LOW:g}   # the P0 of static.x_le_low_p0_in\n")
     o.write(f"dynamics_file: {os.path.basename(a.arx)}\n")
     o.write("static:\n")
-    o.write("  phi_deg: [" + ", ".join(f"{r[0]:g}" for r in base) + "]\n")
+    o.write("  phi_deg: [" + ", ".join(f"{r[0]:.6f}" for r in base) + "]  # the true angle (commands x 1.00121)\n")
     o.write("  x_le_in: [" + ", ".join(f"{r[1]:.6f}" for r in base) + "]\n")
     o.write("  x_le_hole_in: [" + ", ".join(f"{r[1]:.6f}" for r in hole) + "]\n")
     o.write("  x_le_low_p0_in: [" + ", ".join(f"{r[1]:.6f}" for r in low_p0) + "]\n")
@@ -120,7 +121,7 @@ with open(a.out, "w") as o:
     o.write("  p_over_p0:\n")
     for row in profile_p:
         o.write("    - [" + ", ".join(f"{v:.6f}" for v in row) + "]\n")
-    tare = [r for r in base if r[0] == 0][0]
+    tare = base[0]  # the ramp flat
     o.write("  tare_p_over_p0: [" + ", ".join(f"{v:.6f}" for v in tare[2]) + "]\n")
     o.write("noise:  # at the default forcing (throat sigma 0.4 %, tau 10 ms); scaled by noise.throat_sigma / 0.004\n")
     o.write(f"  x_sigma_in: {x_sigma:.6f}      # the quasi-1D LE's sigma at 17 and 19 deg\n")
