@@ -169,7 +169,7 @@ YAML::Node locate(YAML::Node root, const std::string& path) {
     std::size_t j = path.find_first_of(".[", i);
     const std::string key = path.substr(i, j == std::string::npos ? std::string::npos : j - i);
     if (!key.empty()) {
-      if (!n.IsMap() && !n.IsNull()) throw std::invalid_argument("'" + key + "' is inside a value that is not a map");
+      if (n.IsDefined() && !n.IsMap() && !n.IsNull()) throw std::invalid_argument("'" + key + "' is inside a value that is not a map");
       n.reset(n[key]);
     }
     i = j == std::string::npos ? path.size() : j;

@@ -7,3 +7,4 @@ runs:
   - integral_step.yaml
   - stack_step.yaml
   - integral_hole.yaml
+  - reduced_hole.yaml
