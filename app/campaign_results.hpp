@@ -8,7 +8,8 @@
 // and root attributes `campaign` (the campaign file's text: merging refuses files of other campaigns),
 // `campaign_file`, `campaign_name`, `campaign_runs` (the campaign's size), `stc_version`, `git_revision`.
 // Rows are bit-exact doubles; the file is written whole to a temporary name and renamed, so an interrupted
-// campaign leaves the rows it finished (resumable: `stc sweep` skips the indexes present).
+// campaign leaves the rows it finished (resumable: `stc sweep` skips the indexes present). Each rewrite costs
+// O(rows): for campaigns of tens of thousands of runs, shard them (--shard) and merge.
 #include <cstdint>
 #include <map>
 #include <string>

@@ -1,5 +1,6 @@
 #include "app/sweep.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,7 +27,8 @@ std::vector<double> campaign_row(const Campaign& c, std::uint64_t index, const s
   } catch (const std::exception& e) {  // a solver failure in one run must not stop the others
     std::fprintf(stderr, "stc sweep: run %llu failed: %s\n", static_cast<unsigned long long>(index), e.what());
     m.assign(metric_names().size(), std::numeric_limits<double>::quiet_NaN());
-    m[7] = 1.0;  // exit_code
+    const auto& names = metric_names();
+    m[static_cast<std::size_t>(std::find(names.begin(), names.end(), "exit_code") - names.begin())] = 1.0;
   }
   row.insert(row.end(), m.begin(), m.end());
   return row;
