@@ -168,7 +168,7 @@ inline void ReducedPlant::quantise(std::size_t c, double volts) noexcept {
 }
 
 void ReducedPlant::reset(double command_deg, bool keep_transducers) {
-  (void)keep_transducers;
+  (void)keep_transducers;  // the run sequence (which keeps them) drives the quasi-1D Plant only; SimDaq never asks
   actuator_.reset(0.0, command_deg);
   delay_ring_.assign(ramp_.delay_samples() + 1, command_deg);
   delay_head_ = 0;
