@@ -110,6 +110,9 @@ ReducedPlant::ReducedPlant(const PlantConfig& config, std::shared_ptr<const Redu
   if (!m_ || !m_->phi_index.ready() || !m_->profile_index.ready())
     throw InputError("reduced_model", "missing or not validated (ReducedModel::validate builds its indexes)");
   normal_ = normal_table().data();
+  // The hole map was taken with the 0.2 in tap: another diameter moves the LE in proportion to the bleed's area.
+  const double d = cfg_.flow.bleed.diameter_in > 0.0 ? cfg_.flow.bleed.diameter_in : m_->hole_ref_diameter_in;
+  hole_area_ratio_ = (d / m_->hole_ref_diameter_in) * (d / m_->hole_ref_diameter_in);
   for (std::size_t c = 0; c <= kStations; ++c) {  // stations 1-14 and P0: Table G.1
     inv_slope_[c] = 1.0 / kTableG1[c].slope_psia_per_volt;
     intercept_[c] = kTableG1[c].intercept_psia;
@@ -175,7 +178,7 @@ void ReducedPlant::reset(double command_deg, bool keep_transducers) {
   lag_deg_ = phi_deg_ = ramp_.setpoint_deg(command_deg);  // at rest under the command
   phi_meas_deg_ = phi_deg_ + cfg_.actuator.meas_offset_deg;
   k_ = 0;
-  const double u0 = m_->steady_x_in(phi_deg_, cfg_.hole.opening(0.0), cfg_.p0_profile.at(0.0, cfg_.op.p0_psia));
+  const double u0 = m_->steady_x_in(phi_deg_, cfg_.hole.opening(0.0) * hole_area_ratio_, cfg_.p0_profile.at(0.0, cfg_.op.p0_psia));
   y_.fill(u0);
   u_.fill(u0);
   n_u_ = 0.0;
@@ -206,7 +209,7 @@ void ReducedPlant::step(double command_deg) {
   }
   const double phi_meas = phi_meas_deg_;
   const double p0 = cfg_.p0_profile.points.empty() ? cfg_.op.p0_psia : cfg_.p0_profile.at(t, cfg_.op.p0_psia);
-  const double hole = cfg_.hole.open_time_s < 0.0 ? 0.0 : cfg_.hole.opening(t);
+  const double hole = cfg_.hole.open_time_s < 0.0 ? 0.0 : cfg_.hole.opening(t) * hole_area_ratio_;
   // The Hammerstein model: the steady LE of the angle the ramp had over the last sample, plus the input noise.
   n_u_ = rho_u_ * n_u_ + drive_u_ * (sigma_u_ > 0.0 ? gauss() : 0.0);
   const double u_now = m_->steady_x_in(phi_deg_, hole, p0) + n_u_;

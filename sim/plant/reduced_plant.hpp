@@ -110,6 +110,7 @@ class ReducedPlant final : public SampledPlant {
   std::array<double, kMaxLags> y_{}, u_{};  ///< y(k−1..), u(k−1..)
   double n_u_ = 0.0, rho_u_ = 0.0, sigma_u_ = 0.0, drive_u_ = 0.0;
   bool noisy_ = false;
+  double hole_area_ratio_ = 1.0;  ///< (d / 0.2 in)²
   double sigma_up_ = 0.0, sigma_down_ = 0.0, sigma_p0_psi_ = 0.0, sigma_t0_R_ = 0.0, sigma_phi_deg_ = 0.0;
   std::uint64_t rng_ = 1, bits_ = 0;
   int bits_left_ = 0;
