@@ -49,6 +49,7 @@ hal::LoopConfig loop_config(const scenario::Scenario& s) {
 hal::SimDaqConfig sim_daq_config(const scenario::Scenario& s) {
   hal::SimDaqConfig c;
   c.plant = s.plant;
+  c.reduced = s.reduced;
   c.samples_per_set = s.samples_per_set;
   c.set_boundary_glitch = s.set_boundary_glitch;
   c.glitch_deg = s.glitch_deg;
@@ -70,6 +71,7 @@ hal::Attributes log_attributes(const scenario::Scenario& s, const std::string& b
   a.add("p0_psia", s.plant.op.p0_psia);
   a.add("t0_R", s.plant.op.t0_R);
   a.add("solver", s.solver);
+  a.add("plant_model", s.plant_model);
   a.add("calibration", s.calibration);
   a.add("backend", backend);
   a.add("controller", std::string(s.controller == scenario::ControllerMode::integral ? "integral"
@@ -85,15 +87,17 @@ namespace {
 /// Forwards rows to the log and keeps what the report needs.
 class Tee final : public hal::TickSink {
  public:
-  explicit Tee(hal::RunLog& log) : log_(log) {}
+  Tee(hal::RunLog& log, hal::TickSink* observer) : log_(log), observer_(observer) {}
   void append(const hal::TickRecord& r) noexcept override {
     log_.append(r);
+    if (observer_) observer_->append(r);
     if (r.truth) last_x_ = r.truth->x_le_in;
   }
   double last_x() const { return last_x_; }
 
  private:
   hal::RunLog& log_;
+  hal::TickSink* observer_;
   double last_x_ = 0.0;
 };
 
@@ -137,7 +141,7 @@ RunResult run_with(const scenario::Scenario& s, hal::Daq& daq, hal::Clock& clock
   for (const auto& kv : o.extra.number) rc.attributes.add(kv.first, kv.second);
   hal::keep_freed_memory();
   hal::RunLog log(rc);
-  Tee tee(log);
+  Tee tee(log, o.observer);
   Progress bar(o.progress);
   lc.progress = [&bar](std::uint64_t d, std::uint64_t t) { bar(d, t); };
   std::unique_ptr<hal::StopSignals> sig;
