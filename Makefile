@@ -28,9 +28,11 @@ rig-test: deps
 	cd build/rig-comedi && ctest -j $(JOBS) -R "^(Comedi|cli\.rig_)" $(CTEST_ARGS)
 
 # The validation report (issue 9): the dissertation's tables reproduced from simulation, beside its numbers, with
-# figures, errata and the plant calibration residuals → validation/report/REPORT.md (≈ 10 minutes on 2 cores).
+# figures, errata and the plant calibration residuals → validation/report/REPORT.md, then the full regression
+# campaign (every Ch VI run against validation/regress/full_baseline.json); ≈ 4 minutes on 2 cores.
 validate: build
 	$(PYTHON) validation/report/make_report.py --stc $(STC) --fresh
+	$(STC) regress validation/regress/full_campaign.yaml --baseline validation/regress/full_baseline.json -j $(JOBS)
 	@echo "report: validation/report/REPORT.md"
 
 asan-test: deps

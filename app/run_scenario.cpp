@@ -23,6 +23,7 @@ std::unique_ptr<control::Controller> make_controller(const scenario::Scenario& s
     control::MeasureConfig mc;
     mc.sample_rate_hz = s.sample_rate_hz;
     mc.edges = s.edges;
+    mc.screen.stuck_samples = s.stuck_samples;
     est = control::make_estimator(s.measurement, mc, nullptr);
   }
   if (s.controller == scenario::ControllerMode::stack)

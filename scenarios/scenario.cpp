@@ -469,6 +469,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       t.t0_noise_R = 0.0;
       t.phi_noise_deg = 0.0;
       t.jitter_sigma_in = 0.0;
+      // Noise-free channels repeat their codes exactly once the flow is steady: the stuck-station screen would
+      // exclude every one of them within 50 samples, so it is off for them.
+      s.stuck_samples = 0;
     }
   }
   const double phi_max = s.plant.actuator.phi_max_deg;
@@ -541,6 +544,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (s.controller == ControllerMode::stack) {
     s.stack.measure.sample_rate_hz = s.sample_rate_hz;
     s.stack.measure.edges = s.edges;
+    s.stack.measure.screen.stuck_samples = s.stuck_samples;
     if (s.x_des.empty()) root.fail(root.get("controller"), "x_des", "missing; the control stack needs an x_des schedule");
   }
   if (s.controller == ControllerMode::integral) {

@@ -52,6 +52,7 @@ struct Scenario {
   double open_s = std::numeric_limits<double>::infinity();  ///< stack: controller.open_s (the loop opens)
   std::string measurement = "rise_50";  ///< a controller/measure method name, or "none"
   control::EdgeRule edges;              ///< measurement.{no_crossing_in, at_first_station_in, min_rise_ratio}
+  std::size_t stuck_samples = control::ScreenConfig{}.stuck_samples;  ///< 0 with noise.transducers false
   double safe_angle_deg = 0.0;
 
   ClockMode clock = ClockMode::virtual_clock;

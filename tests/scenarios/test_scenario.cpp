@@ -105,6 +105,12 @@ TEST(Scenario, StackOverridesEdgeRulesAndGlitch) {
   EXPECT_EQ(d.edges.no_crossing_in, 0.0);
   EXPECT_EQ(d.edges.min_rise_ratio, 0.0);
   EXPECT_TRUE(std::isinf(d.open_s));
+  EXPECT_EQ(d.stuck_samples, 50u);
+  // Noise-free transducers repeat their codes: the stuck-station screen is off for them, the stack's too.
+  const Scenario q = parse_scenario("name: q\nduration_s: 8\nx_des: {steps: [[0, 12]]}\n" + stack +
+                                        "noise: {transducers: false}\n", "q.yaml");
+  EXPECT_EQ(q.stuck_samples, 0u);
+  EXPECT_EQ(q.stack.measure.screen.stuck_samples, 0u);
   // ki and open_s belong to the stack; open_s cannot precede start_s.
   EXPECT_THROW(parse_scenario("name: e\nduration_s: 8\nx_des: {steps: [[0, 12]]}\n"
                               "controller: {mode: integral, ki: 0.01}\n", "e.yaml"), YamlError);

@@ -1,18 +1,18 @@
-# The regression campaign's control stack: a copy of tests/data/controllers/eq6_30.yaml (stc design on the
-# dissertation's model, Eq 6.30/6.32), owned here so that the baseline moves only when this file does.
-# The gains under `design` are recomputed from the models on load.
+# The regression campaign's control stack: a copy of scenarios/library/controllers/plant_re7.0.yaml (stc design on
+# the plant's own static map at Re 7.0e6/ft, validation/make_controllers.sh), owned here so that the baseline moves
+# only when this file does. The gains under `design` are recomputed from the models on load.
 controller:
   variant: rig
   estimator: rise_50
   ki: 0.0075
   delay_samples: 45
   samples_per_set: 1
-  phi_min_deg: 9
-  phi_max_deg: 21
+  phi_min_deg: 12.25
+  phi_max_deg: 20.345317994682183
   rate_max_deg_s: 0
   safe_deg: 0
-  static_map: [-58.021, 14.9685, -0.899, 0.0152]
-  inverse_map: [20.67, -0.3667, 0.015, -0.001]
+  static_map: [-42.05306198050065, 11.033441619815653, -0.5832776488368833, 0.007305342404543023]
+  inverse_map: [21.977710653187714, -0.7124332823195884, 0.05519919735553162, -0.0022579734394992685]
   shock_train:
     a: [0.6725, 0.3018]
     b: [0.2623, -0.2361]
@@ -22,7 +22,7 @@ controller:
   unstart:
     p1_over_tare: 1.5
     x_le_min_in: 0.5
-    debounce: 50
+    debounce: 250
 design:
   k_db: [10.611264339358389, 30.384554616742122, -0.33565685454272165, 2.3682999999999943]
   l_s: [35.68220919345567, 34.6819275279256]
@@ -30,7 +30,7 @@ design:
   controllability_condition: 2636.403776151522
   observability_condition_shock_train: 20.101683383370503
   observability_condition_ramp: 2.588441256291347
-  model: tests/data/models/eq5_26.yaml
-  model_hash: fnv1a64:fbf128e47986703a
+  model: data/models/plant_re7.0.yaml
+  model_hash: fnv1a64:fe0210a781512401
   stc_version: 0.1.0
-  git_revision: ""
+  git_revision: 6d2e61f6e4f1-dirty

@@ -1,4 +1,4 @@
-# Regression run: the Ch VI control stack (rig variant, controller.yaml) on the quasi-1D plant, x_Des 12 -> 14 in.
+# Regression run: the Ch VI control stack (rig variant, controller.yaml: the plant's Re 7.0 controller) on the quasi-1D plant, x_Des 12 -> 14 in.
 name: regress-stack-step
 seed: 22
 duration_s: 3.0

@@ -1,0 +1,32 @@
+# The full regression campaign of `make validate` (issue 9): every Ch VI run of the library, their metrics
+# compared with full_baseline.json. After an intended change: --update, and commit the baseline with it.
+#   build/default/app/stc regress validation/regress/full_campaign.yaml --baseline validation/regress/full_baseline.json
+name: regress-full
+runs:
+  - ../../scenarios/library/6.1.yaml
+  - ../../scenarios/library/6.2.yaml
+  - ../../scenarios/library/6.3.yaml
+  - ../../scenarios/library/6.4.yaml
+  - ../../scenarios/library/6.5.yaml
+  - ../../scenarios/library/6.6.yaml
+  - ../../scenarios/library/6.7.yaml
+  - ../../scenarios/library/6.8.yaml
+  - ../../scenarios/library/6.9.yaml
+  - ../../scenarios/library/6.10.yaml
+  - ../../scenarios/library/6.11.yaml
+  - ../../scenarios/library/6.12.yaml
+  - ../../scenarios/library/6.13.yaml
+  - ../../scenarios/library/6.14.yaml
+  - ../../scenarios/library/6.15.yaml
+  - ../../scenarios/library/6.16.yaml
+  - ../../scenarios/library/6.17.yaml
+  - ../../scenarios/library/6.18.yaml
+  - ../../scenarios/library/6.19.yaml
+  - ../../scenarios/library/6.20.yaml
+  - ../../scenarios/library/6.21.yaml
+  - ../../scenarios/library/6.22.yaml
+  - ../../scenarios/library/6.23.yaml
+  - ../../scenarios/library/6.24.yaml
+  - ../../scenarios/library/fig6.17-on.yaml
+  - ../../scenarios/library/fig6.17-off.yaml
+  - ../../scenarios/library/unstart-protect.yaml
