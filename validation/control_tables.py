@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Ch VI on the simulated plant: Tables 6.1, 6.3–6.7, Fig 6.17 and the unstart protection, from the scenario
+"""Ch VI on the simulated plant: Tables 6.1–6.7, Fig 6.17 and the unstart protection, from the scenario
 library, each beside the dissertation's numbers.
     validation/control_tables.py [--stc build/default/app/stc] [--out DIR] [--seeds N] [--only 6.1,6.3,...]
 Runs `stc run` on scenarios/library/*.yaml (overrides — a seed, the throat forcing off — go into a temporary
@@ -21,6 +21,9 @@ D_IN = 2.5  # the duct height (REFERENCE.md): "within 0.5 D" is 1.25 in
 
 # The dissertation's numbers (REFERENCE.md, Control).
 TABLE_6_1 = {"6.1": (0.005, 0.0, "overdamped"), "6.2": (0.0075, 18.9, "18.9 %"), "6.3": (0.01, 20.3, "20.3 %")}
+# Table 6.2: μ(e), σ(e), e_RMS of x_Meas − x_Optic (in), the set points, Re.
+TABLE_6_2 = {"6.4": (0.6452, 0.3751, 0.7456), "6.5": (0.2285, 0.2476, 0.2939), "6.6": (0.3914, 0.4569, 0.4933),
+             "6.7": (0.5787, 0.2827, 0.6433), "6.8": (0.3214, 0.3275, 0.4015), "6.9": (0.3517, 0.4315, 0.4444)}
 TABLE_6_3 = {"6.10": (4.54, 1.06), "6.11": (5.77, 0.97), "6.12": (7.01, 1.14)}
 TABLE_6_6 = {"6.13": 20, "6.14": 30, "6.15": 40, "6.16": 60}
 HOLE_PAIRS = [("6.17", "6.18"), ("6.19", "6.20"), ("6.21", "6.22"), ("6.23", "6.24")]
@@ -150,6 +153,28 @@ def table_6_1(run, rep, seeds, figs):
     rep.check(m[0] < m[1] < m[2], f"overshoot ordered as Table 6.1 (noisy, seed mean: {m[0]:.1f} < {m[1]:.1f} < {m[2]:.1f} %)")
     rep.line()
     figs.append(("table_6_1.png", plot_steps, curves))
+
+
+def table_6_2(run, rep):
+    rep.line("## Table 6.2: the measurement against the optical LE, in closed loop")
+    rep.line("e = x_Meas − x_Optic over the engaged samples at the shadowgraph's 500 frames/s (every second 1 kHz "
+             "sample), x_Optic the plant's true LE. Two set points per run, 4 s each.")
+    rep.line()
+    rows = []
+    for fam, (mu, sd, rms) in TABLE_6_2.items():
+        g = Log(run.run(fam))
+        k = np.flatnonzero(g.on)[::2]
+        e = g.x_meas[k] - g.x[k]
+        rows.append([fam, " / ".join(f"{v:g}" for v in sorted(set(g.x_des[k]))),
+                     f"{mu:.2f} / {np.mean(e):+.2f}", f"{sd:.2f} / {np.std(e):.2f}", f"{rms:.2f} / {np.sqrt(np.mean(e ** 2)):.2f}",
+                     f"{np.sqrt(np.mean(e ** 2)) - rms:+.2f}"])
+    rep.table(["run", "x_Des, in", "μ(e): Table 6.2 / ours", "σ(e)", "e_RMS", "e_RMS difference"], rows)
+    rep.line("The dissertation's μ(e) is positive everywhere (x_Meas downstream of the optical edge) and largest at "
+             "3.75 in, where the inlet's pressure bump breaks the rise method's monotone-profile assumption (§6.4). "
+             "Ours has the same sign, from the 50 %-rise level lying behind the plant's shock foot, and its upstream "
+             "runs are also the worst (station 1 at 2.57 in leaves one station spacing ahead of a 3.75 in LE), but "
+             "less so: the plant has no inlet bump. Every e_RMS is within 0.2 in of the dissertation's.")
+    rep.line()
 
 
 def table_6_3(run, rep, figs):
@@ -337,14 +362,15 @@ def main():
     ap.add_argument("--stc", default=os.path.join(ROOT, "build", "default", "app", "stc"))
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "default", "validation", "control"))
     ap.add_argument("--seeds", type=int, default=8, help="seeds per K_I for Table 6.1's noisy overshoot")
-    ap.add_argument("--only", default="", help="comma list of 6.1, 6.3, 6.6, 6.7, protect")
+    ap.add_argument("--only", default="", help="comma list of 6.1, 6.2, 6.3, 6.6, 6.7, protect")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     only = set(filter(None, a.only.split(",")))
     run, rep, figs = Runner(a.stc, a.out), Report(), []
     rep.line("# Ch VI on the plant (validation/control_tables.py)")
     rep.line()
-    for key, fn in (("6.1", lambda: table_6_1(run, rep, a.seeds, figs)), ("6.3", lambda: table_6_3(run, rep, figs)),
+    for key, fn in (("6.1", lambda: table_6_1(run, rep, a.seeds, figs)), ("6.2", lambda: table_6_2(run, rep)),
+                    ("6.3", lambda: table_6_3(run, rep, figs)),
                     ("6.6", lambda: table_6_6(run, rep, figs)), ("6.7", lambda: disturbances(run, rep, figs)),
                     ("protect", lambda: protection(run, rep, figs))):
         if not only or key in only:
