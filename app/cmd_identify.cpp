@@ -48,8 +48,9 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-/// The run-log signals by name. The measured LE (x_meas) comes from a measurement method not yet in the
-/// library: until then it is the plant's truth/x_le_in (the "optical" LE).
+/// The run-log signals by name. x_meas is the controller's logged estimate (control/x_meas_in, `stc run` with a
+/// measurement method); a log without one (`stc plant run`) falls back to the plant's truth/x_le_in, and the
+/// model's provenance says which it was. x_le is always the truth (the "optical" LE).
 std::vector<double> h5_signal(const hal::H5Reader& h5, const std::string& name, const char* param, std::string* source,
                               std::string* unit) {
   auto set = [&](const char* src, const char* u) {
@@ -68,9 +69,15 @@ std::vector<double> h5_signal(const hal::H5Reader& h5, const std::string& name, 
     for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) a[k] /= b[k];
     return a;
   }
-  if (name == "x_meas" || name == "x_le")
-    return set("truth/x_le_in (the plant's LE; the measured LE arrives with the measurement library)", "in"),
+  if (name == "x_meas" && h5.has("control/x_meas_in")) {
+    auto x = h5.read_vector("control/x_meas_in");
+    if (std::any_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); }))
+      return set("control/x_meas_in (the run's LE estimate)", "in"), x;
+  }
+  if (name == "x_meas")
+    return set("truth/x_le_in (this log has no LE estimate: the plant's LE stands in for x_Meas)", "in"),
            h5.read_vector("truth/x_le_in");
+  if (name == "x_le") return set("truth/x_le_in (the plant's LE)", "in"), h5.read_vector("truth/x_le_in");
   throw InputError(param, "unknown signal '" + name + "' for a run log; expected one of phi_meas, phi, phi_cmd, p_bp, "
                           "p0, p_bp_over_p0 (inputs), x_meas, x_le (outputs)");
 }
@@ -357,7 +364,7 @@ void add_identify_commands(CLI::App& app) {
   cmd->add_option("--data", a->data, "estimation data: RUN.h5 (stc plant run) or FILE.csv (header t_s,...); "
                                      "repeat to stack records");
   cmd->add_option("--input", a->input, "input signal: phi_meas | phi | p_bp | p_bp_over_p0 (run logs) or a CSV column");
-  cmd->add_option("--output", a->output, "output signal: x_meas (run logs: truth/x_le_in for now) or a CSV column")
+  cmd->add_option("--output", a->output, "output signal: x_meas (run logs: control/x_meas_in, or truth/x_le_in when the log has no estimate), x_le (the truth) or a CSV column")
       ->capture_default_str();
   cmd->add_option("--static-order", a->static_order, "order of the static polynomial (default 3 for phi, 2 for p_bp)");
   cmd->add_option("--inverse-order", a->inverse_order, "order of the inverse polynomial (default 3)");

@@ -143,3 +143,7 @@ stc_cli_test(regress_baseline 0 "" "PASS: 0 of [0-9]+ comparisons moved"
   regress ${regress_dir}/campaign.yaml --baseline ${regress_dir}/baseline.json -j 2)
 add_test(NAME cli.regress_gain_change COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regress_gain_change.sh $<TARGET_FILE:stc> ${regress_dir})
 set_tests_properties(cli.regress_gain_change PROPERTIES LABELS cli)
+# stc identify on a run log: x_meas is the logged estimate, x_le the truth.
+add_test(NAME cli.identify_run_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/identify_run_log.sh $<TARGET_FILE:stc>
+         ${CMAKE_CURRENT_SOURCE_DIR}/data/identify_log.yaml)
+set_tests_properties(cli.identify_run_log PROPERTIES LABELS cli)
