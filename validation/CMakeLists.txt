@@ -8,7 +8,7 @@ target_link_libraries(calibrate_static PRIVATE stc_sim stc_version CLI11::CLI11 
 add_executable(solver_comparison solver_comparison.cpp)
 target_link_libraries(solver_comparison PRIVATE stc_sim stc_scenarios CLI11::CLI11 OpenMP::OpenMP_CXX stc_warnings)
 
-# Ch VI on the plant: Tables 6.1, 6.3-6.7, Fig 6.17 and the unstart protection (issue 8), ~1 minute.
+# Ch VI on the plant: Tables 6.1-6.7, Fig 6.17 and the unstart protection (issue 8), ~1 minute.
 add_test(NAME validation.control_tables
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/control_tables.py --stc $<TARGET_FILE:stc>
                  --out ${CMAKE_BINARY_DIR}/validation/control)
