@@ -54,19 +54,6 @@ std::filesystem::path beside(const std::string& file, const std::string& rel) {
   throw YamlError(file, n.Mark(), path, what);
 }
 
-void only_keys(const std::string& file, const YAML::Node& m, const std::string& path,
-               std::initializer_list<const char*> allowed) {
-  for (const auto& kv : m) {
-    const std::string k = kv.first.as<std::string>();
-    bool ok = false;
-    std::string list;
-    for (const char* a : allowed) {
-      ok = ok || k == a;
-      list += (list.empty() ? "" : ", ") + std::string(a);
-    }
-    if (!ok) throw YamlError(file, kv.first.Mark(), path.empty() ? k : path + "." + k, "unknown key; expected one of " + list);
-  }
-}
 
 std::string scalar(const std::string& file, const YAML::Node& n, const std::string& path) {
   if (!n.IsScalar()) fail(file, n, path, "expected a scalar (a number, a name or true/false)");
@@ -217,7 +204,7 @@ Campaign parse_campaign(const std::string& text, const std::string& file) {
     throw YamlError(file, e.mark, "", e.msg);
   }
   if (!root.IsMap()) throw YamlError(file, root.Mark(), "", "expected a map (name, base, grid / monte_carlo / runs, ...)");
-  only_keys(file, root, "", {"name", "description", "base", "seed", "per_run_seed", "overrides", "grid", "monte_carlo", "runs", "tolerances"});
+  scenario::YamlNode(file, root, "").only_keys({"name", "description", "base", "seed", "per_run_seed", "overrides", "grid", "monte_carlo", "runs", "tolerances"});
   Campaign c;
   c.file = file;
   c.text = text;
@@ -241,7 +228,7 @@ Campaign parse_campaign(const std::string& text, const std::string& file) {
       CampaignRun r;
       YAML::Node fnode = rl[i];
       if (rl[i].IsMap()) {
-        only_keys(file, rl[i], p, {"file", "overrides"});
+        scenario::YamlNode(file, rl[i], p).only_keys({"file", "overrides"});
         if (!rl[i]["file"]) fail(file, rl[i], p + ".file", "missing; expected a scenario file");
         fnode = rl[i]["file"];
         if (rl[i]["overrides"]) r.set = read_overrides(file, rl[i]["overrides"], p + ".overrides");
@@ -258,7 +245,7 @@ Campaign parse_campaign(const std::string& text, const std::string& file) {
     if (root["monte_carlo"]) {
       const YAML::Node m = root["monte_carlo"];
       if (!m.IsMap()) fail(file, m, "monte_carlo", "expected a map {runs: N, dispersions: {...}}");
-      only_keys(file, m, "monte_carlo", {"runs", "dispersions"});
+      scenario::YamlNode(file, m, "monte_carlo").only_keys({"runs", "dispersions"});
       if (!m["runs"]) fail(file, m, "monte_carlo.runs", "missing; expected the number of draws");
       const double n = number(file, m["runs"], "monte_carlo.runs");
       if (n < 1 || n > 1e7 || n != std::floor(n)) fail(file, m["runs"], "monte_carlo.runs", "expected an integer, 1 <= runs <= 1e7");
@@ -281,7 +268,7 @@ Campaign parse_campaign(const std::string& text, const std::string& file) {
     for (const auto& kv : t) {
       const std::string k = kv.first.as<std::string>(), p = "tolerances." + k;
       if (!kv.second.IsMap()) fail(file, kv.second, p, "expected {abs: A, rel: R}");
-      only_keys(file, kv.second, p, {"abs", "rel"});
+      scenario::YamlNode(file, kv.second, p).only_keys({"abs", "rel"});
       Tolerance tol;
       if (kv.second["abs"]) tol.abs = number(file, kv.second["abs"], p + ".abs");
       if (kv.second["rel"]) tol.rel = number(file, kv.second["rel"], p + ".rel");

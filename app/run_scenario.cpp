@@ -19,13 +19,7 @@ namespace stc::app {
 
 std::unique_ptr<control::Controller> make_controller(const scenario::Scenario& s) {
   std::unique_ptr<control::LeEstimator> est;
-  if (s.measurement != "none") {
-    control::MeasureConfig mc;
-    mc.sample_rate_hz = s.sample_rate_hz;
-    mc.edges = s.edges;
-    mc.screen.stuck_samples = s.stuck_samples;
-    est = control::make_estimator(s.measurement, mc, nullptr);
-  }
+  if (s.measurement != "none") est = control::make_estimator(s.measurement, s.measure, nullptr);
   if (s.controller == scenario::ControllerMode::stack)
     return std::make_unique<control::StackController>(s.open_loop(), s.stack, s.integral.start_s, s.tare_end_s,
                                                       s.open_s);

@@ -471,7 +471,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       t.jitter_sigma_in = 0.0;
       // Noise-free channels repeat their codes exactly once the flow is steady: the stuck-station screen would
       // exclude every one of them within 50 samples, so it is off for them.
-      s.stuck_samples = 0;
+      s.measure.screen.stuck_samples = 0;
     }
   }
   const double phi_max = s.plant.actuator.phi_max_deg;
@@ -536,15 +536,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (root.has("measurement")) {
     const Node m = root.child("measurement");
     s.measurement = m.choice("method", "rise_50", scenario_measurement_methods());
-    s.edges.no_crossing_in = m.number("no_crossing_in", 0.0, -10.0, 40.0, "-10 <= no_crossing_in <= 40 in");
-    s.edges.at_first_station_in = m.number("at_first_station_in", 24.0, -10.0, 40.0, "-10 <= at_first_station_in <= 40 in");
-    s.edges.min_rise_ratio = m.number("min_rise_ratio", 0.0, 0.0, 10.0, "0 (off) or a ratio up to 10");
+    s.measure.edges.no_crossing_in = m.number("no_crossing_in", 0.0, -10.0, 40.0, "-10 <= no_crossing_in <= 40 in");
+    s.measure.edges.at_first_station_in = m.number("at_first_station_in", 24.0, -10.0, 40.0, "-10 <= at_first_station_in <= 40 in");
+    s.measure.edges.min_rise_ratio = m.number("min_rise_ratio", 0.0, 0.0, 10.0, "0 (off) or a ratio up to 10");
   }
   s.tare_end_s = tare_s;
+  s.measure.sample_rate_hz = s.sample_rate_hz;
   if (s.controller == ControllerMode::stack) {
-    s.stack.measure.sample_rate_hz = s.sample_rate_hz;
-    s.stack.measure.edges = s.edges;
-    s.stack.measure.screen.stuck_samples = s.stuck_samples;
+    s.stack.measure = s.measure;  // a CONTROLLER.yaml names the method, the scenario configures it
     if (s.x_des.empty()) root.fail(root.get("controller"), "x_des", "missing; the control stack needs an x_des schedule");
   }
   if (s.controller == ControllerMode::integral) {

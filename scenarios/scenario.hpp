@@ -51,8 +51,10 @@ struct Scenario {
   double tare_end_s = 0.0;      ///< the end of the run sequence's tare (run_sequence.tare_s)
   double open_s = std::numeric_limits<double>::infinity();  ///< stack: controller.open_s (the loop opens)
   std::string measurement = "rise_50";  ///< a controller/measure method name, or "none"
-  control::EdgeRule edges;              ///< measurement.{no_crossing_in, at_first_station_in, min_rise_ratio}
-  std::size_t stuck_samples = control::ScreenConfig{}.stuck_samples;  ///< 0 with noise.transducers false
+  /// The estimator's configuration, for the open-loop/integral estimator and the stack alike: the edge rules of
+  /// measurement.{no_crossing_in, at_first_station_in, min_rise_ratio}, the stuck-station screen off with
+  /// noise.transducers false, the sample rate.
+  control::MeasureConfig measure;
   double safe_angle_deg = 0.0;
 
   ClockMode clock = ClockMode::virtual_clock;

@@ -139,10 +139,9 @@ def table_6_1(run, rep, seeds, figs):
         # With the noise the LE wanders ±D about the set point, as large as the overshoot itself: the response is
         # the mean over the seeds (the ensemble average of the step response), its overshoot that of the mean.
         runs = [Log(run.run(fam, seed=600 + 10 * s + int(fam[2:]))) for s in range(1, seeds + 1)]
-        mean = Log.__new__(Log)
-        mean.t, mean.x = runs[0].t, np.mean([g.x for g in runs], axis=0)
+        mean_x = np.mean([g.x for g in runs], axis=0)  # the runs share their time grid
         each = [overshoot_pct(g, moving_mean(g.x, 50), 6.0, 5.0, 15.0, 10.0) for g in runs]
-        noisy[fam] = overshoot_pct(mean, moving_mean(mean.x, 50), 6.0, 5.0, 15.0, 10.0)
+        noisy[fam] = overshoot_pct(runs[0], moving_mean(mean_x, 50), 6.0, 5.0, 15.0, 10.0)
         rows.append([fam, f"{ki:g}", pub_s, f"{quiet[fam]:.1f} %", f"{st:.2f} s", f"{noisy[fam]:.1f} %",
                      f"{np.median(each):.0f} %"])
     rep.table(["run", "K_I", "Table 6.1", "quiet overshoot", "quiet settling (±D/4)",

@@ -9,19 +9,19 @@ cp "$src"/*.yaml "$src"/baseline.json "$dir"/
 fail() { echo "FAIL: $*"; echo "$out"; exit 1; }
 regress() { out=$("$stc" regress "$dir/campaign.yaml" --baseline "$dir/baseline.json" -j 2 2>&1); rc=$?; }
 regress; [ $rc = 0 ] || fail "the committed campaign does not pass (rc $rc)"
-cp "$dir/integral_step.yaml" "$dir/keep.yaml"
-sed -i 's/ki_deg_per_in_s: 1.5/ki_deg_per_in_s: 1.8/' "$dir/integral_step.yaml"   # +20 %
-grep -q "ki_deg_per_in_s: 1.8" "$dir/integral_step.yaml" || fail "the edit did not apply"
-regress; [ $rc = 1 ] || fail "a 20 % integral gain change was not a regression (rc $rc)"
-[[ "$out" =~ moved:\ .*integral_step: ]] || fail "the moved metrics are not named"
-echo "integral ki +20 %: $(grep '^moved:' <<< "$out")"
-mv "$dir/keep.yaml" "$dir/integral_step.yaml"
-cp "$dir/controller.yaml" "$dir/keep.yaml"
-sed -i 's/^  ki: 0.0075$/  ki: 0.009/' "$dir/controller.yaml"   # +20 %
-grep -q "^  ki: 0.009$" "$dir/controller.yaml" || fail "the controller edit did not apply"
-regress; [ $rc = 1 ] || fail "a 20 % stack gain change was not a regression (rc $rc)"
-[[ "$out" =~ moved:\ .*stack_step: ]] || fail "the stack's moved metrics are not named"
-echo "stack ki +20 %: $(grep '^moved:' <<< "$out")"
-mv "$dir/keep.yaml" "$dir/controller.yaml"
+# change FILE SED_EXPR EDITED_PATTERN RUN_LABEL WHAT: +20 % on one gain must be a regression naming RUN_LABEL's
+# metrics; the file is restored afterwards.
+change() {
+  local f="$dir/$1"
+  cp "$f" "$dir/keep.yaml"
+  sed -i "$2" "$f"
+  grep -q "$3" "$f" || fail "the $5 edit did not apply"
+  regress; [ $rc = 1 ] || fail "a 20 % $5 change was not a regression (rc $rc)"
+  [[ "$out" =~ moved:\ .*$4: ]] || fail "the $5's moved metrics are not named"
+  echo "$5 +20 %: $(grep '^moved:' <<< "$out")"
+  mv "$dir/keep.yaml" "$f"
+}
+change integral_step.yaml 's/ki_deg_per_in_s: 1.5/ki_deg_per_in_s: 1.8/' "ki_deg_per_in_s: 1.8" integral_step "integral gain"
+change controller.yaml 's/^  ki: 0.0075$/  ki: 0.009/' "^  ki: 0.009$" stack_step "stack gain"
 regress; [ $rc = 0 ] || fail "restoring the gains does not pass (rc $rc)"
 echo "PASS"

@@ -95,21 +95,21 @@ TEST(Scenario, StackOverridesEdgeRulesAndGlitch) {
   EXPECT_EQ(s.stack.ki, 0.005);  // the scenario's gain replaces the controller's
   EXPECT_EQ(s.stack.phi_min_deg, 11.0);
   EXPECT_EQ(s.open_s, 5.5);
-  EXPECT_EQ(s.edges.no_crossing_in, 19.0);
-  EXPECT_EQ(s.edges.at_first_station_in, 1.5);
-  EXPECT_EQ(s.edges.min_rise_ratio, 1.6);
+  EXPECT_EQ(s.measure.edges.no_crossing_in, 19.0);
+  EXPECT_EQ(s.measure.edges.at_first_station_in, 1.5);
+  EXPECT_EQ(s.measure.edges.min_rise_ratio, 1.6);
   EXPECT_EQ(s.stack.measure.edges.min_rise_ratio, 1.6);  // the stack's estimator gets them
   EXPECT_EQ(s.glitch_deg, 0.25);
   // Defaults: App H's rules, no opening.
   const Scenario d = parse_scenario("name: d\nduration_s: 2\n", "d.yaml");
-  EXPECT_EQ(d.edges.no_crossing_in, 0.0);
-  EXPECT_EQ(d.edges.min_rise_ratio, 0.0);
+  EXPECT_EQ(d.measure.edges.no_crossing_in, 0.0);
+  EXPECT_EQ(d.measure.edges.min_rise_ratio, 0.0);
   EXPECT_TRUE(std::isinf(d.open_s));
-  EXPECT_EQ(d.stuck_samples, 50u);
+  EXPECT_EQ(d.measure.screen.stuck_samples, 50u);
   // Noise-free transducers repeat their codes: the stuck-station screen is off for them, the stack's too.
   const Scenario q = parse_scenario("name: q\nduration_s: 8\nx_des: {steps: [[0, 12]]}\n" + stack +
                                         "noise: {transducers: false}\n", "q.yaml");
-  EXPECT_EQ(q.stuck_samples, 0u);
+  EXPECT_EQ(q.measure.screen.stuck_samples, 0u);
   EXPECT_EQ(q.stack.measure.screen.stuck_samples, 0u);
   // ki and open_s belong to the stack; open_s cannot precede start_s.
   EXPECT_THROW(parse_scenario("name: e\nduration_s: 8\nx_des: {steps: [[0, 12]]}\n"

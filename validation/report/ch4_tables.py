@@ -109,11 +109,5 @@ def build(ctx):
     return "\n".join(md)
 
 
-def main():
-    a = C.parse_args(__doc__)
-    ctx = C.Ctx(a.stc, a.out, a.jobs)
-    C.write_md(a.out, "ch4_tables.md", build(ctx))
-
-
 if __name__ == "__main__":
-    main()
+    C.standalone(__doc__, build, "ch4_tables.md")

@@ -189,12 +189,5 @@ def build(ctx):
     return "\n".join(md), sw
 
 
-def main():
-    a = C.parse_args(__doc__)
-    ctx = C.Ctx(a.stc, a.out, a.jobs)
-    md, _ = build(ctx)
-    C.write_md(a.out, "ch5_tables.md", md)
-
-
 if __name__ == "__main__":
-    main()
+    C.standalone(__doc__, build, "ch5_tables.md")

@@ -209,3 +209,10 @@ def write_md(out, name, md):
         f.write(md)
     print(md)
     print(f"wrote {path}", file=sys.stderr)
+
+
+def standalone(doc, build, name):
+    """A runner's command line: --stc/--out/--jobs, build(ctx) → markdown (or (markdown, extra)) written to OUT/name."""
+    a = parse_args(doc)
+    md = build(Ctx(a.stc, a.out, a.jobs))
+    write_md(a.out, name, md[0] if isinstance(md, tuple) else md)

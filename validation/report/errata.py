@@ -92,11 +92,5 @@ def build(ctx):
     return "\n".join(md)
 
 
-def main():
-    a = C.parse_args(__doc__)
-    ctx = C.Ctx(a.stc, a.out, a.jobs)
-    C.write_md(a.out, "errata.md", build(ctx))
-
-
 if __name__ == "__main__":
-    main()
+    C.standalone(__doc__, build, "errata.md")
