@@ -31,16 +31,89 @@ std::pair<std::vector<double>, std::vector<double>> arx(const YamlNode& parent, 
   return {n.numbers("a"), n.numbers("b")};
 }
 
+control::SchedulePoint parse_point(const YamlNode& n) {
+  n.only_keys({"p0_psia", "static_map", "phi_min_deg", "phi_max_deg", "le_x_in", "le_tau_s", "dist_sigma_u"});
+  control::SchedulePoint p;
+  p.p0_psia = n.number("p0_psia");
+  try {
+    p.forward = control::StaticPolynomial(n.numbers("static_map"));
+  } catch (const InputError& e) {
+    n.fail("static_map", e.message());
+  }
+  p.phi_min_deg = n.number("phi_min_deg");
+  p.phi_max_deg = n.number("phi_max_deg");
+  p.le_x_in = n.numbers("le_x_in");
+  p.le_tau_s = n.numbers("le_tau_s");
+  p.dist_sigma_u = n.number("dist_sigma_u", p.dist_sigma_u);
+  try {
+    control::check_point(p);
+  } catch (const InputError& e) {
+    n.fail(e.param(), e.message());
+  }
+  return p;
+}
+
+/// The `state_feedback` map of the lqr and lqg variants (README, "Beyond the rig").
+control::FeedbackConfig parse_feedback(const YamlNode& n) {
+  n.only_keys({"delay_samples", "servo", "dist_tau_s", "slow_tau_s", "weights", "noise", "observer_pole", "schedule_tau_s",
+               "schedule", "model_error"});
+  control::FeedbackConfig f;
+  f.model.delay_samples = n.integer("delay_samples", f.model.delay_samples);
+  std::tie(f.model.servo_a, f.model.servo_b) = arx(n, "servo", f.model.servo_a, f.model.servo_b);
+  f.model.dist_tau_s = n.number("dist_tau_s", f.model.dist_tau_s);
+  f.model.slow_tau_s = n.number("slow_tau_s", f.model.slow_tau_s);
+  if (n.has("weights")) {
+    const YamlNode w = n.child("weights");
+    w.only_keys({"q_x", "q_i", "r"});
+    f.weights.q_x = w.number("q_x", f.weights.q_x);
+    f.weights.q_i = w.number("q_i", f.weights.q_i);
+    f.weights.r = w.number("r", f.weights.r);
+  }
+  if (n.has("noise")) {
+    const YamlNode v = n.child("noise");
+    v.only_keys({"meas_sigma_in", "phi_sigma_u", "servo_sigma_u", "le_sigma_in", "slow_sigma_u"});
+    f.noise.slow_sigma_u = v.number("slow_sigma_u", f.noise.slow_sigma_u);
+    f.noise.meas_sigma_in = v.number("meas_sigma_in", f.noise.meas_sigma_in);
+    f.noise.phi_sigma_u = v.number("phi_sigma_u", f.noise.phi_sigma_u);
+    f.noise.servo_sigma_u = v.number("servo_sigma_u", f.noise.servo_sigma_u);
+    f.noise.le_sigma_in = v.number("le_sigma_in", f.noise.le_sigma_in);
+  }
+  f.observer_pole = n.number("observer_pole", f.observer_pole);
+  f.schedule_tau_s = n.number("schedule_tau_s", f.schedule_tau_s);
+  if (!n.has("schedule")) n.fail("schedule", "missing; expected a list of {p0_psia, static_map, phi_min_deg, phi_max_deg, le_x_in, le_tau_s}");
+  const YAML::Node list = n.node()["schedule"];
+  if (!list.IsSequence() || list.size() == 0) n.fail("schedule", "expected a non-empty list of schedule points");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string path = (n.path().empty() ? "" : n.path() + ".") + "schedule[" + std::to_string(i) + "]";
+    if (!list[i].IsMap()) throw YamlError(n.file(), list[i].Mark(), path, "expected a map {p0_psia, static_map, ...}");
+    const YamlNode pt(n.file(), list[i], path);
+    f.schedule.push_back(parse_point(pt));
+  }
+  if (n.has("model_error")) {
+    const YamlNode e = n.child("model_error");
+    e.only_keys({"gain_scale", "tau_scale", "delay_offset_samples"});
+    f.error.gain_scale = e.number("gain_scale", f.error.gain_scale);
+    f.error.tau_scale = e.number("tau_scale", f.error.tau_scale);
+    f.error.delay_offset_samples = e.integer("delay_offset_samples", f.error.delay_offset_samples);
+  }
+  return f;
+}
+
 }  // namespace
 
 control::StackConfig parse_stack_config(const YamlNode& n) {
   n.only_keys({"variant", "estimator", "ki", "delay_samples", "samples_per_set", "phi_min_deg", "phi_max_deg",
-               "rate_max_deg_s", "safe_deg", "static_map", "inverse_map", "shock_train", "ramp", "unstart"});
+               "rate_max_deg_s", "safe_deg", "static_map", "inverse_map", "shock_train", "ramp", "unstart",
+               "state_feedback"});
   control::StackConfig c;
   const std::string variant = n.text("variant", "rig");
   if (variant == "rig") c.variant = control::StackVariant::rig;
   else if (variant == "literal") c.variant = control::StackVariant::literal;
-  else n.fail("variant", "'" + variant + "' is unknown; expected rig or literal");
+  else if (variant == "lqr") c.variant = control::StackVariant::lqr;
+  else if (variant == "lqg") c.variant = control::StackVariant::lqg;
+  else n.fail("variant", "'" + variant + "' is unknown; expected rig, literal, lqr or lqg");
+  const bool feedback = c.variant == control::StackVariant::lqr || c.variant == control::StackVariant::lqg;
+  if (feedback && !n.has("state_feedback")) n.fail("state_feedback", "missing; variants lqr and lqg need their loop model and schedule");
   c.estimator = n.text("estimator", c.estimator);
   c.ki = n.number("ki", c.ki);
   c.delay_samples = n.integer("delay_samples", c.delay_samples);
@@ -64,6 +137,7 @@ control::StackConfig parse_stack_config(const YamlNode& n) {
     c.unstart.x_le_min_in = u.number("x_le_min_in", c.unstart.x_le_min_in);
     c.unstart.debounce = u.integer("debounce", c.unstart.debounce);
   }
+  if (n.has("state_feedback")) c.feedback = parse_feedback(n.child("state_feedback"));
   // The stack checks every range (and that the models give controllable, observable designs); report its
   // refusal at the map that holds the keys.
   try {
@@ -84,7 +158,7 @@ void write_controller_file(const std::string& path, const control::StackConfig& 
                            const DesignRecord& rec) {
   YAML::Emitter e;
   e << YAML::BeginMap << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "variant" << YAML::Value << (c.variant == control::StackVariant::rig ? "rig" : "literal");
+  e << YAML::Key << "variant" << YAML::Value << control::variant_name(c.variant);
   e << YAML::Key << "estimator" << YAML::Value << c.estimator;
   e << YAML::Key << "ki" << YAML::Value << num(c.ki);
   e << YAML::Key << "delay_samples" << YAML::Value << c.delay_samples;

@@ -73,6 +73,10 @@ const std::vector<KeyDoc>& scenario_keys() {
       {"controller.stack", "map", "", "stack: the keys of CONTROLLER.yaml's controller map, inline (README, Control)"},
       {"controller.ki", "number", "the file's", "stack: the integral gain per sample in u_NL units, replacing the file's (Table 6.1: 0.005, 0.0075, 0.01), 0 <= ki <= 1"},
       {"controller.open_s", "number", "never", "stack: the loop opens at this time and the command is held (the control-off runs of §6.7); the stack goes on measuring for the log"},
+      {"controller.model_error", "map", "none", "stack: the controller's model against the plant (robustness campaigns), replacing the file's"},
+      {"controller.model_error.gain_scale", "number", "1", "the believed static gain / the map's, about the branch's middle (every variant), 0.1 <= s <= 10"},
+      {"controller.model_error.tau_scale", "number", "1", "lqr, lqg: the model's tau_LE / the identified, 0.1 <= s <= 10"},
+      {"controller.model_error.delay_offset_samples", "integer", "0", "lqr, lqg: added to the model's delay, -50..50"},
       {"controller.ki_deg_per_in_s", "number", "1.5", "integral: dphi/dt = ki (x_Meas - x_Des), 0 <= ki <= 100"},
       {"controller.phi_min_deg", "number", "9", "integral: lowest command, deg"},
       {"controller.phi_max_deg", "number", "21", "integral: highest command, deg"},
@@ -516,10 +520,17 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
       s.stack = parse_stack_config(YamlNode(file, st, c.sub("stack")));
     }
     if (s.controller != ControllerMode::stack)
-      for (const char* k : {"ki", "open_s"})
+      for (const char* k : {"ki", "open_s", "model_error"})
         if (c.has(k)) c.fail(c.get(k), c.sub(k), "applies to mode stack only");
     if (s.controller == ControllerMode::stack) {
       s.stack.ki = c.number("ki", s.stack.ki, 0.0, 1.0, "0 <= ki <= 1 (per sample)");
+      if (c.has("model_error")) {
+        const Node e = c.child("model_error");
+        control::ModelError& me = s.stack.feedback.error;
+        me.gain_scale = e.number("gain_scale", me.gain_scale, 0.1, 10.0, "0.1 <= gain_scale <= 10");
+        me.tau_scale = e.number("tau_scale", me.tau_scale, 0.1, 10.0, "0.1 <= tau_scale <= 10");
+        me.delay_offset_samples = static_cast<int>(e.integer("delay_offset_samples", me.delay_offset_samples, -50, 50, "-50..50 samples"));
+      }
     }
     for (const char* k : {"ki_deg_per_in_s", "phi_min_deg", "phi_max_deg"})
       if (s.controller == ControllerMode::stack && c.has(k))

@@ -12,7 +12,25 @@ namespace {
 
 double p1_tare_of(const Tare* tare) { return tare != nullptr ? tare->p_psia[0] : 0.0; }
 
+/// Edge values and held estimates are not measurements of the LE: the Kalman filter skips them.
+constexpr std::uint32_t kNotAMeasurement = kLeNoCrossing | kLeFirstStation | kLeLastStation | kLeHeld |
+                                           kLeWarmingUp | kLeTooFewStations;
+
 }  // namespace
+
+const char* variant_name(StackVariant v) noexcept {
+  switch (v) {
+    case StackVariant::rig: return "rig";
+    case StackVariant::literal: return "literal";
+    case StackVariant::lqr: return "lqr";
+    case StackVariant::lqg: return "lqg";
+  }
+  return "rig";
+}
+
+double ControlStack::inverse(double u) const noexcept {
+  return cfg_.inverse(forward_.u_c + (u - forward_.u_c) / forward_.gain);
+}
 
 ControlStack::ControlStack(const StackConfig& c, const Tare* tare)
     : cfg_(c), estimator_(make_estimator(c.estimator, c.measure, tare)), unstart_(c.unstart, p1_tare_of(tare)) {
@@ -23,6 +41,17 @@ ControlStack::ControlStack(const StackConfig& c, const Tare* tare)
   require_param(c.rate_max_deg_s >= 0.0, "rate_max_deg_s", c.rate_max_deg_s, ">= 0 (0: none)");
   if (c.shock_a.size() > 2 || c.shock_b.size() > 2 || c.ramp_a.size() > 2 || c.ramp_b.size() > 2)
     throw InputError("model", "the Ch VI stack takes second-order ARX models (Eq 3.2, 5.24-5.26); expected na, nb <= 2");
+  forward_.p = &cfg_.forward;
+  forward_.phi_c = 0.5 * (c.phi_min_deg + c.phi_max_deg);
+  forward_.u_c = cfg_.forward(forward_.phi_c);
+  forward_.gain = c.feedback.error.gain_scale;
+  require_param(forward_.gain > 0.0 && forward_.gain <= 10.0, "gain_scale", forward_.gain, "0 < scale <= 10");
+  if (c.variant == StackVariant::lqr || c.variant == StackVariant::lqg) {
+    FeedbackConfig fc = c.feedback;
+    fc.kalman = c.variant == StackVariant::lqg;
+    fc.model.sample_period_s = 1.0 / c.measure.sample_rate_hz;
+    feedback_ = std::make_unique<ScheduledFeedback>(fc);
+  }
   const StateSpace shock = companion_from_arx(c.shock_a, c.shock_b);
   const StateSpace ramp = companion_from_arx(c.ramp_a, c.ramp_b);
   if (shock.order() != 2 || ramp.order() != 2)
@@ -37,9 +66,9 @@ ControlStack::ControlStack(const StackConfig& c, const Tare* tare)
   l_s_ = observer_gain(shock);              // Eq 6.31–6.32
   l_r_ = observer_gain(ramp);
   // The u_I range the command limits can reach (the map need not be monotone: sample it).
-  u_lo_ = u_hi_ = c.forward(c.phi_min_deg);
+  u_lo_ = u_hi_ = forward_(c.phi_min_deg);
   for (int i = 1; i <= 400; ++i) {
-    const double u = c.forward(c.phi_min_deg + (c.phi_max_deg - c.phi_min_deg) * i / 400.0);
+    const double u = forward_(c.phi_min_deg + (c.phi_max_deg - c.phi_min_deg) * i / 400.0);
     u_lo_ = std::min(u_lo_, u);
     u_hi_ = std::max(u_hi_, u);
   }
@@ -51,9 +80,9 @@ ControlStack::ControlStack(const StackConfig& c, const Tare* tare)
 
 void ControlStack::engage(double phi_cmd_deg) noexcept {
   phi_cmd_ = phi_cmd_deg;
-  u_i_ = std::clamp(cfg_.forward(phi_cmd_deg), u_lo_, u_hi_);
+  u_i_ = std::clamp(forward_(phi_cmd_deg), u_lo_, u_hi_);
   // Observers at the steady state of a constant input, x = (I − A)⁻¹ B u.
-  const Eigen::Vector2d xs = (Eigen::Matrix2d::Identity() - as_).fullPivLu().solve(bs_ * cfg_.forward(phi_cmd_deg));
+  const Eigen::Vector2d xs = (Eigen::Matrix2d::Identity() - as_).fullPivLu().solve(bs_ * forward_(phi_cmd_deg));
   const Eigen::Vector2d xr = (Eigen::Matrix2d::Identity() - ar_).fullPivLu().solve(br_ * phi_cmd_deg);
   xs_ = xs.allFinite() ? xs : Eigen::Vector2d::Zero();
   xr_ = xr.allFinite() ? xr : Eigen::Vector2d::Zero();
@@ -61,6 +90,7 @@ void ControlStack::engage(double phi_cmd_deg) noexcept {
   delay_head_ = 0;
   k_ = 0;
   estimator_->reset();
+  if (feedback_) feedback_engaged_ = false;  // engaged at the first sample, on its readings
 }
 
 StackOutput ControlStack::step(const Sample& s, double x_des_in) noexcept {
@@ -72,7 +102,7 @@ StackOutput ControlStack::step(const Sample& s, double x_des_in) noexcept {
 
   // Observers (Eq 6.31), one step with this sample's measurements.
   const double v_delayed = delay_[delay_head_];  // the command issued delay_samples ago
-  const double u_nl_meas = std::isfinite(phi_meas) ? cfg_.forward(phi_meas) : cfg_.forward(v_delayed);
+  const double u_nl_meas = std::isfinite(phi_meas) ? forward_(phi_meas) : forward_(v_delayed);
   out.residual_x_in = x_meas - cs_ * xs_;
   out.residual_phi_deg = (std::isfinite(phi_meas) ? phi_meas : cr_ * xr_) - cr_ * xr_;
   xs_ = as_ * xs_ + bs_ * u_nl_meas + l_s_ * out.residual_x_in;
@@ -93,12 +123,23 @@ StackOutput ControlStack::step(const Sample& s, double x_des_in) noexcept {
     out.u_db = -(k_db_ * x)(0);
   }
   const double u = out.u_i + out.u_db;
+  double phi_wanted = 0.0;
+  if (feedback_) {
+    if (!feedback_engaged_) {
+      feedback_->engage(phi_cmd_, x_meas, s.p0_psia);
+      feedback_engaged_ = true;
+    }
+    const bool valid = (estimator_->flags() & kNotAMeasurement) == 0;
+    phi_wanted = feedback_->update(x_meas, valid, phi_meas, s.p0_psia, x_des_in);
+    out.u_i = feedback_->u_i();
+    out.u_db = feedback_->v() - feedback_->u_i();
+  }
 
   // The command: inverse map, limits, rate limit; issued at set boundaries, held between them.
   double phi = phi_cmd_;
   const bool boundary = k_ % static_cast<std::uint64_t>(cfg_.samples_per_set) == 0;
   if (boundary) {
-    phi = cfg_.inverse(u);
+    phi = feedback_ ? phi_wanted : inverse(u);
     if (!std::isfinite(phi)) phi = phi_cmd_;
     if (cfg_.rate_max_deg_s > 0.0) {
       const double dt = static_cast<double>(cfg_.samples_per_set) / cfg_.measure.sample_rate_hz;
@@ -121,6 +162,7 @@ StackOutput ControlStack::step(const Sample& s, double x_des_in) noexcept {
   }
   phi_cmd_ = phi;
   out.phi_cmd_deg = phi;
+  if (feedback_) feedback_->commit(phi);
   // The delay line: the slot just read (v(k − d)) takes this command, read again as v at step k + d.
   delay_[delay_head_] = phi;
   delay_head_ = (delay_head_ + 1) % delay_.size();

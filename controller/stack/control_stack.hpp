@@ -13,6 +13,9 @@
 // logged: what reproduces the rig's Tables 6.1 and 6.3 (the published deadbeat term cannot have acted: its
 // loop gain closed through z⁻⁴⁵ without prediction is unstable, and Eq 6.13 feeds the ARX with the wrong sign
 // of dP/dφ); `literal` — Fig 6.1 as written, u = u_I − K_DB x̂ on absolute states, documented as unstable.
+// Beyond the rig (scheduled_feedback.hpp): `lqr` — delay-compensated LQR with integral action through the
+// local gain of the scheduled static map, the LE corrected by a fixed-pole observer; `lqg` — the same LQR on a
+// Kalman filter with the input disturbance state. In both the Ch VI observers still run and are logged.
 //
 // step() allocates nothing and throws nothing; the same inputs give bit-identical outputs.
 #include <array>
@@ -23,12 +26,15 @@
 
 #include "controller/measure/le_estimator.hpp"
 #include "controller/measure/tare.hpp"
+#include "controller/stack/scheduled_feedback.hpp"
 #include "controller/stack/unstart_detector.hpp"
 #include "controller/sysid/polynomial.hpp"
 
 namespace stc::control {
 
-enum class StackVariant { rig, literal };
+enum class StackVariant { rig, literal, lqr, lqg };
+
+const char* variant_name(StackVariant v) noexcept;
 
 struct StackConfig {
   StackVariant variant = StackVariant::rig;
@@ -48,6 +54,9 @@ struct StackConfig {
   double rate_max_deg_s = 0.0;         ///< 0: no rate limit
   double safe_deg = 0.0;               ///< the ramp retracted
   UnstartConfig unstart;
+  /// Variants lqr and lqg: the loop model, weights, noise and schedule (feedback.kalman follows the variant).
+  /// feedback.error.gain_scale also scales the rig variant's maps (the campaigns' static-gain error).
+  FeedbackConfig feedback;
 };
 
 /// Bits of StackOutput::flags.
@@ -89,6 +98,9 @@ class ControlStack {
  private:
   StackConfig cfg_;
   std::unique_ptr<LeEstimator> estimator_;
+  std::unique_ptr<ScheduledFeedback> feedback_;  // variants lqr, lqg
+  BelievedMap forward_;                          // the rig variant's maps with the model's gain error
+  double inverse(double u) const noexcept;
   UnstartDetector unstart_;
   Eigen::Matrix2d as_, ar_;
   Eigen::Vector2d bs_, br_;
@@ -102,6 +114,7 @@ class ControlStack {
   std::vector<double> delay_;      // the command's delay line (sized once)
   std::size_t delay_head_ = 0;
   std::uint64_t k_ = 0;
+  bool feedback_engaged_ = false;
 };
 
 }  // namespace stc::control

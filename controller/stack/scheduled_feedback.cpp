@@ -1,0 +1,221 @@
+#include "controller/stack/scheduled_feedback.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace stc::control {
+namespace {
+
+/// Linear interpolation weights of `x` on ascending knots (clamped at the ends), written into `w`.
+void hat_weights(const std::vector<double>& knots, double x, double* w) {
+  const std::size_t n = knots.size();
+  for (std::size_t i = 0; i < n; ++i) w[i] = 0.0;
+  if (n == 1 || !(x > knots.front())) {
+    w[0] = 1.0;
+    return;
+  }
+  if (x >= knots.back()) {
+    w[n - 1] = 1.0;
+    return;
+  }
+  std::size_t i = 0;
+  while (knots[i + 1] < x) ++i;
+  const double lam = (x - knots[i]) / (knots[i + 1] - knots[i]);
+  w[i] = 1.0 - lam;
+  w[i + 1] = lam;
+}
+
+constexpr std::size_t kMaxKnots = 16;
+
+}  // namespace
+
+void check_point(const SchedulePoint& p) {
+  require_param(p.phi_min_deg < p.phi_max_deg, "phi_max_deg", p.phi_max_deg, "> phi_min_deg");
+  if (p.le_x_in.empty() || p.le_x_in.size() > kMaxKnots) throw InputError("le_x_in", "expected 1 to 16 knots");
+  if (p.le_tau_s.size() != p.le_x_in.size()) throw InputError("le_tau_s", "expected one tau per le_x_in knot");
+  for (std::size_t j = 0; j < p.le_x_in.size(); ++j) {
+    if (j > 0 && !(p.le_x_in[j] > p.le_x_in[j - 1])) throw InputError("le_x_in", "the knots must increase");
+    require_param(p.le_tau_s[j] > 0.0 && p.le_tau_s[j] <= 10.0, "le_tau_s", p.le_tau_s[j], "0 < tau <= 10 s");
+  }
+  // The command is the map's inverse on the branch: the map must be strictly monotone there.
+  const double sgn = p.forward(p.phi_max_deg) > p.forward(p.phi_min_deg) ? 1.0 : -1.0;
+  double prev = p.forward(p.phi_min_deg);
+  for (int k = 1; k <= 400; ++k) {
+    const double phi = p.phi_min_deg + (p.phi_max_deg - p.phi_min_deg) * k / 400.0;
+    const double u = p.forward(phi);
+    if (!(sgn * (u - prev) > 0.0))
+      throw InputError("static_map", "not strictly monotone on [phi_min_deg, phi_max_deg] (it turns near " +
+                                         std::to_string(phi) + " deg); expected the map's monotone branch");
+    prev = u;
+  }
+}
+
+ScheduledFeedback::ScheduledFeedback(const FeedbackConfig& c) : cfg_(c) {
+  if (c.schedule.empty()) throw InputError("schedule", "no schedule points; expected at least one {p0_psia, static_map, ...}");
+  if (c.schedule.size() > kMaxKnots) throw InputError("schedule", "more than 16 schedule points");
+  require_param(c.schedule_tau_s > 0.0 && c.schedule_tau_s <= 10.0, "schedule_tau_s", c.schedule_tau_s, "0 < tau <= 10 s");
+  require_param(c.error.gain_scale > 0.0 && c.error.gain_scale <= 10.0, "gain_scale", c.error.gain_scale, "0 < scale <= 10");
+  require_param(c.error.tau_scale > 0.0 && c.error.tau_scale <= 10.0, "tau_scale", c.error.tau_scale, "0 < scale <= 10");
+  for (std::size_t i = 0; i < c.schedule.size(); ++i) {
+    const SchedulePoint& p = c.schedule[i];
+    if (i > 0 && !(p.p0_psia > c.schedule[i - 1].p0_psia))
+      throw InputError("schedule", "the points' p0_psia must increase");
+    check_point(p);
+  }
+  // Designs: one per (point, knot), all with the model's delay, servo and forcing.
+  LoopModel lm = c.model;
+  lm.delay_samples += c.error.delay_offset_samples;
+  require_param(lm.delay_samples >= 0, "delay_offset_samples", c.error.delay_offset_samples, "a model delay >= 0");
+  for (const SchedulePoint& p : c.schedule) {
+    std::vector<Design> row;
+    for (double tau : p.le_tau_s) {
+      lm.le_tau_s = tau * c.error.tau_scale;
+      Design d;
+      d.model = augment(lm);
+      d.fb = design_lqr(d.model, c.weights);
+      if (c.kalman) {
+        NoiseModel nm = c.noise;
+        nm.dist_sigma_u = p.dist_sigma_u;
+        d.m = kalman_filter_gain(d.model, nm);
+      } else {
+        d.m = le_observer_gain(d.model, c.observer_pole);
+        d.fb.k(d.model.k_w()) = d.fb.k(d.model.k_ws()) = 0.0;  // no disturbance states to feed forward
+      }
+      row.push_back(std::move(d));
+    }
+    designs_.push_back(std::move(row));
+  }
+  for (const SchedulePoint& p : cfg_.schedule) {
+    BelievedMap m;
+    m.p = &p.forward;
+    m.phi_c = 0.5 * (p.phi_min_deg + p.phi_max_deg);
+    m.u_c = p.forward(m.phi_c);
+    m.gain = c.error.gain_scale;
+    maps_.push_back(m);
+  }
+  const AugmentedModel& m0 = designs_[0][0].model;
+  const int n = m0.n();
+  a_ = m0.a;
+  b_ = m0.b;
+  steady_ = m0.steady;
+  servo_c_ = m0.c.row(1).segment(1, m0.n_servo()).transpose();
+  xi_ = xi_prior_ = Eigen::VectorXd::Zero(n);
+  k_ = Eigen::RowVectorXd::Zero(n);
+  m_ = Eigen::MatrixXd::Zero(n, 2);
+  wp_.assign(cfg_.schedule.size(), 0.0);
+  for (const SchedulePoint& p : cfg_.schedule) p0_knots_.push_back(p.p0_psia);
+  alpha_ = 1.0 - std::exp(-c.model.sample_period_s / c.schedule_tau_s);
+  blend(cfg_.schedule[0].p0_psia, cfg_.schedule[0].le_x_in[0]);
+}
+
+void ScheduledFeedback::blend(double p0, double x) noexcept {
+  double wpt[kMaxKnots], wk[kMaxKnots];
+  hat_weights(p0_knots_, p0, wpt);
+  k_.setZero();
+  m_.setZero();
+  k_i_ = a_le_ = phi_lo_ = phi_hi_ = 0.0;
+  for (std::size_t i = 0; i < cfg_.schedule.size(); ++i) {
+    wp_[i] = wpt[i];
+    if (wpt[i] == 0.0) continue;
+    const SchedulePoint& p = cfg_.schedule[i];
+    hat_weights(p.le_x_in, x, wk);
+    phi_lo_ += wpt[i] * p.phi_min_deg;
+    phi_hi_ += wpt[i] * p.phi_max_deg;
+    for (std::size_t j = 0; j < p.le_x_in.size(); ++j) {
+      const double w = wpt[i] * wk[j];
+      if (w == 0.0) continue;
+      const Design& d = designs_[i][j];
+      k_ += w * d.fb.k;
+      m_ += w * d.m;
+      k_i_ += w * d.fb.k_i;
+      a_le_ += w * d.model.a_le;
+    }
+  }
+}
+
+double ScheduledFeedback::map(double phi) const noexcept {
+  double u = 0.0;
+  for (std::size_t i = 0; i < maps_.size(); ++i)
+    if (wp_[i] != 0.0) u += wp_[i] * maps_[i](phi);
+  return u;
+}
+
+double ScheduledFeedback::invert(double v) const noexcept {
+  double lo = phi_lo_, hi = phi_hi_;
+  const double f_lo = map(lo) - v, f_hi = map(hi) - v;
+  if (!std::isfinite(v)) return 0.5 * (lo + hi);
+  if (f_lo * f_hi >= 0.0) return std::fabs(f_lo) <= std::fabs(f_hi) ? lo : hi;  // v beyond the branch: its end
+  const bool rising = f_hi > f_lo;
+  double phi = 0.5 * (lo + hi);
+  for (int it = 0; it < 60; ++it) {
+    const double f = map(phi) - v;
+    if (std::fabs(f) < 1e-10) break;
+    if ((f > 0.0) == rising) hi = phi; else lo = phi;
+    double slope = 0.0;
+    for (std::size_t i = 0; i < maps_.size(); ++i)
+      if (wp_[i] != 0.0) slope += wp_[i] * maps_[i].derivative(phi);
+    double next = slope != 0.0 ? phi - f / slope : 0.5 * (lo + hi);  // Newton on the local gain P'(φ)
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);          // safeguard: bisect
+    if (hi - lo < 1e-12) break;
+    phi = next;
+  }
+  return phi;
+}
+
+void ScheduledFeedback::engage(double phi_cmd_deg, double x_meas_in, double p0_psia) noexcept {
+  p0_f_ = std::isfinite(p0_psia) ? p0_psia : cfg_.schedule.back().p0_psia;
+  x_f_ = std::isfinite(x_meas_in) ? x_meas_in : cfg_.schedule.back().le_x_in.back();
+  blend(p0_f_, x_f_);
+  const double phi = std::clamp(phi_cmd_deg, phi_lo_, phi_hi_);
+  const double v0 = map(phi);
+  const double x0 = std::isfinite(x_meas_in) ? x_meas_in : v0;
+  xi_prior_ = v0 * steady_;
+  xi_prior_(0) = x0;
+  if (cfg_.kalman) xi_prior_(designs_[0][0].model.k_ws()) = x0 - v0;  // a steady offset: the slow disturbance
+  xi_ = xi_prior_;
+  // u_I so that v = v0 at x_Des = x0: v = x_Des − K (ξ − x_Des ξ_ss) + u_I.
+  u_i_ = v0 - x0 + k_.dot(xi_ - x0 * steady_);
+  v_ = v0;
+  e_ = 0.0;
+  engaged_ = true;
+}
+
+double ScheduledFeedback::update(double x_meas_in, bool x_valid, double phi_meas_deg, double p0_psia,
+                                 double x_des_in) noexcept {
+  if (std::isfinite(p0_psia)) p0_f_ += alpha_ * (p0_psia - p0_f_);
+  x_f_ += alpha_ * (xi_prior_(0) - x_f_);
+  blend(p0_f_, x_f_);
+  // Measurement update (the filter form: this sample's readings act on this sample's command).
+  const bool xv = x_valid && std::isfinite(x_meas_in);
+  const double nu_x = xv ? x_meas_in - xi_prior_(0) : 0.0;
+  const double s_prior = servo_c_.dot(xi_prior_.segment(1, servo_c_.size()));
+  const double nu_s = std::isfinite(phi_meas_deg) ? map(std::clamp(phi_meas_deg, phi_lo_, phi_hi_)) - s_prior : 0.0;
+  xi_ = xi_prior_;
+  xi_.noalias() += m_.col(0) * nu_x;
+  xi_.noalias() += m_.col(1) * nu_s;
+  // The error the integral sees: the measurement, or the estimate while the measurement is an edge value.
+  e_ = x_des_in - (xv ? x_meas_in : xi_(0));
+  const double dev = k_.dot(xi_) - x_des_in * k_.dot(steady_);
+  v_ = x_des_in - dev + u_i_;
+  return invert(v_);
+}
+
+void ScheduledFeedback::commit(double phi_issued_deg) noexcept {
+  const double phi = std::isfinite(phi_issued_deg) ? std::clamp(phi_issued_deg, phi_lo_, phi_hi_) : phi_lo_;
+  const double v_app = map(phi);
+  // Conditional integration: frozen while a limit holds the command back in the direction the error pushes.
+  const bool at_limit = phi <= phi_lo_ + 1e-9 || phi >= phi_hi_ - 1e-9;
+  if (!(at_limit && (v_ - v_app) * e_ > 0.0)) u_i_ += k_i_ * e_;
+  // Time update with the blended LE pole: row 0 of A is a x + (1 − a)(C_s x_s + w).
+  const Eigen::Index n = a_.rows();
+  a_(0, 0) = a_le_;
+  a_.block(0, 1, 1, n - 3) = (1.0 - a_le_) * servo_c_.transpose();
+  a_(0, n - 2) = a_(0, n - 1) = 1.0 - a_le_;
+  xi_prior_.noalias() = a_ * xi_;
+  xi_prior_.noalias() += b_ * v_app;
+}
+
+}  // namespace stc::control

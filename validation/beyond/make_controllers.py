@@ -1,0 +1,192 @@
+#!/usr/bin/env python3
+"""Identifies, on the plant, what the beyond-the-rig controllers (variants lqr, lqg; README "Beyond the rig")
+are scheduled on, and writes scenarios/library/controllers/beyond_{lqr,lqg}.yaml.
+
+    validation/beyond/make_controllers.py [--stc build/default/app/stc] [--work build/default/beyond/make]
+
+At each operating point of Table 6.3 (P0 14.8 / 18.81 / 22.85 psia, T0 515 R):
+  1. the static map and its monotone branch: data/models/plant_re*.yaml (validation/make_controllers.sh, the
+     steady map's fit, Eq 5.16-5.18's analogue) -- the same map the rig-equivalent controllers use;
+  2. tau_LE at LE positions 4, 10, 16 in: a +1 deg ramp step about the angle the map gives for each (throat
+     forcing and transducer noise off), a first-order lag fitted from the ramp angle to x_LE by least squares
+     (the Eq 5.24-5.26 analogue: the plant's LE is first order to 0.01 in rms; its ARX at 1 kHz has a near
+     pole-zero cancellation that a state-space design should not inherit);
+  3. the noise statistics, 12 s open loop at the branch's middle angle with the default noise:
+     - meas_sigma_in: rms of x_Meas - x_LE of the measurement method in use (rise_50 with the closed-loop edge
+       rules); on the rig, x_LE is the shadowgraph's;
+     - dist_sigma_u: the rms of the input disturbance (AR(1), the throat forcing's 10 ms) that gives the model
+       the LE's measured open-loop rms;
+     - phi_sigma_u: the rms of the angle reading (phi_meas - phi) through the map's local gain.
+The delay (18 samples) and the servo (Eq 3.2) are the rig's (REFERENCE.md); the LQR weights are the tuning of
+the README's table (chosen on runs 6.1 and 6.12, seeds other than the library's).
+"""
+import argparse, json, os, subprocess, sys
+import numpy as np
+import h5py
+from scipy.optimize import least_squares
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--stc", default="build/default/app/stc")
+ap.add_argument("--work", default="build/default/beyond/make")
+ap.add_argument("--out-dir", default="scenarios/library/controllers")
+a = ap.parse_args()
+os.makedirs(a.work, exist_ok=True)
+
+POINTS = [("re4.5", 14.8), ("re5.8", 18.81), ("re7.0", 22.85)]
+KNOTS_IN = [4.0, 10.0, 16.0]
+MIN_GAIN = 0.1  # in/deg
+T0_R, DELAY, DIST_TAU_S = 515, 18, 0.01
+SERVO = {"a": [1.6958, -0.7189], "b": [0.012204, 0.0109]}
+MEASUREMENT = "{method: rise_50, no_crossing_in: 19.0, at_first_station_in: 1.5, min_rise_ratio: 1.6}"
+# The tuning (README, "Beyond the rig"): LQR weights and, for lqr, the LE observer's pole.
+WEIGHTS = {"q_x": 1.0, "q_i": 1e-4, "r": 0.03}
+OBSERVER_POLE = 0.8
+NOISE_EXTRA = {"servo_sigma_u": 0.01, "le_sigma_in": 0.005, "slow_sigma_u": 1.0}
+SLOW_TAU_S = 1.0
+
+
+def read_model(name):
+    """(forward coefficients, [phi_min, phi_max]) of data/models/plant_NAME.yaml."""
+    import yaml
+    with open(f"data/models/plant_{name}.yaml") as f:
+        m = yaml.safe_load(f)
+    return m["static"]["coefficients"], m["static"]["input_range"]
+
+
+def poly(c, x):
+    return sum(ci * x ** i for i, ci in enumerate(c))
+
+
+def dpoly(c, x):
+    return sum(i * ci * x ** (i - 1) for i, ci in enumerate(c) if i > 0)
+
+
+def angle_for(c, rng, x):
+    phis = np.linspace(rng[0], rng[1], 2001)
+    return float(phis[np.argmin(np.abs(poly(c, phis) - x))])
+
+
+def run(name, body):
+    y = os.path.join(a.work, name + ".yaml")
+    h = os.path.join(a.work, name + ".h5")
+    with open(y, "w") as f:
+        f.write(f"name: {name}\nplant: {{calibration: {os.path.abspath('data/plant_calibration.yaml')}}}\n"
+                f"measurement: {MEASUREMENT}\n" + body)
+    subprocess.run([a.stc, "run", y, "-o", h], check=True, capture_output=True)
+    return h5py.File(h, "r")
+
+
+def tau_at(p0, phi):
+    lo, hi = phi - 0.5, phi + 0.5
+    f = run("tau", f"seed: 1\nduration_s: 4.0\noperating_point: {{p0_psia: {p0}, t0_R: {T0_R}}}\n"
+                   f"run_sequence: {{tare_s: 1.0, tare_deg: 0}}\nramp_program: {{type: steps, steps: [[0, {lo}], [1.5, {hi}]]}}\n"
+                   "noise: {throat_sigma: 0, transducers: false}\n")
+    x, ph, pc = f["truth/x_le_in"][:], f["actuator/phi_deg"][:], f["actuator/phi_cmd_deg"][:]
+    i0 = int(np.argmax(pc > phi))
+    x, ph = x[i0 - 20:i0 + 1200], ph[i0 - 20:i0 + 1200]
+    g = (x[-1] - x[0]) / (ph[-1] - ph[0])
+    u = x[0] + g * (ph - ph[0])
+
+    def sim(p):
+        al = np.exp(-1e-3 / p[0])
+        y = np.empty_like(u)
+        y[0] = x[0]
+        for k in range(1, len(u)):
+            y[k] = al * y[k - 1] + (1 - al) * u[k - 1]
+        return y - x
+    r = least_squares(sim, [0.05], bounds=([1e-3], [1.0]))
+    return float(r.x[0]), float(np.sqrt(np.mean(r.fun ** 2))), float(g)
+
+
+def noise_at(p0, phi, c, tau):
+    f = run("noise", f"seed: 7\nduration_s: 14.0\noperating_point: {{p0_psia: {p0}, t0_R: {T0_R}}}\n"
+                     f"run_sequence: {{tare_s: 2.0, tare_deg: 0}}\nramp_program: {{type: steps, steps: [[0, {phi}]]}}\n")
+    t = f["time_s"][:]
+    w = t > 4.0
+    x, xm = f["truth/x_le_in"][w], f["control/x_meas_in"][w]
+    ph, pm = f["actuator/phi_deg"][w], f["actuator/phi_meas_deg"][w]
+    al, rho = np.exp(-1e-3 / tau), np.exp(-1e-3 / DIST_TAU_S)
+    # var(x) / var(w) of x(k+1) = a x + (1 - a) w, w an AR(1) of coefficient rho.
+    ratio = (1 - al) ** 2 * (1 + al * rho) / ((1 - al ** 2) * (1 - al * rho))
+    return {"meas_sigma_in": float(np.std(xm - x)), "x_rms_in": float(np.std(x)), "x_mean_in": float(np.mean(x)),
+            "dist_sigma_u": float(np.std(x) / np.sqrt(ratio)),
+            "phi_sigma_u": float(np.std(pm - ph) * abs(dpoly(c, phi)))}
+
+
+points, record = [], {}
+for name, p0 in POINTS:
+    c, rng = read_model(name)
+    # Near the map's maximum the LE hardly moves with the angle (the local gain -> 0) and the inverse is
+    # ill-conditioned: the branch starts where |dx/dphi| reaches MIN_GAIN.
+    grid = np.linspace(rng[0], rng[1], 4001)
+    sgn = np.sign(poly(c, rng[1]) - poly(c, rng[0]))
+    rng = [float(grid[np.argmax(sgn * dpoly(c, grid) >= MIN_GAIN)]), rng[1]]
+    taus = []
+    for xk in KNOTS_IN:
+        phi = angle_for(c, rng, xk)
+        tau, rms, g = tau_at(p0, phi)
+        taus.append(tau)
+        record[f"{name} x {xk}"] = {"phi_deg": phi, "tau_s": tau, "fit_rms_in": rms, "gain_in_per_deg": g}
+        print(f"{name}: x {xk:4.1f} in at {phi:6.2f} deg: tau_LE {1e3 * tau:5.1f} ms (fit rms {rms:.4f} in), "
+              f"dx/dphi {g:+.3f} in/deg", file=sys.stderr)
+    mid = 0.5 * (rng[0] + rng[1])
+    nz = noise_at(p0, mid, c, float(np.interp(poly(c, mid), KNOTS_IN, taus)))
+    record[f"{name} noise at {mid:.2f} deg"] = nz
+    print(f"{name}: noise at {mid:.2f} deg: {json.dumps(nz)}", file=sys.stderr)
+    points.append({"p0_psia": p0, "static_map": c, "phi_min_deg": rng[0], "phi_max_deg": rng[1],
+                   "le_x_in": KNOTS_IN, "le_tau_s": taus, "dist_sigma_u": nz["dist_sigma_u"], "noise": nz})
+
+meas = float(np.mean([p["noise"]["meas_sigma_in"] for p in points]))
+phis = float(np.mean([p["noise"]["phi_sigma_u"] for p in points]))
+
+
+def fmt(v):
+    return json.dumps(v) if not isinstance(v, float) else repr(v)
+
+
+for variant in ("lqg", "lqr"):
+    lines = [
+        f"# Beyond the rig: variant {variant} (controller/stack/scheduled_feedback.hpp, README \"Beyond the rig\").",
+        "# Written by validation/beyond/make_controllers.py from the plant's own identification; the gains are",
+        "# designed on load (LQR with integral action on the delay-augmented model"
+        + (", steady-state Kalman filter)." if variant == "lqg" else ", fixed-pole LE observer)."),
+        "controller:",
+        f"  variant: {variant}",
+        "  estimator: rise_50",
+        "  ki: 0",
+        f"  delay_samples: 45",
+        f"  phi_min_deg: {min(p['phi_min_deg'] for p in points)!r}",
+        f"  phi_max_deg: {max(p['phi_max_deg'] for p in points)!r}",
+        "  safe_deg: 0",
+        f"  static_map: {json.dumps(points[-1]['static_map'])}",
+        "  shock_train: {a: [0.6725, 0.3018], b: [0.2623, -0.2361]}",
+        "  ramp: {a: [1.6958, -0.7189], b: [0.012204, 0.0109]}",
+        "  unstart: {p1_over_tare: 1.5, x_le_min_in: 0.5, debounce: 250}",
+        "  state_feedback:",
+        f"    delay_samples: {DELAY}",
+        f"    servo: {{a: {SERVO['a']}, b: {SERVO['b']}}}",
+        f"    dist_tau_s: {DIST_TAU_S}",
+        f"    slow_tau_s: {SLOW_TAU_S}",
+        f"    weights: {{q_x: {WEIGHTS['q_x']}, q_i: {WEIGHTS['q_i']}, r: {WEIGHTS['r']}}}",
+        f"    noise: {{meas_sigma_in: {meas:.4f}, phi_sigma_u: {max(phis, 1e-3):.4f}, "
+        f"servo_sigma_u: {NOISE_EXTRA['servo_sigma_u']}, le_sigma_in: {NOISE_EXTRA['le_sigma_in']}, "
+        f"slow_sigma_u: {NOISE_EXTRA['slow_sigma_u']}}}",
+        f"    observer_pole: {OBSERVER_POLE}",
+        "    schedule_tau_s: 0.1",
+        "    schedule:",
+    ]
+    for p in points:
+        lines.append(f"      - p0_psia: {p['p0_psia']}")
+        lines.append(f"        static_map: {json.dumps(p['static_map'])}")
+        lines.append(f"        phi_min_deg: {p['phi_min_deg']!r}")
+        lines.append(f"        phi_max_deg: {p['phi_max_deg']!r}")
+        lines.append(f"        le_x_in: {json.dumps(p['le_x_in'])}")
+        lines.append(f"        le_tau_s: [{', '.join(f'{t:.5f}' for t in p['le_tau_s'])}]")
+        lines.append(f"        dist_sigma_u: {p['dist_sigma_u']:.4f}")
+    lines.append("# identification record:")
+    for k, v in record.items():
+        lines.append(f"#   {k}: {json.dumps(v)}")
+    path = os.path.join(a.out_dir, f"beyond_{variant}.yaml")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(path)
