@@ -6,7 +6,8 @@ function(stc_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main stc_warnings)
-  target_compile_definitions(${name} PRIVATE STC_TEST_VECTORS_DIR="${PROJECT_SOURCE_DIR}/tests/vectors")
+  target_compile_definitions(${name} PRIVATE STC_TEST_VECTORS_DIR="${PROJECT_SOURCE_DIR}/tests/vectors"
+                                              STC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -62,7 +62,7 @@ ScheduledFeedback::ScheduledFeedback(const FeedbackConfig& c) : cfg_(c) {
   for (std::size_t i = 0; i < c.schedule.size(); ++i) {
     const SchedulePoint& p = c.schedule[i];
     if (i > 0 && !(p.p0_psia > c.schedule[i - 1].p0_psia))
-      throw InputError("schedule", "the points' p0_psia must increase");
+      throw InputError("schedule", "the points' p0_psia do not increase; expected ascending p0_psia");
     check_point(p);
   }
   // Designs: one per (point, knot), all with the model's delay, servo and forcing.

@@ -1,7 +1,6 @@
 # Scenarios (issue 7): the schema and loader, the library, a closed-loop run replayed bit for bit; on the
 # command line: every malformed scenario refused with exit 2, SIGINT mid-run, determinism and replay.
 stc_gtest(test_scenarios SOURCES test_scenario.cpp LIBS stc_app_commands stc_scenarios stc_hal)
-target_compile_definitions(test_scenarios PRIVATE STC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_test(NAME cli.bad_scenarios COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenarios.sh $<TARGET_FILE:stc>
          ${PROJECT_SOURCE_DIR}/tests/data/bad_scenarios)
@@ -44,4 +43,7 @@ add_test(NAME cli.run_stack_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determini
          ${CMAKE_CURRENT_SOURCE_DIR}/data/stack_sets.yaml)
 add_test(NAME cli.run_stack_file COMMAND ${stc_cli} 0 "" "stop_reason +completed"
          -- $<TARGET_FILE:stc> run ${CMAKE_CURRENT_SOURCE_DIR}/data/stack_file.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/stack_file.h5)
-set_tests_properties(cli.run_stack_replay cli.run_stack_file PROPERTIES LABELS cli)
+configure_file(data/lqg_step.yaml.in ${CMAKE_CURRENT_BINARY_DIR}/lqg_step.yaml @ONLY)
+add_test(NAME cli.run_lqg_replay COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/determinism.sh $<TARGET_FILE:stc>
+         ${CMAKE_CURRENT_BINARY_DIR}/lqg_step.yaml)
+set_tests_properties(cli.run_stack_replay cli.run_stack_file cli.run_lqg_replay PROPERTIES LABELS cli)

@@ -1,3 +1,4 @@
 stc_gtest(test_controller_stack SOURCES test_control_stack.cpp LIBS stc_stack stc_control)
 stc_gtest(test_controller_stack_noalloc SOURCES test_stack_noalloc.cpp LIBS stc_stack)
 stc_gtest(test_controller_file SOURCES test_controller_file.cpp LIBS stc_scenarios)
+stc_gtest(test_scheduled_feedback SOURCES test_scheduled_feedback.cpp LIBS stc_stack)

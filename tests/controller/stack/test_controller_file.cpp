@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "scenarios/controller_file.hpp"
 
@@ -51,6 +52,45 @@ TEST(ControllerFile, MistakesAreLocated) {
   expect_error("controller:\n  shock_train: {a: [0.5, x], b: [1]}\n", "controller.shock_train.a[1]");
   expect_error("controller:\n  samples_per_set: 0\n", "samples_per_set");                       // out of range
   expect_error("controller:\n  shock_train: {a: [0, 0], b: [0, 0]}\n", "not observable");       // a dead model
+}
+
+}  // namespace
+}  // namespace stc::scenario
+
+namespace stc::scenario {
+namespace {
+
+std::string shipped(const std::string& name) {
+  return std::string(STC_SOURCE_DIR) + "/scenarios/library/controllers/" + name;
+}
+
+TEST(ControllerFile, TheBeyondTheRigControllersLoad) {
+  for (const char* name : {"beyond_lqg.yaml", "beyond_lqr.yaml"}) {
+    const control::StackConfig c = read_controller_file(shipped(name));
+    EXPECT_TRUE(c.variant == control::StackVariant::lqg || c.variant == control::StackVariant::lqr) << name;
+    ASSERT_EQ(c.feedback.schedule.size(), 3u) << name;  // Re 4.5, 5.8, 7.0
+    EXPECT_EQ(c.feedback.model.delay_samples, 18);
+    for (const auto& p : c.feedback.schedule) {
+      EXPECT_LT(p.forward.derivative(0.5 * (p.phi_min_deg + p.phi_max_deg)), 0.0);  // raising the ramp: upstream
+      EXPECT_EQ(p.le_tau_s.size(), 3u);
+    }
+  }
+}
+
+TEST(ControllerFile, ScheduleMistakesAreLocated) {
+  std::ifstream in(shipped("beyond_lqg.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The second point's branch stretched below the map's turning point: a located error at that point's map.
+  std::string bad = text;
+  const auto at = bad.find("phi_min_deg: 12.0567");
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, 20, "phi_min_deg: 9.00000");
+  expect_error(bad, "controller.state_feedback.schedule[1].static_map");
+  expect_error(bad, "stc_controller_bad.yaml:");
+  expect_error("controller:\n  variant: lqg\n", "controller.state_feedback");  // the variant needs its model
+  std::string typo = text;
+  typo.replace(typo.find("observer_pole"), 13, "observer_poles");
+  expect_error(typo, "observer_poles");
 }
 
 }  // namespace
