@@ -110,9 +110,15 @@ Eigen::MatrixXd le_observer_gain(const AugmentedModel& m, double pole) {
 
 double closed_loop_radius(const AugmentedModel& md, const StateFeedback& fb, const Eigen::MatrixXd& mg,
                           const AugmentedModel& pl, double gain) {
-  // The plant's LE input scaled by `gain` (its static gain against the model's).
+  // The plant's LE input scaled by `gain` (its static gain against the model's). The disturbances are the
+  // plant's exogenous inputs, not loop states: their own poles (0.9, 0.999) are left out of the loop's spectrum,
+  // and so are the model's where the estimator never updates them (the LE observer).
   Eigen::MatrixXd ap = pl.a;
   ap.block(0, 1, 1, pl.n_servo()) *= gain;
+  ap(pl.k_w(), pl.k_w()) = ap(pl.k_ws(), pl.k_ws()) = 0.0;
+  Eigen::MatrixXd am = md.a;
+  for (int i : {md.k_w(), md.k_ws()})
+    if (mg.row(i).isZero(0.0)) am(i, i) = 0.0;
   const int np = pl.n(), nm = md.n(), nt = np + nm + 1;
   // X = [ξ_p; ξ̂⁻; u_I]; ξ̂ = (I − M C) ξ̂⁻ + M C_p ξ_p; v = −K ξ̂ + u_I; u_I⁺ = u_I − k_i x_p.
   const Eigen::MatrixXd fm = Eigen::MatrixXd::Identity(nm, nm) - mg * md.c;
@@ -122,8 +128,8 @@ double closed_loop_radius(const AugmentedModel& md, const StateFeedback& fb, con
   Eigen::MatrixXd t = Eigen::MatrixXd::Zero(nt, nt);
   t.topLeftCorner(np, np) = ap;
   t.topRows(np) += pl.b * v_row;
-  t.block(np, 0, nm, np) = md.a * mcp;
-  t.block(np, np, nm, nm) = md.a * fm;
+  t.block(np, 0, nm, np) = am * mcp;
+  t.block(np, np, nm, nm) = am * fm;
   t.middleRows(np, nm) += md.b * v_row;
   t(nt - 1, 0) = -fb.k_i;
   t(nt - 1, nt - 1) = 1.0;

@@ -39,7 +39,7 @@ T0_R, DELAY, DIST_TAU_S = 515, 18, 0.01
 SERVO = {"a": [1.6958, -0.7189], "b": [0.012204, 0.0109]}
 MEASUREMENT = "{method: rise_50, no_crossing_in: 19.0, at_first_station_in: 1.5, min_rise_ratio: 1.6}"
 # The tuning (README, "Beyond the rig"): LQR weights and, for lqr, the LE observer's pole.
-WEIGHTS = {"q_x": 1.0, "q_i": 1e-4, "r": 0.03}
+WEIGHTS = {"q_x": 1.0, "q_i": 1e-4, "r": 0.01}
 OBSERVER_POLE = 0.8
 NOISE_EXTRA = {"servo_sigma_u": 0.01, "le_sigma_in": 0.005, "slow_sigma_u": 1.0}
 SLOW_TAU_S = 1.0

@@ -18,7 +18,7 @@ controller:
     servo: {a: [1.6958, -0.7189], b: [0.012204, 0.0109]}
     dist_tau_s: 0.01
     slow_tau_s: 1.0
-    weights: {q_x: 1.0, q_i: 0.0001, r: 0.03}
+    weights: {q_x: 1.0, q_i: 0.0001, r: 0.01}
     noise: {meas_sigma_in: 0.3464, phi_sigma_u: 0.0107, servo_sigma_u: 0.01, le_sigma_in: 0.005, slow_sigma_u: 1.0}
     observer_pole: 0.8
     schedule_tau_s: 0.1

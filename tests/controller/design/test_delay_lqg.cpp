@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -98,34 +99,51 @@ NoiseModel shipped_noise() {  // scenarios/library/controllers/beyond_lqg.yaml a
   nm.le_sigma_in = 0.005;
   return nm;
 }
-constexpr LqrWeights kShipped{1.0, 1e-4, 0.03};
+constexpr LqrWeights kShipped{1.0, 1e-4, 0.01};
 
 TEST(DelayLqg, SeparationPrincipleWithAnExactModel) {
   // With the model exact, the loop's eigenvalues are the LQR's and the estimator's (A (I − M C) in filter form).
   const AugmentedModel m = augment(model(18, 0.058));
   const StateFeedback fb = design_lqr(m, kShipped);
   for (const Eigen::MatrixXd& mg : {kalman_filter_gain(m, shipped_noise()), le_observer_gain(m, 0.8)}) {
-    const Eigen::MatrixXd est = m.a * (Eigen::MatrixXd::Identity(m.n(), m.n()) - mg * m.c);
-    const double expected = std::max(fb.spectral_radius, est.eigenvalues().cwiseAbs().maxCoeff());
+    // The loop leaves out the disturbances' own poles where nothing drives them (closed_loop_radius).
+    Eigen::MatrixXd am = m.a;
+    for (int i : {m.k_w(), m.k_ws()})
+      if (mg.row(i).isZero(0.0)) am(i, i) = 0.0;
+    Eigen::MatrixXd aq = Eigen::MatrixXd::Zero(m.n() + 1, m.n() + 1);  // the LQR's loop without them
+    aq.topLeftCorner(m.n(), m.n()) = m.a;
+    aq(m.k_w(), m.k_w()) = aq(m.k_ws(), m.k_ws()) = 0.0;
+    aq.block(m.n(), 0, 1, m.n()) = -m.c.row(0);
+    aq(m.n(), m.n()) = 1.0;
+    Eigen::RowVectorXd kq(m.n() + 1);
+    kq << fb.k, -fb.k_i;
+    Eigen::VectorXd bq = Eigen::VectorXd::Zero(m.n() + 1);
+    bq.head(m.n()) = m.b;
+    const Eigen::MatrixXd lqr_loop = aq - bq * kq;
+    const Eigen::MatrixXd est = am * (Eigen::MatrixXd::Identity(m.n(), m.n()) - mg * m.c);
+    const double expected = std::max(lqr_loop.eigenvalues().cwiseAbs().maxCoeff(), est.eigenvalues().cwiseAbs().maxCoeff());
     EXPECT_NEAR(closed_loop_radius(m, fb, mg, m, 1.0), expected, 1e-6);
   }
 }
 
 TEST(DelayLqg, ShippedTuningIsStableOverTheCampaignsModelErrors) {
-  // The controller's model is the identified one; the plant differs by ±20 % in static gain and τ_LE and ±5
-  // samples of delay (the campaigns' box, its corners and centre).
+  // The campaigns' box: the controller believes gain_scale × the plant's static gain and tau_scale × its τ_LE,
+  // both in [0.8, 1.2], and its delay ±5 samples off; so the plant is 1/1.2 … 1/0.8 times the model. The corners
+  // and the centre.
   for (double tau : {0.053, 0.064}) {  // the identified range, Re 4.5 at 16 in to Re 7.0 at 4 in
     const AugmentedModel m = augment(model(18, tau));
     const StateFeedback fb = design_lqr(m, kShipped);
     for (const Eigen::MatrixXd& mg : {kalman_filter_gain(m, shipped_noise()), le_observer_gain(m, 0.8)}) {
       double worst = 0.0;
-      for (double g : {0.8, 1.0, 1.2})
-        for (double ts : {0.8, 1.0, 1.2})
+      for (double g : {1 / 1.2, 1.0, 1 / 0.8})
+        for (double ts : {1 / 1.2, 1.0, 1 / 0.8})
           for (int dd : {-5, 0, 5}) {
             const AugmentedModel plant = augment(model(18 + dd, tau * ts));
             worst = std::max(worst, closed_loop_radius(m, fb, mg, plant, g));
           }
       EXPECT_LT(worst, 1.0) << "tau " << tau;
+      std::printf("tau_LE %.3f s, %s: worst spectral radius over the box %.5f\n", tau,
+                  mg.col(0).tail(2).norm() > 0 ? "Kalman filter" : "LE observer", worst);
     }
   }
 }

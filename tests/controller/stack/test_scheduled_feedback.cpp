@@ -34,7 +34,7 @@ SchedulePoint point(double p0, const StaticPolynomial& map, double lo, double hi
 FeedbackConfig config(bool kalman) {
   FeedbackConfig c;
   c.kalman = kalman;
-  c.weights = {1.0, 1e-4, 0.03};
+  c.weights = {1.0, 1e-4, 0.01};
   c.noise.slow_sigma_u = 1.0;
   c.observer_pole = 0.8;
   c.schedule = {point(14.8, kMap45, 11.4, 19.29), point(22.85, kMap7, 12.46, 20.35)};

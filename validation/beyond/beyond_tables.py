@@ -1,0 +1,406 @@
+#!/usr/bin/python3
+"""Beyond the rig: the delay-compensated controllers (variants lqr and lqg, README "Beyond the rig") against the
+rig-equivalent loop (variant rig, the Ch VI controllers of Tables 6.1-6.7) on the same scenarios, noise, seeds
+and dwell.
+    validation/beyond/beyond_tables.py [--stc build/default/app/stc] [--out DIR] [--seeds N] [--runs N]
+                                       [--only schedule,step,disturbances,campaign]
+Every run is a library scenario (scenarios/library/) with only its controller file replaced (and, where said, a
+seed or the throat forcing off); the campaigns are validation/beyond/campaign_{rig,lqr,lqg}.yaml. Prints the
+tables, writes DIR/beyond_tables.md and its figures. Exit 1 when a criterion fails; a criterion that the
+schedule's own transient bound makes unreachable is reported as such and does not fail the run.
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+
+import h5py
+import numpy as np
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.dirname(HERE))
+from control_tables import D_IN, LIB, Log, Report, moving_mean, settling_s  # noqa: E402
+
+CONTROLLERS = {"rig": None, "lqr": "beyond_lqr.yaml", "lqg": "beyond_lqg.yaml"}
+NEW = ("lqr", "lqg")
+SCHEDULE = {"6.10": 4.54, "6.11": 5.77, "6.12": 7.01}
+DISTURBANCES = ["6.17", "6.19", "6.21", "6.23", "fig6.17-on"]
+E_RMS_TARGET, OVERSHOOT_MAX, SETTLING_MAX = 0.75, 10.0, 0.4
+
+
+class Runner:
+    def __init__(self, stc, work, jobs):
+        self.stc, self.work, self.jobs = stc, work, jobs
+
+    def path(self, family, ctrl, seed=None, quiet=False, calm=False):
+        tag = f"{family}-{ctrl}" + (f"-s{seed}" if seed is not None else "") + ("-quiet" if quiet else "")
+        return os.path.join(self.work, tag + ("-calm" if calm else "") + ".h5")
+
+    def run(self, family, ctrl, seed=None, quiet=False, calm=False):
+        """scenarios/library/FAMILY.yaml with the controller `ctrl` → log path (cached in the work folder).
+        calm: without its disturbances (the hole, the P0 profile)."""
+        log = self.path(family, ctrl, seed, quiet, calm)
+        if os.path.exists(log):
+            return log
+        text = open(os.path.join(LIB, family + ".yaml")).read()
+        if CONTROLLERS[ctrl]:
+            text = re.sub(r"file: controllers/\S+?\.yaml", "file: controllers/" + CONTROLLERS[ctrl], text)
+        if seed is not None:
+            text = re.sub(r"^seed: .*$", f"seed: {seed}", text, flags=re.M)
+        if quiet:
+            text += "noise: {throat_sigma: 0}\n"
+        if calm:
+            text = re.sub(r"^disturbances:\n(  .*\n?)*", "", text, flags=re.M)
+            assert "disturbances" not in text.split("description")[-1].split("\n", 1)[1], family
+        text = re.sub(r"file: (controllers/\S+?\.yaml)", lambda m: "file: " + os.path.join(LIB, m.group(1)), text)
+        fd, path = tempfile.mkstemp(prefix=os.path.basename(log)[:-3] + "-", suffix=".yaml", dir=self.work)
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        try:
+            subprocess.run([self.stc, "run", path, "-o", log + ".part"], check=True, stdout=subprocess.DEVNULL)
+            os.replace(log + ".part", log)
+        finally:
+            os.unlink(path)
+        return log
+
+    def many(self, specs):
+        with ThreadPoolExecutor(self.jobs) as ex:
+            return list(ex.map(lambda s: self.run(*s), specs))
+
+
+def engaged_error(g):
+    return g.x_meas[g.on] - g.x_des[g.on]
+
+
+def dwells(g):
+    on = np.flatnonzero(g.on)
+    edges = sorted(set([on[0]] + list(np.flatnonzero(np.diff(g.x_des) != 0) + 1) + [len(g.t)]))
+    return [(a, b) for a, b in zip(edges[:-1], edges[1:]) if a >= on[0]]
+
+
+# ---- the schedule's transient bound ------------------------------------------------------------------------
+SERVO = (1.6958, -0.7189, 0.012204, 0.0109)
+
+
+def lag_response(x0, v, tau, delay=18):
+    """x_LE of the loop model (u_NL units): v → delay → Eq 3.2 → first-order lag τ, from rest at x0."""
+    a1, a2, b1, b2 = SERVO
+    al = np.exp(-1e-3 / tau)
+    vd = np.concatenate([np.full(delay + 2, x0), v])
+    s = np.full(len(v), x0, dtype=float)
+    x = np.full(len(v), x0, dtype=float)
+    for k in range(2, len(v) - 1):
+        s[k] = a1 * s[k - 1] + a2 * s[k - 2] + b1 * vd[k - 1] + b2 * vd[k - 2]
+        x[k + 1] = al * x[k] + (1 - al) * s[k]
+    return x
+
+
+def step_ise_bound(x0, x1, lo, hi, tau, n=2000):
+    """The least ISE (in² s) of a step x0 → x1 when the command may use its whole range [lo, hi] (u_NL units):
+    bang-bang, the extreme until a switching time and then the target, the switching time optimised. Noise-free
+    and with the model exact: no causal controller does better."""
+    x1 = min(max(x1, lo), hi)
+    ext = hi if x1 > x0 else lo
+    best = np.inf
+    for ns in range(0, 400):
+        v = np.full(n, x1)
+        v[:ns] = ext
+        best = min(best, float(np.sum((lag_response(x0, v, tau) - x1) ** 2) * 1e-3))
+    return best
+
+
+def schedule_bound(x0, targets, lo, hi, tau, dwell_s, n_engaged):
+    """e_RMS lower bound of a schedule: Σ step bounds / engaged time (the set points beyond the branch count)."""
+    ise, xs = 0.0, [x0] + list(targets)
+    for a, b in zip(xs[:-1], xs[1:]):
+        a = min(max(a, lo), hi)
+        ise += step_ise_bound(a, b, lo, hi, tau) + max(0.0, b - hi) ** 2 * dwell_s + max(0.0, lo - b) ** 2 * dwell_s
+    return np.sqrt(ise / (n_engaged * 1e-3))
+
+
+def poly(c, x):
+    return sum(ci * x ** i for i, ci in enumerate(c))
+
+
+def schedule_point(p0):
+    with open(os.path.join(LIB, "controllers", "beyond_lqg.yaml")) as f:
+        cfg = yaml.safe_load(f)["controller"]["state_feedback"]
+    pt = min(cfg["schedule"], key=lambda p: abs(p["p0_psia"] - p0))
+    lo, hi = poly(pt["static_map"], pt["phi_max_deg"]), poly(pt["static_map"], pt["phi_min_deg"])
+    return lo, hi, float(np.mean(pt["le_tau_s"]))
+
+
+# ---- the sections ------------------------------------------------------------------------------------------
+def section_schedule(run, rep, figs):
+    rep.line("## The x_Des schedule [4, 8, 6, 12, 10, 16, 14, 18] in, 2 s dwell (runs 6.10-6.12)")
+    rep.line("e = x_Meas − x_Des over the engaged samples, as Table 6.3. 'after the first': without the first dwell, "
+             "whose step is the engagement from the open-loop LE. 'steady': the second half of each dwell. 'bound': "
+             "the least e_RMS of any causal controller on this schedule with the command inside the map's branch, "
+             "the model exact and no noise at all (each step driven bang-bang with the best switching time).")
+    rep.line()
+    logs = {}
+    specs = [(fam, c) for fam in SCHEDULE for c in CONTROLLERS]
+    for (fam, c), p in zip(specs, run.many(specs)):
+        logs[fam, c] = Log(p)
+    rows, res = [], {}
+    for fam, re_e6 in SCHEDULE.items():
+        g0 = logs[fam, "rig"]
+        x0 = float(np.mean(g0.x[(g0.t >= 2.5) & (g0.t < 3.0)]))
+        lo, hi, tau = schedule_point(22.85 * re_e6 / 7.01)
+        bound = schedule_bound(x0, [4, 8, 6, 12, 10, 16, 14, 18], lo, hi, tau, 2.0, int(g0.on.sum()))
+        for c in CONTROLLERS:
+            g = logs[fam, c]
+            e = engaged_error(g)
+            dw = dwells(g)
+            later = np.concatenate([g.x_meas[a:b] - g.x_des[a:b] for a, b in dw[1:]])
+            halves = np.concatenate([g.x_meas[(a + b) // 2:b] - g.x_des[(a + b) // 2:b] for a, b in dw])
+            means = [float(np.mean(g.x_meas[(a + b) // 2:b] - g.x_des[(a + b) // 2:b])) for a, b in dw]
+            worst = max(means, key=abs)
+            r = dict(e=float(np.sqrt(np.mean(e ** 2))), later=float(np.sqrt(np.mean(later ** 2))),
+                     steady=float(np.sqrt(np.mean(halves ** 2))), worst=worst,
+                     truth=float(np.sqrt(np.mean((g.x[g.on] - g.x_des[g.on]) ** 2))),
+                     unst=int(np.sum(np.diff(g.unstarted.astype(int)) > 0)), bound=bound)
+            res[fam, c] = r
+            rows.append([fam, f"{re_e6:.2f}", c, f"{r['e']:.2f}", f"{r['later']:.2f}", f"{r['steady']:.2f}",
+                         f"{r['worst']:+.2f}", f"{r['truth']:.2f}", str(r["unst"]), f"{bound:.2f}"])
+    rep.table(["run", "Re, 1e6/ft", "controller", "e_RMS", "after the first", "steady e_RMS", "worst steady mean",
+               "truth e_RMS", "unstarts", "bound"], rows)
+    for fam in SCHEDULE:
+        rig = res[fam, "rig"]
+        for c in NEW:
+            r = res[fam, c]
+            reachable = r["bound"] <= E_RMS_TARGET
+            ok = r["e"] <= E_RMS_TARGET
+            if ok or reachable:
+                rep.check(ok, f"run {fam} {c}: e_RMS {r['e']:.2f} in ≤ {E_RMS_TARGET}")
+            else:
+                rep.line(f"- NOT MET, UNREACHABLE: run {fam} {c}: e_RMS {r['e']:.2f} in > {E_RMS_TARGET}; the bound of "
+                         f"any controller on this schedule is {r['bound']:.2f} in")
+            rep.check(r["e"] <= 0.8 * rig["e"], f"run {fam} {c}: e_RMS {r['e']:.2f} in, ≤ 0.8 × the rig loop's "
+                                                 f"{rig['e']:.2f}")
+            rep.check(abs(r["worst"]) <= r["steady"], f"run {fam} {c}: steady mean error {r['worst']:+.2f} in within "
+                                                       f"the LE's own oscillation ({r['steady']:.2f} in rms)")
+    rep.line()
+    figs.append(("beyond_schedule.png", plot_schedule, logs))
+    return res
+
+
+def section_step(run, rep, figs, seeds):
+    rep.line("## Step 5 → 15 in (run 6.2, Re 7.0; the rig loop at Table 6.1's K_I 0.0075)")
+    rep.line("Quiet: the throat forcing off (the transducer chain on): the loop's own overshoot of the truth beyond "
+             "15 in (% of the 10 in step) and settling to ±D/4. Noisy: the overshoot of the mean response over "
+             f"{seeds} seeds within 1 s of the step (a single noisy run's largest excursion is its noise).")
+    rep.line()
+    rows, res, curves = [], {}, {}
+    for c in CONTROLLERS:
+        q = Log(run.run("6.2", c, quiet=True))
+        logs = [Log(p) for p in run.many([("6.2", c, 6200 + s) for s in range(seeds)])]
+        xm = np.mean([g.x for g in logs], axis=0)
+        w = q.window(6.0, 10.0)
+        ov_q = max(0.0, 100.0 * np.max(q.x[w] - 15.0) / 10.0)
+        st_q = settling_s(q, q.x, 6.0, 15.0, 10.0, D_IN / 4)
+        w1 = q.window(6.0, 7.0)
+        ov_n = max(0.0, 100.0 * np.max(xm[w1] - 15.0) / 10.0)
+        res[c] = (ov_q, st_q, ov_n)
+        curves[c] = (q.t, q.x, xm)
+        rows.append([c, f"{ov_q:.1f} %", f"{st_q:.3f} s", f"{ov_n:.1f} %"])
+    rep.table(["controller", "overshoot (quiet)", "settling ±D/4 (quiet)", f"overshoot of the {seeds}-seed mean"], rows)
+    for c in NEW:
+        ov_q, st_q, ov_n = res[c]
+        rep.check(ov_q <= OVERSHOOT_MAX, f"{c}: overshoot {ov_q:.1f} % ≤ {OVERSHOOT_MAX:.0f} % (quiet)")
+        rep.check(ov_n <= OVERSHOOT_MAX, f"{c}: overshoot of the seed mean {ov_n:.1f} % ≤ {OVERSHOOT_MAX:.0f} %")
+        rep.check(st_q <= SETTLING_MAX, f"{c}: settling {st_q:.3f} s ≤ {SETTLING_MAX} s (quiet)")
+    rep.line()
+    figs.append(("beyond_step.png", plot_step, curves))
+    return res
+
+
+def section_disturbances(run, rep, figs, seeds):
+    rep.line("## The hole and the P0 decrease (runs 6.17, 6.19, 6.21, 6.23, Fig 6.17)")
+    rep.line(f"The disturbance's effect on the LE, paired: x(t) of the run minus x(t) of the same run (same seed, so "
+             f"the same noise) without the disturbance, averaged over {seeds} seeds and 100 ms. Peak excursion: its "
+             "largest magnitude after 6 s (the hole opens, the P0 decrease starts). 'worst single': the largest "
+             "peak of one seed's pair.")
+    rep.line()
+    rows, res, curves = [], {}, {}
+    for fam in DISTURBANCES:
+        for c in CONTROLLERS:
+            specs = [(fam, c, 7000 + s) for s in range(seeds)]
+            with_d = [Log(p) for p in run.many(specs)]
+            without = [Log(p) for p in run.many([sp + (False, True) for sp in specs])]
+            t = with_d[0].t
+            diffs = [g.x - h.x for g, h in zip(with_d, without)]
+            after = t > 6.0
+
+            def peak(d):
+                return float(np.max(np.abs(moving_mean(d, 100)[after][50:-50])))
+            dm = np.mean(diffs, axis=0)
+            res[fam, c] = (peak(dm), max(peak(d) for d in diffs))
+            curves[fam, c] = (t, dm)
+        for c in CONTROLLERS:
+            p, s = res[fam, c]
+            rows.append([fam, c, f"{p:.2f}", f"{p / res[fam, 'rig'][0]:.2f}", f"{s:.2f}"])
+    rep.table(["run", "controller", "peak excursion, in", "/ rig's", "worst single pair, in"], rows)
+    for fam in DISTURBANCES:
+        for c in NEW:
+            ratio = res[fam, c][0] / res[fam, "rig"][0]
+            rep.check(ratio <= 0.5, f"{fam} {c}: peak excursion {res[fam, c][0]:.2f} in, {ratio:.2f} × the rig loop's "
+                                    f"{res[fam, 'rig'][0]:.2f} (≤ 0.5)")
+    rep.line()
+    figs.append(("beyond_disturbances.png", plot_disturbances, curves))
+    return res
+
+
+def read_results(path):
+    with h5py.File(path, "r") as f:
+        cols = f.attrs["columns"]
+        cols = cols.decode() if isinstance(cols, bytes) else cols
+        names = [c.strip() for c in cols.replace(",", " ").split()]
+        t = f["runs/table"][:]
+    return {c: t[:, i] for i, c in enumerate(names)}
+
+
+def section_campaign(stc, out, rep, figs, runs):
+    rep.line(f"## Robustness campaigns: {runs} runs each (validation/beyond/campaign_*.yaml)")
+    rep.line("x_Des 12 → 8 → 15 → 10 in and the hole at 10 s; Re uniform over 4.5-7.6e6/ft, the controller's static "
+             "gain and τ_LE ×U(0.8, 1.2) against the plant's, its delay +U{−5..5} samples, the noise seed: the same "
+             "draws for the three controllers. e over the engaged samples; 'steady': the largest |mean error| over "
+             "the last 20 % of a set point.")
+    rep.line()
+    data = {}
+    for c in CONTROLLERS:
+        camp = os.path.join(HERE, f"campaign_{c}.yaml")
+        h5 = os.path.join(out, f"campaign_{c}-{runs}.h5")
+        if not os.path.exists(h5):
+            text = open(camp).read().replace("runs: 200", f"runs: {runs}")
+            tmp = os.path.join(HERE, f".campaign_{c}_{os.getpid()}.yaml")  # beside the original: relative paths hold
+            with open(tmp, "w") as f:
+                f.write(text)
+            try:
+                subprocess.run([stc, "sweep", tmp, "-o", h5 + ".part", "-j", "2", "--quiet"], check=True,
+                               stdout=subprocess.DEVNULL)
+                os.replace(h5 + ".part", h5)
+            finally:
+                os.unlink(tmp)
+        data[c] = read_results(h5)
+    rows = []
+    for c, d in data.items():
+        for m in ("e_rms_meas_in", "e_rms_truth_in"):
+            v = d[m]
+            rows.append([c, m, f"{np.mean(v):.3f}", f"{np.percentile(v, 5):.3f}", f"{np.median(v):.3f}",
+                         f"{np.percentile(v, 95):.3f}", f"{np.max(v):.3f}",
+                         str(int(np.sum(d["unstarts"] > 0))), str(int(np.sum(d["exit_code"] != 0))),
+                         f"{np.max(d['steady_error_in']):.2f}"])
+    rep.table(["controller", "metric", "mean", "p5", "p50", "p95", "max", "runs with an unstart", "runs not completed",
+               "worst steady error, in"], rows)
+    for c in NEW:
+        d = data[c]
+        rep.check(int(np.sum(d["unstarts"] > 0)) == 0, f"{c}: no unstart in {runs} runs")
+        rep.check(int(np.sum(d["exit_code"] != 0)) == 0, f"{c}: every run completed (no safe stop)")
+        rep.check(float(np.max(d["steady_error_in"])) <= 0.5 * D_IN,
+                  f"{c}: no instability: every set point held within 0.5 D (worst {np.max(d['steady_error_in']):.2f} in)")
+        rep.check(float(np.max(d["e_rms_meas_in"])) < float(np.min(data["rig"]["e_rms_meas_in"])),
+                  f"{c}: its worst e_RMS ({np.max(d['e_rms_meas_in']):.2f}) below the rig loop's best "
+                  f"({np.min(data['rig']['e_rms_meas_in']):.2f})")
+    rep.line()
+    figs.append(("beyond_campaign.png", plot_campaign, data))
+    return data
+
+
+# ---- figures -----------------------------------------------------------------------------------------------
+COLORS = {"rig": "tab:gray", "lqr": "tab:blue", "lqg": "tab:red"}
+
+
+def plot_schedule(ax_fig, logs):
+    fig, axs = ax_fig(3, 1, (11, 9))
+    for ax, fam in zip(axs, SCHEDULE):
+        for c in CONTROLLERS:
+            g = logs[fam, c]
+            ax.plot(g.t, g.x, lw=0.6, color=COLORS[c], label=c)
+        ax.plot(g.t, g.x_des, "k", lw=1.0, label="x_Des")
+        ax.set_xlim(2.5, g.t[-1]), ax.set_ylabel(f"{fam}: x_LE, in")
+    axs[0].legend(ncol=4), axs[-1].set_xlabel("t, s")
+    return fig
+
+
+def plot_step(ax_fig, curves):
+    fig, axs = ax_fig(1, 2, (11, 4))
+    for c, (t, xq, xm) in curves.items():
+        axs[0].plot(t, xq, color=COLORS[c], lw=0.8, label=c)
+        axs[1].plot(t, xm, color=COLORS[c], lw=0.8, label=c)
+    for ax, ttl in zip(axs, ("quiet", "mean over the seeds")):
+        ax.axhline(15, color="k", lw=0.6), ax.set_xlim(5.8, 7.5), ax.set_title(ttl), ax.set_xlabel("t, s")
+    axs[0].set_ylabel("x_LE, in"), axs[0].legend()
+    return fig
+
+
+def plot_disturbances(ax_fig, curves):
+    fig, axs = ax_fig(1, len(DISTURBANCES), (15, 3.5))
+    for ax, fam in zip(axs, DISTURBANCES):
+        for c in CONTROLLERS:
+            t, xm = curves[fam, c]
+            ax.plot(t, moving_mean(xm, 100), color=COLORS[c], lw=0.8, label=c)
+        ax.set_xlim(5, t[-1]), ax.set_title(fam), ax.set_xlabel("t, s")
+    axs[0].set_ylabel("x_LE with − without the disturbance, in"), axs[0].legend()
+    return fig
+
+
+def plot_campaign(ax_fig, data):
+    fig, ax = ax_fig(1, 1, (7, 4))
+    bins = np.linspace(min(np.min(d["e_rms_meas_in"]) for d in data.values()) * 0.95,
+                       max(np.max(d["e_rms_meas_in"]) for d in data.values()) * 1.05, 40)
+    for c, d in data.items():
+        ax.hist(d["e_rms_meas_in"], bins=bins, color=COLORS[c], alpha=0.6, label=c)
+    ax.set_xlabel("e_RMS (x_Meas − x_Des), in"), ax.set_ylabel("runs"), ax.legend()
+    return fig
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--stc", default=os.path.join(ROOT, "build", "default", "app", "stc"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "build", "default", "validation", "beyond"))
+    ap.add_argument("--seeds", type=int, default=16)
+    ap.add_argument("--runs", type=int, default=200, help="runs per campaign (the issue: >= 200)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--only", default="")
+    a = ap.parse_args()
+    os.makedirs(a.out, exist_ok=True)
+    only = set(filter(None, a.only.split(",")))
+    run, rep, figs = Runner(os.path.abspath(a.stc), a.out, a.jobs), Report(), []
+    rep.line("# Beyond the rig (validation/beyond/beyond_tables.py)")
+    rep.line()
+    if not only or "schedule" in only:
+        section_schedule(run, rep, figs)
+    if not only or "step" in only:
+        section_step(run, rep, figs, a.seeds)
+    if not only or "disturbances" in only:
+        section_disturbances(run, rep, figs, max(4, a.seeds // 2))
+    if not only or "campaign" in only:
+        section_campaign(os.path.abspath(a.stc), a.out, rep, figs, a.runs)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    def ax_fig(r, c, size):
+        fig, ax = plt.subplots(r, c, figsize=size, squeeze=False)
+        return fig, ax.ravel() if r * c > 1 else ax[0, 0]
+
+    for name, fn, arg in figs:
+        fig = fn(ax_fig, arg)
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.out, name), dpi=90)
+        plt.close(fig)
+        rep.line(f"![{name}]({name})")
+    with open(os.path.join(a.out, "beyond_tables.md"), "w") as f:
+        f.write("\n".join(rep.md) + "\n")
+    print(f"\n{len(rep.failures)} criteria failed" if rep.failures else "\nall criteria pass")
+    return 1 if rep.failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
