@@ -228,7 +228,7 @@ Campaign parse_campaign(const std::string& text, const std::string& file) {
       CampaignRun r;
       YAML::Node fnode = rl[i];
       if (rl[i].IsMap()) {
-        scenario::YamlNode(file, rl[i], p).only_keys({"file", "overrides"});
+        scenario::YamlNode(file, rl[i], p).only_keys({"file", "overrides", "label"});
         if (!rl[i]["file"]) fail(file, rl[i], p + ".file", "missing; expected a scenario file");
         fnode = rl[i]["file"];
         if (rl[i]["overrides"]) r.set = read_overrides(file, rl[i]["overrides"], p + ".overrides");
@@ -236,6 +236,9 @@ Campaign parse_campaign(const std::string& text, const std::string& file) {
       r.file = beside(file, scalar(file, fnode, p)).string();
       if (!std::filesystem::exists(r.file)) fail(file, fnode, p, "no such file '" + r.file + "'");
       r.label = std::filesystem::path(r.file).stem().string();
+      if (rl[i].IsMap() && rl[i]["label"]) r.label = scalar(file, rl[i]["label"], p + ".label");  // one file, two runs
+      for (const CampaignRun& o : c.runs)
+        if (o.label == r.label) fail(file, rl[i], p, "the label '" + r.label + "' is taken by another run; expected a label: of its own");
       c.runs.push_back(std::move(r));
     }
     c.per_run_seed = false;

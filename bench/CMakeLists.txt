@@ -23,7 +23,8 @@ target_link_libraries(stc_bench_measure PRIVATE stc_measure benchmark::benchmark
 
 # The control stack's per-sample step (controller/stack, issue 8).
 add_executable(stc_bench_stack bench_stack.cpp)
-target_link_libraries(stc_bench_stack PRIVATE stc_stack benchmark::benchmark_main stc_warnings)
+target_link_libraries(stc_bench_stack PRIVATE stc_stack stc_scenarios benchmark::benchmark_main stc_warnings)
+target_compile_definitions(stc_bench_stack PRIVATE STC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The fixed-rate loop's own overhead per tick (hal/run_loop, the run log's row copy): issue 7 asks <= 5 us.
 add_executable(stc_bench_loop bench_loop.cpp)

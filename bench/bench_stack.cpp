@@ -1,5 +1,7 @@
 // The control stack's step (issue 8: ≤ 1 µs): the 50 %-rise measurement on 14 stations, the two observers,
-// the integral loop, the inverse map and the limits, per 1 kHz sample, both variants.
+// the integral loop, the inverse map and the limits, per 1 kHz sample, both variants; and the scheduled
+// controllers beyond the rig (issue 11: scenarios/library/controllers/beyond_{lqr,lqg}.yaml, a 24-state model,
+// the Kalman update, the gain blend over P0 and the LE, the map's inverse by Newton).
 //   build/default/bench/stc_bench_stack
 #include <benchmark/benchmark.h>
 
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "controller/stack/control_stack.hpp"
+#include "scenarios/controller_file.hpp"
 
 namespace {
 
@@ -23,6 +26,7 @@ std::vector<Sample> samples() {
       s.p_psia[i] = 4.0 + 10.0 * z + 1e-3 * std::sin(0.7 * k + static_cast<double>(i));
     }
     s.phi_meas_deg = 17.0 + 0.01 * std::sin(0.01 * k);
+    s.p0_psia = 19.0 + 3.0 * std::sin(0.002 * k);  // across the schedule's points
     out.push_back(s);
   }
   return out;
@@ -42,5 +46,21 @@ void BM_StackStep(benchmark::State& state) {
   state.SetLabel(state.range(0) == 0 ? "rig" : "literal");
 }
 BENCHMARK(BM_StackStep)->Arg(0)->Arg(1);
+
+void BM_ScheduledStep(benchmark::State& state) {
+  const char* name = state.range(0) == 0 ? "beyond_lqr.yaml" : "beyond_lqg.yaml";
+  const StackConfig c =
+      stc::scenario::read_controller_file(std::string(STC_SOURCE_DIR) + "/scenarios/library/controllers/" + name);
+  ControlStack stack(c, nullptr);
+  stack.engage(17.0);
+  const auto in = samples();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const StackOutput o = stack.step(in[k++ & 4095], 10.0);
+    benchmark::DoNotOptimize(o.phi_cmd_deg);
+  }
+  state.SetLabel(state.range(0) == 0 ? "lqr" : "lqg");
+}
+BENCHMARK(BM_ScheduledStep)->Arg(0)->Arg(1);
 
 }  // namespace

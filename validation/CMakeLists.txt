@@ -13,6 +13,11 @@ add_test(NAME validation.control_tables
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/control_tables.py --stc $<TARGET_FILE:stc>
                  --out ${CMAKE_BINARY_DIR}/validation/control)
 set_tests_properties(validation.control_tables PROPERTIES LABELS validation TIMEOUT 900)
+# Beyond the rig (issue 11): the lqr/lqg controllers against the rig loop, 600 campaign runs (about 10 minutes).
+add_test(NAME validation.beyond
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/beyond/beyond_tables.py --stc $<TARGET_FILE:stc>
+                 --out ${CMAKE_BINARY_DIR}/validation/beyond)
+set_tests_properties(validation.beyond PROPERTIES LABELS validation TIMEOUT 1800)
 
 # The whole validation report (issue 9; `make validate` writes it to validation/report/REPORT.md): Ch IV-V tables,
 # errata, calibration residuals and the Ch VI tables above, ~3 minutes from scratch.

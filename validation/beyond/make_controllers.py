@@ -12,8 +12,10 @@ At each operating point of Table 6.3 (P0 14.8 / 18.81 / 22.85 psia, T0 515 R):
      (the Eq 5.24-5.26 analogue: the plant's LE is first order to 0.01 in rms; its ARX at 1 kHz has a near
      pole-zero cancellation that a state-space design should not inherit);
   3. the noise statistics, 12 s open loop at the branch's middle angle with the default noise:
-     - meas_sigma_in: rms of x_Meas - x_LE of the measurement method in use (rise_50 with the closed-loop edge
-       rules); on the rig, x_LE is the shadowgraph's;
+     - meas_sigma_in: the long-run rms of x_Meas - x_LE of the measurement method in use (rise_50 with the
+       closed-loop edge rules) over a 10-sample window, sqrt(sum of its autocovariance over |lag| <= 10): the
+       error is not white (autocorrelation 0.19 at one sample, from the station quantisation), and a filter told
+       its plain rms (0.35 in) follows single-sample jumps; on the rig, x_LE is the shadowgraph's;
      - dist_sigma_u: the rms of the input disturbance (AR(1), the throat forcing's 10 ms) that gives the model
        the LE's measured open-loop rms;
      - phi_sigma_u: the rms of the angle reading (phi_meas - phi) through the map's local gain.
@@ -35,6 +37,7 @@ os.makedirs(a.work, exist_ok=True)
 POINTS = [("re4.5", 14.8), ("re5.8", 18.81), ("re7.0", 22.85)]
 KNOTS_IN = [4.0, 10.0, 16.0]
 MIN_GAIN = 0.1  # in/deg
+LONG_RUN_LAGS = 10  # samples: the measurement error's long-run variance window
 T0_R, DELAY, DIST_TAU_S = 515, 18, 0.01
 SERVO = {"a": [1.6958, -0.7189], "b": [0.012204, 0.0109]}
 MEASUREMENT = "{method: rise_50, no_crossing_in: 19.0, at_first_station_in: 1.5, min_rise_ratio: 1.6}"
@@ -108,7 +111,10 @@ def noise_at(p0, phi, c, tau):
     al, rho = np.exp(-1e-3 / tau), np.exp(-1e-3 / DIST_TAU_S)
     # var(x) / var(w) of x(k+1) = a x + (1 - a) w, w an AR(1) of coefficient rho.
     ratio = (1 - al) ** 2 * (1 + al * rho) / ((1 - al ** 2) * (1 - al * rho))
-    return {"meas_sigma_in": float(np.std(xm - x)), "x_rms_in": float(np.std(x)), "x_mean_in": float(np.mean(x)),
+    n = (xm - x) - np.mean(xm - x)
+    long_run = np.var(n) + 2 * sum(np.mean(n[:-k] * n[k:]) for k in range(1, LONG_RUN_LAGS + 1))
+    return {"meas_sigma_in": float(np.sqrt(long_run)), "meas_rms_in": float(np.std(n)),
+            "x_rms_in": float(np.std(x)), "x_mean_in": float(np.mean(x)),
             "dist_sigma_u": float(np.std(x) / np.sqrt(ratio)),
             "phi_sigma_u": float(np.std(pm - ph) * abs(dpoly(c, phi)))}
 

@@ -8,3 +8,6 @@ runs:
   - stack_step.yaml
   - integral_hole.yaml
   - reduced_hole.yaml
+  - lqg_step.yaml        # the controllers beyond the rig (issue 11)
+  - lqr_step.yaml
+  - lqg_hole.yaml

@@ -30,3 +30,22 @@ runs:
   - ../../scenarios/library/fig6.17-on.yaml
   - ../../scenarios/library/fig6.17-off.yaml
   - ../../scenarios/library/unstart-protect.yaml
+# The controllers beyond the rig (issue 11) on the runs that compare them with the rig loop (README, "Beyond the rig").
+  - {file: ../../scenarios/library/6.2.yaml, label: 6.2-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}
+  - {file: ../../scenarios/library/6.10.yaml, label: 6.10-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}
+  - {file: ../../scenarios/library/6.11.yaml, label: 6.11-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}
+  - {file: ../../scenarios/library/6.12.yaml, label: 6.12-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}
+  - {file: ../../scenarios/library/6.17.yaml, label: 6.17-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}
+  - {file: ../../scenarios/library/6.19.yaml, label: 6.19-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}
+  - {file: ../../scenarios/library/6.21.yaml, label: 6.21-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}
+  - {file: ../../scenarios/library/6.23.yaml, label: 6.23-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}
+  - {file: ../../scenarios/library/fig6.17-on.yaml, label: fig6.17-on-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}
+  - {file: ../../scenarios/library/6.2.yaml, label: 6.2-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}
+  - {file: ../../scenarios/library/6.10.yaml, label: 6.10-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}
+  - {file: ../../scenarios/library/6.11.yaml, label: 6.11-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}
+  - {file: ../../scenarios/library/6.12.yaml, label: 6.12-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}
+  - {file: ../../scenarios/library/6.17.yaml, label: 6.17-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}
+  - {file: ../../scenarios/library/6.19.yaml, label: 6.19-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}
+  - {file: ../../scenarios/library/6.21.yaml, label: 6.21-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}
+  - {file: ../../scenarios/library/6.23.yaml, label: 6.23-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}
+  - {file: ../../scenarios/library/fig6.17-on.yaml, label: fig6.17-on-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}

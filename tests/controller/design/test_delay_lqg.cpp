@@ -91,9 +91,9 @@ TEST(DelayLqg, GainsMatchScipy) {
 
 NoiseModel shipped_noise() {  // scenarios/library/controllers/beyond_lqg.yaml at Re 7.0
   NoiseModel nm;
-  nm.meas_sigma_in = 0.3464;
+  nm.meas_sigma_in = 0.6023;
   nm.phi_sigma_u = 0.0107;
-  nm.dist_sigma_u = 3.51;
+  nm.dist_sigma_u = 3.48;
   nm.slow_sigma_u = 1.0;
   nm.servo_sigma_u = 0.01;
   nm.le_sigma_in = 0.005;
