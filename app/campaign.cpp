@@ -230,7 +230,8 @@ Campaign parse_campaign(const std::string& text, const std::string& file) {
       if (rl[i].IsMap()) {
         scenario::YamlNode(file, rl[i], p).only_keys({"file", "overrides", "label"});
         if (!rl[i]["file"]) fail(file, rl[i], p + ".file", "missing; expected a scenario file");
-        fnode = rl[i]["file"];
+        // reset(), not `=`: assigning a YAML::Node overwrites the node it refers to (here the list entry itself).
+        fnode.reset(rl[i]["file"]);
         if (rl[i]["overrides"]) r.set = read_overrides(file, rl[i]["overrides"], p + ".overrides");
       }
       r.file = beside(file, scalar(file, fnode, p)).string();

@@ -29,7 +29,7 @@ const char* variant_name(StackVariant v) noexcept {
 }
 
 double ControlStack::inverse(double u) const noexcept {
-  return cfg_.inverse(forward_.u_c + (u - forward_.u_c) / forward_.gain);
+  return cfg_.inverse(forward_.unscale(u));
 }
 
 ControlStack::ControlStack(const StackConfig& c, const Tare* tare)

@@ -61,8 +61,11 @@ struct FeedbackConfig {
 struct BelievedMap {
   const StaticPolynomial* p = nullptr;
   double phi_c = 0, u_c = 0, gain = 1;
-  double operator()(double phi) const { return u_c + gain * ((*p)(phi) - u_c); }
-  double derivative(double phi) const { return gain * p->derivative(phi); }
+  // gain 1 is the map itself, bit for bit (the rig variant's runs must not move when nothing is scaled).
+  double operator()(double phi) const { return gain == 1.0 ? (*p)(phi) : u_c + gain * ((*p)(phi) - u_c); }
+  double derivative(double phi) const { return gain == 1.0 ? p->derivative(phi) : gain * p->derivative(phi); }
+  /// The believed map's u for the true map's u (the inverse of the scaling).
+  double unscale(double u) const { return gain == 1.0 ? u : u_c + (u - u_c) / gain; }
 };
 
 class ScheduledFeedback {

@@ -9,7 +9,7 @@ x_des: {steps: [[0, 13]]}
 controller:
   mode: stack
   start_s: 0.8
-  file: ../../scenarios/library/controllers/beyond_lqg.yaml
+  file: controller_lqg.yaml
   model_error: {gain_scale: 0.8, tau_scale: 1.2, delay_offset_samples: 5}
 measurement: {method: rise_50, no_crossing_in: 19.0, at_first_station_in: 1.5, min_rise_ratio: 1.6}
 disturbances: {hole: {open_s: 1.5, diameter_in: 0.1}}
