@@ -113,6 +113,29 @@ TEST(Campaign, UnknownKeysAndMissingBaseAreErrors) {
   std::filesystem::remove(f);
 }
 
+TEST(Campaign, ARunsEntryCarriesItsOverridesAndLabel) {
+  // One scenario file twice, told apart by labels; an entry's overrides apply to it alone.
+  const std::string base = kData + "/short_base.yaml";
+  const std::string f = write_campaign("runs_test.yaml", "name: r\nruns:\n  - " + base + "\n  - {file: " + base +
+                                                            ", label: cooler, overrides: {operating_point.t0_R: 505}}\n");
+  const Campaign c = load_campaign(f);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c.label(0), "short_base");
+  EXPECT_EQ(c.label(1), "cooler");
+  EXPECT_EQ(build_scenario(c, run_spec(c, 1)).plant.op.t0_R, 505.0);
+  EXPECT_NE(build_scenario(c, run_spec(c, 0)).plant.op.t0_R, 505.0);
+  // Two runs of one label would be indistinguishable in a baseline: refused, located.
+  std::ofstream(f) << "name: r\nruns:\n  - " << base << "\n  - {file: " << base << "}\n";
+  try {
+    (void)load_campaign(f);
+    ADD_FAILURE() << "a duplicate label was accepted";
+  } catch (const scenario::YamlError& e) {
+    EXPECT_NE(e.message().find("runs[1]"), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("label"), std::string::npos) << e.message();
+  }
+  std::filesystem::remove(f);
+}
+
 ResultTable table_of(std::vector<double> col) {
   ResultTable t;
   t.campaign_text = "x";
