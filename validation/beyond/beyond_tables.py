@@ -37,14 +37,15 @@ class Runner:
     def __init__(self, stc, work, jobs):
         self.stc, self.work, self.jobs = stc, work, jobs
 
-    def path(self, family, ctrl, seed=None, quiet=False, calm=False):
+    def path(self, family, ctrl, seed=None, quiet=False, calm=False, null=False):
         tag = f"{family}-{ctrl}" + (f"-s{seed}" if seed is not None else "") + ("-quiet" if quiet else "")
-        return os.path.join(self.work, tag + ("-calm" if calm else "") + ".h5")
+        return os.path.join(self.work, tag + ("-calm" if calm else "") + ("-null" if null else "") + ".h5")
 
-    def run(self, family, ctrl, seed=None, quiet=False, calm=False):
+    def run(self, family, ctrl, seed=None, quiet=False, calm=False, null=False):
         """scenarios/library/FAMILY.yaml with the controller `ctrl` → log path (cached in the work folder).
-        calm: without its disturbances (the hole, the P0 profile)."""
-        log = self.path(family, ctrl, seed, quiet, calm)
+        calm: without its disturbances (the hole, the P0 profile); null: instead of them, a P0 change of
+        0.01 psia (nothing, but enough to make the run's noise response part from the calm run's)."""
+        log = self.path(family, ctrl, seed, quiet, calm, null)
         if os.path.exists(log):
             return log
         text = open(os.path.join(LIB, family + ".yaml")).read()
@@ -54,9 +55,12 @@ class Runner:
             text = re.sub(r"^seed: .*$", f"seed: {seed}", text, flags=re.M)
         if quiet:
             text += "noise: {throat_sigma: 0}\n"
-        if calm:
+        if calm or null:
             text = re.sub(r"^disturbances:\n(  .*\n?)*", "", text, flags=re.M)
             assert "disturbances" not in text.split("description")[-1].split("\n", 1)[1], family
+        if null:
+            p0 = re.search(r"p0_psia: ([0-9.]+)", text).group(1)
+            text += f"disturbances:\n  p0_profile: [[0, {p0}], [6.0, {p0}], [10.0, {float(p0) - 0.01}]]\n"
         text = re.sub(r"file: (controllers/\S+?\.yaml)", lambda m: "file: " + os.path.join(LIB, m.group(1)), text)
         fd, path = tempfile.mkstemp(prefix=os.path.basename(log)[:-3] + "-", suffix=".yaml", dir=self.work)
         with os.fdopen(fd, "w") as f:
@@ -232,10 +236,14 @@ def section_disturbances(run, rep, figs, seeds):
              "peak of one seed's pair.")
     rep.line()
     rows, res, curves = [], {}, {}
-    for fam in DISTURBANCES:
+    for fam in DISTURBANCES + ["null"]:
         for c in CONTROLLERS:
             specs = [(fam, c, 7000 + s) for s in range(seeds)]
-            with_d = [Log(p) for p in run.many(specs)]
+            if fam == "null":  # the method's floor: fig6.17-on's runs with a P0 change of 0.01 psia
+                specs = [("fig6.17-on", c, 7000 + s) for s in range(seeds)]
+                with_d = [Log(p) for p in run.many([sp + (False, False, True) for sp in specs])]
+            else:
+                with_d = [Log(p) for p in run.many(specs)]
             without = [Log(p) for p in run.many([sp + (False, True) for sp in specs])]
             t = with_d[0].t
             diffs = [g.x - h.x for g, h in zip(with_d, without)]
@@ -244,12 +252,20 @@ def section_disturbances(run, rep, figs, seeds):
             def peak(d):
                 return float(np.max(np.abs(moving_mean(d, 100)[after][50:-50])))
             dm = np.mean(diffs, axis=0)
-            res[fam, c] = (peak(dm), max(peak(d) for d in diffs))
+            dmeas = np.mean([np.nan_to_num(g.x_meas - h.x_meas) for g, h in zip(with_d, without)], axis=0)
+            res[fam, c] = (peak(dm), max(peak(d) for d in diffs), peak(dmeas))
             curves[fam, c] = (t, dm)
         for c in CONTROLLERS:
-            p, s = res[fam, c]
-            rows.append([fam, c, f"{p:.2f}", f"{p / res[fam, 'rig'][0]:.2f}", f"{s:.2f}"])
-    rep.table(["run", "controller", "peak excursion, in", "/ rig's", "worst single pair, in"], rows)
+            p, s, pm = res[fam, c]
+            rows.append([fam, c, f"{p:.2f}", f"{p / res[fam, 'rig'][0]:.2f}", f"{s:.2f}", f"{pm:.2f}",
+                         f"{pm / res[fam, 'rig'][2]:.2f}"])
+    rep.table(["run", "controller", "peak excursion, in", "/ rig's", "worst single pair, in",
+               "the same of x_Meas, in", "/ rig's"], rows)
+    rep.line("'null': fig6.17-on's pairs with the P0 decrease replaced by 0.01 psia: the floor of the paired method, "
+             "the runs' noise responses parting once anything differs. 'of x_Meas': the same on the measurement the "
+             "loops regulate. Under the P0 decrease every loop ends 0.15-0.2 in low, in x_Meas as in the truth, "
+             "and that offset, not the transient, is most of fig6.17-on's peak.")
+    rep.line()
     for fam in DISTURBANCES:
         for c in NEW:
             ratio = res[fam, c][0] / res[fam, "rig"][0]
