@@ -141,6 +141,7 @@ StackOutput ControlStack::step(const Sample& s, double x_des_in) noexcept {
   if (boundary) {
     phi = feedback_ ? phi_wanted : inverse(u);
     if (!std::isfinite(phi)) phi = phi_cmd_;
+    if (feedback_ && (phi <= feedback_->phi_min_deg() || phi >= feedback_->phi_max_deg())) out.flags |= kStackClipped;
     if (cfg_.rate_max_deg_s > 0.0) {
       const double dt = static_cast<double>(cfg_.samples_per_set) / cfg_.measure.sample_rate_hz;
       const double step_max = cfg_.rate_max_deg_s * dt;
