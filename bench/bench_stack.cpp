@@ -32,9 +32,8 @@ std::vector<Sample> samples() {
   return out;
 }
 
-void BM_StackStep(benchmark::State& state) {
-  StackConfig c;
-  c.variant = state.range(0) == 0 ? StackVariant::rig : StackVariant::literal;
+/// Steps `c`'s stack over the samples, one per iteration.
+void time_steps(benchmark::State& state, const StackConfig& c, const char* label) {
   ControlStack stack(c, nullptr);
   stack.engage(17.0);
   const auto in = samples();
@@ -43,23 +42,21 @@ void BM_StackStep(benchmark::State& state) {
     const StackOutput o = stack.step(in[k++ & 4095], 10.0);
     benchmark::DoNotOptimize(o.phi_cmd_deg);
   }
-  state.SetLabel(state.range(0) == 0 ? "rig" : "literal");
+  state.SetLabel(label);
+}
+
+void BM_StackStep(benchmark::State& state) {
+  StackConfig c;
+  c.variant = state.range(0) == 0 ? StackVariant::rig : StackVariant::literal;
+  time_steps(state, c, state.range(0) == 0 ? "rig" : "literal");
 }
 BENCHMARK(BM_StackStep)->Arg(0)->Arg(1);
 
 void BM_ScheduledStep(benchmark::State& state) {
   const char* name = state.range(0) == 0 ? "beyond_lqr.yaml" : "beyond_lqg.yaml";
-  const StackConfig c =
-      stc::scenario::read_controller_file(std::string(STC_SOURCE_DIR) + "/scenarios/library/controllers/" + name);
-  ControlStack stack(c, nullptr);
-  stack.engage(17.0);
-  const auto in = samples();
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const StackOutput o = stack.step(in[k++ & 4095], 10.0);
-    benchmark::DoNotOptimize(o.phi_cmd_deg);
-  }
-  state.SetLabel(state.range(0) == 0 ? "lqr" : "lqg");
+  time_steps(state,
+             stc::scenario::read_controller_file(std::string(STC_SOURCE_DIR) + "/scenarios/library/controllers/" + name),
+             state.range(0) == 0 ? "lqr" : "lqg");
 }
 BENCHMARK(BM_ScheduledStep)->Arg(0)->Arg(1);
 

@@ -29,6 +29,31 @@ TABLE_6_6 = {"6.13": 20, "6.14": 30, "6.15": 40, "6.16": 60}
 HOLE_PAIRS = [("6.17", "6.18"), ("6.19", "6.20"), ("6.21", "6.22"), ("6.23", "6.24")]
 
 
+def edited(text, seed=None, quiet=False, family=""):
+    """A library scenario's text with another seed and/or the throat forcing off."""
+    if seed is not None:
+        text = re.sub(r"^seed: .*$", f"seed: {seed}", text, flags=re.M)
+    if quiet:
+        assert not re.search(r"^noise:", text, flags=re.M), family
+        text += "noise: {throat_sigma: 0}\n"
+    return text
+
+
+def run_text(stc, text, work, log):
+    """`stc run` on a library scenario's edited text → log. The copy lives in `work`, so its controller file is
+    named by absolute path; the log appears only when the run completed."""
+    text = re.sub(r"file: (controllers/\S+?\.yaml)", lambda m: "file: " + os.path.join(LIB, m.group(1)), text)
+    fd, path = tempfile.mkstemp(prefix=os.path.basename(log)[:-3] + "-", suffix=".yaml", dir=work)
+    with os.fdopen(fd, "w") as f:
+        f.write(text)
+    try:
+        subprocess.run([stc, "run", path, "-o", log + ".part"], check=True, stdout=subprocess.DEVNULL)
+        os.replace(log + ".part", log)
+    finally:
+        os.unlink(path)
+    return log
+
+
 class Runner:
     def __init__(self, stc, work):
         self.stc, self.work = stc, work
@@ -36,29 +61,14 @@ class Runner:
     def run(self, family, seed=None, quiet=False):
         """Runs scenarios/library/FAMILY.yaml (optionally another seed, or the throat forcing off) → log path."""
         src = os.path.join(LIB, family + ".yaml")
-        text = open(src).read()
-        tag = family
-        if seed is not None:
-            text = re.sub(r"^seed: .*$", f"seed: {seed}", text, flags=re.M)
-            tag += f"-s{seed}"
-        if quiet:
-            assert not re.search(r"^noise:", text, flags=re.M), family
-            text += "noise: {throat_sigma: 0}\n"
-            tag += "-quiet"
-        path = src
-        if text != open(src).read():
-            # The copy lives in the output folder; its controller file is named by absolute path.
-            text = re.sub(r"file: (controllers/\S+?\.yaml)", lambda m: "file: " + os.path.join(LIB, m.group(1)), text)
-            fd, path = tempfile.mkstemp(prefix=f"{tag}-", suffix=".yaml", dir=self.work)
-            with os.fdopen(fd, "w") as f:
-                f.write(text)
+        original = open(src).read()
+        text = edited(original, seed, quiet, family)
+        tag = family + (f"-s{seed}" if seed is not None else "") + ("-quiet" if quiet else "")
         log = os.path.join(self.work, tag + ".h5")
-        try:
-            subprocess.run([self.stc, "run", path, "-o", log], check=True, stdout=subprocess.DEVNULL)
-        finally:
-            if path != src:
-                os.unlink(path)
-        return log
+        if text == original:
+            subprocess.run([self.stc, "run", src, "-o", log], check=True, stdout=subprocess.DEVNULL)
+            return log
+        return run_text(self.stc, text, self.work, log)
 
 
 class Log:
@@ -356,6 +366,29 @@ def plot_protection(ax_fig, g):
     return fig
 
 
+def finish(rep, figs, out, md_name):
+    """Draws the figures (each `fn(ax_fig, arg)` → a matplotlib figure) into OUT, links them from the report,
+    writes OUT/MD_NAME and returns the exit code: 1 when a criterion failed."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    def ax_fig(r, c, size):
+        fig, ax = plt.subplots(r, c, figsize=size, squeeze=False)
+        return fig, ax.ravel() if r * c > 1 else ax[0, 0]
+
+    for name, fn, arg in figs:
+        fig = fn(ax_fig, arg)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, name), dpi=90)
+        plt.close(fig)
+        rep.line(f"![{name}]({name})")
+    with open(os.path.join(out, md_name), "w") as f:
+        f.write("\n".join(rep.md) + "\n")
+    print(f"\n{len(rep.failures)} criteria failed" if rep.failures else "\nall criteria pass")
+    return 1 if rep.failures else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--stc", default=os.path.join(ROOT, "build", "default", "app", "stc"))
@@ -374,24 +407,7 @@ def main():
                     ("protect", lambda: protection(run, rep, figs))):
         if not only or key in only:
             fn()
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    def ax_fig(r, c, size):
-        fig, ax = plt.subplots(r, c, figsize=size, squeeze=False)
-        return fig, ax.ravel() if r * c > 1 else ax[0, 0]
-
-    for name, fn, arg in figs:
-        fig = fn(ax_fig, arg)
-        fig.tight_layout()
-        fig.savefig(os.path.join(a.out, name), dpi=90)
-        plt.close(fig)
-        rep.line(f"![{name}]({name})")
-    with open(os.path.join(a.out, "control_tables.md"), "w") as f:
-        f.write("\n".join(rep.md) + "\n")
-    print(f"\n{len(rep.failures)} criteria failed" if rep.failures else "\nall criteria pass")
-    return 1 if rep.failures else 0
+    return finish(rep, figs, a.out, "control_tables.md")
 
 
 if __name__ == "__main__":

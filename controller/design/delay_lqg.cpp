@@ -8,10 +8,7 @@
 #include "core/error.hpp"
 
 namespace stc::control {
-namespace {
-
-/// The model with the LE lag's input scaled by `gain` (the plant's static gain against the model's).
-AugmentedModel build(const LoopModel& m, double gain) {
+AugmentedModel augment(const LoopModel& m) {
   require_param(m.delay_samples >= 0 && m.delay_samples <= 500, "delay_samples", m.delay_samples, "0..500 samples");
   require_param(m.sample_period_s > 0.0 && m.sample_period_s < 1.0, "sample_period_s", m.sample_period_s, "0 < T < 1 s");
   require_param(m.le_tau_s > 0.0 && m.le_tau_s <= 10.0, "le_tau_s", m.le_tau_s, "0 < tau <= 10 s");
@@ -31,7 +28,7 @@ AugmentedModel build(const LoopModel& m, double gain) {
   a.rho_s = std::exp(-m.sample_period_s / m.slow_tau_s);
   a.a = Eigen::MatrixXd::Zero(n, n);
   a.a(0, 0) = a.a_le;
-  a.a.block(0, 1, 1, ns) = (1.0 - a.a_le) * gain * servo.c;
+  a.a.block(0, 1, 1, ns) = (1.0 - a.a_le) * servo.c;
   a.a(0, n - 2) = a.a(0, n - 1) = 1.0 - a.a_le;
   a.a.block(1, 1, ns, ns) = servo.a;
   a.a(n - 2, n - 2) = a.rho_w;
@@ -46,10 +43,6 @@ AugmentedModel build(const LoopModel& m, double gain) {
   a.steady = lhs.fullPivLu().solve(a.b);
   return a;
 }
-
-}  // namespace
-
-AugmentedModel augment(const LoopModel& m) { return build(m, 1.0); }
 
 StateFeedback design_lqr(const AugmentedModel& m, const LqrWeights& w) {
   require_param(w.q_x >= 0.0, "q_x", w.q_x, ">= 0");

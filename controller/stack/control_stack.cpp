@@ -110,21 +110,21 @@ StackOutput ControlStack::step(const Sample& s, double x_des_in) noexcept {
   out.xs_hat = {xs_(0), xs_(1)};
   out.xr_hat = {xr_(0), xr_(1)};
 
-  // Integral loop in u_NL units, held inside what the limits can reach (anti-windup).
-  u_i_ += cfg_.ki * (x_des_in - x_meas);
-  if (u_i_ < u_lo_ || u_i_ > u_hi_) {
-    u_i_ = std::clamp(u_i_, u_lo_, u_hi_);
-    out.flags |= kStackWindup;
-  }
-  out.u_i = u_i_;
-  if (cfg_.variant == StackVariant::literal) {
-    Eigen::Vector4d x;
-    x << xs_, xr_;
-    out.u_db = -(k_db_ * x)(0);
-  }
-  const double u = out.u_i + out.u_db;
   double phi_wanted = 0.0;
-  if (feedback_) {
+  if (!feedback_) {
+    // Integral loop in u_NL units, held inside what the limits can reach (anti-windup).
+    u_i_ += cfg_.ki * (x_des_in - x_meas);
+    if (u_i_ < u_lo_ || u_i_ > u_hi_) {
+      u_i_ = std::clamp(u_i_, u_lo_, u_hi_);
+      out.flags |= kStackWindup;
+    }
+    out.u_i = u_i_;
+    if (cfg_.variant == StackVariant::literal) {
+      Eigen::Vector4d x;
+      x << xs_, xr_;
+      out.u_db = -(k_db_ * x)(0);
+    }
+  } else {  // lqr, lqg: the scheduled feedback computes the command
     if (!feedback_engaged_) {
       feedback_->engage(phi_cmd_, x_meas, s.p0_psia);
       feedback_engaged_ = true;
@@ -139,7 +139,7 @@ StackOutput ControlStack::step(const Sample& s, double x_des_in) noexcept {
   double phi = phi_cmd_;
   const bool boundary = k_ % static_cast<std::uint64_t>(cfg_.samples_per_set) == 0;
   if (boundary) {
-    phi = feedback_ ? phi_wanted : inverse(u);
+    phi = feedback_ ? phi_wanted : inverse(out.u_i + out.u_db);
     if (!std::isfinite(phi)) phi = phi_cmd_;
     if (feedback_ && (phi <= feedback_->phi_min_deg() || phi >= feedback_->phi_max_deg())) out.flags |= kStackClipped;
     if (cfg_.rate_max_deg_s > 0.0) {

@@ -14,7 +14,6 @@ import os
 import re
 import subprocess
 import sys
-import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
 import h5py
@@ -24,7 +23,7 @@ import yaml
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
-from control_tables import D_IN, LIB, Log, Report, moving_mean, settling_s  # noqa: E402
+from control_tables import D_IN, LIB, Log, Report, edited, finish, moving_mean, run_text, settling_s  # noqa: E402
 
 CONTROLLERS = {"rig": None, "lqr": "beyond_lqr.yaml", "lqg": "beyond_lqg.yaml"}
 NEW = ("lqr", "lqg")
@@ -51,26 +50,13 @@ class Runner:
         text = open(os.path.join(LIB, family + ".yaml")).read()
         if CONTROLLERS[ctrl]:
             text = re.sub(r"file: controllers/\S+?\.yaml", "file: controllers/" + CONTROLLERS[ctrl], text)
-        if seed is not None:
-            text = re.sub(r"^seed: .*$", f"seed: {seed}", text, flags=re.M)
-        if quiet:
-            text += "noise: {throat_sigma: 0}\n"
         if calm or null:
             text = re.sub(r"^disturbances:\n(  .*\n?)*", "", text, flags=re.M)
             assert "disturbances" not in text.split("description")[-1].split("\n", 1)[1], family
         if null:
             p0 = re.search(r"p0_psia: ([0-9.]+)", text).group(1)
             text += f"disturbances:\n  p0_profile: [[0, {p0}], [6.0, {p0}], [10.0, {float(p0) - 0.01}]]\n"
-        text = re.sub(r"file: (controllers/\S+?\.yaml)", lambda m: "file: " + os.path.join(LIB, m.group(1)), text)
-        fd, path = tempfile.mkstemp(prefix=os.path.basename(log)[:-3] + "-", suffix=".yaml", dir=self.work)
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        try:
-            subprocess.run([self.stc, "run", path, "-o", log + ".part"], check=True, stdout=subprocess.DEVNULL)
-            os.replace(log + ".part", log)
-        finally:
-            os.unlink(path)
-        return log
+        return run_text(self.stc, edited(text, seed, quiet, family), self.work, log)
 
     def many(self, specs):
         with ThreadPoolExecutor(self.jobs) as ex:
@@ -402,24 +388,7 @@ def main():
         section_disturbances(run, rep, figs, max(4, a.seeds // 2))
     if not only or "campaign" in only:
         section_campaign(os.path.abspath(a.stc), a.out, rep, figs, a.runs)
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    def ax_fig(r, c, size):
-        fig, ax = plt.subplots(r, c, figsize=size, squeeze=False)
-        return fig, ax.ravel() if r * c > 1 else ax[0, 0]
-
-    for name, fn, arg in figs:
-        fig = fn(ax_fig, arg)
-        fig.tight_layout()
-        fig.savefig(os.path.join(a.out, name), dpi=90)
-        plt.close(fig)
-        rep.line(f"![{name}]({name})")
-    with open(os.path.join(a.out, "beyond_tables.md"), "w") as f:
-        f.write("\n".join(rep.md) + "\n")
-    print(f"\n{len(rep.failures)} criteria failed" if rep.failures else "\nall criteria pass")
-    return 1 if rep.failures else 0
+    return finish(rep, figs, a.out, "beyond_tables.md")
 
 
 if __name__ == "__main__":

@@ -11,19 +11,14 @@
 
 #include "controller/design/delay_lqg.hpp"
 #include "tests/common/expect_input_error.hpp"
+#include "tests/common/numbers.hpp"
 
 using stc::testing::expect_input_error;
 
 namespace stc::control {
 namespace {
 
-std::vector<double> numbers(const std::string& s) {
-  std::vector<double> v;
-  std::stringstream ss(s);
-  double x;
-  while (ss >> x) v.push_back(x);
-  return v;
-}
+using stc::testing::numbers;
 
 LoopModel model(int d, double tau, double tau_w = 0.01, double tau_s = 1.0) {
   LoopModel m;
@@ -126,26 +121,45 @@ TEST(DelayLqg, SeparationPrincipleWithAnExactModel) {
   }
 }
 
+/// The largest spectral radius over the campaigns' box. The controller believes gain_scale × the plant's static
+/// gain and tau_scale × its τ_LE, both in [0.8, 1.2], and its delay ±5 samples off; so the plant is 1/1.2 …
+/// 1/0.8 times the model. The corners and the centre.
+double worst_over_box(double tau, const LqrWeights& w, bool kalman) {
+  const AugmentedModel m = augment(model(18, tau));
+  const StateFeedback fb = design_lqr(m, w);
+  const Eigen::MatrixXd mg = kalman ? kalman_filter_gain(m, shipped_noise()) : le_observer_gain(m, 0.8);
+  double worst = 0.0;
+  for (double g : {1 / 1.2, 1.0, 1 / 0.8})
+    for (double ts : {1 / 1.2, 1.0, 1 / 0.8})
+      for (int dd : {-5, 0, 5}) worst = std::max(worst, closed_loop_radius(m, fb, mg, augment(model(18 + dd, tau * ts)), g));
+  return worst;
+}
+
 TEST(DelayLqg, ShippedTuningIsStableOverTheCampaignsModelErrors) {
-  // The campaigns' box: the controller believes gain_scale × the plant's static gain and tau_scale × its τ_LE,
-  // both in [0.8, 1.2], and its delay ±5 samples off; so the plant is 1/1.2 … 1/0.8 times the model. The corners
-  // and the centre.
-  for (double tau : {0.053, 0.064}) {  // the identified range, Re 4.5 at 16 in to Re 7.0 at 4 in
-    const AugmentedModel m = augment(model(18, tau));
-    const StateFeedback fb = design_lqr(m, kShipped);
-    for (const Eigen::MatrixXd& mg : {kalman_filter_gain(m, shipped_noise()), le_observer_gain(m, 0.8)}) {
-      double worst = 0.0;
-      for (double g : {1 / 1.2, 1.0, 1 / 0.8})
-        for (double ts : {1 / 1.2, 1.0, 1 / 0.8})
-          for (int dd : {-5, 0, 5}) {
-            const AugmentedModel plant = augment(model(18 + dd, tau * ts));
-            worst = std::max(worst, closed_loop_radius(m, fb, mg, plant, g));
-          }
+  for (double tau : {0.053, 0.064})  // the identified range, Re 4.5 at 16 in to Re 7.0 at 4 in
+    for (bool kalman : {true, false}) {
+      const double worst = worst_over_box(tau, kShipped, kalman);
       EXPECT_LT(worst, 1.0) << "tau " << tau;
       std::printf("tau_LE %.3f s, %s: worst spectral radius over the box %.5f\n", tau,
-                  mg.col(0).tail(2).norm() > 0 ? "Kalman filter" : "LE observer", worst);
+                  kalman ? "Kalman filter" : "LE observer", worst);
     }
-  }
+}
+
+TEST(DelayLqg, TheFasterTuningIsNotRobust) {
+  // r 0.003 (README: faster, not shipped) loses stability somewhere in the same box (radius 1.0017 measured).
+  double worst = 0.0;
+  for (double tau : {0.053, 0.064})
+    for (bool kalman : {true, false}) worst = std::max(worst, worst_over_box(tau, {1.0, 1e-4, 0.003}, kalman));
+  EXPECT_GT(worst, 1.0);
+}
+
+TEST(DelayLqg, ShippedTuningKeepsAGainMarginOf2Point2) {
+  // README: stable up to 2.2× the believed gain with the delay 5 samples off and τ_LE 25 % slow (2.25-2.45
+  // measured), with the Kalman filter.
+  const AugmentedModel m = augment(model(18, 0.058));
+  const StateFeedback fb = design_lqr(m, kShipped);
+  const Eigen::MatrixXd mg = kalman_filter_gain(m, shipped_noise());
+  for (int dd : {-5, 5}) EXPECT_LT(closed_loop_radius(m, fb, mg, augment(model(18 + dd, 0.058 / 0.8)), 2.2), 1.0) << dd;
 }
 
 TEST(DelayLqg, TheRobustnessCheckCanFail) {

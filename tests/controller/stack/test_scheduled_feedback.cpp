@@ -82,12 +82,12 @@ TEST(ScheduledFeedback, EngagesBumplessly) {
 TEST(ScheduledFeedback, TheCommandInvertsTheScheduledMap) {
   ScheduledFeedback fb(config(true));
   fb.engage(17.0, kMap7(17.0), 22.85);
-  // Step a set point far from the LE: the first command is the inverse of the wanted v on the map, or the branch
-  // end when v is beyond what the branch reaches.
-  const double phi = fb.update(kMap7(17.0), true, 17.0, 22.85, 10.0);
-  if (phi > fb.phi_min_deg() + 1e-9 && phi < fb.phi_max_deg() - 1e-9) {
-    EXPECT_NEAR(kMap7(phi), fb.v(), 1e-8);
-  }
+  // A set point 0.5 in upstream: the wanted v stays inside what the branch reaches, and the command is its
+  // inverse on the map. Then one far beyond the branch: the branch's end.
+  const double phi = fb.update(kMap7(17.0), true, 17.0, 22.85, kMap7(17.0) - 0.5);
+  ASSERT_GT(phi, fb.phi_min_deg());
+  ASSERT_LT(phi, fb.phi_max_deg());
+  EXPECT_NEAR(kMap7(phi), fb.v(), 1e-8);
   EXPECT_GT(phi, 17.0);  // a set point upstream raises the ramp: the map's slope is negative
   fb.commit(phi);
   const double far = fb.update(kMap7(17.0), true, 17.0, 22.85, -50.0);

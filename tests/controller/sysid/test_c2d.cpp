@@ -9,17 +9,12 @@
 
 #include "controller/sysid/transfer_function.hpp"
 #include "tests/common/expect_input_error.hpp"
+#include "tests/common/numbers.hpp"
 
 namespace stc::control {
 namespace {
 
-std::vector<double> numbers(const std::string& s) {
-  std::vector<double> v;
-  std::stringstream ss(s);
-  double x;
-  while (ss >> x) v.push_back(x);
-  return v;
-}
+using stc::testing::numbers;
 
 /// |a − b| ≤ half a unit in the last printed digit of `printed` (digits after the point).
 void expect_printed(double value, double printed, int decimals) {
