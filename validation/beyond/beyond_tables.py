@@ -214,6 +214,31 @@ def section_step(run, rep, figs, seeds):
     return res
 
 
+def reach(run, family, seeds):
+    """The farthest downstream LE the plant holds with FAMILY's disturbance in place: open loop at the branch's
+    end (the lowest angle of the lqg schedule point nearest the run's final P0; below it the LE moves upstream
+    again). → (x_Des, the mean of the last 2.5 s with the throat forcing off, the same with it on over the seeds)."""
+    text = open(os.path.join(LIB, family + ".yaml")).read()
+    p0 = float(re.search(r"p0_psia: ([0-9.]+)", text).group(1))
+    prof = re.search(r"p0_profile: (\[.*\])", text)
+    if prof:
+        p0 = yaml.safe_load(prof.group(1))[-1][1]
+    with open(os.path.join(LIB, "controllers", "beyond_lqg.yaml")) as f:
+        pts = yaml.safe_load(f)["controller"]["state_feedback"]["schedule"]
+    phi = min(pts, key=lambda p: abs(p["p0_psia"] - p0))["phi_min_deg"]
+    x_des = float(re.search(r"x_des:\n  steps: \[\[0, ([0-9.]+)\]\]", text).group(1))
+    text = re.sub(r"^controller: .*\n", "", text, flags=re.M)
+    text = re.sub(r"^  steps: \[\[0, 17\]\]", f"  steps: [[0, {phi}]]", text, count=1, flags=re.M)
+
+    def last_mean(seed, quiet):
+        tag = f"{family}-reach" + (f"-s{seed}" if seed is not None else "") + ("-quiet" if quiet else "")
+        g = Log(run_text(run.stc, edited(text, seed, quiet, family), run.work, os.path.join(run.work, tag + ".h5")))
+        return float(np.mean(g.x[g.t > g.t[-1] - 2.5]))
+    with ThreadPoolExecutor(run.jobs) as ex:
+        noisy = list(ex.map(lambda s: last_mean(7000 + s, False), range(seeds)))
+    return x_des, last_mean(None, True), float(np.mean(noisy))
+
+
 def section_disturbances(run, rep, figs, seeds):
     rep.line("## The hole and the P0 decrease (runs 6.17, 6.19, 6.21, 6.23, Fig 6.17)")
     rep.line(f"The disturbance's effect on the LE, paired: x(t) of the run minus x(t) of the same run (same seed, so "
@@ -252,11 +277,24 @@ def section_disturbances(run, rep, figs, seeds):
              "loops regulate. Under the P0 decrease every loop ends 0.15-0.2 in low, in x_Meas as in the truth, "
              "and that offset, not the transient, is most of fig6.17-on's peak.")
     rep.line()
+    rows = []
+    for fam in DISTURBANCES:
+        res[fam, "reach"] = x_des, x_quiet, x_noisy = reach(run, fam, seeds)
+        rows.append([fam, f"{x_des:.2f}", f"{x_quiet:.2f}", f"{x_noisy:.2f}"])
+    rep.table(["run", "x_Des, in", "farthest LE held with the disturbance, forcing off, in",
+               f"the same with the forcing, {seeds}-seed mean, in"], rows)
+    rep.line("The farthest LE: open loop at the branch's end (the lowest angle of the schedule point nearest the "
+             "run's final P0), the disturbance in place, the mean of the last 2.5 s. Where it falls short of x_Des "
+             "a loop can hold the set point only on average, with the command at its limit much of the time, and "
+             "the LE's offset from the undisturbed run enters the paired excursion.")
+    rep.line()
     for fam in DISTURBANCES:
         for c in NEW:
             ratio = res[fam, c][0] / res[fam, "rig"][0]
+            x_des, x_quiet, _ = res[fam, "reach"]
+            why = f"; x_Des {x_des:.2f} in is beyond the {x_quiet:.2f} in the branch holds quiet" if x_quiet < x_des else ""
             rep.check(ratio <= 0.5, f"{fam} {c}: peak excursion {res[fam, c][0]:.2f} in, {ratio:.2f} × the rig loop's "
-                                    f"{res[fam, 'rig'][0]:.2f} (≤ 0.5)")
+                                    f"{res[fam, 'rig'][0]:.2f} (≤ 0.5){why}")
     rep.line()
     figs.append(("beyond_disturbances.png", plot_disturbances, curves))
     return res
