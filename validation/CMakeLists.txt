@@ -25,3 +25,6 @@ add_test(NAME validation.report
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/make_report.py --stc $<TARGET_FILE:stc> --fresh
                  --out ${CMAKE_BINARY_DIR}/validation/report_out)
 set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 1800)
+# The schedule's noise bound (Harris's minimum-variance benchmark) against closed-form cases; fast, in `make test`.
+add_test(NAME python.harris_bound COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/beyond/test_bounds.py)
+set_tests_properties(python.harris_bound PROPERTIES LABELS python TIMEOUT 120)

@@ -122,6 +122,51 @@ def schedule_point(p0):
     return lo, hi, float(np.mean(pt["le_tau_s"]))
 
 
+# ---- the noise's minimum-variance bound (Harris 1989) ------------------------------------------------------
+MV_DELAY = 20  # samples from a command to x_LE in the loop model: 18 registers, the servo's one, the LE lag's one
+MV_AR_ORDER = 40
+
+
+def harris_sigma(y, d=MV_DELAY, p=MV_AR_ORDER):
+    """The least rms any linear controller with a d-sample delay leaves of a disturbance y (the Harris index's
+    minimum-variance benchmark): fit AR(p) by least squares, expand it as an MA, keep the first d terms; they are
+    the part of y no command can reach before it is there."""
+    y = np.asarray(y, dtype=float) - np.mean(y)
+    x = np.column_stack([y[p - i:len(y) - i] for i in range(1, p + 1)])
+    a, *_ = np.linalg.lstsq(x, y[p:], rcond=None)
+    s2 = float(np.var(y[p:] - x @ a))
+    h = np.zeros(d)
+    h[0] = 1.0
+    for j in range(1, d):
+        h[j] = float(np.dot(a[:j][:p], h[j - 1::-1][:p]))
+    return float(np.sqrt(s2 * np.sum(h ** 2)))
+
+
+def schedule_mv_bound(run, family, p0, targets):
+    """The noise part of the schedule's bound: at each set point, x_Meas of an open-loop run (the library's
+    noise, the ramp at the angle where the schedule point's map gives the set point, or the branch's end) and its
+    minimum-variance rms; → the rms over the set points (equal dwells) and the per-set-point values."""
+    from scipy.optimize import brentq
+    with open(os.path.join(LIB, "controllers", "beyond_lqg.yaml")) as f:
+        pts = yaml.safe_load(f)["controller"]["state_feedback"]["schedule"]
+    pt = min(pts, key=lambda q: abs(q["p0_psia"] - p0))
+    lo, hi = pt["phi_min_deg"], pt["phi_max_deg"]
+    base = open(os.path.join(LIB, family + ".yaml")).read()
+    base = re.sub(r"^controller: .*\n", "", base, flags=re.M)
+    base = re.sub(r"^x_des:\n(  .*\n)*", "", base, flags=re.M)
+    base = re.sub(r"^duration_s: .*$", "duration_s: 14.0", base, flags=re.M)
+
+    def one(x):
+        f = lambda phi: poly(pt["static_map"], phi) - x  # noqa: E731
+        phi = lo if f(lo) <= 0 else hi if f(hi) >= 0 else brentq(f, lo, hi)  # decreasing map
+        text = re.sub(r"^  steps: \[\[0, 17\]\]", f"  steps: [[0, {phi:.4f}]]", base, count=1, flags=re.M)
+        g = Log(run_text(run.stc, text, run.work, os.path.join(run.work, f"{family}-mv-{x:g}.h5")))
+        return harris_sigma(g.x_meas[g.t > 4.0])
+    with ThreadPoolExecutor(run.jobs) as ex:
+        sig = list(ex.map(one, targets))
+    return float(np.sqrt(np.mean(np.square(sig)))), sig
+
+
 # ---- the sections ------------------------------------------------------------------------------------------
 def section_schedule(run, rep, figs):
     rep.line("## The x_Des schedule [4, 8, 6, 12, 10, 16, 14, 18] in, 2 s dwell (runs 6.10-6.12)")
@@ -129,9 +174,11 @@ def section_schedule(run, rep, figs):
              "whose step is the engagement from the open-loop LE. 'steady': the second half of each dwell. "
              "'unstarts': rising edges of the truth's flag (the LE at station 1 at x_Des 4 in). 'transient bound': "
              "the least e_RMS of any causal controller on this schedule with the command inside the map's branch, "
-             "the model exact and no noise (each step driven bang-bang with the best switching time). 'bound with "
-             "x_Meas noise': with the measurement's own error added, its part faster than the 20 samples a command "
-             "takes to act (beyond a 21-sample moving mean); the throat forcing would add more.")
+             "the model exact and no noise (each step driven bang-bang with the best switching time). 'noise bound': "
+             f"the least rms any linear controller with the loop's {MV_DELAY}-sample delay leaves of x_Meas's "
+             "fluctuation (Harris's minimum-variance benchmark: an AR fit of open-loop x_Meas at each set point, its "
+             f"first {MV_DELAY} MA terms; rms over the set points). 'bound': the two in quadrature, as the step "
+             "responses and the noise add in a linear loop.")
     rep.line()
     logs = {}
     specs = [(fam, c) for fam in SCHEDULE for c in CONTROLLERS]
@@ -143,12 +190,8 @@ def section_schedule(run, rep, figs):
         x0 = float(np.mean(g0.x[(g0.t >= 2.5) & (g0.t < 3.0)]))
         lo, hi, tau = schedule_point(22.85 * re_e6 / 7.01)
         bound0 = schedule_bound(x0, [4, 8, 6, 12, 10, 16, 14, 18], lo, hi, tau, 2.0, int(g0.on.sum()))
-        # x_Meas's own error reaches e = x_Meas − x_Des unfiltered where it changes faster than a command can act
-        # (20 samples): its part beyond a 21-sample moving mean, measured on the rig loop's run, no controller
-        # can cancel.
-        n = (g0.x_meas - g0.x)[g0.on]
-        sigma_n = float(np.std(n - moving_mean(n, 21)))
-        bound = float(np.hypot(bound0, sigma_n))
+        noise, _ = schedule_mv_bound(run, fam, 22.85 * re_e6 / 7.01, [4, 8, 6, 12, 10, 16, 14, 18])
+        bound = float(np.hypot(bound0, noise))
         for c in CONTROLLERS:
             g = logs[fam, c]
             e = engaged_error(g)
@@ -160,21 +203,23 @@ def section_schedule(run, rep, figs):
             r = dict(e=float(np.sqrt(np.mean(e ** 2))), later=float(np.sqrt(np.mean(later ** 2))),
                      steady=float(np.sqrt(np.mean(halves ** 2))), worst=worst,
                      truth=float(np.sqrt(np.mean((g.x[g.on] - g.x_des[g.on]) ** 2))),
-                     unst=int(np.sum(np.diff(g.unstarted.astype(int)) > 0)), bound=bound, bound0=bound0)
+                     unst=int(np.sum(np.diff(g.unstarted.astype(int)) > 0)), bound=bound, bound0=bound0,
+                     noise=noise)
             res[fam, c] = r
             rows.append([fam, f"{re_e6:.2f}", c, f"{r['e']:.2f}", f"{r['later']:.2f}", f"{r['steady']:.2f}",
-                         f"{r['worst']:+.2f}", f"{r['truth']:.2f}", str(r["unst"]), f"{bound0:.2f}", f"{bound:.2f}"])
+                         f"{r['worst']:+.2f}", f"{r['truth']:.2f}", str(r["unst"]), f"{bound0:.2f}", f"{noise:.2f}",
+                         f"{bound:.2f}"])
     rep.table(["run", "Re, 1e6/ft", "controller", "e_RMS", "after the first", "steady e_RMS", "worst steady mean",
-               "truth e_RMS", "unstarts", "transient bound", "bound with x_Meas noise"], rows)
+               "truth e_RMS", "unstarts", "transient bound", "noise bound", "bound"], rows)
     for fam in SCHEDULE:
         rig = res[fam, "rig"]
         for c in NEW:
             r = res[fam, c]
-            # The issue's target, reported, not asserted: the bound with x_Meas's fast noise alone is within a few
-            # hundredths of it, and the plant's throat forcing (1.2-1.35 in rms open loop) comes on top.
+            # The issue's target, reported, not asserted: the bound alone is above it.
             verdict = "MET" if r["e"] <= E_RMS_TARGET else "NOT MET"
-            rep.line(f"- {verdict}: run {fam} {c}: e_RMS {r['e']:.2f} in against the issue's {E_RMS_TARGET}; no controller "
-                     f"does better than {r['bound']:.2f} in here (transient bound {r['bound0']:.2f} with x_Meas's noise)")
+            rep.line(f"- {verdict}: run {fam} {c}: e_RMS {r['e']:.2f} in against the issue's {E_RMS_TARGET}; no linear "
+                     f"controller does better than {r['bound']:.2f} in here (transient bound {r['bound0']:.2f}, noise "
+                     f"bound {r['noise']:.2f})")
             rep.check(r["e"] <= 0.8 * rig["e"], f"run {fam} {c}: e_RMS {r['e']:.2f} in, ≤ 0.8 × the rig loop's "
                                                  f"{rig['e']:.2f}")
             rep.check(abs(r["worst"]) <= r["steady"], f"run {fam} {c}: steady mean error {r['worst']:+.2f} in within "
