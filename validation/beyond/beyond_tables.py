@@ -309,18 +309,20 @@ def section_disturbances(run, rep, figs, seeds):
                 return float(np.max(np.abs(moving_mean(d, 100)[after][50:-50])))
             dm = np.mean(diffs, axis=0)
             dmeas = np.mean([np.nan_to_num(g.x_meas - h.x_meas) for g, h in zip(with_d, without)], axis=0)
-            res[fam, c] = (peak(dm), max(peak(d) for d in diffs), peak(dmeas))
+            res[fam, c] = (peak(dm), max(peak(d) for d in diffs), peak(dmeas), float(np.mean(dm[t > t[-1] - 2.0])))
             curves[fam, c] = (t, dm)
         for c in CONTROLLERS:
-            p, s, pm = res[fam, c]
+            p, s, pm, off = res[fam, c]
             rows.append([fam, c, f"{p:.2f}", f"{p / res[fam, 'rig'][0]:.2f}", f"{s:.2f}", f"{pm:.2f}",
-                         f"{pm / res[fam, 'rig'][2]:.2f}"])
+                         f"{pm / res[fam, 'rig'][2]:.2f}", f"{off:+.2f}"])
     rep.table(["run", "controller", "peak excursion, in", "/ rig's", "worst single pair, in",
-               "the same of x_Meas, in", "/ rig's"], rows)
+               "the same of x_Meas, in", "/ rig's", "offset, last 2 s, in"], rows)
     rep.line("'null': fig6.17-on's pairs with the P0 decrease replaced by 0.01 psia: the floor of the paired method, "
              "the runs' noise responses parting once anything differs. 'of x_Meas': the same on the measurement the "
-             "loops regulate. Under the P0 decrease every loop ends 0.15-0.2 in low, in x_Meas as in the truth, "
-             "and that offset, not the transient, is most of fig6.17-on's peak.")
+             "loops regulate. 'offset': the paired mean of the run's last 2 s. Near the branch's downstream end "
+             "(x_Des 15.75 in) the lqr and lqg sit below their undisturbed runs there: their integral skips the "
+             "samples the noise drives into the limit (README, 'When they fail'), and under the P0 decrease that "
+             "offset, not the transient, is most of their fig6.17-on peak.")
     rep.line()
     rows = []
     for fam in DISTURBANCES:
