@@ -41,10 +41,7 @@ ControlStack::ControlStack(const StackConfig& c, const Tare* tare)
   require_param(c.rate_max_deg_s >= 0.0, "rate_max_deg_s", c.rate_max_deg_s, ">= 0 (0: none)");
   if (c.shock_a.size() > 2 || c.shock_b.size() > 2 || c.ramp_a.size() > 2 || c.ramp_b.size() > 2)
     throw InputError("model", "the Ch VI stack takes second-order ARX models (Eq 3.2, 5.24-5.26); expected na, nb <= 2");
-  forward_.p = &cfg_.forward;
-  forward_.phi_c = 0.5 * (c.phi_min_deg + c.phi_max_deg);
-  forward_.u_c = cfg_.forward(forward_.phi_c);
-  forward_.gain = c.feedback.error.gain_scale;
+  forward_ = BelievedMap::about_middle(cfg_.forward, c.phi_min_deg, c.phi_max_deg, c.feedback.error.gain_scale);
   require_param(forward_.gain > 0.0 && forward_.gain <= 10.0, "gain_scale", forward_.gain, "0 < scale <= 10");
   if (c.variant == StackVariant::lqr || c.variant == StackVariant::lqg) {
     FeedbackConfig fc = c.feedback;

@@ -88,14 +88,8 @@ ScheduledFeedback::ScheduledFeedback(const FeedbackConfig& c) : cfg_(c) {
     }
     designs_.push_back(std::move(row));
   }
-  for (const SchedulePoint& p : cfg_.schedule) {
-    BelievedMap m;
-    m.p = &p.forward;
-    m.phi_c = 0.5 * (p.phi_min_deg + p.phi_max_deg);
-    m.u_c = p.forward(m.phi_c);
-    m.gain = c.error.gain_scale;
-    maps_.push_back(m);
-  }
+  for (const SchedulePoint& p : cfg_.schedule)
+    maps_.push_back(BelievedMap::about_middle(p.forward, p.phi_min_deg, p.phi_max_deg, c.error.gain_scale));
   const AugmentedModel& m0 = designs_[0][0].model;
   const int n = m0.n();
   a_ = m0.a;

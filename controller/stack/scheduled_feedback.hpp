@@ -66,6 +66,15 @@ struct BelievedMap {
   double derivative(double phi) const { return gain == 1.0 ? p->derivative(phi) : gain * p->derivative(phi); }
   /// The believed map's u for the true map's u (the inverse of the scaling).
   double unscale(double u) const { return gain == 1.0 ? u : u_c + (u - u_c) / gain; }
+  /// `map` with its gain scaled by `gain` about the middle of [phi_min, phi_max].
+  static BelievedMap about_middle(const StaticPolynomial& map, double phi_min_deg, double phi_max_deg, double gain) {
+    BelievedMap m;
+    m.p = &map;
+    m.phi_c = 0.5 * (phi_min_deg + phi_max_deg);
+    m.u_c = map(m.phi_c);
+    m.gain = gain;
+    return m;
+  }
 };
 
 class ScheduledFeedback {

@@ -114,10 +114,21 @@ def poly(c, x):
     return sum(ci * x ** i for i, ci in enumerate(c))
 
 
-def schedule_point(p0):
+def nearest_point(p0):
+    """The lqg controller's schedule point nearest P0 (a dict of beyond_lqg.yaml)."""
     with open(os.path.join(LIB, "controllers", "beyond_lqg.yaml")) as f:
         cfg = yaml.safe_load(f)["controller"]["state_feedback"]
-    pt = min(cfg["schedule"], key=lambda p: abs(p["p0_psia"] - p0))
+    return min(cfg["schedule"], key=lambda p: abs(p["p0_psia"] - p0))
+
+
+def open_loop(text, angle):
+    """A library scenario's text without its controller, the ramp held at `angle` (deg, as written)."""
+    text = re.sub(r"^controller: .*\n", "", text, flags=re.M)
+    return re.sub(r"^  steps: \[\[0, 17\]\]", f"  steps: [[0, {angle}]]", text, count=1, flags=re.M)
+
+
+def schedule_point(p0):
+    pt = nearest_point(p0)
     lo, hi = poly(pt["static_map"], pt["phi_max_deg"]), poly(pt["static_map"], pt["phi_min_deg"])
     return lo, hi, float(np.mean(pt["le_tau_s"]))
 
@@ -147,19 +158,16 @@ def schedule_mv_bound(run, family, p0, targets):
     noise, the ramp at the angle where the schedule point's map gives the set point, or the branch's end) and its
     minimum-variance rms; → the rms over the set points (equal dwells) and the per-set-point values."""
     from scipy.optimize import brentq
-    with open(os.path.join(LIB, "controllers", "beyond_lqg.yaml")) as f:
-        pts = yaml.safe_load(f)["controller"]["state_feedback"]["schedule"]
-    pt = min(pts, key=lambda q: abs(q["p0_psia"] - p0))
+    pt = nearest_point(p0)
     lo, hi = pt["phi_min_deg"], pt["phi_max_deg"]
     base = open(os.path.join(LIB, family + ".yaml")).read()
-    base = re.sub(r"^controller: .*\n", "", base, flags=re.M)
     base = re.sub(r"^x_des:\n(  .*\n)*", "", base, flags=re.M)
     base = re.sub(r"^duration_s: .*$", "duration_s: 14.0", base, flags=re.M)
 
     def one(x):
         f = lambda phi: poly(pt["static_map"], phi) - x  # noqa: E731
         phi = lo if f(lo) <= 0 else hi if f(hi) >= 0 else brentq(f, lo, hi)  # decreasing map
-        text = re.sub(r"^  steps: \[\[0, 17\]\]", f"  steps: [[0, {phi:.4f}]]", base, count=1, flags=re.M)
+        text = open_loop(base, f"{phi:.4f}")
         g = Log(run_text(run.stc, text, run.work, os.path.join(run.work, f"{family}-mv-{x:g}.h5")))
         return harris_sigma(g.x_meas[g.t > 4.0])
     with ThreadPoolExecutor(run.jobs) as ex:
@@ -268,12 +276,8 @@ def reach(run, family, seeds):
     prof = re.search(r"p0_profile: (\[.*\])", text)
     if prof:
         p0 = yaml.safe_load(prof.group(1))[-1][1]
-    with open(os.path.join(LIB, "controllers", "beyond_lqg.yaml")) as f:
-        pts = yaml.safe_load(f)["controller"]["state_feedback"]["schedule"]
-    phi = min(pts, key=lambda p: abs(p["p0_psia"] - p0))["phi_min_deg"]
     x_des = float(re.search(r"x_des:\n  steps: \[\[0, ([0-9.]+)\]\]", text).group(1))
-    text = re.sub(r"^controller: .*\n", "", text, flags=re.M)
-    text = re.sub(r"^  steps: \[\[0, 17\]\]", f"  steps: [[0, {phi}]]", text, count=1, flags=re.M)
+    text = open_loop(text, nearest_point(p0)["phi_min_deg"])
 
     def last_mean(seed, quiet):
         tag = f"{family}-reach" + (f"-s{seed}" if seed is not None else "") + ("-quiet" if quiet else "")
