@@ -30,10 +30,14 @@ rig-test: deps
 # The validation report (issue 9): the dissertation's tables reproduced from simulation, beside its numbers, with
 # figures, errata and the plant calibration residuals → validation/report/REPORT.md, then the full regression
 # campaign (every Ch VI run against validation/regress/full_baseline.json); ≈ 4 minutes on 2 cores.
+# The report heads with the fidelity verdict (validation/targets/fidelity.yaml; SEEDS=N for N seeds per target):
+# a failing fidelity target fails `make validate`, after the regression has run.
+SEEDS ?= 1
 validate: build
-	$(PYTHON) validation/report/make_report.py --stc $(STC) --fresh
-	$(STC) regress validation/regress/full_campaign.yaml --baseline validation/regress/full_baseline.json -j $(JOBS)
-	@echo "report: validation/report/REPORT.md"
+	@rc=0; $(PYTHON) validation/report/make_report.py --stc $(STC) --fresh --seeds $(SEEDS) || rc=$$?; \
+	$(STC) regress validation/regress/full_campaign.yaml --baseline validation/regress/full_baseline.json -j $(JOBS) || exit $$?; \
+	echo "report: validation/report/REPORT.md"; \
+	if [ $$rc -ne 0 ]; then echo "validate: the report's fidelity verdict failed (exit $$rc; failing ids above)" >&2; exit $$rc; fi
 
 asan-test: deps
 	cmake --preset asan >/dev/null

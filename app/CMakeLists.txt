@@ -9,6 +9,10 @@ target_sources(stc_app_commands PRIVATE campaign.cpp campaign_results.cpp run_me
                sweep_executor.cpp cmd_sweep.cpp cmd_regress.cpp)
 target_link_libraries(stc_app_commands PUBLIC OpenMP::OpenMP_CXX)
 
+# `stc calibrate`: hands over to validation/calibrate/calibrate.py (the report's statistics), found in the sources.
+target_sources(stc_app_commands PRIVATE cmd_calibrate.cpp)
+target_compile_definitions(stc_app_commands PRIVATE STC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 target_sources(stc_app_commands PRIVATE cli.cpp)
 add_executable(stc main.cpp)
 target_link_libraries(stc PRIVATE stc_app_commands stc_version stc_warnings)

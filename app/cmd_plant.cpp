@@ -263,11 +263,12 @@ std::vector<std::pair<double, double>> parse_pairs(const std::string& spec, cons
   return out;
 }
 
-/// The plant's default forcing (noise on): σ 0.4 %, τ 10 ms on the throat area.
-void apply_noise(sim::PlantConfig& cfg, const std::string& noise) {
+/// Noise on: the calibration's unsteadiness (its `unsteadiness` section); off: none.
+void apply_noise(sim::PlantConfig& cfg, const std::string& noise, const std::string& calibration) {
   if (noise == "on") {
-    cfg.forcing.throat_sigma = 0.004;
-    cfg.forcing.throat_tau_s = 0.010;
+    const std::uint64_t seed = cfg.forcing.seed;
+    cfg.forcing = scenario::calibrated_forcing(calibration);
+    cfg.forcing.seed = seed;
   }
 }
 
@@ -292,7 +293,7 @@ void add_run(CLI::App& parent) {
   cmd->add_option("--ramp-program", *spec, "ramp commands TIME_S:DEG,... from t = 0 (a step list)")->required();
   cmd->add_option("--duration", *duration, "seconds to run (default: the last step + 1 s)");
   cmd->add_option("--seed", *seed, "seed of every random stream")->capture_default_str();
-  cmd->add_option("--noise", *noise, "throat-area forcing (sigma 0.4 %, tau 10 ms) on or off")
+  cmd->add_option("--noise", *noise, "the calibration's unsteadiness (throat-area and P0 forcing) on or off")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_option("--rate-hz", *rate, "sampling rate: 1000 (Ch V-VI) or 10000 (Ch IV)")
       ->check(CLI::IsMember({1000.0, 10000.0}))->capture_default_str();
@@ -313,9 +314,10 @@ void add_run(CLI::App& parent) {
     cfg.actuator.sample_period_s = 1.0 / *rate;
     cfg.transducers.sample_rate_hz = *rate;
     cfg.flow = flow_config(*a);
+    scenario::apply_transducer_calibration(a->calibration, cfg.transducers);
     cfg.op = {a->p0_psia, a->t0_R};
     cfg.forcing.seed = *seed;
-    apply_noise(cfg, *noise);
+    apply_noise(cfg, *noise, a->calibration);
     const auto prog = parse_pairs(*spec, "ramp_program", "DEG", true);
     if (!p0_profile->empty()) cfg.p0_profile.points = parse_pairs(*p0_profile, "p0_profile", "PSIA", false);
     if (*hole_open_s >= 0.0) {
@@ -418,7 +420,7 @@ void add_bench(CLI::App& parent) {
   auto noise = std::make_shared<std::string>("on");
   auto duration = std::make_shared<double>(2.0);
   auto seed = std::make_shared<std::uint64_t>(1);
-  cmd->add_option("--noise", *noise, "throat-area forcing (sigma 0.4 %, tau 10 ms) on or off")
+  cmd->add_option("--noise", *noise, "the calibration's unsteadiness (throat-area and P0 forcing) on or off")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_option("--duration", *duration, "timed seconds after the step")->capture_default_str();
   cmd->add_option("--seed", *seed, "seed of every random stream")->capture_default_str();
@@ -428,9 +430,10 @@ void add_bench(CLI::App& parent) {
       throw InputError("duration", std::to_string(*duration) + " s is out of range; expected 0.1 <= duration <= 600");
     sim::PlantConfig cfg;
     cfg.flow = flow_config(*a);
+    scenario::apply_transducer_calibration(a->calibration, cfg.transducers);
     cfg.op = {a->p0_psia, a->t0_R};
     cfg.forcing.seed = *seed;
-    apply_noise(cfg, *noise);
+    apply_noise(cfg, *noise, a->calibration);
     sim::RampStepBench b;
     b.duration_s = *duration;
     const auto res = sim::run_ramp_step_bench(cfg, b);

@@ -18,5 +18,6 @@ void add_design_commands(CLI::App& app);
 void add_run_commands(CLI::App& app);  ///< run, replay, export, summary
 void add_sweep_commands(CLI::App& app);    ///< sweep (merge, diff, show)
 void add_regress_commands(CLI::App& app);  ///< regress
+void add_calibrate_commands(CLI::App& app);  ///< calibrate (validation/calibrate/calibrate.py)
 
 }  // namespace stc::app

@@ -16,15 +16,13 @@ using namespace stc::sim;
 void BM_PlantRampStep(benchmark::State& state) {
   PlantConfig cfg;
   cfg.flow = stc::scenario::calibrated_flow_config();
+  stc::scenario::apply_transducer_calibration(stc::scenario::default_calibration_path(), cfg.transducers);
   const bool captured = state.range(0) == 1;
   cfg.flow.solver = captured ? SolverKind::captured : SolverKind::fitted;
   const int mult = static_cast<int>(state.range(2));
   if (captured) cfg.flow.grid.cells *= mult;
   else cfg.flow.fitted.cells *= mult;
-  if (state.range(1) == 1) {
-    cfg.forcing.throat_sigma = 0.004;
-    cfg.forcing.throat_tau_s = 0.010;
-  }
+  if (state.range(1) == 1) cfg.forcing = stc::scenario::calibrated_forcing();  // the calibration's unsteadiness
   RampStepBenchResult r;
   for (auto _ : state) r = run_ramp_step_bench(cfg);
   state.SetLabel(r.solver + (state.range(1) ? " noise" : " no-noise"));

@@ -15,12 +15,13 @@ using namespace stc::sim;
 void BM_ReducedPlantSample(benchmark::State& state) {
   PlantConfig cfg;
   const bool noise = state.range(0) == 1;
-  cfg.forcing.throat_sigma = noise ? 0.004 : 0.0;
   if (!noise) {
     cfg.transducers.white_noise_psi = cfg.transducers.upstream_sigma_q = cfg.transducers.downstream_sigma_q1 = 0.0;
     cfg.transducers.t0_noise_R = cfg.transducers.phi_noise_deg = 0.0;
   }
-  ReducedPlant plant(cfg, stc::scenario::read_reduced_model(stc::scenario::default_reduced_model_path()));
+  const auto model = stc::scenario::read_reduced_model(stc::scenario::default_reduced_model_path());
+  cfg.forcing.throat_sigma = noise ? model->throat_sigma_ref : 0.0;  // the forcing its noise was identified at
+  ReducedPlant plant(cfg, model);
   plant.reset(17.0);
   std::int64_t k = 0;
   double sink = 0.0;

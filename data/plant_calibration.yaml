@@ -1,3 +1,6 @@
+# Fitted by validation/calibrate/calibrate.py (revision b47cf38bdccb-dirty), cost 8.264:
+# validation/calibrate/calibrate.py --targets validation/targets/fidelity.yaml -o data/plant_calibration.yaml --stc build/default/app/stc --seeds 1 --max-evals 14 --params unsteadiness.throat_sigma:0.002:0.005,unsteadiness.throat_tau_s:0.0015:0.006 --json
+# fitted: unsteadiness.throat_sigma = 0.0036, unsteadiness.throat_tau_s = 0.003; targets fitted: t5.10-5.12, t5.10-5.20, t5.10-5.16, t6.3-6.10, t6.3-6.11, t6.3-6.12, t4.2-4.9-ratio_150, t4.2-4.9-rise_50, t4.2-4.10-ratio_150, t4.2-4.10-rise_50, ol-std-p23.64-a17, ol-std-p23.64-a18, ol-std-p21.5-a16.5, ol-std-p19.63-a16.5, ol-std-p19.63-a17.5, ol-std-p14.85-a15.5, ol-std-p14.85-a16.5; seeds 1.
 # Plant static calibration, written by validation/calibrate_static (rerun it; do not edit by hand).
 # build/default/validation/calibrate_static --cells 200 --cf-ref 0.00242 --nu0 60 --subsonic-friction 1 --mach-width 0.2 --mach-switch 0.75 -o data/plant_calibration.yaml
 # Revision b2021d1890a1-dirty. Fitted: ramp.cd, ramp.chord_in, ramp.k2_per_deg2 (Ceres, 11 iterations), ramp.cd_re_exponent, ramp.chord_re_exponent;
@@ -23,6 +26,11 @@ dispersion:
   nu0_m2_s: 60
   mach_width: 0.2
   mach_switch: 0.75
+unsteadiness:
+  throat_sigma: 0.0036
+  throat_tau_s: 0.003
+  p0_sigma: 0
+  p0_tau_s: 0.05
 # Residuals of the verification maps (the ramp raised 9 -> 20 deg in half degrees from the tare).
 # x_eq: Eq 5.16/5.17/5.18 at the run's Re; p_eq: Eq 5.15 at the model's x_LE (descending branch).
 residuals:
@@ -123,3 +131,56 @@ summary:
   p_max: 0.0147
   p_beyond_0p02: 0
   wall_s: 4
+# Each target of the fit's targets file at the fitted values (validation/calibrate/calibrate.py):
+# value = mean over the seeds; pass = within the tolerance.
+fidelity_residuals:
+  - {id: "t5.10-5.12", published: 0.8263, value: 0.848156, tolerance: "±20 % [0.661, 0.992]", residual: 0.132251, fidelity: true, pass: true}
+  - {id: "t5.10-5.20", published: 0.7874, value: 0.826633, tolerance: "±20 % [0.63, 0.945]", residual: 0.249133, fidelity: true, pass: true}
+  - {id: "t5.10-5.16", published: 0.7543, value: 0.87237, tolerance: "±20 % [0.603, 0.905]", residual: 0.782643, fidelity: true, pass: true}
+  - {id: "t5.3-arx22", published: 0.52, value: 0.579938, tolerance: "±20 % [0.416, 0.624]", residual: 0.576329, fidelity: true, pass: true}
+  - {id: "t5.3-min", published: [0.42, 0.77], value: 0.510188, tolerance: "in [0.42, 0.77]", residual: -0.484641, fidelity: true, pass: true}
+  - {id: "t5.3-max", published: [0.42, 0.77], value: 1.00926, tolerance: "in [0.42, 0.77]", residual: 2.36721, fidelity: true, pass: false}
+  - {id: "t5.2-pole1", published: [52, 61], value: 175.486, tolerance: "±30 % [36.4, 79.3]", residual: 5.4842, fidelity: true, pass: false}
+  - {id: "t5.2-pole2", published: [52, 61], value: 166.786, tolerance: "±30 % [36.4, 79.3]", residual: 5.07858, fidelity: true, pass: false}
+  - {id: "t5.2-pole3", published: [52, 61], value: 170.229, tolerance: "±30 % [36.4, 79.3]", residual: 5.23909, fidelity: true, pass: false}
+  - {id: "t5.2-best", published: [0.55, 2.38], value: [0.447786, 0.444761], tolerance: "increasing", residual: 1.00678, fidelity: true, pass: false}
+  - {id: "t6.3-6.10", published: 1.06, value: 1.22863, tolerance: "±20 % [0.848, 1.27]", residual: 0.795417, fidelity: true, pass: true}
+  - {id: "t6.3-6.11", published: 0.97, value: 1.35936, tolerance: "±20 % [0.776, 1.16]", residual: 2.007, fidelity: true, pass: false}
+  - {id: "t6.3-6.12", published: 1.14, value: 1.44594, tolerance: "±20 % [0.912, 1.37]", residual: 1.34184, fidelity: true, pass: false}
+  - {id: "t6.3-unstart-6.10", published: 1, value: 0, tolerance: "≤ 1", residual: 0, fidelity: true, pass: true}
+  - {id: "t6.3-unstart-6.11", published: 1, value: 0, tolerance: "≤ 1", residual: 0, fidelity: true, pass: true}
+  - {id: "t6.3-unstart-6.12", published: 1, value: 0, tolerance: "≤ 1", residual: 0, fidelity: true, pass: true}
+  - {id: "t6.1-order", published: [0, 18.9, 20.3], value: [1.68871, 13.1815, 24.2622], tolerance: "increasing", residual: 0, fidelity: true, pass: true}
+  - {id: "t6.1-6.2", published: 18.9, value: 13.1815, tolerance: "±5 [13.9, 23.9]", residual: -1.1437, fidelity: true, pass: false}
+  - {id: "t6.2-6.4", published: 0.7456, value: 0.547909, tolerance: "±0.15 [0.596, 0.896]", residual: -1.31794, fidelity: true, pass: false}
+  - {id: "t6.2-6.5", published: 0.2939, value: 0.437474, tolerance: "±0.15 [0.144, 0.444]", residual: 0.957162, fidelity: true, pass: true}
+  - {id: "t6.2-6.6", published: 0.4933, value: 0.377607, tolerance: "±0.15 [0.343, 0.643]", residual: -0.771289, fidelity: true, pass: true}
+  - {id: "t6.2-6.7", published: 0.6433, value: 0.557821, tolerance: "±0.15 [0.493, 0.793]", residual: -0.569857, fidelity: true, pass: true}
+  - {id: "t6.2-6.8", published: 0.4015, value: 0.42566, tolerance: "±0.15 [0.252, 0.551]", residual: 0.161069, fidelity: true, pass: true}
+  - {id: "t6.2-6.9", published: 0.4444, value: 0.377591, tolerance: "±0.15 [0.294, 0.594]", residual: -0.445396, fidelity: true, pass: true}
+  - {id: "t6.7-criteria", published: 0, value: 0, tolerance: "≤ 0", residual: 0, fidelity: true, pass: true}
+  - {id: "t4.2-4.9-ratio_150", published: 0.3, value: 0.363988, tolerance: "±0.1 [0.2, 0.4]", residual: 0.639878, fidelity: true, pass: true}
+  - {id: "t4.2-4.9-rise_50", published: 0.3, value: 0.447837, tolerance: "±0.1 [0.2, 0.4]", residual: 1.47837, fidelity: true, pass: false}
+  - {id: "t4.2-4.9-p_sum", published: 0.27, value: 0.42907, tolerance: "±0.2 [0.07, 0.47]", residual: 0.79535, fidelity: true, pass: true}
+  - {id: "t4.2-4.9-psd_25", published: 0.46, value: 0.419697, tolerance: "±0.2 [0.26, 0.66]", residual: -0.201515, fidelity: true, pass: true}
+  - {id: "t4.2-4.10-ratio_150", published: 0.48, value: 0.355531, tolerance: "±0.1 [0.38, 0.58]", residual: -1.24469, fidelity: true, pass: false}
+  - {id: "t4.2-4.10-rise_50", published: 0.23, value: 0.446314, tolerance: "±0.1 [0.13, 0.33]", residual: 2.16314, fidelity: true, pass: false}
+  - {id: "t4.2-4.10-p_sum", published: 0.34, value: 0.911902, tolerance: "±0.2 [0.14, 0.54]", residual: 2.85951, fidelity: true, pass: false}
+  - {id: "t4.2-4.10-psd_25", published: 0.38, value: 1.11459, tolerance: "±0.2 [0.18, 0.58]", residual: 3.67295, fidelity: true, pass: false}
+  - {id: "map-5.16", published: 0, value: 0.196416, tolerance: "≤ 0.35", residual: 0, fidelity: true, pass: true}
+  - {id: "map-5.17", published: 0, value: 0.35405, tolerance: "≤ 0.355", residual: 0, fidelity: true, pass: true}
+  - {id: "map-5.18", published: 0, value: 0.147185, tolerance: "≤ 0.35", residual: 0, fidelity: true, pass: true}
+  - {id: "ol-std-p23.64-a17", published: [0.45, 0.8], value: 0.649672, tolerance: "in [0.45, 0.8]", residual: 0.140981, fidelity: true, pass: true}
+  - {id: "ol-std-p23.64-a18", published: [0.45, 0.8], value: 0.551638, tolerance: "in [0.45, 0.8]", residual: -0.419211, fidelity: true, pass: true}
+  - {id: "ol-std-p21.5-a16.5", published: [0.45, 0.8], value: 0.620113, tolerance: "in [0.45, 0.8]", residual: -0.0279247, fidelity: true, pass: true}
+  - {id: "ol-std-p19.63-a16.5", published: [0.45, 0.8], value: 0.63775, tolerance: "in [0.45, 0.8]", residual: 0.072856, fidelity: true, pass: true}
+  - {id: "ol-std-p19.63-a17.5", published: [0.45, 0.8], value: 0.604672, tolerance: "in [0.45, 0.8]", residual: -0.116162, fidelity: true, pass: true}
+  - {id: "ol-std-p14.85-a15.5", published: [0.45, 0.8], value: 0.609979, tolerance: "in [0.45, 0.8]", residual: -0.0858328, fidelity: true, pass: true}
+  - {id: "ol-std-p14.85-a16.5", published: [0.45, 0.8], value: 0.584573, tolerance: "in [0.45, 0.8]", residual: -0.231011, fidelity: true, pass: true}
+  - {id: "ol-range-p23.64-a17", published: 1, value: 0.826469, tolerance: "±30 % [0.7, 1.3]", residual: -0.578435, fidelity: false, pass: true}
+  - {id: "ol-range-p23.64-a18", published: 1, value: 0.793417, tolerance: "±30 % [0.7, 1.3]", residual: -0.68861, fidelity: false, pass: true}
+  - {id: "ol-range-p21.5-a16.5", published: 1, value: 0.775614, tolerance: "±30 % [0.7, 1.3]", residual: -0.747955, fidelity: false, pass: true}
+  - {id: "ol-range-p19.63-a16.5", published: 1, value: 0.870372, tolerance: "±30 % [0.7, 1.3]", residual: -0.432093, fidelity: false, pass: true}
+  - {id: "ol-range-p19.63-a17.5", published: 1, value: 0.770447, tolerance: "±30 % [0.7, 1.3]", residual: -0.765177, fidelity: false, pass: true}
+  - {id: "ol-range-p14.85-a15.5", published: 1, value: 0.810452, tolerance: "±30 % [0.7, 1.3]", residual: -0.631826, fidelity: false, pass: true}
+  - {id: "ol-range-p14.85-a16.5", published: 1, value: 0.766782, tolerance: "±30 % [0.7, 1.3]", residual: -0.777392, fidelity: false, pass: true}

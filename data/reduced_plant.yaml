@@ -41,9 +41,10 @@ profile:  # p_i/P0 at stations 1-14 against x_LE (steady states with a train)
     - [0.178115, 0.180038, 0.181980, 0.183941, 0.185921, 0.187922, 0.189945, 0.191989, 0.194056, 0.196147, 0.198262, 0.200403, 0.202570, 0.204765]
     - [0.178115, 0.180038, 0.181980, 0.183941, 0.185921, 0.187922, 0.189945, 0.191989, 0.194056, 0.196147, 0.198262, 0.200403, 0.202570, 0.204765]
   tare_p_over_p0: [0.178115, 0.180038, 0.181980, 0.183941, 0.185921, 0.187922, 0.189945, 0.191989, 0.194056, 0.196147, 0.198262, 0.200403, 0.202570, 0.204765]
-noise:  # at the default forcing (throat sigma 0.4 %, tau 10 ms); scaled by noise.throat_sigma / 0.004
-  x_sigma_in: 1.152824      # the quasi-1D LE's sigma at 17 and 19 deg
-  u_sigma_in: 2.846040      # the OU input disturbance of the ARX that gives it
-  u_tau_s: 0.01
-  p_sigma_up_rel: 0.003333   # station residual / P0 ahead of the LE (transducer chain)
-  p_sigma_down_rel: 0.008494 # behind the LE
+noise:  # at the calibration's throat forcing; a run's noise.throat_sigma scales it by sigma / throat_sigma
+  throat_sigma: 0.0036   # the quasi-1D plant's throat forcing it was identified at
+  x_sigma_in: 0.566276      # the quasi-1D LE's sigma at 17 and 19 deg
+  u_sigma_in: 2.420448      # the OU input disturbance of the ARX that gives it
+  u_tau_s: 0.003
+  p_sigma_up_rel: 0.002166   # station residual / P0 ahead of the LE (transducer chain)
+  p_sigma_down_rel: 0.008559 # behind the LE

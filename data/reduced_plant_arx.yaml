@@ -30,10 +30,10 @@ dynamic:
 provenance:
   data:
     - path: build/default/reduced/aprbs.h5
-      hash: fnv1a64:811da84f643b2f8c
+      hash: fnv1a64:018f1e0bccb7d0bf
   validation_data:
     []
-  output_source: truth/x_le_in (the plant's LE; the measured LE arrives with the measurement library)
+  output_source: "truth/x_le_in (this log has no LE estimate: the plant's LE stands in for x_Meas)"
   t_start_s: 0.5
   t_end_s: -1
   samples: 29501
@@ -41,4 +41,4 @@ provenance:
     estimation_one_step: {horizon: 1, samples: 29499, e_rms: 0.00038452215364210456, bias: -3.0616298348201486e-06, fit_percent: 99.98612328072369}
     estimation_simulation: {horizon: 0, samples: 29499, e_rms: 0.1963718577985185, bias: -0.017896946458444148, fit_percent: 92.91328960209809}
   stc_version: 0.1.0
-  git_revision: a7517341ae80-dirty
+  git_revision: b47cf38bdccb-dirty

@@ -1,6 +1,8 @@
 #include "scenarios/flow_calibration.hpp"
 
+#include <cmath>
 #include <cstdlib>
+#include <string>
 
 #include "scenarios/yaml_input.hpp"
 
@@ -13,7 +15,8 @@ std::string default_calibration_path() {
 
 void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
   const YamlNode root = YamlNode::load_file(path);
-  root.only_keys({"solver", "fitted", "grid", "geometry", "friction", "ramp", "dispersion", "residuals", "summary"});
+  root.only_keys({"solver", "fitted", "grid", "geometry", "friction", "ramp", "dispersion", "unsteadiness", "transducers", "residuals", "summary",
+                 "fidelity_residuals"});
   if (root.has("solver")) {
     const YAML::Node n = root.node()["solver"];
     const std::string name = n.IsScalar() ? n.as<std::string>() : "";
@@ -71,6 +74,37 @@ void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
   } catch (const InputError& e) {
     throw InputError(e.param(), path + ": " + e.message());
   }
+}
+
+sim::ForcingConfig calibrated_forcing(const std::string& path) {
+  const YamlNode root = YamlNode::load_file(path);
+  sim::ForcingConfig f;
+  if (!root.has("unsteadiness")) return f;
+  const auto u = root.child("unsteadiness");
+  u.only_keys({"throat_sigma", "throat_tau_s", "p0_sigma", "p0_tau_s"});
+  f.throat_sigma = u.number("throat_sigma", f.throat_sigma);
+  f.throat_tau_s = u.number("throat_tau_s", f.throat_tau_s);
+  f.p0_sigma = u.number("p0_sigma", f.p0_sigma);
+  f.p0_tau_s = u.number("p0_tau_s", f.p0_tau_s);
+  auto check = [&](const char* key, double v, double lo, double hi, const char* expected) {
+    if (!(std::isfinite(v) && v >= lo && v <= hi)) u.fail(key, std::string("expected ") + expected);
+  };
+  check("throat_sigma", f.throat_sigma, 0.0, 0.05, "0 <= throat_sigma <= 0.05");
+  check("throat_tau_s", f.throat_tau_s, 1e-3, 1.0, "0.001 <= throat_tau_s <= 1 s");
+  check("p0_sigma", f.p0_sigma, 0.0, 0.05, "0 <= p0_sigma <= 0.05");
+  check("p0_tau_s", f.p0_tau_s, 1e-3, 1.0, "0.001 <= p0_tau_s <= 1 s");
+  return f;
+}
+
+void apply_transducer_calibration(const std::string& path, sim::TransducerChainParams& params) {
+  const YamlNode root = YamlNode::load_file(path);
+  if (!root.has("transducers")) return;
+  const auto t = root.child("transducers");
+  t.only_keys({"wall_interaction_length_in"});
+  const double ell = t.number("wall_interaction_length_in", params.wall_interaction_length_in);
+  if (!(std::isfinite(ell) && ell >= 0.0 && ell <= 2.5))
+    t.fail("wall_interaction_length_in", "expected 0 <= wall_interaction_length_in <= 2.5 in");
+  params.wall_interaction_length_in = ell;
 }
 
 sim::FlowConfig calibrated_flow_config(const std::string& path) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sim/flow/flow_config.hpp"
+#include "sim/plant/plant.hpp"
 
 namespace stc::scenario {
 
@@ -16,5 +17,14 @@ void apply_flow_calibration(const std::string& path, sim::FlowConfig& config);
 
 /// The default plant: FlowConfig's defaults overlaid with the calibration file.
 sim::FlowConfig calibrated_flow_config(const std::string& path = default_calibration_path());
+
+/// The plant's unsteadiness from the calibration file's `unsteadiness` section (the throat-area and P0
+/// regulator forcing, docs/physics.md "Unsteadiness"); what the file leaves out keeps ForcingConfig's value
+/// (off). The seed is not part of a calibration: it stays 1 here and comes from the run.
+sim::ForcingConfig calibrated_forcing(const std::string& path = default_calibration_path());
+
+/// The calibration file's `transducers` section (what the wall stations see: wall_interaction_length_in)
+/// applied to `params`; keys absent keep their values.
+void apply_transducer_calibration(const std::string& path, sim::TransducerChainParams& params);
 
 }  // namespace stc::scenario

@@ -45,7 +45,9 @@ std::shared_ptr<const sim::ReducedModel> read_reduced_model(const std::string& p
   if (tare.size() != sim::kStations) pr.fail("tare_p_over_p0", "expected 14 values (stations 1-14)");
   std::copy(tare.begin(), tare.end(), m->tare_p_over_p0.begin());
   const YamlNode nz = root.child("noise");
-  nz.only_keys({"x_sigma_in", "u_sigma_in", "u_tau_s", "p_sigma_up_rel", "p_sigma_down_rel"});
+  nz.only_keys({"x_sigma_in", "u_sigma_in", "u_tau_s", "p_sigma_up_rel", "p_sigma_down_rel", "throat_sigma"});
+  // The throat forcing the noise was identified at (files written before it was recorded: 0.004).
+  m->throat_sigma_ref = nz.has("throat_sigma") ? nz.number("throat_sigma") : 0.004;
   m->u_sigma_in = nz.number("u_sigma_in");
   m->u_tau_s = nz.number("u_tau_s");
   m->p_sigma_up_rel = nz.number("p_sigma_up_rel");

@@ -44,10 +44,10 @@ const std::vector<KeyDoc>& scenario_keys() {
       {"plant.model", "quasi1d | reduced", "quasi1d", "quasi1d: the quasi-1D flow (the reference); reduced: the identified Hammerstein/ARX plant with its noise statistics (screening campaigns, >= 1e4 x real time)"},
       {"plant.reduced_model", "path", "data/reduced_plant.yaml", "model reduced: the reduced plant's file (validation/reduced/make_reduced_model.py), relative to the scenario's folder"},
       {"noise", "map", "", "the plant's stochastic inputs"},
-      {"noise.throat_sigma", "number", "0.004", "relative throat-area forcing, 0 <= sigma <= 0.05 (0: off)"},
-      {"noise.throat_tau_s", "number", "0.01", "its correlation time, 0.001 <= tau <= 1 s"},
-      {"noise.p0_sigma", "number", "0", "relative P0 regulator noise, 0 <= sigma <= 0.05"},
-      {"noise.p0_tau_s", "number", "0.05", "its correlation time, 0.001 <= tau <= 1 s"},
+      {"noise.throat_sigma", "number", "the calibration's", "relative throat-area forcing, 0 <= sigma <= 0.05 (0: off)"},
+      {"noise.throat_tau_s", "number", "the calibration's", "its correlation time, 0.001 <= tau <= 1 s"},
+      {"noise.p0_sigma", "number", "the calibration's", "relative P0 regulator noise, 0 <= sigma <= 0.05"},
+      {"noise.p0_tau_s", "number", "the calibration's", "its correlation time, 0.001 <= tau <= 1 s"},
       {"noise.transducers", "bool", "true", "false: the transducer chain without fluctuations, white noise and gain errors"},
       {"run_sequence", "map", "", "what happens before the ramp program (§3.2.1)"},
       {"run_sequence.tare_s", "number", "0", "seconds of started flow with the ramp at tare_deg before the program, 0 <= tare_s <= 10"},
@@ -455,15 +455,17 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (s.solver.empty()) s.solver = s.plant.flow.solver == sim::SolverKind::captured ? "captured" : "fitted";
   s.plant.actuator.sample_period_s = 1.0 / s.sample_rate_hz;
   s.plant.transducers.sample_rate_hz = s.sample_rate_hz;
+  // The unsteadiness is part of the plant's calibration; the scenario's noise keys override it.
+  s.plant.forcing = calibrated_forcing(calib);
+  apply_transducer_calibration(calib, s.plant.transducers);
   s.plant.forcing.seed = s.seed;
-  s.plant.forcing.throat_sigma = 0.004;  // the plant's default noise (stc plant run --noise on)
-  s.plant.forcing.throat_tau_s = 0.010;
   if (root.has("noise")) {
     const Node nz = root.child("noise");
-    s.plant.forcing.throat_sigma = nz.number("throat_sigma", 0.004, 0.0, 0.05, "0 <= throat_sigma <= 0.05");
-    s.plant.forcing.throat_tau_s = nz.number("throat_tau_s", 0.010, 1e-3, 1.0, "0.001 <= throat_tau_s <= 1");
-    s.plant.forcing.p0_sigma = nz.number("p0_sigma", 0.0, 0.0, 0.05, "0 <= p0_sigma <= 0.05");
-    s.plant.forcing.p0_tau_s = nz.number("p0_tau_s", 0.05, 1e-3, 1.0, "0.001 <= p0_tau_s <= 1");
+    auto& f = s.plant.forcing;
+    f.throat_sigma = nz.number("throat_sigma", f.throat_sigma, 0.0, 0.05, "0 <= throat_sigma <= 0.05");
+    f.throat_tau_s = nz.number("throat_tau_s", f.throat_tau_s, 1e-3, 1.0, "0.001 <= throat_tau_s <= 1");
+    f.p0_sigma = nz.number("p0_sigma", f.p0_sigma, 0.0, 0.05, "0 <= p0_sigma <= 0.05");
+    f.p0_tau_s = nz.number("p0_tau_s", f.p0_tau_s, 1e-3, 1.0, "0.001 <= p0_tau_s <= 1");
     if (!nz.boolean("transducers", true)) {
       auto& t = s.plant.transducers;
       t.upstream_sigma_q = 0.0;

@@ -20,7 +20,8 @@ add_test(NAME validation.beyond
 set_tests_properties(validation.beyond PROPERTIES LABELS validation TIMEOUT 1800)
 
 # The whole validation report (issue 9; `make validate` writes it to validation/report/REPORT.md): Ch IV-V tables,
-# errata, calibration residuals and the Ch VI tables above, ~3 minutes from scratch.
+# errata, calibration residuals and the Ch VI tables above, headed by the fidelity verdict
+# (validation/targets/fidelity.yaml; the test fails when a fidelity target fails), ~4 minutes from scratch.
 add_test(NAME validation.report
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/make_report.py --stc $<TARGET_FILE:stc> --fresh
                  --out ${CMAKE_BINARY_DIR}/validation/report_out)
@@ -28,3 +29,6 @@ set_tests_properties(validation.report PROPERTIES LABELS validation TIMEOUT 1800
 # The schedule's noise bound (Harris's minimum-variance benchmark) against closed-form cases; fast, in `make test`.
 add_test(NAME python.harris_bound COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/beyond/test_bounds.py)
 set_tests_properties(python.harris_bound PROPERTIES LABELS python TIMEOUT 120)
+# The fidelity targets' tolerance logic (validation/report/targets.py) on synthetic values; fast, in `make test`.
+add_test(NAME python.targets COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_targets.py)
+set_tests_properties(python.targets PROPERTIES LABELS python TIMEOUT 60)

@@ -6,6 +6,7 @@ Runs `stc run` on scenarios/library/*.yaml (overrides — a seed, the throat for
 copy), reads the run logs, prints the tables and writes DIR/control_tables.md with its figures. Exit 1 when a
 criterion of the control issue fails (each is printed with its verdict)."""
 import argparse
+import hashlib
 import os
 import re
 import subprocess
@@ -55,18 +56,33 @@ def run_text(stc, text, work, log):
 
 
 class Runner:
-    def __init__(self, stc, work):
-        self.stc, self.work = stc, work
+    """Runs library scenarios for the tables. seed_k > 0: every seed + 1000 seed_k (the k-th extra seed of the
+    fidelity targets); cache: reuse a log already in `work` (its name carries a hash of the scenario's text; the
+    fidelity targets key `work` by the calibration and the binary)."""
+
+    def __init__(self, stc, work, seed_k=0, cache=False):
+        self.stc, self.work, self.seed_k, self.cache = stc, work, seed_k, cache
+        os.makedirs(work, exist_ok=True)
 
     def run(self, family, seed=None, quiet=False):
         """Runs scenarios/library/FAMILY.yaml (optionally another seed, or the throat forcing off) → log path."""
         src = os.path.join(LIB, family + ".yaml")
         original = open(src).read()
+        if self.seed_k:
+            if seed is None:
+                m = re.search(r"^seed: *(\d+)", original, flags=re.M)
+                seed = int(m.group(1)) if m else 1
+            seed += 1000 * self.seed_k
         text = edited(original, seed, quiet, family)
         tag = family + (f"-s{seed}" if seed is not None else "") + ("-quiet" if quiet else "")
+        if self.cache:
+            tag += "-" + hashlib.sha1(text.encode()).hexdigest()[:8]
         log = os.path.join(self.work, tag + ".h5")
+        if self.cache and os.path.exists(log):
+            return log
         if text == original:
-            subprocess.run([self.stc, "run", src, "-o", log], check=True, stdout=subprocess.DEVNULL)
+            subprocess.run([self.stc, "run", src, "-o", log + ".part"], check=True, stdout=subprocess.DEVNULL)
+            os.replace(log + ".part", log)
             return log
         return run_text(self.stc, text, self.work, log)
 
@@ -134,6 +150,45 @@ class Report:
             self.failures.append(what)
 
 
+def quiet_step(run, fam):
+    """Table 6.1's run FAM with the throat forcing off: (overshoot % of the truth beyond 15 in, settling s within
+    ±D/4 of its 10 ms mean, the log)."""
+    q = Log(run.run(fam, quiet=True))
+    return (overshoot_pct(q, q.x, 6.0, 5.0, 15.0, 10.0), settling_s(q, moving_mean(q.x, 10), 6.0, 15.0, 9.9, D_IN / 4),
+            q)
+
+
+def meas_vs_optic(g):
+    """Table 6.2: e = x_Meas − x_Optic over the engaged samples at 500 frames/s → (μ, σ, e_RMS, sample indices)."""
+    k = np.flatnonzero(g.on)[::2]
+    e = g.x_meas[k] - g.x[k]
+    return float(np.mean(e)), float(np.std(e)), float(np.sqrt(np.mean(e ** 2))), k
+
+
+def unstart_events(g):
+    """How many times the truth unstarts during the run: the rising edges of truth/unstarted (the LE leaving the
+    duct), as `stc summary` counts them."""
+    u = np.asarray(g.unstarted).astype(int)
+    return int(np.sum(np.diff(np.r_[0, u]) == 1))
+
+
+def schedule_stats(g):
+    """Table 6.3 on one log: e = x_Meas − x_Des over the engaged samples (Eq 6.1–6.2) → dict e_rms, mean_abs,
+    per-dwell steady means (second half of each dwell), steady e_RMS, worst steady mean, unstart events."""
+    e = g.x_meas[g.on] - g.x_des[g.on]
+    on = np.flatnonzero(g.on)
+    edges = [on[0]] + list(np.flatnonzero(np.diff(g.x_des) != 0) + 1) + [len(g.t)]
+    means, halves = [], []
+    for a, b in zip(edges[:-1], edges[1:]):
+        h = (a + b) // 2
+        means.append(float(np.mean(g.x_meas[h:b] - g.x_des[h:b])))
+        halves.append(g.x_meas[h:b] - g.x_des[h:b])
+    halves = np.concatenate(halves)
+    return {"e_rms": float(np.sqrt(np.mean(e ** 2))), "mean_abs": float(np.mean(np.abs(e))), "means": means,
+            "steady_e_rms": float(np.sqrt(np.mean(halves ** 2))), "worst": max(means, key=abs),
+            "unstarts": unstart_events(g)}
+
+
 def table_6_1(run, rep, seeds, figs):
     rep.line("## Table 6.1: x_Des 5 → 15 in, integral gain study (Re 7.0e6/ft)")
     rep.line("Overshoot of the truth x_LE beyond 15 in, % of the 10 in step. Quiet: the throat forcing off (the "
@@ -142,10 +197,7 @@ def table_6_1(run, rep, seeds, figs):
     rep.line()
     rows, quiet, noisy, curves = [], {}, {}, {}
     for fam, (ki, pub, pub_s) in TABLE_6_1.items():
-        q = Log(run.run(fam, quiet=True))
-        curves[fam] = q
-        quiet[fam] = overshoot_pct(q, q.x, 6.0, 5.0, 15.0, 10.0)
-        st = settling_s(q, moving_mean(q.x, 10), 6.0, 15.0, 9.9, D_IN / 4)
+        quiet[fam], st, curves[fam] = quiet_step(run, fam)
         # With the noise the LE wanders ±D about the set point, as large as the overshoot itself: the response is
         # the mean over the seeds (the ensemble average of the step response), its overshoot that of the mean.
         runs = [Log(run.run(fam, seed=600 + 10 * s + int(fam[2:]))) for s in range(1, seeds + 1)]
@@ -172,11 +224,9 @@ def table_6_2(run, rep):
     rows = []
     for fam, (mu, sd, rms) in TABLE_6_2.items():
         g = Log(run.run(fam))
-        k = np.flatnonzero(g.on)[::2]
-        e = g.x_meas[k] - g.x[k]
+        m_e, s_e, r_e, k = meas_vs_optic(g)
         rows.append([fam, " / ".join(f"{v:g}" for v in sorted(set(g.x_des[k]))),
-                     f"{mu:.2f} / {np.mean(e):+.2f}", f"{sd:.2f} / {np.std(e):.2f}", f"{rms:.2f} / {np.sqrt(np.mean(e ** 2)):.2f}",
-                     f"{np.sqrt(np.mean(e ** 2)) - rms:+.2f}"])
+                     f"{mu:.2f} / {m_e:+.2f}", f"{sd:.2f} / {s_e:.2f}", f"{rms:.2f} / {r_e:.2f}", f"{r_e - rms:+.2f}"])
     rep.table(["run", "x_Des, in", "μ(e): Table 6.2 / ours", "σ(e)", "e_RMS", "e_RMS difference"], rows)
     rep.line("The dissertation's μ(e) is positive everywhere (x_Meas downstream of the optical edge) and largest at "
              "3.75 in, where the inlet's pressure bump breaks the rise method's monotone-profile assumption (§6.4). "
@@ -195,23 +245,15 @@ def table_6_3(run, rep, figs):
     for fam, (re_e6, pub) in TABLE_6_3.items():
         g = Log(run.run(fam))
         logs[fam] = g
-        e = g.x_meas[g.on] - g.x_des[g.on]
-        on = np.flatnonzero(g.on)
-        edges = [on[0]] + list(np.flatnonzero(np.diff(g.x_des) != 0) + 1) + [len(g.t)]
-        means, halves = [], []
-        for a, b in zip(edges[:-1], edges[1:]):
-            h = (a + b) // 2
-            means.append(np.mean(g.x_meas[h:b] - g.x_des[h:b]))
-            halves.append(g.x_meas[h:b] - g.x_des[h:b])
-        halves = np.concatenate(halves)
-        worst = max(means, key=abs)
-        rows.append([fam, f"{re_e6:.2f}", f"{pub:.2f}", f"{np.sqrt(np.mean(e ** 2)):.2f}", f"{np.mean(np.abs(e)):.2f}",
-                     f"{np.sqrt(np.mean(halves ** 2)):.2f}", f"{worst:+.2f}", " ".join(f"{m:+.2f}" for m in means)])
-        res.append((fam, np.sqrt(np.mean(e ** 2)), pub, max(abs(m) for m in means)))
+        st = schedule_stats(g)
+        rows.append([fam, f"{re_e6:.2f}", f"{pub:.2f}", f"{st['e_rms']:.2f}", f"{st['mean_abs']:.2f}",
+                     f"{st['steady_e_rms']:.2f}", f"{st['worst']:+.2f}", " ".join(f"{m:+.2f}" for m in st["means"])])
+        res.append((fam, st["e_rms"], pub, max(abs(m) for m in st["means"])))
         rx, rp = g.res_x[g.on], g.res_phi[g.on]
-        rows[-1] += [f"{np.std(rx):.3f}", f"{np.std(rp):.4f}"]
+        rows[-1] += [f"{np.std(rx):.3f}", f"{np.std(rp):.4f}", str(st['unstarts'])]
     rep.table(["run", "Re, 1e6/ft", "Table 6.3 e_RMS", "e_RMS", "mean abs e", "steady e_RMS", "worst steady mean",
-               "steady mean per set point", "x residual rms (T6.4: 0.12–0.15)", "φ residual rms (T6.5: 0.006)"], rows)
+               "steady mean per set point", "x residual rms (T6.4: 0.12–0.15)", "φ residual rms (T6.5: 0.006)",
+               "unstarts (the LE leaving the duct)"], rows)
     for fam, e_rms, pub, worst in res:
         rep.check(worst <= 0.5 * D_IN, f"run {fam}: steady mean error within 0.5 D at every set point (worst {worst:.2f} in)")
         rep.check(e_rms <= 2.0 * pub, f"run {fam}: e_RMS {e_rms:.2f} in of the order of Table 6.3's {pub:.2f} (≤ 2×)")
@@ -261,6 +303,27 @@ def table_6_6(run, rep, figs):
     figs.append(("table_6_6.png", plot_spectra, logs))
 
 
+def disturbance_pair(run, on_f, off_f):
+    """One pair of Table 6.7 / Fig 6.17 (control on, control off) → (table rows, [(ok, criterion)], logs, note)."""
+    err, rows, logs = {}, [], {}
+    for fam, mode in ((on_f, "on"), (off_f, "off")):
+        g = Log(run.run(fam))
+        logs[fam] = g
+        xd = g.x_des[-1]
+        before = np.mean(g.x[g.window(5.0, 5.5)])
+        end = np.mean(g.x[g.t > g.t[-1] - 1.5])
+        after = g.t > 6.0
+        peak = np.max(np.abs(moving_mean(g.x, 100)[after][50:-50] - xd))
+        rows.append([fam, mode, f"{xd:.2f}", f"{before:.2f}", f"{end:.2f}", f"{end - xd:+.2f}", f"{peak:.2f}",
+                     f"{np.mean(g.phi_cmd[g.t > g.t[-1] - 1.5]):.2f}", str(int(g.unstarted[after].sum()))])
+        err[mode] = end - xd
+    checks = [(abs(err["on"]) <= 0.5 * D_IN, f"{on_f} (control on): the LE back within 0.5 D ({err['on']:+.2f} in)"),
+              (abs(err["off"]) > abs(err["on"]), f"{off_f} (control off): further from x_Des than with control on "
+                                                 f"({err['off']:+.2f} vs {err['on']:+.2f} in)")]
+    note = f"  {off_f} ends {'outside' if abs(err['off']) > 0.5 * D_IN else 'inside'} 0.5 D ({err['off']:+.2f} in)"
+    return rows, checks, logs, note
+
+
 def disturbances(run, rep, figs):
     rep.line("## Table 6.7 and Fig 6.17: disturbance rejection, control on and off")
     rep.line("The hole (0.1 in, 13.258 in, opened at 6 s) and the P0 decrease (22.85 → 15.5 psia over 6–10 s). "
@@ -270,22 +333,12 @@ def disturbances(run, rep, figs):
     pairs = HOLE_PAIRS + [("fig6.17-on", "fig6.17-off")]
     rows, logs = [], {}
     for on_f, off_f in pairs:
-        err = {}
-        for fam, mode in ((on_f, "on"), (off_f, "off")):
-            g = Log(run.run(fam))
-            logs[fam] = g
-            xd = g.x_des[-1]
-            before = np.mean(g.x[g.window(5.0, 5.5)])
-            end = np.mean(g.x[g.t > g.t[-1] - 1.5])
-            after = g.t > 6.0
-            peak = np.max(np.abs(moving_mean(g.x, 100)[after][50:-50] - xd))
-            rows.append([fam, mode, f"{xd:.2f}", f"{before:.2f}", f"{end:.2f}", f"{end - xd:+.2f}", f"{peak:.2f}",
-                         f"{np.mean(g.phi_cmd[g.t > g.t[-1] - 1.5]):.2f}", str(int(g.unstarted[after].sum()))])
-            err[mode] = end - xd
-        rep.check(abs(err["on"]) <= 0.5 * D_IN, f"{on_f} (control on): the LE back within 0.5 D ({err['on']:+.2f} in)")
-        rep.check(abs(err["off"]) > abs(err["on"]), f"{off_f} (control off): further from x_Des than with control on "
-                                                    f"({err['off']:+.2f} vs {err['on']:+.2f} in)")
-        rep.line(f"  {off_f} ends {'outside' if abs(err['off']) > 0.5 * D_IN else 'inside'} 0.5 D ({err['off']:+.2f} in)")
+        r, checks, lg, note = disturbance_pair(run, on_f, off_f)
+        rows += r
+        logs.update(lg)
+        for ok, what in checks:
+            rep.check(ok, what)
+        rep.line(note)
     rep.table(["run", "control", "x_Des", "before", "end", "end − x_Des", "peak |dev|", "φ_cmd end", "unstarted samples"],
               rows)
     figs.append(("disturbances.png", plot_disturbances, (pairs, logs)))

@@ -78,7 +78,6 @@ void CapturedFlow::reset(const OperatingPoint& op) {
   y[static_cast<std::size_t>(rhs_.tank_index())] = sc.p_nd(cfg_.volumes.tank_p_initial_psia);
 
   a_swallow_ = sim::swallow_area_ratio(cfg_, cf);
-  p_tare_station1_nd_ = tare_p_over_p0(cfg_, cf, kStationX_in[0]);
   restart_integrator(0.0, y);
   integration_.forget_history();  // a new run: not the statistics of the last
 }
@@ -201,8 +200,9 @@ FlowTruth CapturedFlow::truth() const {
   bool supersonic_in_duct = false;
   for (int j = geo.first_duct_cell(); j < n; ++j)
     if (mach[static_cast<std::size_t>(j)] > 1.0) supersonic_in_duct = true;
-  tr.unstarted = (tr.formed && x_le < 0.5) || !supersonic_in_duct ||
-                 tr.p_station_psia[0] > 1.5 * sc.p_psia(p_tare_station1_nd_);
+  // Unstarted: the leading edge has left the duct, or no supersonic flow is left in it; an LE between the entry
+  // and station 1 (2.57 in) raises p_1 above its tare but is still started.
+  tr.unstarted = (tr.formed && x_le < 0.5) || !supersonic_in_duct;
   return tr;
 }
 

@@ -53,7 +53,6 @@ class CapturedFlow final : public FlowSolver {
   const FlowInputs* inputs_ = nullptr;
   OperatingPoint op_{};
   double a_swallow_ = 0.0;
-  double p_tare_station1_nd_ = 0.0;
   mutable std::vector<double> scratch_;  // a ydot for diagnostics
 };
 

@@ -52,7 +52,6 @@ void FittedFlow::reset(const OperatingPoint& op) {
   rhs_.set_outlet_mode(OutletMode::supersonic);
   const double cf = rhs_.friction_coefficient(op.p0_psia);
   a_swallow_ = sim::swallow_area_ratio(cfg_, cf);
-  p_tare_station1_nd_ = tare_p_over_p0(cfg_, cf, kStationX_in[0]);
 
   // The started tare flow: the chamber at P0, no train; the parked cells hold the state a train would
   // start from, so that the state vector is always physical.
@@ -182,7 +181,9 @@ FlowTruth FittedFlow::truth() const {
   tr.p_bp_psia = tr.p_station_psia[kBackPressureStation];
   tr.x_le_in = rhs_.x_in(x_s);
   tr.formed = formed;
-  tr.unstarted = (formed && tr.x_le_in < 0.5) || tr.p_station_psia[0] > 1.5 * sc.p_psia(p_tare_station1_nd_);
+  // Unstarted: the leading edge has left the duct (PHYSICS: x_LE < 0.5 in). A train whose LE sits between the
+  // entry and station 1 (2.57 in) raises p_1 above its tare but is still started, so p_1 is not a criterion.
+  tr.unstarted = formed && tr.x_le_in < 0.5;
   truth_cache_ = tr;
   truth_valid_ = true;
   return tr;

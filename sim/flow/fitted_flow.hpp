@@ -49,7 +49,6 @@ class FittedFlow final : public FlowSolver {
   const FlowInputs* inputs_ = nullptr;
   OperatingPoint op_{};
   double a_swallow_ = 0.0;
-  double p_tare_station1_nd_ = 0.0;
   /// The diagnostics RHS of the current state, evaluated once however often truth() and profile() ask
   /// (the plant asks both every sample); any change of the state invalidates it.
   bool diagnose() const;

@@ -13,7 +13,7 @@ struct FlowTruth {
   double x_le_in = 0;        ///< LE: the steepest compression of the first jump downstream of the throat,
                              ///< refined inside the cell (leading_edge.hpp); the hinge when no train is formed
   bool formed = false;       ///< a shock train sits in the duct (the outlet is choked)
-  bool unstarted = false;    ///< x_LE < 0.5 in, or p_1 > 1.5 p_tare,1, or no supersonic cell for x > 0
+  bool unstarted = false;    ///< x_LE < 0.5 in (the LE left the duct), or no supersonic cell for x > 0
   double p0_psia = 0;        ///< chamber total pressure
   double p_bp_psia = 0;      ///< wall pressure at station 14
   double p_tank_psia = 0;

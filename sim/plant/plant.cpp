@@ -9,6 +9,7 @@
 #include "sim/flow/make_flow_solver.hpp"
 #include "sim/flow/interpolate.hpp"
 #include "sim/forcing/seed.hpp"
+#include "sim/transducers/wall_pressure.hpp"
 
 namespace stc::sim {
 
@@ -87,11 +88,14 @@ void Plant::reset(double command_deg, bool keep_transducers) {
   const auto& f = cfg_.forcing;
   throat_noise_.reset();
   p0_noise_.reset();
+  // Knots every 1 ms, or τ/5 for a short correlation time: between knots the cubic interpolant loses variance
+  // (0.95 σ² at τ = 5Δ, ornstein_uhlenbeck.hpp), and 1 ms knots cost the same as finer ones.
+  auto knot_dt = [](double tau_s) { return std::min(1e-3, tau_s / 5.0); };
   if (f.throat_sigma > 0.0)
-    throat_noise_.emplace(OrnsteinUhlenbeckParams{f.throat_sigma, f.throat_tau_s, 1e-3, 0.0, 4096},
+    throat_noise_.emplace(OrnsteinUhlenbeckParams{f.throat_sigma, f.throat_tau_s, knot_dt(f.throat_tau_s), 0.0, 4096},
                           derive_seed(f.seed, stream::kThroatArea));
   if (f.p0_sigma > 0.0)
-    p0_noise_.emplace(OrnsteinUhlenbeckParams{f.p0_sigma, f.p0_tau_s, 1e-3, 0.0, 4096},
+    p0_noise_.emplace(OrnsteinUhlenbeckParams{f.p0_sigma, f.p0_tau_s, knot_dt(f.p0_tau_s), 0.0, 4096},
                       derive_seed(f.seed, stream::kP0Regulator));
   generate_forcing(1e-3);
   if (!keep_transducers || !chain_)
@@ -121,7 +125,8 @@ void Plant::sample_transducers() {
   std::size_t j = static_cast<std::size_t>(it - pr.x_in.begin());
   j = j >= 2 ? j - 2 : 0;
   const double q1 = 0.5 * g * pr.p_psia[j] * pr.mach[j] * pr.mach[j];
-  auto p_at = [&pr](double x_in) { return interpolate_linear(pr.x_in, pr.p_psia, x_in); };
+  const double ell = cfg_.transducers.wall_interaction_length_in;
+  auto p_at = [&pr, ell](double x_in) { return wall_pressure(pr.x_in, pr.p_psia, x_in, ell); };
   frame_ = chain_->sample(p_at, {tr.formed ? tr.x_le_in : 1e9, q1, tr.p0_psia, cfg_.op.t0_R, phi_meas_deg()});
 }
 

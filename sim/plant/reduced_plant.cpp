@@ -126,7 +126,7 @@ ReducedPlant::ReducedPlant(const PlantConfig& config, std::shared_ptr<const Redu
   adc_lo_ = static_cast<double>(adc_.min_counts());
   adc_hi_ = static_cast<double>(adc_.max_counts());
   rho_u_ = std::exp(-period_s_ / m_->u_tau_s);
-  sigma_u_ = m_->u_sigma_in * cfg_.forcing.throat_sigma / 0.004;  // identified at the default forcing
+  sigma_u_ = m_->u_sigma_in * cfg_.forcing.throat_sigma / m_->throat_sigma_ref;
   drive_u_ = sigma_u_ * std::sqrt(1.0 - rho_u_ * rho_u_);
   const auto& t = cfg_.transducers;
   const bool transducer_noise = t.white_noise_psi > 0.0 || t.downstream_sigma_q1 > 0.0 || t.upstream_sigma_q > 0.0;

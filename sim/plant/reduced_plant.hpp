@@ -11,7 +11,7 @@
 //            between the maps at the reference and a lower P0;
 //   x_LE     the identified Hammerstein dynamics: ARX(na, nb, nk) with unit DC gain on u + n_u, where n_u is
 //            an Ornstein–Uhlenbeck input disturbance (τ of the throat forcing) sized so that x_LE's σ is the
-//            quasi-1D plant's (scaled by noise.throat_sigma / 0.004);
+//            quasi-1D plant's (scaled by noise.throat_sigma / the σ it was identified at);
 //   p_i      P0(t) × the steady wall-pressure profile p_i/P0 at x_LE (the tare profile while no train has
 //            formed), plus white noise of the measured transducer residual σ (ahead of / behind the LE);
 //   volts    Table G.1 and the 16-bit ADC, as the quasi-1D plant's transducer chain writes them.
@@ -65,6 +65,7 @@ struct ReducedModel {
   std::vector<double> a, b;  ///< y(k) = Σ a_i y(k−i) + Σ b_j u(k−nk−j+1), i, j from 1
   int nk = 1;
   double u_sigma_in = 0.0, u_tau_s = 0.01;
+  double throat_sigma_ref = 0.004;  ///< the quasi-1D plant's throat forcing σ the noise was identified at
   double p_sigma_up_rel = 0.0, p_sigma_down_rel = 0.0;
   double hole_ref_diameter_in = 0.2;
   BucketIndex phi_index, profile_index;  ///< over phi_deg and profile_x_in, built by validate()

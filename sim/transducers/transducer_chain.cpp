@@ -20,6 +20,9 @@ bool finite_nonneg(double x) { return std::isfinite(x) && x >= 0.0; }
 const TransducerChainParams& checked(const TransducerChainParams& p) {
   require_param(std::isfinite(p.sample_rate_hz) && p.sample_rate_hz >= 100.0 && p.sample_rate_hz <= 1e6,
           "sample_rate_hz", p.sample_rate_hz, "100 <= sample_rate_hz <= 1e6 (the rig: 1000 or 10000)");
+  require_param(std::isfinite(p.wall_interaction_length_in) && p.wall_interaction_length_in >= 0.0 &&
+                    p.wall_interaction_length_in <= kDuctHeight_in,
+                "wall_interaction_length_in", p.wall_interaction_length_in, "0 <= wall_interaction_length_in <= 2.5 (one D)");
   require_param(std::isfinite(p.jitter_sigma_in) && p.jitter_sigma_in >= 0.0 && p.jitter_sigma_in <= kDuctHeight_in,
           "jitter_sigma_in", p.jitter_sigma_in, "0 <= jitter_sigma_in <= 2.5 (one D)");
   require_param(std::isfinite(p.jitter_tau_s) && p.jitter_tau_s > 0.0, "jitter_tau_s", p.jitter_tau_s,

@@ -39,6 +39,10 @@ inline constexpr std::size_t kPhi = 16;
 struct TransducerChainParams {
   double sample_rate_hz = 10000.0;  ///< 10 kHz (Ch IV) or 1 kHz (Ch V–VI); every filter follows it
 
+  /// ℓ of the shock/boundary-layer interaction the wall sees (sim/transducers/wall_pressure.hpp): the core
+  /// profile's jump at the LE reaches the wall spread over ≈ 4ℓ. 0: the core pressure. The calibration's.
+  double wall_interaction_length_in = 0.0;
+
   double jitter_sigma_in = 0.075 * kDuctHeight_in;  ///< δx: 0.05–0.1 D
   double jitter_tau_s = 0.3e-3;
 

@@ -143,6 +143,12 @@ stc_cli_test(regress_baseline 0 "" "PASS: 0 of [0-9]+ comparisons moved"
   regress ${regress_dir}/campaign.yaml --baseline ${regress_dir}/baseline.json -j 2)
 add_test(NAME cli.regress_gain_change COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regress_gain_change.sh $<TARGET_FILE:stc> ${regress_dir})
 set_tests_properties(cli.regress_gain_change PROPERTIES LABELS cli)
+# `stc calibrate` checks its files before it hands over to validation/calibrate/calibrate.py, and the script
+# refuses a parameter it cannot write (exit 2, nothing run).
+stc_cli_test(calibrate_missing_targets 2 "stc calibrate: --targets: 'no-such-targets.yaml' is not a readable file" "^$"
+  calibrate --targets no-such-targets.yaml -o /tmp/never.yaml)
+stc_cli_test(calibrate_bad_param 2 "--params ramp.cd: expected unsteadiness" "^$"
+  calibrate --targets ${PROJECT_SOURCE_DIR}/validation/targets/fidelity.yaml --params ramp.cd -o /tmp/never.yaml)
 # stc identify on a run log: x_meas is the logged estimate, x_le the truth.
 add_test(NAME cli.identify_run_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/identify_run_log.sh $<TARGET_FILE:stc>
          ${CMAKE_CURRENT_SOURCE_DIR}/data/identify_log.yaml)

@@ -6,12 +6,14 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include "app/run_scenario.hpp"
 #include "hal/replay_daq.hpp"
 #include "scenarios/rig_file.hpp"
 #include "scenarios/scenario.hpp"
+#include "scenarios/flow_calibration.hpp"
 #include "scenarios/yaml_input.hpp"
 
 namespace stc::scenario {
@@ -25,13 +27,55 @@ TEST(Scenario, DefaultsAndRequiredKeys) {
   EXPECT_EQ(s.plant.op.p0_psia, 23.64);
   EXPECT_EQ(s.plant.op.t0_R, 520.0);
   EXPECT_EQ(s.ramp, (control::RampProgram{{0.0, 0.0}}));
-  EXPECT_EQ(s.plant.forcing.throat_sigma, 0.004);
+  EXPECT_EQ(s.plant.forcing.throat_sigma, calibrated_forcing().throat_sigma);  // the calibration's
+  EXPECT_GT(s.plant.forcing.throat_sigma, 0.0);
   EXPECT_EQ(s.controller, ControllerMode::open_loop);
   EXPECT_EQ(s.measurement, "rise_50");
   EXPECT_EQ(s.log_path, "runs/x.h5");
   EXPECT_EQ(s.plant.actuator.sample_period_s, 1e-3);
   EXPECT_EQ(s.plant.transducers.sample_rate_hz, 1000.0);
   EXPECT_THROW(parse_scenario("duration_s: 1\n", "x.yaml"), YamlError);
+}
+
+/// A calibration file of its own under the temporary folder: FlowConfig's defaults and `text`.
+std::string calibration_file(const std::string& name, const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+TEST(Scenario, TheUnsteadinessComesFromTheCalibrationAndNoiseKeysOverrideIt) {
+  const std::string cal = calibration_file(
+      "stc_test_unsteady.yaml", "unsteadiness: {throat_sigma: 0.0021, throat_tau_s: 0.0042, p0_sigma: 0.001}\n");
+  const sim::ForcingConfig f = calibrated_forcing(cal);
+  EXPECT_EQ(f.throat_sigma, 0.0021);
+  EXPECT_EQ(f.throat_tau_s, 0.0042);
+  EXPECT_EQ(f.p0_sigma, 0.001);
+  EXPECT_EQ(f.p0_tau_s, sim::ForcingConfig{}.p0_tau_s);  // left out: ForcingConfig's
+  const std::string head = "name: u\nduration_s: 1\nseed: 7\nplant: {calibration: " + cal + "}\n";
+  const Scenario s = parse_scenario(head, "u.yaml");
+  EXPECT_EQ(s.plant.forcing.throat_sigma, 0.0021);
+  EXPECT_EQ(s.plant.forcing.throat_tau_s, 0.0042);
+  EXPECT_EQ(s.plant.forcing.seed, 7u);
+  const Scenario o = parse_scenario(head + "noise: {throat_sigma: 0.001}\n", "u.yaml");
+  EXPECT_EQ(o.plant.forcing.throat_sigma, 0.001);
+  EXPECT_EQ(o.plant.forcing.throat_tau_s, 0.0042);
+  // No section: no forcing (a file from the static calibrator alone describes a quiet plant).
+  EXPECT_EQ(calibrated_forcing(calibration_file("stc_test_quiet.yaml", "grid: {cells: 200}\n")).throat_sigma, 0.0);
+}
+
+TEST(Scenario, BadUnsteadinessIsLocated) {
+  const std::string cal = calibration_file("stc_test_bad_unsteady.yaml", "unsteadiness:\n  throat_tau_s: 0\n");
+  try {
+    calibrated_forcing(cal);
+    FAIL() << "accepted throat_tau_s 0";
+  } catch (const YamlError& e) {
+    const std::string m = e.message();
+    EXPECT_NE(m.find(cal + ":2:"), std::string::npos) << m;
+    EXPECT_NE(m.find("unsteadiness.throat_tau_s"), std::string::npos) << m;
+  }
+  EXPECT_THROW(calibrated_forcing(calibration_file("stc_test_bad_key.yaml", "unsteadiness: {throat_sgima: 0.1}\n")),
+               YamlError);
 }
 
 TEST(Scenario, AprbsFollowsAppendixD) {

@@ -16,7 +16,7 @@ At each operating point of Table 6.3 (P0 14.8 / 18.81 / 22.85 psia, T0 515 R):
        closed-loop edge rules) over a 10-sample window, sqrt(sum of its autocovariance over |lag| <= 10): the
        error is not white (autocorrelation 0.19 at one sample, from the station quantisation), and a filter told
        its plain rms (0.35 in) follows single-sample jumps; on the rig, x_LE is the shadowgraph's;
-     - dist_sigma_u: the rms of the input disturbance (AR(1), the throat forcing's 10 ms) that gives the model
+     - dist_sigma_u: the rms of the input disturbance (AR(1), the calibration's throat-forcing correlation time) that gives the model
        the LE's measured open-loop rms;
      - phi_sigma_u: the rms of the angle reading (phi_meas - phi) through the map's local gain.
 The delay (18 samples) and the servo (Eq 3.2) are the rig's (REFERENCE.md); the LQR weights are the tuning of
@@ -38,7 +38,12 @@ POINTS = [("re4.5", 14.8), ("re5.8", 18.81), ("re7.0", 22.85)]
 KNOTS_IN = [4.0, 10.0, 16.0]
 MIN_GAIN = 0.1  # in/deg
 LONG_RUN_LAGS = 10  # samples: the measurement error's long-run variance window
-T0_R, DELAY, DIST_TAU_S = 515, 18, 0.01
+import yaml
+CALIBRATION = os.environ.get("STC_PLANT_CALIBRATION") or os.path.join(
+    os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "data", "plant_calibration.yaml")
+with open(CALIBRATION) as fh:  # the input disturbance's correlation time is the plant's throat forcing's
+    DIST_TAU_S = float(((yaml.safe_load(fh) or {}).get("unsteadiness") or {}).get("throat_tau_s", 0.01))
+T0_R, DELAY = 515, 18
 SERVO = {"a": [1.6958, -0.7189], "b": [0.012204, 0.0109]}
 MEASUREMENT = "{method: rise_50, no_crossing_in: 19.0, at_first_station_in: 1.5, min_rise_ratio: 1.6}"
 # The tuning (README, "Beyond the rig"): LQR weights and, for lqr, the LE observer's pole.

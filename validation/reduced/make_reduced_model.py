@@ -24,6 +24,7 @@ ap.add_argument("--stc", default="build/default/app/stc")
 ap.add_argument("--work", default="build/default/reduced")
 ap.add_argument("--out", default="data/reduced_plant.yaml")
 ap.add_argument("--arx", default="data/reduced_plant_arx.yaml")
+ap.add_argument("--calibration", default="data/plant_calibration.yaml", help="the plant whose noise it reduces")
 a = ap.parse_args()
 os.makedirs(a.work, exist_ok=True)
 DWELL, TAIL = 0.6, 0.2
@@ -31,7 +32,8 @@ ANGLES = [0, 2, 4, 6] + [8 + 0.5 * i for i in range(29)]  # 8 .. 22 deg
 
 def run(*args):
     print("+", " ".join(args), file=sys.stderr)
-    return subprocess.run(args, check=True, capture_output=True, text=True).stdout
+    env = dict(os.environ, STC_PLANT_CALIBRATION=os.path.abspath(a.calibration))
+    return subprocess.run(args, check=True, capture_output=True, text=True, env=env).stdout
 
 def stairs(path, extra):
     prog = ",".join(f"{i * DWELL:g}:{phi:g}" for i, phi in enumerate(ANGLES))
@@ -83,7 +85,7 @@ for phi, seed in ((17, 5), (19, 6)):
     up.append(res[ahead]); dn.append(res[behind])
 up, dn = np.concatenate(up), np.concatenate(dn)
 
-# LE noise: the throat forcing (an OU process, tau 10 ms) enters the flow as an input disturbance, so the reduced
+# LE noise: the throat forcing (an OU process, the calibration's unsteadiness section) enters the flow as an input disturbance, so the reduced
 # plant drives the identified ARX with u + n_u, n_u an OU process of the same tau; sigma_u is set so that the
 # ARX output's sigma is the quasi-1D plant's.
 import re
@@ -91,7 +93,11 @@ arx_text = open(a.arx).read()
 coef = [float(v) for v in re.search(r"\n  coefficients: \[([^\]]*)\]", arx_text).group(1).split(",")]
 a1, a2, b1, b2 = coef
 rng = np.random.default_rng(1)
-T, tau, n = 1e-3, 0.01, 400000
+import yaml
+with open(a.calibration) as fh:
+    unsteady = (yaml.safe_load(fh) or {}).get("unsteadiness", {})
+THROAT_SIGMA, THROAT_TAU = float(unsteady.get("throat_sigma", 0.0)), float(unsteady.get("throat_tau_s", 0.01))
+T, tau, n = 1e-3, THROAT_TAU, 400000
 rho = np.exp(-T / tau)
 w = rng.standard_normal(n) * np.sqrt(1 - rho * rho)
 ou = np.zeros(n)
@@ -123,7 +129,8 @@ with open(a.out, "w") as o:
         o.write("    - [" + ", ".join(f"{v:.6f}" for v in row) + "]\n")
     tare = base[0]  # the ramp flat
     o.write("  tare_p_over_p0: [" + ", ".join(f"{v:.6f}" for v in tare[2]) + "]\n")
-    o.write("noise:  # at the default forcing (throat sigma 0.4 %, tau 10 ms); scaled by noise.throat_sigma / 0.004\n")
+    o.write("noise:  # at the calibration's throat forcing; a run's noise.throat_sigma scales it by sigma / throat_sigma\n")
+    o.write(f"  throat_sigma: {THROAT_SIGMA:g}   # the quasi-1D plant's throat forcing it was identified at\n")
     o.write(f"  x_sigma_in: {x_sigma:.6f}      # the quasi-1D LE's sigma at 17 and 19 deg\n")
     o.write(f"  u_sigma_in: {u_sigma:.6f}      # the OU input disturbance of the ARX that gives it\n")
     o.write(f"  u_tau_s: {tau:g}\n")

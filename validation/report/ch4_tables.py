@@ -3,6 +3,7 @@
 run 4.10 and Table 4.3 (rise 50 % on runs 4.12–4.14), each beside the dissertation's numbers.
     validation/report/ch4_tables.py [--stc build/default/app/stc] [--out DIR]
 Runs scenarios/library/4.{9,10,12,13,14}.yaml, scores them with `stc measure` and writes DIR/ch4_tables.md."""
+import glob
 import os
 import sys
 
@@ -24,6 +25,42 @@ TABLE_4_2 = [
 OTHER = ["rise_25", "rise_75", "ratio_125", "ratio_175", "psd_50", "psd_75"]
 TABLE_4_3 = [("4.12", 7.20e6, 0.23), ("4.13", 6.04e6, 0.43), ("4.14", 4.94e6, 0.39)]
 HALF = (0.23, 0.40)  # §4.2: run 4.10 rise 50 %, all / every other transducer
+
+
+def method_scores(ctx, family):
+    """`stc measure` of every method on run FAMILY (4.9, 4.10) against the truth at 500 frames/s (Table 4.2)."""
+    ctx.run([family])
+    return ctx.memoized(("measure", family),
+                        lambda: ctx.measure(family, series=os.path.join(ctx.work, f"series{family}.csv")))
+
+
+def open_loop_families():
+    """The fidelity targets' open-loop runs (validation/targets/scenarios/ol-*.yaml): a fixed angle after the tare."""
+    return sorted(os.path.basename(p)[:-5] for p in glob.glob(os.path.join(C.TARGET_SCENARIOS, "ol-*.yaml")))
+
+
+def open_loop_stats(ctx, family, last_s=15.0, window=51):
+    """Open-loop LE unsteadiness at a fixed angle: the std of truth/x_le_in over the last LAST_S seconds, and the
+    median range (max − min) of the LE within consecutive WINDOW-sample windows of that record (Fig 4.8: ≈ 1 in
+    within 51 samples). Also the run's operating point and angle, and its unstarted samples."""
+    ctx.run([family])
+
+    def compute():
+        with h5py.File(ctx.log(family), "r") as f:
+            t = f["time_s"][:]
+            x = f["truth/x_le_in"][:]
+            phi = f["actuator/phi_meas_deg"][:]
+            un = f["truth/unstarted"][:]
+            p0, t0 = float(f.attrs["p0_psia"]), float(f.attrs["t0_R"])
+        w = t > t[-1] - last_s
+        xw = x[w]
+        n = len(xw) // window
+        ranges = np.ptp(xw[:n * window].reshape(n, window), axis=1)
+        return {"std_in": float(np.std(xw)), "mean_in": float(np.mean(xw)),
+                "median_range_in": float(np.median(ranges)), "phi_deg": float(np.mean(phi[w])),
+                "p0_psia": p0, "t0_R": t0, "unstarted_samples": int(np.sum(un[w]))}
+
+    return ctx.memoized(("open_loop", family), compute)
 
 
 def re_of(ctx, family):
@@ -55,9 +92,7 @@ def plot_series(ctx, family, series_csv, methods, png):
 
 def build(ctx):
     ctx.run(["4.9", "4.10", "4.12", "4.13", "4.14"])
-    m = {}
-    for fam in ("4.9", "4.10"):
-        m[fam] = ctx.measure(fam, series=os.path.join(ctx.work, f"series{fam}.csv"))
+    m = {fam: method_scores(ctx, fam) for fam in ("4.9", "4.10")}
     half = ctx.measure("4.10", method="rise_50", stations="odd")
     md = ["## Ch IV — leading-edge measurement\n",
           "Scenarios `scenarios/library/4.9.yaml` (steps 17.5/19 deg) and `4.10.yaml` (APRBS 16–20 deg), both "
@@ -91,6 +126,20 @@ def build(ctx):
         png = f"ch4_run{fam}.png"
         plot_series(ctx, fam, os.path.join(ctx.work, f"series{fam}.csv"), meths, os.path.join(ctx.out, png))
         md.append(f"\n![run {fam}: LE methods vs truth]({png})\n")
+    ol = open_loop_families()
+    if ol:
+        ctx.run(ol)
+        md.append("\n### Open-loop LE unsteadiness at a fixed angle (Fig 4.8; fidelity targets)\n")
+        md.append("`validation/targets/scenarios/ol-*.yaml`: 2 s tare at 0°, then the step to the angle, 17 s at "
+                  "1 kHz. Statistics of the truth x_LE over the last 15 s; the dissertation's open-loop LE wanders "
+                  "with a std of 0.45–0.8 in and ≈ 1 in within 51 samples (Fig 4.8).\n")
+        rows = []
+        for fam in ol:
+            st = open_loop_stats(ctx, fam)
+            rows.append((f"{fam}: P0 {st['p0_psia']:g} psia, φ {st['phi_deg']:.1f}°, std, in", "0.45–0.8",
+                         st["std_in"], f"mean {st['mean_in']:.1f} in, median 51-sample range "
+                                       f"{st['median_range_in']:.2f} in (≈ 1), unstarted {st['unstarted_samples']}"))
+        md.append(C.table(rows))
     e49 = {n: m["4.9"][f"{n}_e_rms_in"] for _, n, _, _ in TABLE_4_2}
     md.append(
         "\n**Where ours differs.** The dissertation's own scatter is about ±0.1 in for the array methods (0.23–0.48 "

@@ -34,6 +34,29 @@ VAL_BAND = {"4.12": ("high", ["4.10"]), "4.13": ("mid", EST["mid"]), "4.14": ("l
             "5.21": "low", "5.22": "mid", "5.23": "high", "5.12": "low", "5.20": "mid", "5.16": "high"}
 
 
+def sweep_p_bp(ctx):
+    """Tables 5.2–5.4: `stc identify --sweep` of the P_BP models estimated on 4.10 and simulated on 4.11."""
+    ctx.run(["4.10", "4.11"])
+    return ctx.memoized("sweep_p_bp", lambda: ctx.identify([ctx.csv("4.10")[0]], "p_bp",
+                                                           validate=[ctx.csv("4.11")[0]], sweep=True))
+
+
+def arx_grid(sw):
+    """Table 5.3's 5 × 5 grid of ARX simulation e_RMS (n_a rows, n_b columns) from a sweep."""
+    grid = np.full((5, 5), np.nan)
+    for o in sw["arx_orders"]:
+        grid[o["na"] - 1, o["nb"] - 1] = o["sim_rms"]
+    return grid
+
+
+def phi_free_run(ctx, run):
+    """Table 5.10: the φ_Meas Hammerstein ARX from the run's Re band's estimation runs, simulated free on RUN."""
+    est = EST[VAL_BAND[run]]
+    ctx.run(est + [run])
+    return ctx.memoized(("phi_free_run", run), lambda: ctx.identify([ctx.csv(e)[0] for e in est], "phi_meas",
+                                                                    validate=[ctx.csv(run)[0]]))
+
+
 def onestep_rms(model, d, inp):
     k, pred = C.one_step(model, d[inp], d["x_meas"])
     return C.e_rms_frames(d["t_s"], k, pred, d["x_true"])
@@ -94,7 +117,7 @@ def build(ctx):
           "x_Model(k+1) with x_Optic. e_RMS in inches.\n"]
 
     # Tables 5.2–5.4: P_BP model estimated on 4.10, validated on 4.11 (simulation), --sweep.
-    sw = ctx.identify([csv["4.10"]], "p_bp", validate=[csv["4.11"]], sweep=True)
+    sw = sweep_p_bp(ctx)
     md.append("### Table 5.2 — continuous models (P_BP → x, estimated on 4.10, simulated on 4.11)\n")
     rows = []
     for (lab, z, p, K, bias, e), cm in zip(TABLE_5_2, sw["continuous"]):
@@ -104,9 +127,7 @@ def build(ctx):
                  (f"{lab}: e_RMS, in", e, cm["e_rms"])]
     md.append(C.table(rows, nd=3))
     md.append("\n### Table 5.3 — ARX simulation e_RMS on 4.11, n_a × n_b\n")
-    grid = np.full((5, 5), np.nan)
-    for o in sw["arx_orders"]:
-        grid[o["na"] - 1, o["nb"] - 1] = o["sim_rms"]
+    grid = arx_grid(sw)
     hdr = "| n_a \\ n_b | " + " | ".join(f"{j} (diss. / ours)" for j in range(1, 6)) + " |\n|" + "---|" * 6 + "\n"
     body = "".join(f"| {i + 1} | " + " | ".join(f"{TABLE_5_3[i, j]:.2f} / {grid[i, j]:.2f}" for j in range(5))
                    + " |\n" for i in range(5))
@@ -167,7 +188,7 @@ def build(ctx):
     # Tables 5.10 / 5.11: ramp input.
     rows10, rows11 = [], []
     for run in ("5.12", "5.20", "5.16"):
-        m = ctx.identify([csv[e] for e in EST[VAL_BAND[run]]], "phi_meas", validate=[csv[run]])
+        m = phi_free_run(ctx, run)
         rows10.append((f"run {run} (model from {', '.join(EST[VAL_BAND[run]])})", TABLE_5_10[run],
                        m["validation_simulation_e_rms"], f"bias {m['validation_simulation_bias']:+.2f}"))
     for run in ("5.21", "5.22", "5.23"):

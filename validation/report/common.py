@@ -2,8 +2,10 @@
 `stc measure` / `stc identify`, one-step predictions and markdown tables."""
 import argparse
 import csv
+import hashlib
 import json
 import os
+import re
 import subprocess
 import sys
 import time
@@ -18,6 +20,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 D_IN = 2.5
 DEFAULT_STC = os.path.join(ROOT, "build", "default", "app", "stc")
 DEFAULT_WORK = os.path.join(ROOT, "build", "default", "validation", "report")
+TARGET_SCENARIOS = os.path.join(ROOT, "validation", "targets", "scenarios")  # the fidelity targets' own runs
 T_FROM_S = 2.6  # tare 2 s + the deployment transient: model windows start here (run time)
 
 
@@ -33,46 +36,118 @@ def parse_args(doc, extra=None):
     return a
 
 
-class Ctx:
-    """The stc binary, a work folder (run logs under WORK/runs, figures under OUT) and a run cache."""
+def calibration_path():
+    """The plant calibration every `stc` command reads: $STC_PLANT_CALIBRATION, else data/plant_calibration.yaml."""
+    return os.environ.get("STC_PLANT_CALIBRATION") or os.path.join(ROOT, "data", "plant_calibration.yaml")
 
-    def __init__(self, stc, out, jobs=2, work=None):
+
+def scenario_path(family):
+    """scenarios/library/FAMILY.yaml, or validation/targets/scenarios/FAMILY.yaml (the open-loop ol-* runs)."""
+    lib = os.path.join(LIB, family + ".yaml")
+    return lib if os.path.exists(lib) else os.path.join(TARGET_SCENARIOS, family + ".yaml")
+
+
+def seeded_text(family, k=0):
+    """The scenario's text; k > 0: its `seed:` line rewritten to seed + 1000 k (the k-th extra seed)."""
+    text = open(scenario_path(family)).read()
+    if k:
+        m = re.search(r"^seed: *(\d+)", text, flags=re.M)
+        seed = (int(m.group(1)) if m else 1) + 1000 * k
+        text = re.sub(r"^seed: .*$", f"seed: {seed}", text, flags=re.M) if m else f"seed: {seed}\n" + text
+    return text
+
+
+def cache_key(stc):
+    """What a run log depends on beyond its scenario: the calibration file's bytes and the stc binary (size and
+    mtime, so a rebuild invalidates). 12 hex digits."""
+    h = hashlib.sha1(open(calibration_path(), "rb").read())
+    try:
+        st = os.stat(stc)
+        h.update(f"{st.st_size}:{st.st_mtime_ns}".encode())
+    except OSError:
+        pass
+    return h.hexdigest()[:12]
+
+
+def run_stc(stc, args, check=True):
+    """`stc ARGS`, retried briefly while the shared binary is being relinked by another build."""
+    for attempt in range(6):
+        try:
+            p = subprocess.run([stc] + [str(a) for a in args], capture_output=True, text=True)
+        except OSError:
+            time.sleep(10)
+            continue
+        if p.returncode in (126, 127) or "Text file busy" in p.stderr:
+            time.sleep(10)
+            continue
+        break
+    if check and p.returncode != 0:
+        raise RuntimeError(f"stc {' '.join(map(str, args))}: rc {p.returncode}: {p.stderr.strip()[-400:]}")
+    return p
+
+
+def run_scenario_text(stc, family, text, log):
+    """`stc run` on a scenario's (possibly edited) text → LOG (written only when the run completed). An edited copy
+    goes next to the log, with its relative `file:`/`calibration:` paths made absolute."""
+    src = scenario_path(family)
+    tmp = log + ".part"
+    if text == open(src).read():
+        run_stc(stc, ["run", src, "-o", tmp, "--no-progress"])
+    else:
+        base = os.path.dirname(src)
+        text = re.sub(r"\b(file|calibration|reduced_model): ([^\s{}/,\[\]\"'][^\s{},]*)",
+                      lambda m: f"{m.group(1)}: " + os.path.join(base, m.group(2)), text)
+        path = log[:-3] + ".yaml"
+        with open(path, "w") as f:
+            f.write(text)
+        try:
+            run_stc(stc, ["run", path, "-o", tmp, "--no-progress"])
+        finally:
+            os.unlink(path)
+    os.replace(tmp, log)
+    return log
+
+
+class Ctx:
+    """The stc binary, a work folder (run logs under WORK/runs, figures under OUT) and a run cache. seed_k > 0 runs
+    every scenario with its seed + 1000 seed_k. Logs are named by family and a hash of the scenario's text, so a
+    work folder keyed by the calibration (targets.Evaluator) is a cache across evaluations."""
+
+    def __init__(self, stc, out, jobs=2, work=None, seed_k=0):
         self.stc = os.path.abspath(stc)
         self.out = os.path.abspath(out)
         self.work = os.path.abspath(work or os.path.join(DEFAULT_WORK, "runs"))
         self.jobs = jobs
+        self.seed_k = seed_k
+        self.memo = {}  # results computed once per context (measure/identify summaries, see memoized)
         os.makedirs(self.out, exist_ok=True)
         os.makedirs(self.work, exist_ok=True)
 
+    def memoized(self, key, fn):
+        if key not in self.memo:
+            self.memo[key] = fn()
+        return self.memo[key]
+
     def sh(self, args, check=True):
-        for attempt in range(6):  # the shared binary may be relinked by another build: retry briefly
-            try:
-                p = subprocess.run([self.stc] + [str(a) for a in args], capture_output=True, text=True)
-            except OSError:
-                time.sleep(10)
-                continue
-            if p.returncode in (126, 127) or "Text file busy" in p.stderr:
-                time.sleep(10)
-                continue
-            break
-        if check and p.returncode != 0:
-            raise RuntimeError(f"stc {' '.join(map(str, args))}: rc {p.returncode}: {p.stderr.strip()[-400:]}")
-        return p
+        return run_stc(self.stc, args, check)
 
     def js(self, args):
         return json.loads(self.sh(list(args) + ["--json"]).stdout)
 
+    def text(self, family):
+        return seeded_text(family, self.seed_k)
+
     def log(self, family):
-        return os.path.join(self.work, f"r{family}.h5")
+        h = hashlib.sha1(self.text(family).encode()).hexdigest()[:8]
+        return os.path.join(self.work, f"r{family}-{h}.h5")
 
     def run(self, families):
-        """Runs scenarios/library/FAMILY.yaml for each family not already logged (in parallel)."""
-        todo = [f for f in families if not os.path.exists(self.log(f))]
+        """Runs scenarios/library/FAMILY.yaml (or a target scenario) for each family not already logged (in
+        parallel)."""
+        todo = list(dict.fromkeys(f for f in families if not os.path.exists(self.log(f))))
 
         def one(f):
-            tmp = self.log(f) + ".part"
-            self.sh(["run", os.path.join(LIB, f + ".yaml"), "-o", tmp, "--no-progress"])
-            os.replace(tmp, self.log(f))
+            run_scenario_text(self.stc, f, self.text(f), self.log(f))
 
         with ThreadPoolExecutor(max_workers=max(1, self.jobs)) as ex:
             list(ex.map(one, todo))

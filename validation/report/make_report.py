@@ -1,9 +1,13 @@
 #!/usr/bin/python3
 """Builds validation/report/REPORT.md: Ch IV and Ch V tables (ch4_tables.py, ch5_tables.py), the errata with
 their evidence (errata.py), the plant calibration residuals (calibration.py) and Ch VI
-(validation/control_tables.py, its markdown and figures under control/), with PNG figures beside REPORT.md.
+(validation/control_tables.py, its markdown and figures under control/), with PNG figures beside REPORT.md,
+headed by the fidelity verdict: every target of validation/targets/fidelity.yaml (targets.py) judged.
     /usr/bin/python3 validation/report/make_report.py --stc build/default/app/stc [--out validation/report] [--fresh]
-Run logs go to build/default/validation/report/runs (reused unless --fresh)."""
+        [--seeds N] [--targets FILE]
+Run logs go to build/default/validation/report/runs/cache/<calibration+binary hash>/s<k> (reused unless --fresh).
+--seeds N: the targets over the shipped seeds and N − 1 more (seed + 1000 k); the tables use the shipped seeds.
+Exit 1 when a `fidelity: true` target fails (its ids on stderr); the report is written regardless."""
 import os
 import re
 import shutil
@@ -17,18 +21,27 @@ import calibration  # noqa: E402
 import ch4_tables  # noqa: E402
 import ch5_tables  # noqa: E402
 import errata  # noqa: E402
+import targets as T  # noqa: E402
 
 
 def main():
     a = C.parse_args(__doc__, lambda ap: (ap.set_defaults(out=C.HERE),
                                           ap.add_argument("--fresh", action="store_true", help="rerun every scenario"),
-                                          ap.add_argument("--skip-control", action="store_true")))
+                                          ap.add_argument("--skip-control", action="store_true"),
+                                          ap.add_argument("--seeds", type=int, default=1,
+                                                          help="seeds of the fidelity verdict (1: as shipped)"),
+                                          ap.add_argument("--targets", default=T.DEFAULT_TARGETS)))
     runs = os.path.join(C.DEFAULT_WORK, "runs")
     if a.fresh and os.path.isdir(runs):
         shutil.rmtree(runs)
-    ctx = C.Ctx(a.stc, a.out, a.jobs, work=runs)
+    ev = T.Evaluator(a.stc, runs, a.jobs, out=a.out)
     t0 = time.time()
     parts, times = {}, {}
+    rows = T.evaluate(T.load(a.targets), ev, range(max(1, a.seeds)))  # runs the scenarios the tables share
+    ctx = ev.ctx(0)
+    times["targets"] = time.time() - t0
+    print(f"targets: {times['targets']:.0f} s", file=sys.stderr)
+    parts["verdict"] = T.verdict_markdown(rows)
     for name, fn in (("ch4", ch4_tables.build), ("ch5", lambda c: ch5_tables.build(c)[0]),
                      ("errata", errata.build), ("calibration", calibration.build)):
         t = time.time()
@@ -64,14 +77,21 @@ def main():
             "2011; reference numbers from `shared/REFERENCE.md`. Each table lists quantity, dissertation, ours and "
             "their difference. \"Truth\"/\"optical\" is the plant's LE (`truth/x_le_in`) at 500 frames/s. The "
             "library's scenarios are run as they are (`scenarios/library/*.yaml`).\n",
-            "Contents: [Ch IV](#ch-iv--leading-edge-measurement) · [Ch V](#ch-v--system-identification) · "
+            "Contents: [Fidelity verdict](#fidelity-verdict) · [Ch IV](#ch-iv--leading-edge-measurement) · [Ch V](#ch-v--system-identification) · "
             "[Errata](#errata-of-referencemd-with-evidence) · [Calibration](#plant-calibration-residuals-static-maps-φ--x_le) · "
             "[Ch VI](#ch-vi-control)\n"]
-    body = head + [parts["ch4"], parts["ch5"], NOTES_CH5, parts["errata"], parts["calibration"],
+    body = head + [parts["verdict"], parts["ch4"], parts["ch5"], NOTES_CH5, parts["errata"], parts["calibration"],
                    "## Ch VI (control)\n", control_md]
     with open(os.path.join(a.out, "REPORT.md"), "w") as f:
         f.write("\n".join(body))
     print(f"wrote {os.path.join(a.out, 'REPORT.md')} in {total:.0f} s", file=sys.stderr)
+    fails = [r["id"] for r in rows if r["fidelity"] and not r["pass"]]
+    if fails:
+        print(f"fidelity verdict FAIL ({len(fails)} of {sum(r['fidelity'] for r in rows)} fidelity targets): "
+              + ", ".join(fails), file=sys.stderr)
+        return 1
+    print("fidelity verdict PASS", file=sys.stderr)
+    return 0
 
 
 NOTES_CH5 = """
@@ -101,4 +121,4 @@ NOTES_CH5 = """
 """
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

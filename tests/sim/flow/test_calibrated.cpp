@@ -106,6 +106,23 @@ TEST_P(CalibratedPlant, UnstartThenRetractingTheRampRestartsTheDuct) {
   EXPECT_TRUE(run_until([](const FlowTruth& t) { return !t.formed && !t.unstarted; }, 1.0));
 }
 
+TEST_P(CalibratedPlant, AnLeadingEdgeAheadOfStationOneIsStillStarted) {
+  // The duct is unstarted when the LE leaves it (x_LE < 0.5 in), not when it passes station 1 (2.57 in): at
+  // Eq 5.16's Re and 19.5° the calibrated LE sits at about 1.9 in, inside the duct, with p_1 above its tare.
+  const auto solver = make_flow_solver(config());
+  FlowSolver& flow = *solver;
+  const double p0 = 14.855, t0 = 512.5;
+  ConstantInputs in(0.0, p0);
+  const auto tare = static_map(flow, in, {p0, t0}, {0.0}).front();
+  const auto raised = static_map(flow, in, {p0, t0}, {19.5}).front();
+  ASSERT_TRUE(raised.converged);
+  ASSERT_TRUE(raised.truth.formed);
+  ASSERT_GT(raised.truth.x_le_in, 0.6);
+  ASSERT_LT(raised.truth.x_le_in, 2.4);
+  EXPECT_GT(raised.truth.p_station_psia[0], 1.5 * tare.truth.p_station_psia[0]);  // the LE is ahead of station 1
+  EXPECT_FALSE(raised.truth.unstarted) << raised.truth.x_le_in;
+}
+
 INSTANTIATE_TEST_SUITE_P(Solvers, CalibratedPlant, ::testing::Values(SolverKind::fitted, SolverKind::captured),
                          solver_name);
 

@@ -86,8 +86,8 @@ TEST(ReducedPlant, PressuresScaleWithP0AndCodesAreTheAdcs) {
 }
 
 TEST(ReducedPlant, NoiseHasTheIdentifiedStatisticsAndTheSameSeedRepeats) {
-  PlantConfig c;  // default noise: throat sigma 0.4 %, the transducer chain on
-  c.forcing.throat_sigma = 0.004;
+  PlantConfig c;  // the forcing the noise was identified at, the transducer chain on
+  c.forcing.throat_sigma = model()->throat_sigma_ref;
   c.forcing.seed = 42;
   ReducedPlant p1(c, model()), p2(c, model());
   p1.reset(17.0);
@@ -106,9 +106,10 @@ TEST(ReducedPlant, NoiseHasTheIdentifiedStatisticsAndTheSameSeedRepeats) {
     r2 += res * res;
   }
   const double mean = s / n, sd = std::sqrt(s2 / n - mean * mean);
-  // x_sigma_in 1.153 (the quasi-1D plant's, which u_sigma_in was sized to reproduce); 60 s of a process with a
-  // ~0.1 s correlation time: ~600 independent samples, a few % of sampling error.
-  EXPECT_NEAR(sd, 1.153, 0.15);
+  // x_sigma_in 0.566 (data/reduced_plant.yaml: the quasi-1D plant's at 17 and 19 deg, which u_sigma_in was
+  // sized to reproduce); 60 s of a process with a ~0.05 s correlation time: ~1200 independent samples, about 2 %
+  // of sampling error on the sigma, 10 % allowed.
+  EXPECT_NEAR(sd, 0.566, 0.057);
   EXPECT_NEAR(mean, 12.9166, 0.3);
   EXPECT_NEAR(std::sqrt(r2 / n), model()->p_sigma_up_rel * 23.64, 0.03 * model()->p_sigma_up_rel * 23.64);
   c.forcing.seed = 43;
