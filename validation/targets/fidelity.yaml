@@ -144,7 +144,7 @@ targets:
     fidelity: true
     weight: 0.5
   - id: t6.3-unstart-6.10
-    quantity: unstarts (flag episodes < 0.5 s apart count once) during the schedule, run 6.10
+    quantity: unstarts (the LE leaving the duct, rising edges of truth/unstarted) during the schedule, run 6.10
     source: Table 6.3
     scenarios: ['6.10']
     statistic: schedule_unstarts
@@ -154,7 +154,7 @@ targets:
     fidelity: true
     weight: 0.0
   - id: t6.3-unstart-6.11
-    quantity: unstarts (flag episodes < 0.5 s apart count once) during the schedule, run 6.11
+    quantity: unstarts (the LE leaving the duct, rising edges of truth/unstarted) during the schedule, run 6.11
     source: Table 6.3
     scenarios: ['6.11']
     statistic: schedule_unstarts
@@ -164,7 +164,7 @@ targets:
     fidelity: true
     weight: 0.0
   - id: t6.3-unstart-6.12
-    quantity: unstarts (flag episodes < 0.5 s apart count once) during the schedule, run 6.12
+    quantity: unstarts (the LE leaving the duct, rising edges of truth/unstarted) during the schedule, run 6.12
     source: Table 6.3
     scenarios: ['6.12']
     statistic: schedule_unstarts
