@@ -18,13 +18,15 @@
 
 namespace stc::sim {
 
-/// Smooth stochastic forcing inside the ODE (PHYSICS.md §6): Ornstein–Uhlenbeck processes as exact AR(1)
-/// knots with cubic Hermite interpolation, each from its own stream derived from `seed`. σ = 0 turns one off.
+/// Smooth stochastic forcing inside the ODE: Ornstein–Uhlenbeck processes as exact AR(1) knots (every
+/// min(1 ms, τ/5)) with cubic Hermite interpolation, each from its own stream derived from `seed`. σ = 0 turns
+/// one off. Off by default; the plant's values are the calibration's `unsteadiness` section
+/// (scenario::calibrated_forcing, docs/fidelity.md).
 struct ForcingConfig {
-  double throat_sigma = 0.0;    ///< n_A, relative (PHYSICS.md: 0.3–0.5 %)
-  double throat_tau_s = 0.01;   ///< 5–20 ms
-  double p0_sigma = 0.0;        ///< regulator noise on the P0 set point, relative (0.2–0.5 %)
-  double p0_tau_s = 0.05;       ///< 20–100 ms
+  double throat_sigma = 0.0;    ///< n_A, relative: the separated ramp flow's effective-area fluctuation
+  double throat_tau_s = 0.01;   ///< its correlation time (separated-interaction unsteadiness: 0.3–3 ms)
+  double p0_sigma = 0.0;        ///< regulator noise on the P0 set point, relative
+  double p0_tau_s = 0.05;       ///< its correlation time
   std::uint64_t seed = 1;
 };
 
