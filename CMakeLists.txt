@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-# The rig's DAQ backend is fixed at compile time (DESIGN.md, HAL): `sim` rehearses the loop against the
+# The rig's DAQ backend is fixed at compile time (docs/design.md, HAL): `sim` rehearses the loop against the
 # in-process plant, `comedi` drives the real board through comedilib.
 set(STC_DAQ "sim" CACHE STRING "DAQ backend of stc-rig: sim or comedi")
 set_property(CACHE STC_DAQ PROPERTY STRINGS sim comedi)

@@ -30,7 +30,7 @@ constexpr double per_m_to_per_ft(double re_per_m) { return re_per_m * kMetrePerF
 /// Dynamic viscosity lbm/(ft·s) → Pa·s.
 constexpr double lbm_per_ft_s_to_pa_s(double mu) { return mu * kKgPerLbm / kMetrePerFoot; }
 
-/// Specific gas constant of air. 287.05 J/(kg·K) = 53.35 ft·lbf/(lbm·°R) (REFERENCE.md erratum: the
+/// Specific gas constant of air. 287.05 J/(kg·K) = 53.35 ft·lbf/(lbm·°R) (docs/reference.md erratum: the
 /// dissertation's 1545.31 is the universal constant per lbmol).
 inline constexpr double kRAir_J_kgK = 287.05;
 

@@ -1,5 +1,5 @@
 #pragma once
-// Volts → engineering units for the rig's 17 channels (hal/ does the conversion, DESIGN.md "The data flow").
+// Volts → engineering units for the rig's 17 channels (hal/ does the conversion, docs/design.md "The data flow").
 // Channels 0–14: Table G.1, pressure = slope · volts + intercept (psia); 15: T0, 16: φ_meas, both linear
 // signal conditioners (our scalings, sim/transducers/transducer_chain.hpp). The same table serves the sim
 // backend (its transducer chain writes volts with Table G.1) and the comedi backend (the rig file may

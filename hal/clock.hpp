@@ -3,7 +3,7 @@
 // "now + period"). MonotonicClock: CLOCK_MONOTONIC with clock_nanosleep(TIMER_ABSTIME), the real-time mode.
 // VirtualClock: simulation as fast as possible — sleeping jumps to the instant; a test can inject lateness
 // (the wake comes `late_ns` after the instant) and execution time (advance()) to exercise the overrun logic
-// deterministically, since deadlines cannot be tested on a stock kernel (NOTES.md).
+// deterministically, since deadlines cannot be tested on a stock kernel (docs/notes.md).
 #include <cstdint>
 #include <functional>
 

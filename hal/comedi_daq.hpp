@@ -1,6 +1,6 @@
 #pragma once
 // The `comedi` backend (STC_DAQ=comedi; Debian libcomedi-dev; NI PXI-6259 / 6070E through comedi's
-// ni_pcimio driver, NOTES.md). Analog input: one hardware-timed streaming command over the 17 channels of
+// ni_pcimio driver, docs/notes.md). Analog input: one hardware-timed streaming command over the 17 channels of
 // the rig file's channel map at the loop rate (scan_begin TRIG_TIMER, stop TRIG_NONE, CMDF_WAKE_EOS), read
 // N scans per set from the device file: the board's clock paces the loop (paced() is true). Codes become
 // volts with comedi_to_phys (out-of-range → NaN, a dropout) and volts become psia/°R/deg with the rig file's

@@ -1,5 +1,5 @@
 #pragma once
-// The DAQ seam of the loop (DESIGN.md, "The HAL and the loop"). A backend delivers one Reading per sample —
+// The DAQ seam of the loop (docs/design.md, "The HAL and the loop"). A backend delivers one Reading per sample —
 // the raw volts and ADC codes of the 17 channels of the rig's channel map (stations 1–14, P0, T0, φ_meas) and
 // the Sample hal/ converted from them — and takes one Command per sample. The loop works in sets of N
 // samples as the rig's LabVIEW routine did (§6.6): read N, step the controller N times, write N commands,

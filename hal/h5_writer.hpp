@@ -1,5 +1,5 @@
 #pragma once
-// A small HDF5 writer for run logs (DESIGN.md: run logs are HDF5): whole datasets of doubles or 32-bit
+// A small HDF5 writer for run logs (docs/design.md: run logs are HDF5): whole datasets of doubles or 32-bit
 // integers, 1-D or rows × columns, in groups, and string/number attributes. Object modification times are
 // not recorded, so the same run gives a byte-identical file (the determinism promise).
 #include <cstdint>

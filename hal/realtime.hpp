@@ -1,5 +1,5 @@
 #pragma once
-// Optional real-time setup of the loop's thread (NOTES.md): SCHED_FIFO at a priority and mlockall(MCL_CURRENT
+// Optional real-time setup of the loop's thread (docs/notes.md): SCHED_FIFO at a priority and mlockall(MCL_CURRENT
 // | MCL_FUTURE). Without the privilege (CAP_SYS_NICE / an rtprio limit, CAP_IPC_LOCK / a memlock limit) the
 // request fails with a message that says what to change, rather than silently running without.
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The run log (DESIGN.md, "Scenarios, logs, reports"): one HDF5 file per run, one row per sample.
+// The run log (docs/design.md, "Scenarios, logs, reports"): one HDF5 file per run, one row per sample.
 //
 // Layout (every dataset has one row per sample; [n × m] are 2-D):
 //   time_s                       sample instant, s (the plant's clock, or the device's)

@@ -1,5 +1,5 @@
 #pragma once
-// The fixed-rate loop (DESIGN.md, "The HAL and the loop"; NOTES.md, "Real-time loop on Linux").
+// The fixed-rate loop (docs/design.md, "The HAL and the loop"; docs/notes.md, "Real-time loop on Linux").
 //
 // One set of N samples per wake (§6.6: the rig read 20 samples, computed 20 commands, sent them):
 //   wake at t_start + (s + 1)·N·T (absolute; a paced device blocks in read() instead)

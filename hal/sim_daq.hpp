@@ -9,7 +9,7 @@
 // its effect is proportional to the set-to-set change of a command that wanders about zero mean, which puts a
 // notch at 1000/N Hz with sidebands ≈ 2 Hz either side (measured on run 6.13: the residual's power at 50 Hz
 // 1/100 of that at 47.5 and 52.5 Hz). A dip of fixed sign is the deterministic per-set effect that puts the
-// residual lines at exactly 1000/N Hz (REFERENCE.md, Table 6.6); 0.5° through the actuator's ≈ 0.012°/° first
+// residual lines at exactly 1000/N Hz (docs/reference.md, Table 6.6); 0.5° through the actuator's ≈ 0.012°/° first
 // response gives φ residuals of the 0.006° of Table 6.5.
 #include <array>
 #include <atomic>

@@ -1,5 +1,5 @@
 #pragma once
-// A scenario (DESIGN.md, "Scenarios, logs, reports"): one YAML file that says everything a run needs —
+// A scenario (docs/design.md, "Scenarios, logs, reports"): one YAML file that says everything a run needs —
 // operating point, run sequence, ramp program, x_Des schedule, controller, measurement, disturbances, noise
 // and seeds, duration, rates, samples per set, loop policy and outputs. The schema lives in code
 // (scenario_keys(): every key with its type, default and meaning; `stc run --schema` prints it, README links

@@ -2,7 +2,7 @@
 // Reading YAML input with errors a person can act on (as Cantera's InputFileError): every failure names the
 // file, the 1-based line and column, the key path (`ramp.cd`) and what was expected. yaml-cpp 0.7's own
 // messages carry no file name and its marks are 0-based; a missing key has no mark, so the parent map's is
-// used (NOTES.md).
+// used (docs/notes.md).
 #include <yaml-cpp/yaml.h>
 
 #include <initializer_list>

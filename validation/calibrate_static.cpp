@@ -1,7 +1,7 @@
 // calibrate_static — the plant's static calibration (plant issue part 1), rerunnable:
 //   build/default/validation/calibrate_static [--cells N] [--out data/plant_calibration.yaml]
 //
-// What it fits, and how (PHYSICS.md §4). The LE position depends on the ramp only through the effective
+// What it fits, and how (docs/physics.md §4). The LE position depends on the ramp only through the effective
 // throat a = A_t,eff/A, and x_LE(a) is monotone at a given Reynolds number. So:
 //  1. For each operating point of Eq 5.16, 5.17, 5.18 (Table 5.1's P0, T0), march the plant through a
 //     quasi-static sweep of a (imposed directly: C_d = 1, no chord, no curvature, a constant throat offset),

@@ -18,9 +18,9 @@ import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LIB = os.path.join(ROOT, "scenarios", "library")
-D_IN = 2.5  # the duct height (REFERENCE.md): "within 0.5 D" is 1.25 in
+D_IN = 2.5  # the duct height (docs/reference.md): "within 0.5 D" is 1.25 in
 
-# The dissertation's numbers (REFERENCE.md, Control).
+# The dissertation's numbers (docs/reference.md, Control).
 TABLE_6_1 = {"6.1": (0.005, 0.0, "overdamped"), "6.2": (0.0075, 18.9, "18.9 %"), "6.3": (0.01, 20.3, "20.3 %")}
 # Table 6.2: μ(e), σ(e), e_RMS of x_Meas − x_Optic (in), the set points, Re.
 TABLE_6_2 = {"6.4": (0.6452, 0.3751, 0.7456), "6.5": (0.2285, 0.2476, 0.2939), "6.6": (0.3914, 0.4569, 0.4933),

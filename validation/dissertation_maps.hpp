@@ -1,5 +1,5 @@
 #pragma once
-// The dissertation's static maps that the plant is calibrated against (Hutzler 2011, Ch V; REFERENCE.md).
+// The dissertation's static maps that the plant is calibrated against (Hutzler 2011, Ch V; docs/reference.md).
 // x in inches, φ in degrees, P_BP/P0 dimensionless.
 #include <cmath>
 

@@ -1,5 +1,5 @@
 """The rig's tables the validation scripts share (the C++ holds the same in sim/transducers/): Table G.1's
-calibration (pressure = slope × volts + intercept, channels 1–15) and the 14 station positions (REFERENCE.md)."""
+calibration (pressure = slope × volts + intercept, channels 1–15) and the 14 station positions (docs/reference.md)."""
 import numpy as np
 
 SLOPE = [4.7394, 4.9021, 5.7951, 4.3487, 6.2412, 5.1196, 3.5097, 3.7868, 3.8929, 4.2829, 3.5510, 6.3234, 4.6602,

@@ -13,7 +13,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ""))  # validation/rig_tables.py
 from rig_tables import X_IN as X, station_psia  # noqa: E402
 
-# App D's APRBS (REFERENCE.md): the first 30 levels from state [1, 0, 0, 0] with c = [1, -1, 1, 2].
+# App D's APRBS (docs/reference.md): the first 30 levels from state [1, 0, 0, 0] with c = [1, -1, 1, 2].
 APRBS = [1, 0, 0, 3, 0, 2, 0, 4, 1, 1, 4, 2, 1, 0, 4, 4, 2, 2, 2, 0, 4, 0, 0, 4, 2, 3, 0, 2, 4, 3]
 # Five ramp angles inside the range that keeps the LE in view of the floor stations (≤ 17.26 in) through the
 # noise's excursions (±D): at 16° the LE sits at 15.2 in and its excursions leave the station range, where App H's

@@ -1,5 +1,5 @@
 #pragma once
-// The seam between the fixed-rate loop (hal/run_loop.hpp) and the control stack (DESIGN.md, "Key interfaces").
+// The seam between the fixed-rate loop (hal/run_loop.hpp) and the control stack (docs/design.md, "Key interfaces").
 // The loop hands the controller one Sample per tick and the desired leading-edge position; the controller
 // returns one Command. step() is noexcept and allocation-free after construction (the loop's real-time
 // path); a controller that cannot go on says so through Command::request_safe and the loop retracts the ramp.
@@ -51,7 +51,7 @@ class Controller {
   virtual void reset() noexcept = 0;
   /// One tick. Deterministic: the same Samples and set points give bit-identical Commands.
   virtual Command step(const Sample& s, double x_des_in) noexcept = 0;
-  /// The command of the safe state: the ramp retracted (DESIGN.md, "a safe state (ramp retracted)").
+  /// The command of the safe state: the ramp retracted (docs/design.md, "a safe state (ramp retracted)").
   virtual Command safe_command() const noexcept = 0;
   virtual const Estimates& estimates() const noexcept = 0;
 };

@@ -1,7 +1,7 @@
 #pragma once
 // The loop model and the gains of the delay-compensated controllers that go beyond the rig (README, "Beyond the
 // rig"). Why a new model and not Ch VI's: the rig's deadbeat loop closed a gain of the wrong sign through 45
-// samples of delay without prediction (REFERENCE.md, Control, the caution). Here
+// samples of delay without prediction (docs/reference.md, Control, the caution). Here
 //   - the loop is written in u_NL units (inches of steady-state LE): the command v is turned into an angle by
 //     the inverse of the Hammerstein static map, so the model's static gain is +1 whatever the sign and size of
 //     dx/dφ = P'(φ) (the local gain, negative on this plant: raising the ramp moves the LE upstream);

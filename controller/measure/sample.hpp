@@ -1,11 +1,11 @@
 #pragma once
-// The controller's input, one per sample (DESIGN.md, "The data flow"): the 14 wall pressures already converted
+// The controller's input, one per sample (docs/design.md, "The data flow"): the 14 wall pressures already converted
 // to psia (hal/ does the volts → psia of Table G.1), P0, T0 and the measured ramp angle. A reading that did
 // not arrive is NaN; the measurement screens every station (station_screen.hpp) before using it.
 //
-// The default station positions are the rig's (REFERENCE.md, "Transducer stations"): x_i = 2.566 + 1.188 (i − 1)
+// The default station positions are the rig's (docs/reference.md, "Transducer stations"): x_i = 2.566 + 1.188 (i − 1)
 // in, i = 1 … 14; 1–13 on the floor centreline, 14 the back-pressure transducer P_BP on the side wall. The
-// controller may not include sim/ (DESIGN.md, "which way the arrows run"), so the numbers are repeated here and
+// controller may not include sim/ (docs/design.md, "which way the arrows run"), so the numbers are repeated here and
 // app/cmd_measure.cpp static_asserts that they equal sim::kStationX_in. Indices are 0-based.
 #include <array>
 #include <cstddef>

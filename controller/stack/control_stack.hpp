@@ -9,7 +9,7 @@
 //     the range the limits can reach), commands issued in sets of N samples (Table 6.6)
 //   unstart protection: the safe angle, latched until reset.
 //
-// Variants (REFERENCE.md, Control, the caution): `rig` — the integral loop alone, the observers running and
+// Variants (docs/reference.md, Control, the caution): `rig` — the integral loop alone, the observers running and
 // logged: what reproduces the rig's Tables 6.1 and 6.3 (the published deadbeat term cannot have acted: its
 // loop gain closed through z⁻⁴⁵ without prediction is unstable, and Eq 6.13 feeds the ARX with the wrong sign
 // of dP/dφ); `literal` — Fig 6.1 as written, u = u_I − K_DB x̂ on absolute states, documented as unstable.
@@ -48,7 +48,7 @@ struct StackConfig {
   std::vector<double> shock_a = {0.6725, 0.3018}, shock_b = {0.2623, -0.2361};
   std::vector<double> ramp_a = {1.6958, -0.7189}, ramp_b = {0.012204, 0.0109};
   double ki = 0.0075;                  ///< per sample (Table 6.1)
-  int delay_samples = 45;              ///< command → ramp model input, whole loop (REFERENCE.md); ≥ 1 used
+  int delay_samples = 45;              ///< command → ramp model input, whole loop (docs/reference.md); ≥ 1 used
   int samples_per_set = 1;             ///< commands issued every N samples (Table 6.6: 20, 30, 40, 60)
   double phi_min_deg = 9.0, phi_max_deg = 21.0;
   double rate_max_deg_s = 0.0;         ///< 0: no rate limit

@@ -1,5 +1,5 @@
 #pragma once
-// Unstart protection (PHYSICS.md §7): the duct has unstarted when the shock train's leading edge reaches the
+// Unstart protection (docs/physics.md §7): the duct has unstarted when the shock train's leading edge reaches the
 // test-section entry — station 1's pressure rises far above its tare (the supersonic core is gone there) or
 // the measured LE sits at the upstream end of the array. Either for `debounce` consecutive samples trips the
 // detector, which latches until reset(): the stack then commands the safe angle.
@@ -10,12 +10,12 @@
 namespace stc::control {
 
 struct UnstartConfig {
-  double p1_over_tare = 1.5;  ///< station 1 above this × its tare (PHYSICS.md §7, as the plant's truth flag)
+  double p1_over_tare = 1.5;  ///< station 1 above this × its tare: a conservative trip (the LE ahead of station 1, still in the duct)
   double x_le_min_in = 0.5;   ///< a measured LE upstream of this (App H's "no crossing" gives 0)
   /// Consecutive samples: 250 ms at 1 kHz. The LE wanders ±D, so a set point near 4 in puts station 1 (2.57 in)
   /// behind it now and then: on the plant at Re 4.5e6/ft (run 6.10) a 50-sample debounce tripped on such an
   /// excursion within 0.5 s of engaging, with the duct started. An unstart persists (the ramp must come down far
-  /// below its angle to restart, PHYSICS.md §7), so waiting 250 ms costs nothing but the latency of the retract.
+  /// below its angle to restart, docs/physics.md §7), so waiting 250 ms costs nothing but the latency of the retract.
   int debounce = 250;
 };
 

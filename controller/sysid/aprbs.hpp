@@ -3,7 +3,7 @@
 //     s(k) = c1 s(k−1) + c2 s(k−2) + … + cn s(k−n)   (mod q),
 // each symbol mapped to a level (a ramp angle) and held for `hold_s`. The dissertation's coefficients
 // c = [1, −1, 1, 2] with the state [s(k−1), …, s(k−4)] = [1, 0, 0, 0] give a maximal sequence: period 624 =
-// 5⁴ − 1 (REFERENCE.md erratum: the text's 724 is not a possible period), every non-zero state once, so level
+// 5⁴ − 1 (docs/reference.md erratum: the text's 724 is not a possible period), every non-zero state once, so level
 // 0 appears 124 times and levels 1–4 125 times each per period. The convention matters: c1 multiplies the most
 // recent symbol (reversed, the same coefficients give periods 2, 4 or 8). The period is computed, not assumed.
 #include <array>

@@ -1,6 +1,6 @@
 #pragma once
 // Linear least squares for identification: min ‖y − X θ‖ by column-pivoted Householder QR of the
-// column-scaled regressor matrix (never the normal equations, NOTES.md), with rank detection that names the
+// column-scaled regressor matrix (never the normal equations, docs/notes.md), with rank detection that names the
 // dependent regressor, and the classical parameter statistics: σ̂² = eᵀe / (N − p) (Eq 5.8),
 // Cov θ̂ = σ̂² (XᵀX)⁻¹ computed from R (no XᵀX is formed), and 95 % intervals θ̂ ± t(0.975, N − p) · se.
 // The intervals assume white, homoscedastic equation errors (true for ARX data generated with white equation

@@ -1,5 +1,5 @@
 #pragma once
-// Goodness of a prediction, always with its horizon (NOTES.md: MATLAB's `compare` defaults to an infinite
+// Goodness of a prediction, always with its horizon (docs/notes.md: MATLAB's `compare` defaults to an infinite
 // horizon, estimation reports one-step fits):
 //   e = y − ŷ over the predicted samples,  e_RMS = sqrt(mean e²) (Eq 4.2),  bias = mean e,
 //   fit % = 100 (1 − ‖y − ŷ‖ / ‖y − mean y‖)  (MATLAB `compare`'s NRMSE fit),

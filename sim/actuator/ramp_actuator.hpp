@@ -30,7 +30,7 @@ struct RampActuatorParams {
   double delay_s = 0.018;        ///< T_d of Eq 3.1: a whole number of sample periods
   double sample_period_s = 1e-3; ///< the DAQ's period: commands change only at its instants
   /// Travel of the ramp. 0 deg is the ramp lying flat (retracted for the tare, §3.2.1, and the safe state);
-  /// 25 deg is past unstart (≈ 21–21.5°, PHYSICS.md §7), so that the plant can be driven into it. The
+  /// 25 deg is past unstart (≈ 21–21.5°, docs/physics.md §7), so that the plant can be driven into it. The
   /// controller's narrower command range (9–21° in Ch VI's surrogate) is the controller's business.
   double phi_min_deg = 0.0;
   double phi_max_deg = 25.0;

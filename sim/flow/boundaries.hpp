@@ -1,5 +1,5 @@
 #pragma once
-// Boundary states of the quasi-1D duct (PHYSICS.md §4–§5), non-dimensional like euler.hpp.
+// Boundary states of the quasi-1D duct (docs/physics.md §4–§5), non-dimensional like euler.hpp.
 #include "sim/flow/euler.hpp"
 
 namespace stc::sim::boundary {
@@ -25,7 +25,7 @@ double outlet_area_ratio(double a_eff, double p_tank, double p0_interior, double
 /// r = p_downstream / p0_upstream: Γ while choked, 0 at r ≥ 1 (the bleed hole).
 double orifice_flux(double r, double g);
 
-/// The ramp throat as the duct's outlet (PHYSICS.md §4): the compact choked nozzle of A_t,eff/A = a_eff
+/// The ramp throat as the duct's outlet (docs/physics.md §4): the compact choked nozzle of A_t,eff/A = a_eff
 /// fed by the subsonic approach state `qa`, unchoking into the tank at p_tank when the tank is high.
 struct RampOutflow {
   euler::Prim q;  ///< the boundary state

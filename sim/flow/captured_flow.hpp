@@ -1,7 +1,7 @@
 #pragma once
 // The shock-capturing quasi-1D solver: FlowRhs integrated by CVODE (BDF ≤ 2, band Jacobian by difference
 // quotients, a stop at every sample instant). The formation switch and the swallow hysteresis act between
-// steps, with a re-initialisation of CVODE (PHYSICS.md §4).
+// steps, with a re-initialisation of CVODE (docs/physics.md §4).
 #include <memory>
 #include <vector>
 
@@ -37,7 +37,7 @@ class CapturedFlow final : public FlowSolver {
   void impose_exit_pressure(double p_psia);
   const FlowRhs& rhs() const { return rhs_; }
 
-  /// PHYSICS.md §8's measured knobs: BDF order 2, rtol 1e-4, no step cap, set-up every 50 steps,
+  /// docs/physics.md §8's measured knobs: BDF order 2, rtol 1e-4, no step cap, set-up every 50 steps,
   /// Jacobian every 200.
   static IntegratorOptions default_options();
 

@@ -23,7 +23,7 @@ std::unique_ptr<FlowSolver> make_flow_solver(const FlowConfig& config) {
 IntegratorOptions FittedFlow::default_options() {
   IntegratorOptions o = CapturedFlow::default_options();
   // The smooth RHS keeps the Newton matrix good for long: set it up again only when γ = h·l0 has changed
-  // by 100 % (CVODE's default 30 % made the set-ups the largest cost under noise; PHYSICS.md §8b).
+  // by 100 % (CVODE's default 30 % made the set-ups the largest cost under noise; docs/physics.md §8b).
   o.delta_gamma_max_lsetup = 1.0;
   return o;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The shock-fitted quasi-1D solver (PHYSICS.md §8b): FittedRhs integrated by CVODE (BDF ≤ 2, band Jacobian
+// The shock-fitted quasi-1D solver (docs/physics.md §8b): FittedRhs integrated by CVODE (BDF ≤ 2, band Jacobian
 // by difference quotients, a stop at every sample instant). Formation is switched between steps as in the
 // captured solver; a swallow is a CVODE root (the shock reaching the hinge), after which the duct is
 // supersonic to the hinge until the next formation.

@@ -1,5 +1,5 @@
 #pragma once
-// The shock-fitted quasi-1D duct (PHYSICS.md §8b): the leading shock is a state, x_s, not a jump between
+// The shock-fitted quasi-1D duct (docs/physics.md §8b): the leading shock is a state, x_s, not a jump between
 // cells, so the right-hand side stays smooth while it moves (the captured solver's Newton failures came
 // from the shock crossing cells).
 //
@@ -14,7 +14,7 @@
 //
 // State layout (size 3 N_d + 3): y[0] = chamber P0, y[1] = x_s, y[2 + 3j + v] = L·A·(ρ, ρu, E) of cell j,
 // y[3 N_d + 2] = tank pressure; solver units (Scales). The band Jacobian (half-bandwidths 8) leaves out x_s's
-// reach beyond its neighbours, which Newton does not need (PHYSICS.md §8b).
+// reach beyond its neighbours, which Newton does not need (docs/physics.md §8b).
 #include <vector>
 
 #include "sim/flow/euler.hpp"

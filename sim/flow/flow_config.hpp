@@ -1,7 +1,7 @@
 #pragma once
-// Parameters of the quasi-1D flow model (PHYSICS.md §2–§5). Rig units (in, psia, °R, deg) at this boundary,
+// Parameters of the quasi-1D flow model (docs/physics.md §2–§5). Rig units (in, psia, °R, deg) at this boundary,
 // as the dissertation states them; the solver converts once, in Scales. Defaults are the starting point of
-// PHYSICS.md §4; the shipped values come from the calibration file (sim/flow/calibration).
+// docs/physics.md §4; the shipped values come from the calibration file (sim/flow/calibration).
 
 namespace stc::sim {
 
@@ -15,10 +15,10 @@ struct GeometryConfig {
   double inlet_area_ratio = 1.6;  ///< A(entry)/A_T: the contraction from the chamber
   double throat_area_ratio = 0.6949;  ///< A*/A_T: isentropic M 1.80 (§3.2.3)
   double x_hinge_in = 23.5;       ///< ramp hinge: the compact choked boundary. Not given by the text; 23.5 in
-                                  ///< puts the swallow limit at A_t,eff ≈ 0.905 A (PHYSICS.md §4)
+                                  ///< puts the swallow limit at A_t,eff ≈ 0.905 A (docs/physics.md §4)
 };
 
-/// A_t,eff / A = C_d ρ^m (1 − (L_r ρ^n / D) sin φ)(1 + n_A) − k₂ (φ − φ_ref)², ρ = Re/Re_ref (PHYSICS.md §4;
+/// A_t,eff / A = C_d ρ^m (1 − (L_r ρ^n / D) sin φ)(1 + n_A) − k₂ (φ − φ_ref)², ρ = Re/Re_ref (docs/physics.md §4;
 /// Re_ref is friction.re_ref_per_ft). The exponents let the ramp's separation depend on the Reynolds number.
 struct RampThroatConfig {
   double cd = 0.938;               ///< discharge coefficient of the ramp throat at Re_ref
@@ -27,7 +27,7 @@ struct RampThroatConfig {
   double chord_re_exponent = 0.0;  ///< n: the chord's Reynolds-number dependence
   double k2_per_deg2 = 2.0e-4;     ///< blockage growing with φ (2-D ramp separation)
   double phi_ref_deg = 17.0;
-  double phi_form_deg = 9.0;       ///< formation angle: supersonic outflow below it (PHYSICS.md §4)
+  double phi_form_deg = 9.0;       ///< formation angle: supersonic outflow below it (docs/physics.md §4)
   double phi_min_deg = 0.0;        ///< actuator range (the ramp lies flat at 0)
   double phi_max_deg = 25.0;
 };
@@ -43,11 +43,11 @@ struct FrictionConfig {
                                    ///< the dispersion): the thick, separated boundary layer of the pseudo-shock
 };
 
-/// The Mach-switched axial dispersion flux of the pseudo-shock (PHYSICS.md §2).
+/// The Mach-switched axial dispersion flux of the pseudo-shock (docs/physics.md §2).
 struct DispersionConfig {
   bool enabled = true;
   double nu0_m2_s = 60.0;
-  double mach_switch = 0.75;       ///< below it the dispersion acts (the calibration's value; PHYSICS.md had 0.95)
+  double mach_switch = 0.75;       ///< below it the dispersion acts (the calibration's value; docs/physics.md had 0.95)
   double mach_width = 0.2;         ///< the switch must span a few cells: behind the captured jump M falls
                                    ///< ~0.1 per cell, and 0.08 made x_LE move 0.3 in between N and 2N
   double onset_in = 0.5;           ///< χ rises from 0 at x = 0 to 1 at x = onset_in
@@ -80,13 +80,13 @@ struct GridConfig {
   static constexpr int kMaxCells = 4000;
 };
 
-/// Which solver computes the duct flow (PHYSICS.md §8, §8b).
+/// Which solver computes the duct flow (docs/physics.md §8, §8b).
 enum class SolverKind {
   fitted,    ///< the leading shock fitted (sim/flow/fitted_flow.hpp): smooth RHS, the default
   captured,  ///< the shock captured on a fixed grid (sim/flow/captured_flow.hpp): the reference
 };
 
-/// The shock-fitted solver (PHYSICS.md §8b). Its upstream region is exact (no grid); only the subsonic
+/// The shock-fitted solver (docs/physics.md §8b). Its upstream region is exact (no grid); only the subsonic
 /// region between the shock and the hinge has cells.
 struct FittedConfig {
   int cells = 60;                  ///< N_d, cells from the fitted shock to the hinge (ALE mesh)

@@ -1,5 +1,5 @@
 #pragma once
-// What drives the flow from outside, as smooth functions of time (PHYSICS.md §5–§6: forcing inside the ODE
+// What drives the flow from outside, as smooth functions of time (docs/physics.md §5–§6: forcing inside the ODE
 // must be C¹, or BDF pays in error-test failures). The plant composes them from the actuator, the
 // stochastic forcing and the run sequence; tests and the steady solver use constants.
 

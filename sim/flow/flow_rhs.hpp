@@ -1,5 +1,5 @@
 #pragma once
-// The method-of-lines right-hand side of the quasi-1D duct (PHYSICS.md §2, §4, §5, §8): conservative cell
+// The method-of-lines right-hand side of the quasi-1D duct (docs/physics.md §2, §4, §5, §8): conservative cell
 // states A·[ρ, ρu, E], MUSCL on primitive variables with van Albada, HLLC, the geometric source p dA/dx,
 // Fanning wall friction, the Mach-switched dispersion flux, the bleed orifice, the stagnation chamber
 // and the vacuum tank as lumped states at the two ends of the vector so that the Jacobian stays banded.
@@ -19,7 +19,7 @@
 
 namespace stc::sim {
 
-/// How the duct ends at the ramp hinge (PHYSICS.md §4).
+/// How the duct ends at the ramp hinge (docs/physics.md §4).
 enum class OutletMode {
   supersonic,  ///< before formation (or after a swallow): everything extrapolated
   choked,      ///< the compact choked ramp throat (falls back to an orifice to the tank when unchoked)
@@ -63,7 +63,7 @@ class FlowRhs final : public OdeSystem {
   int cell_offset(int i) const { return 1 + 3 * i; }
   int tank_index() const { return 3 * n_ + 1; }
 
-  /// A_t,eff / A of the ramp throat (PHYSICS.md §4) at the regulator set point p0_psia (its Reynolds number).
+  /// A_t,eff / A of the ramp throat (docs/physics.md §4) at the regulator set point p0_psia (its Reynolds number).
   double ramp_area_ratio(double phi_deg, double throat_noise, double p0_psia) const;
   /// Fanning C_f at the regulator set point p0_psia (∝ Re^−0.2 with Re ∝ P0 at fixed T0).
   double friction_coefficient(double p0_psia) const;

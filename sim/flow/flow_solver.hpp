@@ -1,6 +1,6 @@
 #pragma once
 // The flow part of the plant behind one interface, so that the shock-capturing solver (the reference) and
-// the shock-fitted one (PHYSICS.md §8b) are interchangeable. The caller advances it between sample
+// the shock-fitted one (docs/physics.md §8b) are interchangeable. The caller advances it between sample
 // instants; the inputs (ramp angle, P0 set point, throat noise, hole) come from a FlowInputs it owns.
 #include <vector>
 

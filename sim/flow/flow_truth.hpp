@@ -1,5 +1,5 @@
 #pragma once
-// What the flow solver knows that no transducer sees (PHYSICS.md §7): the leading-edge position, the
+// What the flow solver knows that no transducer sees (docs/physics.md §7): the leading-edge position, the
 // unstart flag, mass flows, and the wall-pressure profile, in the rig's units.
 #include <array>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
 // The discretised duct: a three-block grid (converging nozzle, diverging nozzle, test section) with faces at
-// the throat and at the nozzle exit, so neither the sonic area nor x = 0 is sampled between cells (PHYSICS.md
+// the throat and at the nozzle exit, so neither the sonic area nor x = 0 is sampled between cells (docs/physics.md
 // §4: the throat's sampled area moves the LE). Everything the right-hand side needs per cell or face is
 // precomputed here, in the solver's units (lengths / L_ref, areas / L_ref², L_ref = D = the test section's
 // hydraulic diameter).
@@ -13,7 +13,7 @@ namespace stc::sim {
 /// The nozzle contour A(x)/A_T: cosine blends with zero slope at the entry, the throat and the exit.
 double nozzle_area_ratio(const GeometryConfig& g, double x_in);
 
-/// χ(x) of the dispersion (PHYSICS.md §2): 0 in the nozzle, a cosine rise over dispersion.onset_in, 1, a
+/// χ(x) of the dispersion (docs/physics.md §2): 0 in the nozzle, a cosine rise over dispersion.onset_in, 1, a
 /// cosine fall to 0 at the hinge over dispersion.end_margin_in.
 double dispersion_mask(const FlowConfig& config, double x_in);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The empirical laws both flow solvers share (PHYSICS.md §3–§4), evaluated at the regulator's set point: the
+// The empirical laws both flow solvers share (docs/physics.md §3–§4), evaluated at the regulator's set point: the
 // ramp throat's effective area and the Fanning friction coefficient, each scaled with the Reynolds number
 // Re ∝ P0 (fixed T0) relative to the operating point's.
 #include "sim/flow/flow_config.hpp"

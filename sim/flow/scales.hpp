@@ -1,5 +1,5 @@
 #pragma once
-// The reference scales of the non-dimensional solver (PHYSICS.md §8): p_ref = the operating point's P0,
+// The reference scales of the non-dimensional solver (docs/physics.md §8): p_ref = the operating point's P0,
 // T_ref = its T0, ρ_ref = p_ref/(R T_ref), a_ref = √(R T_ref) (so p = ρT in solver units), L_ref = D,
 // t_ref = L_ref/a_ref (≈ 0.22 ms). All conversions between SI/rig units and solver units go through here.
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// The analytic started flow with the ramp down (PHYSICS.md §3): isentropic through the nozzle (subsonic
+// The analytic started flow with the ramp down (docs/physics.md §3): isentropic through the nozzle (subsonic
 // before the throat, supersonic after), then Fanno flow from the nozzle-exit Mach number along the test
 // section: 4fL*/D(M(x)) = 4fL*/D(M_exit) − 4 C_f x / D_h. It is the initial condition of every run and
 // the reference of the tare verification test.

@@ -1,5 +1,5 @@
 #pragma once
-// The supersonic region ahead of the fitted shock (PHYSICS.md §8b), quasi-steady: disturbances cannot travel
+// The supersonic region ahead of the fitted shock (docs/physics.md §8b), quasi-steady: disturbances cannot travel
 // upstream in it and a P0/T0 change crosses it in well under a millisecond. The nozzle's diverging part is
 // isentropic from the chamber; the test section is Fanno flow from the nozzle-exit Mach number; the bleed
 // hole, while upstream of the shock, adds mass at constant area with no axial momentum (Shapiro's mass-

@@ -1,5 +1,5 @@
 #pragma once
-// Smooth stochastic forcing for inside the ODE (PHYSICS.md §6): an Ornstein–Uhlenbeck process generated as its
+// Smooth stochastic forcing for inside the ODE (docs/physics.md §6): an Ornstein–Uhlenbeck process generated as its
 // exact AR(1) at knots every Δ and evaluated between knots by cubic Hermite interpolation, so that the forcing is
 // C¹ in time (linearly interpolated noise raised BDF error-test failures 20× in the prototype).
 //
@@ -26,7 +26,7 @@ namespace stc::sim {
 struct OrnsteinUhlenbeckParams {
   double sigma = 0.0;            ///< stationary standard deviation, in the unit of the value (n_A: relative)
   double tau_s = 0.01;           ///< correlation time
-  double knot_dt_s = 1e-3;       ///< Δ; 1 kHz knots cost the same as 10 kHz ones (PHYSICS.md §6)
+  double knot_dt_s = 1e-3;       ///< Δ; 1 kHz knots cost the same as 10 kHz ones (docs/physics.md §6)
   double t0_s = 0.0;             ///< start of the evaluable window
   std::size_t capacity_knots = 4096;  ///< knots kept (≥ 4): the look-back is (capacity − 3) Δ
 };

@@ -30,7 +30,7 @@ constexpr std::uint64_t derive_seed(std::uint64_t scenario_seed, std::uint64_t s
 
 /// Stream ids of the plant's processes. Never renumber one: a scenario's seed must keep its meaning.
 namespace stream {
-inline constexpr std::uint64_t kThroatArea = 1;   ///< n_A, the throat-area noise (PHYSICS.md §6)
+inline constexpr std::uint64_t kThroatArea = 1;   ///< n_A, the throat-area noise (docs/physics.md §6)
 inline constexpr std::uint64_t kP0Regulator = 2;  ///< the P0 regulator noise
 inline constexpr std::uint64_t kTransducers = 3;  ///< the transducer chain (it derives its own sub-streams)
 }  // namespace stream

@@ -20,7 +20,7 @@ double mach_from_rho_rho0(double rho_rho0, double gamma = kGammaAir);
 double mach_from_a_astar(double a_astar, Branch branch, double gamma = kGammaAir);
 
 /// Mass-flow function ṁ √(R T0) / (p0 A) = √γ M (1 + (γ−1)/2 M²)^(−(γ+1)/(2(γ−1))). At M = 1 and γ = 1.4
-/// this is 0.6847, the choked-nozzle coefficient of PHYSICS.md §9.
+/// this is 0.6847, the choked-nozzle coefficient of docs/physics.md §9.
 double mass_flow_parameter(double mach, double gamma = kGammaAir);
 
 }  // namespace stc::sim::gas

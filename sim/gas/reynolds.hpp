@@ -1,6 +1,6 @@
 #pragma once
 // The test-section unit Reynolds number as the dissertation computes it (Appendix A, Eq A.1–A.9), with the
-// gas-constant erratum of REFERENCE.md fixed (R = 53.35 ft·lbf/(lbm·°R), not the universal 1545.31).
+// gas-constant erratum of docs/reference.md fixed (R = 53.35 ft·lbf/(lbm·°R), not the universal 1545.31).
 #include "sim/gas/isentropic.hpp"
 
 namespace stc::sim::gas {

@@ -22,7 +22,7 @@ enum class LinearSolverKind {
 };
 
 /// Solver settings. Zero means "CVODE's default" where a field says so. The defaults are the knobs measured
-/// on the plant prototype (../shared/NOTES.md): no step cap, Jacobian and matrix set-up reused for long.
+/// on the plant prototype (docs/notes.md): no step cap, Jacobian and matrix set-up reused for long.
 struct IntegratorOptions {
   double rtol = 1e-4;                       ///< relative tolerance, 1e-15 ≤ rtol (finite)
   double atol = 1e-6;                       ///< scalar absolute tolerance, ≥ 0 (used when the vector below is empty)

@@ -1,5 +1,5 @@
 #pragma once
-// The rig's run sequence (§3.2.1, REFERENCE.md): ambient readings of every transducer and the thermocouple;
+// The rig's run sequence (§3.2.1, docs/reference.md): ambient readings of every transducer and the thermocouple;
 // the vacuum-tank valve opened (the duct and the chamber drain towards the tank); the high-pressure valve
 // opened and the tunnel started — the tare phase, ≈ 2 s of flow with the ramp down, whose time average is
 // the tare pressure P_Tare,i; then the ramp deployed, from which the ramp program runs. The tunnel's
@@ -18,7 +18,7 @@ struct RunSequenceConfig {
   double vacuum_s = 1.0;         ///< the vacuum valve open, no flow yet
   double tare_s = 2.0;           ///< flow with the ramp down (§3.2.1: "approximately two seconds")
   double tare_ramp_deg = 0.0;    ///< "the ramp is not deployed"
-  double ambient_psia = 14.4;    ///< the room (the bleed hole's ambient, PHYSICS.md §2)
+  double ambient_psia = 14.4;    ///< the room (the bleed hole's ambient, docs/physics.md §2)
   double ambient_R = 530.0;
   double vacuum_psia = 1.0;      ///< what the duct drains towards with the vacuum valve open
   double vacuum_tau_s = 0.3;     ///< the draining's time constant

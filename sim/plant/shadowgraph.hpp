@@ -1,5 +1,5 @@
 #pragma once
-// The optical truth as the rig had it (§3.1, App E; REFERENCE.md): a shadowgraph at 500 frames/s with a
+// The optical truth as the rig had it (§3.1, App E; docs/reference.md): a shadowgraph at 500 frames/s with a
 // field of view of ≈ 9 in, the LE read as the middle of the first lambda shock. The plant's truth x_LE is
 // sampled at the camera's frame instants; outside the field of view (or with no train) a frame shows no LE
 // (NaN). Frames are whole numbers of DAQ samples apart, so a frame always coincides with a sample.

@@ -1,7 +1,7 @@
 #pragma once
 // One band of wall-pressure fluctuation at the 14 stations: a first-order low-pass of white noise (an OU
 // process, sampled exactly as an AR(1) at the DAQ rate — sim/forcing/ar1.hpp) at every station, with the
-// stations' drives correlated as exp(−|x_i − x_j| / L) (PHYSICS.md §6: L = 0.5 D downstream of the LE).
+// stations' drives correlated as exp(−|x_i − x_j| / L) (docs/physics.md §6: L = 0.5 D downstream of the LE).
 // Because every station has the same AR(1) coefficient, the filtered outputs have exactly the drives'
 // correlation, at every lag-0 instant. The correlation's Cholesky factor is computed once, at construction.
 //

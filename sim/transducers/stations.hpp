@@ -1,5 +1,5 @@
 #pragma once
-// The rig's 14 transducer stations (REFERENCE.md, "Transducer stations"): x_i = 2.566 + 1.188 (i − 1) in,
+// The rig's 14 transducer stations (docs/reference.md, "Transducer stations"): x_i = 2.566 + 1.188 (i − 1) in,
 // i = 1 … 14 (2.566 … 18.010 in); 1–13 on the floor centreline, 14 the back-pressure transducer P_BP on the
 // side wall (§4.4). The spacing is 1.188 in = 47.6 % of D (§4.2). Indices here are 0-based.
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-// The transducer chain at the sampling rate (PHYSICS.md §6), outside CVODE: from the quasi-1D wall pressure to
+// The transducer chain at the sampling rate (docs/physics.md §6), outside CVODE: from the quasi-1D wall pressure to
 // what the DAQ reads.
 //   p_i = G_i [p_q1d(x_i − δx) + p′_i] + n_i  →  volts = (p_i − intercept)/slope (Table G.1)  →  ADC counts
 //  - δx: shock-foot jitter, one OU process for the whole profile (the train moves as a body), exact AR(1) at the

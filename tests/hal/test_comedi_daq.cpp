@@ -1,5 +1,5 @@
 // The comedi backend against a fake device (the function table of hal/comedi_daq.hpp; CI cannot load the
-// comedi_test kernel driver, NOTES.md): scan setup, channel map, calibration, AO write, a missing device.
+// comedi_test kernel driver, docs/notes.md): scan setup, channel map, calibration, AO write, a missing device.
 #include <gtest/gtest.h>
 
 #include <cerrno>

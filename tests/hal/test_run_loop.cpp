@@ -1,5 +1,5 @@
 // The fixed-rate loop's logic on a virtual clock with injected lateness and execution time (deadlines cannot
-// be tested on a stock kernel, NOTES.md): sets, schedules, overruns and the three policies, the stop flag,
+// be tested on a stock kernel, docs/notes.md): sets, schedules, overruns and the three policies, the stop flag,
 // the watchdog, device errors. Expected values follow from the definitions in hal/run_loop.hpp, counted by
 // hand for each case.
 #include <gtest/gtest.h>

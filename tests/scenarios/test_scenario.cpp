@@ -1,5 +1,5 @@
 // The scenario loader: values land in the config structs as the schema says (checked against numbers
-// derived by hand: App D's APRBS sequence, REFERENCE.md's Reynolds number, the stairs of runs 5.1-5.8),
+// derived by hand: App D's APRBS sequence, docs/reference.md's Reynolds number, the stairs of runs 5.1-5.8),
 // every key of the schema is documented, every committed scenario loads.
 #include <gtest/gtest.h>
 
@@ -79,7 +79,7 @@ TEST(Scenario, BadUnsteadinessIsLocated) {
 }
 
 TEST(Scenario, AprbsFollowsAppendixD) {
-  // REFERENCE.md: from [1, 0, 0, 0] the symbols are 1,0,0,3,0,2,0,4,...; levels 16..20 deg map 0..4.
+  // docs/reference.md: from [1, 0, 0, 0] the symbols are 1,0,0,3,0,2,0,4,...; levels 16..20 deg map 0..4.
   const Scenario s = parse_scenario(
       "name: a\nduration_s: 3\nrun_sequence: {tare_s: 2}\nramp_program: {type: aprbs, hold_s: 0.1}\n", "a.yaml");
   ASSERT_GE(s.ramp.size(), 9u);
@@ -102,7 +102,7 @@ TEST(Scenario, StairsOfTheStaticMapRuns) {
 }
 
 TEST(Scenario, ReynoldsNumberSetsP0) {
-  // REFERENCE.md: P0 24.45 psia, T0 520 R give Re ≈ 7.2e6 /ft (App A, R = 53.35); Re ∝ P0 at fixed T0.
+  // docs/reference.md: P0 24.45 psia, T0 520 R give Re ≈ 7.2e6 /ft (App A, R = 53.35); Re ∝ P0 at fixed T0.
   const Scenario s = parse_scenario("name: r\nduration_s: 1\noperating_point: {re_per_ft: 7.2e6, t0_R: 520}\n", "r.yaml");
   EXPECT_NEAR(s.plant.op.p0_psia, 24.45, 0.25);
   const Scenario h = parse_scenario("name: r\nduration_s: 1\noperating_point: {re_per_ft: 3.6e6, t0_R: 520}\n", "r.yaml");

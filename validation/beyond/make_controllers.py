@@ -19,7 +19,7 @@ At each operating point of Table 6.3 (P0 14.8 / 18.81 / 22.85 psia, T0 515 R):
      - dist_sigma_u: the rms of the input disturbance (AR(1), the calibration's throat-forcing correlation time) that gives the model
        the LE's measured open-loop rms;
      - phi_sigma_u: the rms of the angle reading (phi_meas - phi) through the map's local gain.
-The delay (18 samples) and the servo (Eq 3.2) are the rig's (REFERENCE.md); the LQR weights are the tuning of
+The delay (18 samples) and the servo (Eq 3.2) are the rig's (docs/reference.md); the LQR weights are the tuning of
 the README's table (chosen on runs 6.1 and 6.12, seeds other than the library's).
 """
 import argparse, json, os, subprocess, sys

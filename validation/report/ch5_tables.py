@@ -140,7 +140,7 @@ def build(ctx):
     md.append("\n### Table 5.4 (summary) — 54 NARX structures, simulation e_RMS on 4.11\n")
     md.append(C.table([("model 43 (chosen), in", "≈0.5 (Table 5.4)", n43["sim_rms"]),
                        ("best of 54, in", "—", float(np.min(sims))), ("worst of 54, in", "—", float(np.max(sims)))]))
-    md.append("\nTable 5.4's 54 rows are not transcribed in REFERENCE.md, so only the chosen model is compared.\n")
+    md.append("\nTable 5.4's 54 rows are not transcribed in docs/reference.md, so only the chosen model is compared.\n")
 
     # Table 5.5: one-step on 4.12 of the 4.10 models vs x_Meas.
     arx = ctx.identify([csv["4.10"]], "p_bp", validate=[csv["4.12"]], sweep=True)

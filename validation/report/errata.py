@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The errata of REFERENCE.md, each with its evidence computed (stc and scipy), beside the printed value.
+"""The errata of docs/reference.md, each with its evidence computed (stc and scipy), beside the printed value.
     validation/report/errata.py [--stc build/default/app/stc] [--out DIR]   → DIR/errata.md"""
 import os
 import sys
@@ -26,7 +26,7 @@ def aprbs(c, state, n=2000):
 
 
 def build(ctx):
-    md = ["## Errata of REFERENCE.md, with evidence\n"]
+    md = ["## Errata of docs/reference.md, with evidence\n"]
     # 1. APRBS period.
     j = ctx.js(["identify", "aprbs"])
     seq, per = aprbs([1, -1, 1, 2], [1, 0, 0, 0])
@@ -39,7 +39,7 @@ def build(ctx):
                        ("period, recurrence here (c = [1,−1,1,2])", 724, float(per), ""),
                        ("maximal (stc)", "—", str(j["maximal"]), ""),
                        ("period with reversed coefficients", "—", float(per_rev or -1), "REFERENCE: 2, 4 or 8"),
-                       ("first 30 values match REFERENCE.md", "yes", "yes" if first30 == ref30 else f"no: {first30}", ""),
+                       ("first 30 values match docs/reference.md", "yes", "yes" if first30 == ref30 else f"no: {first30}", ""),
                        ("level counts over a period (0..4)", "124,125,125,125,125", ",".join(map(str, counts)), "")],
                       nd=0))
     # 2. Gas constant / Reynolds number.
@@ -85,7 +85,7 @@ def build(ctx):
     md.append(C.table([("Eq 5.26 DC gain (b1+b2)/(1−a1−a2)", "—", cs_sum / (1 - a1 - a2), ""),
                        ("Eq 5.26 dominant pole", "—", float(np.max(np.abs(np.roots([1, -a1, -a2])))), "")], nd=4))
     md.append("\nThe surrogate-loop result (deadbeat through z^−45 unstable, ρ ≈ 1.11; positive feedback through the "
-              "negative dP/dφ of Eq 5.19) is from REFERENCE.md; `validation/control_tables.py` (below) reproduces "
+              "negative dP/dφ of Eq 5.19) is from docs/reference.md; `validation/control_tables.py` (below) reproduces "
               "the rig with the integral loop alone. Textual errata not computed here: Eq 5.20–5.22 drop signs "
               "(Eq 5.23 is complete); Table 4.2's last column header says \"Run 4.9\" for run 4.10; its "
               "\"interpolation percent\" of the ratio (50 %) and PSD (125 %) rows denote PR_des 1.5 and ξ 25 %.\n")

@@ -74,7 +74,7 @@ def main():
     head = ["# Validation report: Ch IV–VI tables reproduced on the simulated plant\n",
             f"Built by `/usr/bin/python3 validation/report/make_report.py --stc {os.path.relpath(a.stc, C.ROOT)}` "
             f"in {total:.0f} s ({', '.join(f'{k} {v:.0f} s' for k, v in times.items())}). Dissertation: Hutzler, AFIT "
-            "2011; reference numbers from `shared/REFERENCE.md`. Each table lists quantity, dissertation, ours and "
+            "2011; reference numbers from `docs/reference.md`. Each table lists quantity, dissertation, ours and "
             "their difference. \"Truth\"/\"optical\" is the plant's LE (`truth/x_le_in`) at 500 frames/s. The "
             "library's scenarios are run as they are (`scenarios/library/*.yaml`).\n",
             "Contents: [Fidelity verdict](#fidelity-verdict) · [Ch IV](#ch-iv--leading-edge-measurement) · [Ch V](#ch-v--system-identification) · "
@@ -98,7 +98,7 @@ NOTES_CH5 = """
 ### Where Ch V differs, and what is not reproduced
 
 - **Not reproduced exactly.**
-  - *Table 5.4 row by row.* Its 54 rows are not transcribed in REFERENCE.md; only model 43 and the range are shown.
+  - *Table 5.4 row by row.* Its 54 rows are not transcribed in docs/reference.md; only model 43 and the range are shown.
   - *The printed continuous parameters of Table 5.2.* Ours are fitted to the plant's dynamics, which are faster
     than the rig's: poles ≈ 190 1/s against 52–61 1/s.
   - *Table 5.5's and 5.6's "real-time LabVIEW" runs.* They are emulated offline from the logs: a one-step
@@ -110,7 +110,7 @@ NOTES_CH5 = """
   puts the LE at the entry (2.5 in) at 19.3° (P0 14.8) and 19.9° (P0 18.8). The library's low-P0 runs
   (4.14, 5.9–5.12, 5.21) therefore use 14–18° and the mid-P0 runs (4.13, 5.17–5.20, 5.22) 15–19°. The
   high-P0 runs keep 16–20°, whose top level still takes the LE to ≈ 2 in (the truth's "unstarted" flag is
-  station 1 behind the LE, PHYSICS.md §7: see the LE range line above). With 16–20° everywhere, the low-Re rows
+  station 1 behind the LE, docs/physics.md §7: see the LE range line above). With 16–20° everywhere, the low-Re rows
   were 1.2–1.9 in (Tables 5.8–5.11) and are now 0.37–0.87 in.
 - **Bias.** Ours is +0.3 to +0.9 in against the optical truth. The rise-50 % x_Meas sits ≈ 0.3 in behind the
   plant's shock (Table 4.2's bias column), and a one-step model predicts x_Meas, not x_Optic. The dissertation

@@ -1,4 +1,4 @@
-// The Ch VI design from REFERENCE.md's matrices (Eq 6.8–6.32): the open loop, the deadbeat gain K_DB and the
+// The Ch VI design from docs/reference.md's matrices (Eq 6.8–6.32): the open loop, the deadbeat gain K_DB and the
 // two deadbeat observers to 1e-4 relative of the published values, checked through nilpotency and the
 // characteristic polynomial (eigenvalues of a nilpotent matrix are not meaningful to compare); LQR and
 // Kalman gains against their defining equations; delay augmentation.

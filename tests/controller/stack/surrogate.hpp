@@ -1,5 +1,5 @@
 #pragma once
-// REFERENCE.md's surrogate of the rig's loop (Control, the caution): the ramp Eq 3.2 behind 45 samples of
+// docs/reference.md's surrogate of the rig's loop (Control, the caution): the ramp Eq 3.2 behind 45 samples of
 // delay, the static map Eq 5.19 on the measured angle, the shock train's ARX Eq 5.26; the LE shown to the
 // stack as a linear pressure rise centred on it, so the 50 %-rise method reads it (to ≈ 1e-4 in).
 #include <array>

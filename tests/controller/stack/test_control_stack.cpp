@@ -1,4 +1,4 @@
-// The Ch VI control stack on REFERENCE.md's surrogate loop (Eq 3.2 behind 45 samples, Eq 5.19, Eq 5.26):
+// The Ch VI control stack on docs/reference.md's surrogate loop (Eq 3.2 behind 45 samples, Eq 5.19, Eq 5.26):
 // the rig-equivalent integral loop reproduces the surrogate study's step overshoots (5.1 / 18.6 / 29.9 % for
 // K_I 0.005 / 0.0075 / 0.01, noise-free, step 5 → 15 in; Table 6.1 orders them the same way), the literal
 // deadbeat variant does not settle, commands come in sets of N, unstart latches the safe angle, the
@@ -79,7 +79,7 @@ TEST(ControlStack, LiteralDeadbeatDoesNotSettle) {
   StackConfig c;
   c.variant = StackVariant::literal;
   const StepRun r = step_5_to_15(c);
-  // Unstable or limit-cycling against a command limit (REFERENCE.md): the last second does not sit at 15 in.
+  // Unstable or limit-cycling against a command limit (docs/reference.md): the last second does not sit at 15 in.
   double err = 0;
   int clipped = 0;
   for (std::size_t k = r.x.size() - 1000; k < r.x.size(); ++k) {

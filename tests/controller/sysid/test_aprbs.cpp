@@ -1,4 +1,4 @@
-// The APRBS of App D against REFERENCE.md: period 624 (erratum: not 724), the first 30 symbols from the state
+// The APRBS of App D against docs/reference.md: period 624 (erratum: not 724), the first 30 symbols from the state
 // [1, 0, 0, 0], the level counts of a maximal sequence (124 × level 0, 125 × each other), and the pinned
 // coefficient convention (reversed coefficients give short periods).
 #include <gtest/gtest.h>

@@ -26,7 +26,7 @@ TEST(C2d, Eq511ZohIsEq512) {
   const DiscreteTf d = c2d(g, 1e-3);
   ASSERT_EQ(d.den.size(), 3u);
   ASSERT_EQ(d.num.size(), 3u);
-  // Eq 5.12: (0.05315 z − 0.05315) / (z² − 1.941 z + 0.9407); REFERENCE.md's erratum: 1.9407.
+  // Eq 5.12: (0.05315 z − 0.05315) / (z² − 1.941 z + 0.9407); docs/reference.md's erratum: 1.9407.
   EXPECT_EQ(d.num[0], 0.0);
   expect_printed(d.num[1], 0.05315, 5);
   expect_printed(d.num[2], -0.05315, 5);
@@ -49,7 +49,7 @@ TEST(C2d, Eq31ZohIsEq32WithItsDelay) {
   const ContinuousTf g{{27225.0}, {1.0, 2 * 164.9, 164.9 * 164.9}, 0.018};
   const DiscreteTf d = c2d(g, 1e-3);
   EXPECT_EQ(d.delay_samples, 18u);
-  // Eq 3.2: 0.012204 (z + 0.8959) / (z − 0.8479)² z^−18 (REFERENCE.md: checked; gain and pole truncated).
+  // Eq 3.2: 0.012204 (z + 0.8959) / (z − 0.8479)² z^−18 (docs/reference.md: checked; gain and pole truncated).
   EXPECT_NEAR(d.num[1], 0.012204, 1e-6);
   EXPECT_NEAR(d.num[2] / d.num[1], 0.8959, 1e-4);
   EXPECT_NEAR(-0.5 * d.den[1], 0.8479, 1e-4);

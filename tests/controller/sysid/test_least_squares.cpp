@@ -94,7 +94,7 @@ TEST(Polynomial, RecoversEq519FromExactPoints) {
   const auto f = fit_polynomial(v, w, 3);
   for (std::size_t i = 0; i < 4; ++i) EXPECT_NEAR(f.polynomial.coefficients()[i], truth.coefficients()[i], 1e-9) << i;
   EXPECT_LT(f.e_rms, 1e-12);
-  // REFERENCE.md's check on Eq 5.18: φ = 16 → 15.3 in, 20 → 4.0 in (printed to 0.1 in).
+  // docs/reference.md's check on Eq 5.18: φ = 16 → 15.3 in, 20 → 4.0 in (printed to 0.1 in).
   const StaticPolynomial eq518({0.1990, 2.9557, -0.0762, -0.0031});
   EXPECT_NEAR(eq518(16.0), 15.3, 0.05);
   EXPECT_NEAR(eq518(20.0), 4.0, 0.05);

@@ -48,7 +48,7 @@ TEST_P(CalibratedPlant, RaisedRampFollowsEq5_18) {
     EXPECT_FALSE(res[k].truth.unstarted);
     EXPECT_NEAR(res[k].truth.mdot_out_kg_s / res[k].truth.mdot_in_kg_s, 1.0, 0.001);
   }
-  // The LE moves upstream as the ramp rises (≈ −3 in/deg over 16–20°, PHYSICS.md §9).
+  // The LE moves upstream as the ramp rises (≈ −3 in/deg over 16–20°, docs/physics.md §9).
   EXPECT_LT(res[4].truth.x_le_in, res[3].truth.x_le_in - 4.0);
   // 22° is past the end of the static data (20°): the train is expelled, the unstart flag says so.
   EXPECT_TRUE(res.back().truth.unstarted);
@@ -62,7 +62,7 @@ TEST_P(CalibratedPlant, RaisedRampFollowsEq5_18) {
 TEST_P(CalibratedPlant, OpeningTheHoleMovesTheLeadingEdgeUpstream) {
   // Disturbance I (§6.7.1): the top-wall tap at 13.258 in opened with the LE downstream of it. Air leaks in
   // (the duct is below ambient), the mass flow behind the hole grows, and the train moves upstream
-  // (PHYSICS.md §2: ≈ 0.5 % of the tunnel mass flow moves it ≈ 1.5 D). Mass is conserved with the bleed.
+  // (docs/physics.md §2: ≈ 0.5 % of the tunnel mass flow moves it ≈ 1.5 D). Mass is conserved with the bleed.
   FlowConfig c = config();
   c.bleed.diameter_in = 0.2;
   const auto solver = make_flow_solver(c);
@@ -83,7 +83,7 @@ TEST_P(CalibratedPlant, OpeningTheHoleMovesTheLeadingEdgeUpstream) {
 }
 
 TEST_P(CalibratedPlant, UnstartThenRetractingTheRampRestartsTheDuct) {
-  // PHYSICS.md §7: a large ramp step unstarts the duct (the flag says so); retracting the ramp restarts it —
+  // docs/physics.md §7: a large ramp step unstarts the duct (the flag says so); retracting the ramp restarts it —
   // the train is swallowed and the started tare flow returns.
   const auto solver = make_flow_solver(config());
   FlowSolver& flow = *solver;

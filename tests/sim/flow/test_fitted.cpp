@@ -1,4 +1,4 @@
-// The shock-fitted solver (PHYSICS.md §8b) checked piece by piece against independent results — the
+// The shock-fitted solver (docs/physics.md §8b) checked piece by piece against independent results — the
 // isentropic/Fanno tare flow, the conservation laws of mass addition and of the jump, the published normal
 // shock — and as a whole against the captured reference solver (issue: plant part 3).
 #include <gtest/gtest.h>
@@ -77,7 +77,7 @@ TEST(FittedJump, FullJumpIsRankineHugoniotAndPartialJumpConservesMassAndEnergy) 
   const FittedRhs full(c);
   const euler::Prim q2 = full.jump(q1, 0.0);
   const auto ns = gas::normal_shock(1.8, g);
-  EXPECT_NEAR(q2.p / q1.p, 3.613, 5e-4);  // PHYSICS.md §9, published tables
+  EXPECT_NEAR(q2.p / q1.p, 3.613, 5e-4);  // docs/physics.md §9, published tables
   EXPECT_NEAR(q2.p / q1.p, ns.p2_p1, 1e-12);
   EXPECT_NEAR(q2.u / euler::sound_speed(q2, g), ns.m2, 1e-12);
   // A moving shock: the same jump in its own frame.

@@ -30,7 +30,7 @@ SteadyResult settle_tare(CapturedFlow& flow, ConstantInputs& in) {
 
 TEST(Verification, TareMatchesFannoAtEveryStation) {
   // Friction on at a fixed C_f, dispersion and ramp off: p/P0 is the Fanno solution from the nozzle-exit
-  // Mach number (PHYSICS.md §3 table). Tolerance: 0.5 % (the criterion).
+  // Mach number (docs/physics.md §3 table). Tolerance: 0.5 % (the criterion).
   FlowConfig c = base_config();
   c.friction.cf_ref = 0.0025;
   CapturedFlow flow(c);
@@ -43,7 +43,7 @@ TEST(Verification, TareMatchesFannoAtEveryStation) {
     const double got = res.truth.p_station_psia[s] / res.truth.p0_psia;
     EXPECT_NEAR(got / want, 1.0, 0.005) << "station " << s + 1 << " at " << kStationX_in[s] << " in";
   }
-  // The PHYSICS.md §3 table for C_f = 0.0025 (x = 5, 10, 15 in: 0.1823, 0.1909, 0.1999), an independent check
+  // The docs/physics.md §3 table for C_f = 0.0025 (x = 5, 10, 15 in: 0.1823, 0.1909, 0.1999), an independent check
   // of tare_p_over_p0 itself (the table's 4 digits: ±0.00005, plus the nozzle exit's M 1.80003 vs 1.8).
   EXPECT_NEAR(tare_p_over_p0(c, 0.0025, 5.0), 0.1823, 1.5e-4);
   EXPECT_NEAR(tare_p_over_p0(c, 0.0025, 10.0), 0.1909, 1.5e-4);
@@ -76,7 +76,7 @@ TEST(Verification, FrictionlessNozzleIsIsentropic) {
       EXPECT_NEAR(pr.p_psia[i] / p0 / want, 1.0, 0.002) << "x = " << pr.x_in[i];
     }
   }
-  // The choked mass flow: Γ P0 A*/√(R T0), Γ = 0.6847 (PHYSICS.md §9), within 0.2 %.
+  // The choked mass flow: Γ P0 A*/√(R T0), Γ = 0.6847 (docs/physics.md §9), within 0.2 %.
   const double a_star = units::in2_to_m2(c.geometry.throat_area_ratio * c.geometry.width_in * c.geometry.height_in);
   const double mdot = gas::mass_flow_parameter(1.0) * units::psi_to_pa(p0) * a_star / std::sqrt(units::kRAir_J_kgK * t0_K);
   EXPECT_NEAR(res.truth.mdot_in_kg_s / mdot, 1.0, 0.002);

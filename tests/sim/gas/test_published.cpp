@@ -1,5 +1,5 @@
 // Gas-dynamics values against published tables: NACA Report 1135 (Ames Research Staff, 1953) for γ = 1.4,
-// quoted to 5 significant digits, and the M 1.8 values of REFERENCE.md. Tolerance: half a unit of the last
+// quoted to 5 significant digits, and the M 1.8 values of docs/reference.md. Tolerance: half a unit of the last
 // published digit (the tables are correctly rounded), i.e. 5e-6 relative on 5-digit entries.
 #include <gtest/gtest.h>
 
@@ -27,7 +27,7 @@ TEST(PublishedValues, Mach1p8FromReference) {
   expect_table(s.p02_p01, 0.81268, 1e-5);
   expect_table(s.rho2_rho1, 2.359, 1e-3);
   expect_table(fanno_4fl_d(1.8), 0.24189, 1e-5);
-  // A*/A of the nozzle (REFERENCE.md: 0.6949) and the choked mass-flow coefficient 0.6847 (PHYSICS.md §9).
+  // A*/A of the nozzle (docs/reference.md: 0.6949) and the choked mass-flow coefficient 0.6847 (docs/physics.md §9).
   expect_table(1.0 / a_astar(1.8), 0.6949, 1e-4);
   expect_table(mass_flow_parameter(1.0), 0.6847, 1e-4);
 }

@@ -18,7 +18,7 @@ TEST(Sutherland, ReferencePointAndStandardAir) {
 }
 
 TEST(Reynolds, AppendixAWithCorrectGasConstant) {
-  // REFERENCE.md: P0 24.45 psia, T0 520 °R, isentropic Ps of M 1.8 → Re ≈ 7.2e6/ft.
+  // docs/reference.md: P0 24.45 psia, T0 520 °R, isentropic Ps of M 1.8 → Re ≈ 7.2e6/ft.
   const auto re = unit_reynolds_isentropic(24.45, 520.0);
   EXPECT_NEAR(re.mach, 1.8, 1e-12);
   EXPECT_NEAR(re.re_per_ft, 7.2e6, 0.05e6);

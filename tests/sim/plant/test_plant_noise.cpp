@@ -1,4 +1,4 @@
-// The plant under a constant ramp with the smooth throat-area forcing on (PHYSICS.md §6; plant part 2):
+// The plant under a constant ramp with the smooth throat-area forcing on (docs/physics.md §6; plant part 2):
 // the LE's rms about its mean 0.25–0.5 D with most of its power below 100 Hz (Ch VI, §5), and runs that are
 // bit-identical for a seed and different for another.
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ constexpr double kD_in = 2.5;
 
 PlantConfig noisy(std::uint64_t seed) {
   PlantConfig cfg = testing::rig_config();
-  cfg.forcing.throat_sigma = 0.004;  // PHYSICS.md §6: σ ≈ 0.4 % with τ 10–20 ms gives 0.3–0.5 D
+  cfg.forcing.throat_sigma = 0.004;  // docs/physics.md §6: σ ≈ 0.4 % with τ 10–20 ms gives 0.3–0.5 D
   cfg.forcing.throat_tau_s = 0.010;
   cfg.forcing.seed = seed;
   return cfg;

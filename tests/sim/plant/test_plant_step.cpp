@@ -78,7 +78,7 @@ namespace {
 
 TEST(PlantStep, LargeStepUnstartsTheDuct) {
   // Past the static data's 20°: the throat is too small for any train in the duct, the shock runs into the
-  // nozzle and the unstart flag says so (PHYSICS.md §7).
+  // nozzle and the unstart flag says so (docs/physics.md §7).
   PlantConfig cfg = testing::rig_config();
   Plant plant(cfg);
   plant.reset(17.0);

@@ -1,4 +1,4 @@
-// The wall-pressure fluctuations p′ of the chain (PHYSICS.md §6): levels, the split between the two downstream
+// The wall-pressure fluctuations p′ of the chain (docs/physics.md §6): levels, the split between the two downstream
 // bands, their time and space correlation, and the spectra. Every tolerance is 5 standard errors of the
 // estimator for the process as specified (stats.hpp), so a correct chain fails with probability ~1e-6 for any
 // seed, and errors of a few per cent in a level, a corner or a correlation are caught.
