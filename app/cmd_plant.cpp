@@ -264,6 +264,18 @@ std::vector<std::pair<double, double>> parse_pairs(const std::string& spec, cons
 }
 
 /// Noise on: the calibration's unsteadiness (its `unsteadiness` section); off: none.
+/// --sampling: auto (the default), dense (CVODE's dense output) or stop (a stop time at every sample).
+void add_sampling(CLI::App* cmd, std::string& sampling) {
+  cmd->add_option("--sampling", sampling, "dense: read each sample off CVODE's dense output, steps up to 1 ms across "
+                                          "samples; stop: a CVODE stop at every sample; auto: dense at 10 kHz, stop "
+                                          "at 1 kHz")
+      ->check(CLI::IsMember({"auto", "dense", "stop"}))->capture_default_str();
+}
+sim::Sampling sampling_of(const std::string& s) {
+  if (s == "stop") return sim::Sampling::stop_at_samples;
+  return s == "dense" ? sim::Sampling::dense_output : sim::Sampling::automatic;
+}
+
 void apply_noise(sim::PlantConfig& cfg, const std::string& noise, const std::string& calibration) {
   if (noise == "on") {
     const std::uint64_t seed = cfg.forcing.seed;
@@ -282,6 +294,7 @@ void add_run(CLI::App& parent) {
   auto seed = std::make_shared<std::uint64_t>(1);
   auto noise = std::make_shared<std::string>("on");
   auto rate = std::make_shared<double>(1000.0);
+  auto sampling = std::make_shared<std::string>("auto");
   auto p0_profile = std::make_shared<std::string>();
   auto hole_open_s = std::make_shared<double>(-1.0);
   auto hole_d_in = std::make_shared<double>(0.2);
@@ -308,9 +321,11 @@ void add_run(CLI::App& parent) {
   cmd->add_option("--ambient-s", *ambient_s, "run sequence: ambient readings, s")->capture_default_str();
   cmd->add_option("--vacuum-s", *vacuum_s, "run sequence: vacuum valve open before the flow, s")->capture_default_str();
   cmd->add_option("--tare-s", *tare_s, "run sequence: tare flow with the ramp down, s")->capture_default_str();
-  cmd->callback([a, spec, out, duration, seed, noise, rate, p0_profile, hole_open_s, hole_d_in, sequence, ambient_s,
+  add_sampling(cmd, *sampling);
+  cmd->callback([a, spec, out, duration, seed, noise, rate, sampling, p0_profile, hole_open_s, hole_d_in, sequence, ambient_s,
                  vacuum_s, tare_s] {
     sim::PlantConfig cfg;
+    cfg.sampling = sampling_of(*sampling);
     cfg.actuator.sample_period_s = 1.0 / *rate;
     cfg.transducers.sample_rate_hz = *rate;
     cfg.flow = flow_config(*a);
@@ -379,6 +394,7 @@ void add_run(CLI::App& parent) {
     h5.attribute("ramp_program", *spec);
     h5.attribute("seed", static_cast<double>(*seed));
     h5.attribute("noise", *noise);
+    h5.attribute("sampling", std::string(sim::sampling_name(run.plant().sampling())));
     h5.attribute("p0_psia", a->p0_psia);
     h5.attribute("t0_R", a->t0_R);
     h5.attribute("sample_rate_hz", 1.0 / cfg.actuator.sample_period_s);
@@ -408,6 +424,11 @@ void add_run(CLI::App& parent) {
     r.add("samples", static_cast<long long>(n));
     r.add("duration_s", t_end);
     r.add("rtf", (t_deploy + t_end) / wall);
+    r.add("wall_s", wall);
+    const sim::IntegratorStats st = run.plant().flow().stats();
+    r.add("steps", static_cast<long long>(st.steps));
+    r.add("jacobians", static_cast<long long>(st.jac_evals));
+    r.add("error_test_failures", static_cast<long long>(st.err_test_fails));
     r.add("x_le_final_in", x_le.back());
     r.print(std::cout, a->json);
   });
@@ -420,15 +441,23 @@ void add_bench(CLI::App& parent) {
   auto noise = std::make_shared<std::string>("on");
   auto duration = std::make_shared<double>(2.0);
   auto seed = std::make_shared<std::uint64_t>(1);
+  auto rate = std::make_shared<double>(1000.0);
+  auto sampling = std::make_shared<std::string>("auto");
   cmd->add_option("--noise", *noise, "the calibration's unsteadiness (throat-area and P0 forcing) on or off")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_option("--duration", *duration, "timed seconds after the step")->capture_default_str();
   cmd->add_option("--seed", *seed, "seed of every random stream")->capture_default_str();
+  cmd->add_option("--rate-hz", *rate, "sampling rate: 1000 (Ch V-VI) or 10000 (Ch IV)")
+      ->check(CLI::IsMember({1000.0, 10000.0}))->capture_default_str();
+  add_sampling(cmd, *sampling);
   add_common(cmd, *a);
-  cmd->callback([a, noise, duration, seed] {
+  cmd->callback([a, noise, duration, seed, rate, sampling] {
     if (!(*duration >= 0.1 && *duration <= 600))
       throw InputError("duration", std::to_string(*duration) + " s is out of range; expected 0.1 <= duration <= 600");
     sim::PlantConfig cfg;
+    cfg.sampling = sampling_of(*sampling);
+    cfg.actuator.sample_period_s = 1.0 / *rate;
+    cfg.transducers.sample_rate_hz = *rate;
     cfg.flow = flow_config(*a);
     scenario::apply_transducer_calibration(a->calibration, cfg.transducers);
     cfg.op = {a->p0_psia, a->t0_R};
@@ -441,14 +470,19 @@ void add_bench(CLI::App& parent) {
     r.add("solver", res.solver);
     r.add("cells", static_cast<long long>(res.cells));
     r.add("noise", *noise);
+    r.add("sampling", res.sampling);
+    r.add("rate_hz", *rate);
     r.add("duration_s", *duration);
     r.add("rtf", res.rtf);
+    r.add("us_per_sample", 1e6 * res.wall_s / (*rate * *duration));
     r.add("wall_s", res.wall_s);
     r.add("rtf_cpu", res.rtf_cpu);
     r.add("steps", static_cast<long long>(res.steps));
     r.add("newton_failures", static_cast<long long>(res.newton_failures));
     r.add("error_test_failures", static_cast<long long>(res.error_test_failures));
     r.add("rhs_evals", static_cast<long long>(res.rhs_evals));
+    r.add("jacobians", static_cast<long long>(res.jac_evals));
+    r.add("mean_step_ms", res.steps > 0 ? 1e3 * *duration / static_cast<double>(res.steps) : 0.0);
     r.add("x_le_before_in", res.x_le_before_in);
     r.add("x_le_mean_in", res.x_le_mean_in);
     r.add("x_le_rms_in", res.x_le_rms_in);

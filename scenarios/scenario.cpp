@@ -41,6 +41,7 @@ const std::vector<KeyDoc>& scenario_keys() {
       {"plant.calibration", "path", "data/plant_calibration.yaml", "plant calibration file, relative to the scenario's folder"},
       {"plant.cells", "integer", "the calibration's", "finite-volume cells, 40 <= cells <= 4000"},
       {"plant.fitted_cells", "integer", "the calibration's", "fitted solver: cells from the shock to the hinge, 10 <= n <= 1000"},
+      {"plant.sampling", "auto | dense | stop", "auto", "quasi1d: dense: read each sample off CVODE's dense output (steps up to 1 ms across samples); stop: stop CVODE at every sample; auto: dense at 10 kHz, stop at 1 kHz"},
       {"plant.model", "quasi1d | reduced", "quasi1d", "quasi1d: the quasi-1D flow (the reference); reduced: the identified Hammerstein/ARX plant with its noise statistics (screening campaigns, >= 1e4 x real time)"},
       {"plant.reduced_model", "path", "data/reduced_plant.yaml", "model reduced: the reduced plant's file (validation/reduced/make_reduced_model.py), relative to the scenario's folder"},
       {"noise", "map", "", "the plant's stochastic inputs"},
@@ -434,6 +435,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     cells = static_cast<int>(pl.integer("cells", 0, 40, 4000, "40 <= cells <= 4000"));
     fitted_cells = static_cast<int>(pl.integer("fitted_cells", 0, 10, 1000, "10 <= fitted_cells <= 1000"));
     s.plant_model = pl.choice("model", "quasi1d", {"quasi1d", "reduced"});
+    const std::string sampling = pl.choice("sampling", "auto", {"auto", "dense", "stop"});
+    s.plant.sampling = sampling == "stop"    ? sim::Sampling::stop_at_samples
+                       : sampling == "dense" ? sim::Sampling::dense_output
+                                             : sim::Sampling::automatic;
     if (pl.has("reduced_model")) {
       if (s.plant_model != "reduced") pl.fail(pl.get("reduced_model"), pl.sub("reduced_model"), "applies to model reduced only");
       std::filesystem::path r = pl.text("reduced_model", "");

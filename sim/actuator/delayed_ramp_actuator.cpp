@@ -10,43 +10,63 @@ namespace stc::sim {
 
 DelayedRampActuator::DelayedRampActuator(const RampActuatorParams& params)
     : model_(params),
-      delay_(model_.delay_samples(), 0.0),
-      segment_(model_.segment(model_.rest_state(0.0), model_.setpoint_deg(0.0))) {}
+      delay_(model_.delay_samples()),
+      ring_(delay_ + 1, model_.segment(model_.rest_state(0.0), model_.setpoint_deg(0.0))) {}
 
 void DelayedRampActuator::reset(double t_s, double command_deg) {
   if (!std::isfinite(t_s)) throw InputError("t_s", "the reset time must be finite");
   if (!std::isfinite(command_deg)) throw InputError("command_deg", "the held command must be finite");
-  delay_.reset(command_deg);
-  const double v = model_.setpoint_deg(command_deg);
-  segment_ = model_.segment(model_.rest_state(command_deg), v);
+  // The history full of the held command: every interval of the window at rest under it.
+  const ActuatorSegment rest = model_.segment(model_.rest_state(command_deg), model_.setpoint_deg(command_deg));
+  for (auto& seg : ring_) seg = rest;
   t0_s_ = t_s;
   k_ = -1;
+}
+
+std::size_t DelayedRampActuator::slot(std::int64_t j) const {
+  const auto n = static_cast<std::int64_t>(ring_.size());
+  return static_cast<std::size_t>(((j + 1) % n + n) % n);
 }
 
 void DelayedRampActuator::begin_sample(double command_deg) {
   if (!std::isfinite(command_deg))
     throw InputError("phi_cmd_deg", std::to_string(command_deg) + " is not a finite ramp command");
-  const ActuatorState x = segment_.end_state();
-  delay_.push(command_deg);
-  segment_ = model_.segment(x, model_.setpoint_deg(delay_.delayed_deg()));
+  const std::int64_t j = k_ + 1 + static_cast<std::int64_t>(delay_);  // the interval this command acts on
+  const ActuatorState x = segment_of(j - 1).end_state();
+  // Interval j takes the ring slot of interval k_, which the window now leaves.
+  ring_[slot(j)] = model_.segment(x, model_.setpoint_deg(command_deg));
   ++k_;
 }
 
-double DelayedRampActuator::interval_begin_s() const {
-  // t_k from the integer k, not by accumulating T: no drift over a long run.
-  return t0_s_ + static_cast<double>(k_) * model_.params().sample_period_s;
-}
-
-double DelayedRampActuator::local(double t_s) const {
+std::int64_t DelayedRampActuator::locate(double t_s, double* tau_s) const {
   const double period = model_.params().sample_period_s;
-  const double tau = t_s - interval_begin_s();
-  if (!(tau >= -1e-9 * period && tau <= period * (1.0 + 1e-9)))
-    throw std::out_of_range("DelayedRampActuator: time outside the current sample interval");
-  return tau;
+  const double t_begin = interval_begin_s(), t_end = horizon_s();
+  if (!(t_s >= t_begin - 1e-9 * period && t_s <= t_end + 1e-9 * period))
+    throw std::out_of_range("DelayedRampActuator: time outside the known window [t_k, t_{k+d+1}]");
+  std::int64_t j = k_ + static_cast<std::int64_t>(std::floor((t_s - t_begin) / period));
+  if (j < k_) j = k_;
+  const auto last = k_ + static_cast<std::int64_t>(delay_);
+  if (j > last) j = last;
+  *tau_s = t_s - instant_s(j);
+  return j;
 }
 
-double DelayedRampActuator::phi_deg(double t_s) const { return segment_.phi_deg(local(t_s)); }
-double DelayedRampActuator::rate_deg_per_s(double t_s) const { return segment_.rate_deg_per_s(local(t_s)); }
-ActuatorState DelayedRampActuator::state(double t_s) const { return segment_.state(local(t_s)); }
+double DelayedRampActuator::phi_deg(double t_s) const {
+  double tau = 0.0;
+  const std::int64_t j = locate(t_s, &tau);
+  return segment_of(j).phi_deg(tau);
+}
+
+double DelayedRampActuator::rate_deg_per_s(double t_s) const {
+  double tau = 0.0;
+  const std::int64_t j = locate(t_s, &tau);
+  return segment_of(j).rate_deg_per_s(tau);
+}
+
+ActuatorState DelayedRampActuator::state(double t_s) const {
+  double tau = 0.0;
+  const std::int64_t j = locate(t_s, &tau);
+  return segment_of(j).state(tau);
+}
 
 }  // namespace stc::sim

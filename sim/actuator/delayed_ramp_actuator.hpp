@@ -3,12 +3,18 @@
 // begin_sample(φ_cmd) at instant t_k it answers φ(t) and dφ/dt(t) for any t in [t_k, t_{k+1}] — the C¹ signal
 // the flow solver integrates against — and the next begin_sample moves on from the segment's end state.
 //
+// The transport delay makes the future known: the command issued at t_k reaches the servo at t_{k+d}, so after
+// begin_sample(u_k) the angle is determined up to the horizon t_{k+d+1}. The actuator keeps that window as a
+// ring of d + 1 exact segments (interval j built from interval j − 1's end state under set point
+// clamp(g·u_{j−d})), which lets the flow's integrator step across sample instants (CVODE's dense output) instead
+// of stopping at each: a new command changes only φ'' at a sample instant, φ and φ' stay continuous.
+//
 // Inside CVODE the lead uses the parts instead: CommandDelay::push at each t_k, v = setpoint_deg(delayed_deg()),
 // RampActuator::rhs for the two states. Both ways solve the same ODE (tested against each other).
 #include <cstdint>
+#include <vector>
 
 #include "sim/actuator/actuator_segment.hpp"
-#include "sim/actuator/command_delay.hpp"
 #include "sim/actuator/ramp_actuator.hpp"
 
 namespace stc::sim {
@@ -23,32 +29,41 @@ class DelayedRampActuator {
   void reset(double t_s, double command_deg);
 
   /// The command issued at the next sample instant t_k = t_s + kT (k = 0 for the first call after reset):
-  /// ends the current interval, pushes the command, builds the exact segment over [t_k, t_{k+1}].
+  /// ends the current interval and builds the exact segment of interval k + d, the one this command acts on.
   /// Throws InputError for a non-finite command. Never allocates.
   void begin_sample(double command_deg);
 
-  /// φ, dφ/dt and the state at t in the current interval [interval_begin_s(), interval_end_s()]; a t outside
-  /// by more than 1e-9 of a period is std::out_of_range (a programming error).
+  /// φ, dφ/dt and the state at t in [interval_begin_s(), horizon_s()]: the current interval and the d ahead
+  /// of it. A t outside by more than 1e-9 of a period is std::out_of_range (a programming error).
   double phi_deg(double t_s) const;
   double rate_deg_per_s(double t_s) const;
   ActuatorState state(double t_s) const;
-  /// The angle sensor's reading at t in the current interval (the DAQ samples it at t_{k+1}, the interval's end,
-  /// before the next begin_sample).
+  /// The angle sensor's reading at t (the DAQ samples it at t_{k+1}, the interval's end, before the next
+  /// begin_sample).
   double measured_deg(double t_s) const { return model_.measured_deg(state(t_s)); }
 
-  double interval_begin_s() const;
+  double interval_begin_s() const { return instant_s(k_); }
+  /// t_k + T, as the plant has always computed its sample instants (a last-bit change of the stop times
+  /// changes the stopping path's step count by tens of per cent: BENCHMARKS.md).
   double interval_end_s() const { return interval_begin_s() + model_.params().sample_period_s; }
+  /// The last instant up to which the angle is known: t_{k+d+1} (= interval_end_s() without delay).
+  double horizon_s() const { return instant_s(k_ + 1 + static_cast<std::int64_t>(delay_)); }
   std::int64_t sample_index() const { return k_; }  ///< k of the current interval (−1 before the first)
-  double setpoint_deg() const { return segment_.setpoint_deg(); }
-  const ActuatorSegment& segment() const { return segment_; }
+  double setpoint_deg() const { return segment_of(k_).setpoint_deg(); }  ///< the current interval's
+  const ActuatorSegment& segment() const { return segment_of(k_); }      ///< the current interval's
   const RampActuator& model() const { return model_; }
 
  private:
-  double local(double t_s) const;
+  /// t_j from the integer j, not by accumulating T: no drift over a long run.
+  double instant_s(std::int64_t j) const { return t0_s_ + static_cast<double>(j) * model_.params().sample_period_s; }
+  std::size_t slot(std::int64_t j) const;  // interval j's place in ring_
+  const ActuatorSegment& segment_of(std::int64_t j) const { return ring_[slot(j)]; }
+  /// The interval holding t in the window and the time from its start.
+  std::int64_t locate(double t_s, double* tau_s) const;
 
   RampActuator model_;
-  CommandDelay delay_;
-  ActuatorSegment segment_;
+  std::size_t delay_;                   // d, in samples
+  std::vector<ActuatorSegment> ring_;   // d + 1 segments; interval j at ring_[(j + 1) mod (d + 1)]
   double t0_s_ = 0.0;
   std::int64_t k_ = -1;
 };

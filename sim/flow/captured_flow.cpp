@@ -56,6 +56,7 @@ void CapturedFlow::reset(const OperatingPoint& op) {
   const Scales sc = Scales::from(op.p0_psia, op.t0_R, geo.length_ref_m());
   rhs_.set_operating_point(sc, op.p0_psia, op.t0_R);
   rhs_.set_outlet_mode(OutletMode::supersonic);
+  opts_.max_step = cfg_.max_step_s / sc.t_ref_s;  // solver units; fixed when the first integration starts
 
   // Started tare flow: isentropic nozzle + Fanno duct at the friction of the operating point.
   const double cf = rhs_.friction_coefficient(op.p0_psia);
@@ -90,9 +91,9 @@ void CapturedFlow::restart_integrator(double t_nd, const std::vector<double>& y)
   integration_.start(rhs_, opts_, t_nd, y);
 }
 
-void CapturedFlow::advance_to(double t_s) {
+void CapturedFlow::advance_to(double t_s, double t_stop_s) {
   if (!integration_) throw std::logic_error("CapturedFlow::advance_to before reset");
-  advance_in_seconds(*integration_, rhs_.scales(), t_s);
+  advance_in_seconds(*integration_, rhs_.scales(), t_s, t_stop_s);
   update_outlet_mode(t_s);
 }
 
@@ -144,6 +145,12 @@ FlowProfile CapturedFlow::profile() const {
     pr.u_m_s.push_back(q.u * sc.a_ref);
   }
   return pr;
+}
+
+double CapturedFlow::core_sample(std::span<const double, kStations> x_in, std::span<double, kStations> p_psia) const {
+  const FlowProfile pr = profile();
+  for (std::size_t s = 0; s < kStations; ++s) p_psia[s] = interpolate_linear(pr.x_in, pr.p_psia, x_in[s]);
+  return core_q1_from_profile(pr, truth().x_le_in, cfg_.gamma);
 }
 
 FlowTruth CapturedFlow::truth() const {

@@ -17,13 +17,15 @@ class CapturedFlow final : public FlowSolver {
   ~CapturedFlow() override;
 
   void reset(const OperatingPoint& op) override;
-  void advance_to(double t_s) override;
+  using FlowSolver::advance_to;
+  void advance_to(double t_s, double t_stop_s) override;
   void set_inputs(const FlowInputs* inputs) override;
   void restart() override;
   FlowSnapshot snapshot() const override;
   void restore(const FlowSnapshot& snap) override;
   FlowTruth truth() const override;
   FlowProfile profile() const override;
+  double core_sample(std::span<const double, kStations> x_in, std::span<double, kStations> p_psia) const override;
   double time_s() const override;
   IntegratorStats stats() const override;
   int cells() const override { return rhs_.geometry().cells(); }

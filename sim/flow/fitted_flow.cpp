@@ -32,7 +32,6 @@ FittedFlow::FittedFlow(const FlowConfig& config, const IntegratorOptions& option
     : cfg_((validate(config), config)), rhs_(cfg_), opts_(options) {
   opts_.rtol = cfg_.fitted.rtol;
   opts_.atol = cfg_.atol;
-  scratch_.resize(rhs_.size());
 }
 
 FittedFlow::~FittedFlow() = default;
@@ -49,6 +48,8 @@ void FittedFlow::reset(const OperatingPoint& op) {
   const double l_ref_m = units::in_to_m(rhs_.x_in(1.0));
   const Scales sc = Scales::from(op.p0_psia, op.t0_R, l_ref_m);
   rhs_.set_operating_point(sc, op.p0_psia, op.t0_R);
+  // CVODE counts in solver units; the options are fixed when the first integration starts.
+  opts_.max_step = cfg_.max_step_s / sc.t_ref_s;
   rhs_.set_outlet_mode(OutletMode::supersonic);
   const double cf = rhs_.friction_coefficient(op.p0_psia);
   a_swallow_ = sim::swallow_area_ratio(cfg_, cf);
@@ -59,13 +60,15 @@ void FittedFlow::reset(const OperatingPoint& op) {
   y[FittedRhs::kChamber] = 1.0;
   y[static_cast<std::size_t>(rhs_.tank_index())] = sc.p_nd(cfg_.volumes.tank_p_initial_psia);
   rhs_.form_train(0.0, y.data(), cfg_.fitted.form_offset_in);
+  station_mach_.fill(rhs_.upstream().exit_mach());
+  sample_mach_.fill(rhs_.upstream().exit_mach());
   restart_integrator(0.0, y);
   integration_.forget_history();  // a new run: not the statistics of the last
 }
 
 bool FittedFlow::diagnose() const {
   if (!diag_valid_) {
-    diag_ok_ = rhs_.evaluate_for_diagnostics(integration_->time(), integration_->state().data(), scratch_.data()) ==
+    diag_ok_ = rhs_.evaluate_for_diagnostics(integration_->time(), integration_->state().data()) ==
                RhsStatus::ok;
     diag_valid_ = true;
   }
@@ -82,12 +85,12 @@ void FittedFlow::restart_integrator(double t_nd, const std::vector<double>& y) {
   integration_.start(rhs_, opts_, t_nd, y);
 }
 
-void FittedFlow::advance_to(double t_s) {
+void FittedFlow::advance_to(double t_s, double t_stop_s) {
   if (!integration_) throw std::logic_error("FittedFlow::advance_to before reset");
   const Scales& sc = rhs_.scales();
   invalidate();
   while (true) {
-    const double reached = advance_in_seconds(*integration_, sc, t_s);
+    const double reached = advance_in_seconds(*integration_, sc, t_s, t_stop_s);
     if (!integration_->root_found()) break;
     // The shock reached the hinge: swallowed. The duct is supersonic to the hinge from here on.
     rhs_.set_outlet_mode(OutletMode::supersonic);
@@ -154,20 +157,8 @@ FlowTruth FittedFlow::truth() const {
   const bool formed = rhs_.outlet_mode() == OutletMode::choked;
   const double x_s = formed ? y[FittedRhs::kShock] : rhs_.x_hinge();
 
-  // Wall pressures: the exact upstream flow ahead of the shock; behind it, the post-jump state at x_s,
-  // the cell centres and the outlet state at the hinge (never an interpolation across the jump).
-  nodes_x_.clear();
-  nodes_p_.clear();
-  if (formed) {
-    nodes_x_.push_back(x_s);
-    nodes_p_.push_back(d.post.p);
-    for (int j = 0; j < rhs_.cells(); ++j) {
-      nodes_x_.push_back(rhs_.cell_x(y, j));
-      nodes_p_.push_back(rhs_.primitive(y, j).p);
-    }
-    nodes_x_.push_back(rhs_.x_hinge());
-    nodes_p_.push_back(d.outlet.p);
-  }
+  // Wall pressures: the exact upstream flow ahead of the shock, the nodes behind it.
+  if (formed) behind_shock_nodes(y);
   std::array<double, kStations> xs{};
   std::array<euler::Prim, kStations> up{};
   std::size_t n_up = 0;  // the stations ahead of the shock (ascending x)
@@ -175,7 +166,7 @@ FlowTruth FittedFlow::truth() const {
     xs[s] = rhs_.nondim(kStationX_in[s]);
     if (!formed || xs[s] < x_s) n_up = s + 1;
   }
-  rhs_.upstream_states(t, y, xs.data(), n_up, up.data());
+  rhs_.upstream_states(t, y, xs.data(), n_up, up.data(), station_mach_.data());
   for (std::size_t s = 0; s < kStations; ++s)
     tr.p_station_psia[s] = sc.p_psia(s < n_up ? up[s].p : interpolate_linear(nodes_x_, nodes_p_, xs[s]));
   tr.p_bp_psia = tr.p_station_psia[kBackPressureStation];
@@ -187,6 +178,48 @@ FlowTruth FittedFlow::truth() const {
   truth_cache_ = tr;
   truth_valid_ = true;
   return tr;
+}
+
+void FittedFlow::behind_shock_nodes(const double* y) const {
+  if (nodes_valid_) return;
+  nodes_valid_ = true;
+  const auto& d = rhs_.diagnostics();
+  nodes_x_.clear();
+  nodes_p_.clear();
+  nodes_x_.push_back(y[FittedRhs::kShock]);
+  nodes_p_.push_back(d.post.p);
+  for (int j = 0; j < rhs_.cells(); ++j) {
+    nodes_x_.push_back(rhs_.cell_x(y, j));
+    nodes_p_.push_back(rhs_.primitive(y, j).p);
+  }
+  nodes_x_.push_back(rhs_.x_hinge());
+  nodes_p_.push_back(d.outlet.p);
+}
+
+double FittedFlow::core_sample(std::span<const double, kStations> x_in, std::span<double, kStations> p_psia) const {
+  if (!integration_) throw std::logic_error("FittedFlow::core_sample before reset");
+  const Scales& sc = rhs_.scales();
+  const double* y = integration_->state().data();
+  const double t = integration_->time();
+  if (!diagnose())
+    throw std::runtime_error("flow state is not physical at t = " + std::to_string(time_s()) + " s");
+  const bool formed = rhs_.outlet_mode() == OutletMode::choked;
+  const double x_s = formed ? y[FittedRhs::kShock] : rhs_.x_hinge();
+  std::array<double, kStations> xs{};
+  std::array<euler::Prim, kStations> up{};
+  std::size_t n_up = 0;  // the positions ahead of the shock (they are ascending)
+  for (std::size_t s = 0; s < kStations; ++s) {
+    xs[s] = rhs_.nondim(x_in[s]);
+    if (!formed || xs[s] < x_s) n_up = s + 1;
+  }
+  rhs_.upstream_states(t, y, xs.data(), n_up, up.data(), sample_mach_.data());
+  if (formed && n_up < kStations) behind_shock_nodes(y);
+  for (std::size_t s = 0; s < kStations; ++s)
+    p_psia[s] = sc.p_psia(s < n_up ? up[s].p : interpolate_linear(nodes_x_, nodes_p_, xs[s]));
+  // q₁ of the core at the shock's foot: the pre-jump state (at the hinge without a train).
+  const euler::Prim q1 = formed ? rhs_.diagnostics().pre : rhs_.upstream_state(t, y, rhs_.x_hinge());
+  const double m1 = q1.u / euler::sound_speed(q1, cfg_.gamma);
+  return sc.p_psia(0.5 * cfg_.gamma * q1.p * m1 * m1);
 }
 
 FlowProfile FittedFlow::profile() const {
@@ -207,12 +240,12 @@ FlowProfile FittedFlow::profile() const {
   };
   // Upstream every 0.5 in from the nozzle throat (the converging part is the chamber's business here), and
   // the pre-shock state at x_s itself.
-  nodes_x_.clear();
-  for (double x_in = cfg_.geometry.x_throat_in; rhs_.nondim(x_in) < x_s; x_in += 0.5) nodes_x_.push_back(rhs_.nondim(x_in));
-  nodes_x_.push_back(x_s);
-  std::vector<euler::Prim> up(nodes_x_.size());
-  rhs_.upstream_states(t, y, nodes_x_.data(), nodes_x_.size(), up.data());
-  for (std::size_t k = 0; k < up.size(); ++k) push(nodes_x_[k], up[k]);
+  std::vector<double> xs;
+  for (double x_in = cfg_.geometry.x_throat_in; rhs_.nondim(x_in) < x_s; x_in += 0.5) xs.push_back(rhs_.nondim(x_in));
+  xs.push_back(x_s);
+  std::vector<euler::Prim> up(xs.size());
+  rhs_.upstream_states(t, y, xs.data(), xs.size(), up.data());
+  for (std::size_t k = 0; k < up.size(); ++k) push(xs[k], up[k]);
   if (formed) {
     if (diagnose()) push(x_s, rhs_.diagnostics().post);
     for (int j = 0; j < rhs_.cells(); ++j) push(rhs_.cell_x(y, j), rhs_.primitive(y, j));

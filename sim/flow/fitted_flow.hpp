@@ -3,6 +3,7 @@
 // by difference quotients, a stop at every sample instant). Formation is switched between steps as in the
 // captured solver; a swallow is a CVODE root (the shock reaching the hinge), after which the duct is
 // supersonic to the hinge until the next formation.
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -18,13 +19,15 @@ class FittedFlow final : public FlowSolver {
   ~FittedFlow() override;
 
   void reset(const OperatingPoint& op) override;
-  void advance_to(double t_s) override;
+  using FlowSolver::advance_to;
+  void advance_to(double t_s, double t_stop_s) override;
   void set_inputs(const FlowInputs* inputs) override;
   void restart() override;
   FlowSnapshot snapshot() const override;
   void restore(const FlowSnapshot& snap) override;
   FlowTruth truth() const override;
   FlowProfile profile() const override;
+  double core_sample(std::span<const double, kStations> x_in, std::span<double, kStations> p_psia) const override;
   double time_s() const override;
   IntegratorStats stats() const override;
   int cells() const override { return rhs_.cells(); }
@@ -52,10 +55,15 @@ class FittedFlow final : public FlowSolver {
   /// The diagnostics RHS of the current state, evaluated once however often truth() and profile() ask
   /// (the plant asks both every sample); any change of the state invalidates it.
   bool diagnose() const;
-  void invalidate() { diag_valid_ = false; truth_valid_ = false; }
-  mutable bool diag_valid_ = false, diag_ok_ = false, truth_valid_ = false;
+  void invalidate() { diag_valid_ = false; truth_valid_ = false; nodes_valid_ = false; }
+  mutable bool diag_valid_ = false, diag_ok_ = false, truth_valid_ = false, nodes_valid_ = false;
   mutable FlowTruth truth_cache_{};
   mutable std::vector<double> scratch_, nodes_x_, nodes_p_;
+  /// The flow behind the shock as truth() and core_sample() interpolate it: the post-jump state at x_s, the
+  /// cell centres, the outlet at the hinge (never an interpolation across the jump), into nodes_x_/nodes_p_.
+  void behind_shock_nodes(const double* y) const;
+  /// Warm starts of the upstream Mach number, one per station (truth) and per sampled position.
+  mutable std::array<double, kStations> station_mach_{}, sample_mach_{};
 };
 
 }  // namespace stc::sim

@@ -1,6 +1,7 @@
 #include "sim/flow/fitted_rhs.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <numbers>
 
@@ -145,8 +146,8 @@ double FittedRhs::cell_x(const double* y, int j) const {
   return x_s + (x_hinge_ - x_s) * (j + 0.5) / n_;
 }
 
-void FittedRhs::upstream_states(double t, const double* y, const double* x, std::size_t n,
-                                euler::Prim* out) const {
+void FittedRhs::upstream_states(double t, const double* y, const double* x, std::size_t n, euler::Prim* out,
+                                double* m_guess) const {
   if (n == 0) return;
   const double t_s = sc_.time_s(t);
   const double x_s = mode_ == OutletMode::choked ? y[kShock] : x_hinge_;
@@ -156,7 +157,7 @@ void FittedRhs::upstream_states(double t, const double* y, const double* x, std:
   const UpstreamConditions c = upstream_conditions(t_s, cf, y, std::max(x_s, x[n - 1]), &mdot_hole);
   m_hole_guess_ = keep;
   double m = up_.exit_mach();
-  for (std::size_t k = 0; k < n; ++k) out[k] = up_.state_at(x[k], c, &m);
+  for (std::size_t k = 0; k < n; ++k) out[k] = up_.state_at(x[k], c, m_guess ? &m_guess[k] : &m);
 }
 
 void FittedRhs::form_train(double t, double* y, double offset_in) const {
@@ -173,25 +174,34 @@ void FittedRhs::form_train(double t, double* y, double offset_in) const {
     c[1] = len * a * q2.rho * q2.u;
     c[2] = len * a * euler::energy(q2, g_);
   }
-  s_guess_ = 0.0;
-  m_shock_guess_ = m1;
+  s_guess_ = observer_guess_[0] = 0.0;
+  m_shock_guess_ = observer_guess_[1] = m1;
 }
 
 void FittedRhs::roots(double, const double* y, double* g) const {
   g[0] = mode_ == OutletMode::choked ? x_swallow() - y[kShock] : 1.0;
 }
 
-RhsStatus FittedRhs::evaluate_for_diagnostics(double t, const double* y, double* ydot) const {
-  const double s = s_guess_, ms = m_shock_guess_, mh = m_hole_guess_, mb = mb_guess_;
-  const RhsStatus st = rhs(t, y, ydot);
-  s_guess_ = s;
-  m_shock_guess_ = ms;
-  m_hole_guess_ = mh;
-  mb_guess_ = mb;
+RhsStatus FittedRhs::evaluate_for_diagnostics(double t, const double* y) const {
+  // The observer's own warm starts in place of the integrator's, for the time of the call: successive
+  // samples start from the last sample's converged values, and the integrator's are left as they were.
+  std::swap(s_guess_, observer_guess_[0]);
+  std::swap(m_shock_guess_, observer_guess_[1]);
+  std::swap(m_hole_guess_, observer_guess_[2]);
+  std::swap(mb_guess_, observer_guess_[3]);
+  const RhsStatus st = evaluate(t, y, nullptr);
+  std::swap(s_guess_, observer_guess_[0]);
+  std::swap(m_shock_guess_, observer_guess_[1]);
+  std::swap(m_hole_guess_, observer_guess_[2]);
+  std::swap(mb_guess_, observer_guess_[3]);
   return st;
 }
 
-RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
+RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const { return evaluate(t, y, ydot); }
+
+RhsStatus FittedRhs::evaluate(double t, const double* y, double* ydot) const {
+  // ydot == nullptr: the boundaries only (chamber, shock, hinge, hole: every diagnostic), not the cells'
+  // fluxes and residuals, which a sample of the plant does not need.
   const double g = g_, gm1 = g - 1.0;
   const double t_s = sc_.time_s(t);
   const double p0c = y[kChamber];
@@ -200,20 +210,22 @@ RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
   const double p_set = sc_.p_nd(p_set_psia);
   const double mdot_in = up_.nozzle_mass_flow(p0c, k_.t0_nd);
   // The regulator supplies the choked flow of the nozzle at the set point: the chamber lags P0_set.
-  ydot[kChamber] = k_.chamber_coef * (up_.nozzle_mass_flow(p_set, k_.t0_nd) - mdot_in);
+  if (ydot) ydot[kChamber] = k_.chamber_coef * (up_.nozzle_mass_flow(p_set, k_.t0_nd) - mdot_in);
   diag_.mdot_in = mdot_in;
   const double cf = laws_.friction_coefficient(p_set_psia);
   diag_.cf = cf;
 
   if (mode_ != OutletMode::choked) {
     // No train: the duct is supersonic to the hinge and the cells are parked.
-    std::fill(ydot + 1, ydot + tank_index(), 0.0);
     double mdot_hole = 0.0;
     (void)upstream_conditions(t_s, cf, y, x_hinge_, &mdot_hole);
     diag_.mdot_bleed = mdot_hole;
     diag_.mdot_out = mdot_in + mdot_hole;
     diag_.a_eff = diag_.m_b = diag_.shock_speed = 0.0;
-    ydot[tank_index()] = k_.tank_coef * diag_.mdot_out;
+    if (ydot) {
+      std::fill(ydot + 1, ydot + tank_index(), 0.0);
+      ydot[tank_index()] = k_.tank_coef * diag_.mdot_out;
+    }
     return RhsStatus::ok;
   }
 
@@ -245,6 +257,64 @@ RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
   diag_.post = q2;
   diag_.shock_speed = s;
 
+  if (ydot) interior_fluxes(q1, s, x_s, len);
+
+  // The hinge: the compact choked ramp throat (the approach is subsonic behind a fitted shock).
+  const double phi = inputs_->phi_deg(t_s);
+  const double aeff = laws_.ramp_area_ratio(phi, inputs_->throat_noise(t_s), p_set_psia);
+  euler::Prim qa = w_[static_cast<std::size_t>(n_ - 1)];
+  const double mn = qa.u / euler::sound_speed(qa, g);
+  if (mn > 1.0) qa = euler::behind_normal_shock(qa, mn, g);
+  const boundary::RampOutflow out = boundary::ramp_outflow(qa, aeff, y[tank_index()], g, mb_guess_);
+  if (!physical(out.q)) return RhsStatus::recoverable;
+  mb_guess_ = out.m_b;
+  {
+    double f[3];
+    euler::physical_flux(out.q, g, f);
+    const double ah = geometry_at(x_hinge_).area;
+    for (int v = 0; v < 3; ++v) flux_[3 * static_cast<std::size_t>(n_) + static_cast<std::size_t>(v)] = ah * f[v];
+  }
+  diag_.a_eff = aeff;
+  diag_.m_b = out.m_b;
+  diag_.outlet = out.q;
+
+  if (ydot) cell_residuals(ydot, x_s, len, cf);
+
+  // The hole behind the shock: its kernel's share in each cell it overlaps.
+  const double n_d = static_cast<double>(n_);
+  double mdot_hole_down = 0.0;
+  if (hole_area_nd_ > 0.0) {
+    const double open = inputs_->hole_open(t_s);
+    if (open > 0.0 && hole_cdf(x_s) < 1.0) {
+      for (int j = 0; j < n_; ++j) {
+        const double xl = x_s + j * inv_n * len, xr = xl + inv_n * len;
+        const double wgt = hole_cdf(xr) - hole_cdf(xl);
+        if (wgt <= 0.0) continue;
+        const euler::Prim& q = w_[static_cast<std::size_t>(j)];
+        const double mdot = wgt * hole_mass_flow(open, q);
+        mdot_hole_down += mdot;
+        if (!ydot) continue;
+        const double h0 = mdot >= 0.0 ? g / gm1 * k_.t_amb_nd : euler::total_enthalpy(q, g);
+        double* r = ydot + cell_offset(j);
+        r[0] += mdot * n_d;
+        r[2] += mdot * h0 * n_d;
+      }
+    }
+  }
+
+  diag_.mdot_bleed = mdot_hole_up + mdot_hole_down;
+  diag_.mdot_out = flux_[3 * static_cast<std::size_t>(n_)];
+  if (!ydot) return RhsStatus::ok;
+  ydot[kShock] = s;
+  ydot[tank_index()] = k_.tank_coef * diag_.mdot_out;
+  for (std::size_t j = 0, m = size(); j < m; ++j)
+    if (!std::isfinite(ydot[j])) return RhsStatus::recoverable;
+  return RhsStatus::ok;
+}
+
+void FittedRhs::interior_fluxes(const euler::Prim& q1, double s, double x_s, double len) const {
+  const double g = g_;
+  const double inv_n = 1.0 / n_;
   // Face 0, the shock: the pre-shock flux through the moving face.
   {
     double f[3];
@@ -297,27 +367,11 @@ RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
     const double af = geometry_at(x_f).area;
     for (int v = 0; v < 3; ++v) flux_[3 * static_cast<std::size_t>(fc) + static_cast<std::size_t>(v)] = af * f[v];
   }
+}
 
-  // The hinge: the compact choked ramp throat (the approach is subsonic behind a fitted shock).
-  const double phi = inputs_->phi_deg(t_s);
-  const double aeff = laws_.ramp_area_ratio(phi, inputs_->throat_noise(t_s), p_set_psia);
-  euler::Prim qa = w_[static_cast<std::size_t>(n_ - 1)];
-  const double mn = qa.u / euler::sound_speed(qa, g);
-  if (mn > 1.0) qa = euler::behind_normal_shock(qa, mn, g);
-  const boundary::RampOutflow out = boundary::ramp_outflow(qa, aeff, y[tank_index()], g, mb_guess_);
-  if (!physical(out.q)) return RhsStatus::recoverable;
-  mb_guess_ = out.m_b;
-  {
-    double f[3];
-    euler::physical_flux(out.q, g, f);
-    const double ah = geometry_at(x_hinge_).area;
-    for (int v = 0; v < 3; ++v) flux_[3 * static_cast<std::size_t>(n_) + static_cast<std::size_t>(v)] = ah * f[v];
-  }
-  diag_.a_eff = aeff;
-  diag_.m_b = out.m_b;
-  diag_.outlet = out.q;
-
+void FittedRhs::cell_residuals(double* ydot, double x_s, double len, double cf) const {
   // Cells: flux difference, geometric source p ΔA, friction; per unit ξ (× N).
+  const double inv_n = 1.0 / n_;
   const double n_d = static_cast<double>(n_);
   const bool in_nozzle = x_in(x_s) < 0.0;
   for (int j = 0; j < n_; ++j) {
@@ -333,34 +387,6 @@ RhsStatus FittedRhs::rhs(double t, const double* y, double* ydot) const {
     }
     r[1] -= len * gc.friction_mask * cf * 0.5 * q.rho * q.u * std::fabs(q.u) * gc.perimeter;
   }
-
-  // The hole behind the shock: its kernel's share in each cell it overlaps.
-  double mdot_hole_down = 0.0;
-  if (hole_area_nd_ > 0.0) {
-    const double open = inputs_->hole_open(t_s);
-    if (open > 0.0 && hole_cdf(x_s) < 1.0) {
-      for (int j = 0; j < n_; ++j) {
-        const double xl = x_s + j * inv_n * len, xr = xl + inv_n * len;
-        const double wgt = hole_cdf(xr) - hole_cdf(xl);
-        if (wgt <= 0.0) continue;
-        const euler::Prim& q = w_[static_cast<std::size_t>(j)];
-        const double mdot = wgt * hole_mass_flow(open, q);
-        const double h0 = mdot >= 0.0 ? g / gm1 * k_.t_amb_nd : euler::total_enthalpy(q, g);
-        double* r = ydot + cell_offset(j);
-        r[0] += mdot * n_d;
-        r[2] += mdot * h0 * n_d;
-        mdot_hole_down += mdot;
-      }
-    }
-  }
-
-  ydot[kShock] = s;
-  diag_.mdot_bleed = mdot_hole_up + mdot_hole_down;
-  diag_.mdot_out = flux_[3 * static_cast<std::size_t>(n_)];
-  ydot[tank_index()] = k_.tank_coef * diag_.mdot_out;
-  for (std::size_t j = 0, m = size(); j < m; ++j)
-    if (!std::isfinite(ydot[j])) return RhsStatus::recoverable;
-  return RhsStatus::ok;
 }
 
 }  // namespace stc::sim

@@ -52,8 +52,10 @@ class FittedRhs final : public OdeSystem {
   /// One root while a train sits in the duct: the shock reaching swallow_offset_in from the hinge.
   std::size_t num_roots() const override { return 1; }
   void roots(double t, const double* y, double* g) const override;
-  /// rhs() that leaves every warm start as it was (looking at the plant never changes its trajectory).
-  RhsStatus evaluate_for_diagnostics(double t, const double* y, double* ydot) const;
+  /// The boundaries of rhs() alone (chamber, shock, hinge, hole: diagnostics() as rhs() leaves it, without
+  /// the cells' fluxes), leaving every warm start as it was: looking at the plant never changes its
+  /// trajectory, and costs a fraction of an RHS.
+  RhsStatus evaluate_for_diagnostics(double t, const double* y) const;
 
   static constexpr int kChamber = 0;
   static constexpr int kShock = 1;
@@ -65,8 +67,10 @@ class FittedRhs final : public OdeSystem {
   /// behind a normal shock in the upstream flow there. y[0] and the tank must already be set.
   void form_train(double t, double* y, double offset_in) const;
   /// The upstream flow at the n positions x[] (solver lengths, ascending) for the state y at time t,
-  /// marching one warm start along them (none is kept).
-  void upstream_states(double t, const double* y, const double* x, std::size_t n, euler::Prim* out) const;
+  /// marching one warm start along them (none is kept); or, with `m_guess`, one warm start per position,
+  /// read and updated (a caller that asks at the same places every sample converges in one iteration).
+  void upstream_states(double t, const double* y, const double* x, std::size_t n, euler::Prim* out,
+                       double* m_guess = nullptr) const;
   euler::Prim upstream_state(double t, const double* y, double x) const {
     euler::Prim q{};
     upstream_states(t, y, &x, 1, &q);
@@ -101,6 +105,12 @@ class FittedRhs final : public OdeSystem {
   double hole_mass_flow(double open, const euler::Prim& q) const;  ///< + in, − out (and its enthalpy below)
   double hole_cdf(double x) const;  ///< the fraction of the hole's source kernel upstream of x
   double solve_shock_speed(const euler::Prim& q1, double j_minus) const;
+  /// rhs(), or with ydot == nullptr its boundaries only (evaluate_for_diagnostics).
+  RhsStatus evaluate(double t, const double* y, double* ydot) const;
+  /// Faces 0 … N−1 into flux_ (the hinge's, face N, is the boundary's), from the primitives in w_.
+  void interior_fluxes(const euler::Prim& q1, double s, double x_s, double len) const;
+  /// The cells' residuals from flux_ and w_: flux differences, area source, friction.
+  void cell_residuals(double* ydot, double x_s, double len, double cf) const;
 
   FlowConfig cfg_;
   UpstreamFlow up_;
@@ -116,6 +126,7 @@ class FittedRhs final : public OdeSystem {
   mutable std::vector<euler::Prim> w_;
   mutable std::vector<double> slope_, flux_;
   mutable double s_guess_ = 0.0, m_shock_guess_ = 1.6, m_hole_guess_ = 1.7, mb_guess_ = 0.5;
+  mutable double observer_guess_[4] = {0.0, 1.6, 1.7, 0.5};  ///< the same four for evaluate_for_diagnostics
   mutable FittedDiagnostics diag_;
 };
 

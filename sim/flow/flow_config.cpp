@@ -63,6 +63,7 @@ void validate(const FlowConfig& c) {
           "form_offset_in", f.form_offset_in, "swallow_offset_in < form_offset_in < 10 in, both > 0");
   require(c.gamma > 1 && c.gamma <= 1.7, "gamma", c.gamma, "1 < gamma <= 1.7");
   require(c.rtol > 0 && c.rtol < 0.1, "rtol", c.rtol, "0 < rtol < 0.1");
+  require(c.max_step_s >= 0 && c.max_step_s <= 1.0, "max_step_s", c.max_step_s, "0 <= max_step_s <= 1 (0: no cap)");
   require(c.atol > 0, "atol", c.atol, "> 0");
 }
 

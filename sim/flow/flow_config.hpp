@@ -117,6 +117,9 @@ struct FlowConfig {
   GridConfig grid;
   double gamma = 1.4;
   double rtol = 1e-4;              ///< the captured solver's (the fitted one has fitted.rtol)
+  /// Cap on CVODE's step, s (0: none). The plant sets it when it samples by dense output
+  /// (PlantConfig::dense_max_step_s); stopped at every 1 kHz sample, the steps never exceed 1 ms anyway.
+  double max_step_s = 0.0;
   double atol = 1e-6;              ///< of the reference scales (P0, ρ0, a0)
 };
 

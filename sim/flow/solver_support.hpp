@@ -75,10 +75,10 @@ inline void validate_operating_point(const OperatingPoint& op) {
     throw InputError("t0_R", std::to_string(op.t0_R) + " is out of range; expected 300 < t0_R < 800");
 }
 
-/// `integrator.advance_to(t_s)` with a failure's times converted from solver units to seconds.
-inline double advance_in_seconds(CvodeIntegrator& integrator, const Scales& sc, double t_s) {
+/// `integrator.advance_to(t_s, t_stop_s)` with a failure's times converted from solver units to seconds.
+inline double advance_in_seconds(CvodeIntegrator& integrator, const Scales& sc, double t_s, double t_stop_s) {
   try {
-    return sc.time_s(integrator.advance_to(sc.time_nd(t_s)));
+    return sc.time_s(integrator.advance_to(sc.time_nd(t_s), sc.time_nd(t_stop_s)));
   } catch (const IntegratorError& e) {
     throw IntegratorError(e.flag(), e.flag_name(), sc.time_s(e.t()), sc.time_s(e.h()),
                           e.detail() + " [CVODE's own times are in solver units of " +

@@ -327,6 +327,9 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& sys, double t0, std::span<cons
 
   s.y.reset(N_VNew_Serial(n, ctx));
   s.check_alloc(s.y, "N_VNew_Serial", t0);
+  // SUNDIALS' fused vector operations (one loop for a linear combination instead of one call per term):
+  // the same arithmetic in the same order, fewer passes over y (CVodeGetDky, the Nordsieck updates).
+  s.check(N_VEnableFusedOps_Serial(s.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial", t0);
   std::copy(y0.begin(), y0.end(), s.y_data().begin());
 
   s.mem.reset(CVodeCreate(CV_BDF, ctx));
@@ -395,31 +398,34 @@ CvodeIntegrator::Impl& CvodeIntegrator::impl() const {
   return *impl_;
 }
 
-double CvodeIntegrator::advance_to(double t_out) {
+double CvodeIntegrator::advance_to(double t_out, double t_stop) {
   Impl& s = impl();
   s.root_found = false;
   if (!(std::isfinite(t_out) && t_out >= s.t))
     throw InputError("t_out", number(t_out) + " is out of range; expected t_out >= the current time " + number(s.t) +
                                   " s (CVODE integrates forward)");
+  if (!(std::isfinite(t_stop) && t_stop >= t_out))
+    throw InputError("t_stop", number(t_stop) + " is out of range; expected t_stop >= t_out = " + number(t_out));
   if (t_out == s.t) return s.t;  // CVODE would refuse a first step of zero length (CV_TOO_CLOSE)
   s.pending = nullptr;
   s.last_error.clear();
   void* mem = s.mem.get();
 
-  // A stop time makes CVODE land on t_out exactly instead of stepping past it and interpolating back, so
-  // the state at each sample instant is a true step end and no step straddles a sample (where the plant's
-  // inputs change). The only case where CVODE's own time t_n is already past t_out is after a root return
-  // (roots are found by interpolation inside the last step); then t_out is reached by interpolation and a
-  // stop time behind t_n would be refused.
+  // A stop time keeps every step inside the span where the inputs are known (the plant's: one sample
+  // interval, or the actuator's delay ahead). With t_stop = t_out CVODE lands on t_out exactly, a true step
+  // end. With t_stop > t_out it steps past t_out and interpolates back; a later call whose t_out lies behind
+  // CVODE's own time t_n is answered from the same polynomial without stepping, and so is t_out after a
+  // root return (roots are located by interpolation inside the last step). A stop time at or behind t_n
+  // would be refused, and is not needed: CVODE then does not step.
   sunrealtype tn = s.t;
   s.check_get(CVodeGetCurrentTime(mem, &tn), "CVodeGetCurrentTime");
-  if (t_out >= tn) {
-    const int flag = CVodeSetStopTime(mem, t_out);
+  if (t_stop > tn) {
+    const int flag = CVodeSetStopTime(mem, t_stop);
     if (flag < 0) s.fail(flag, FlagKind::cvode, "CVodeSetStopTime", s.t, 0.0);
   }
 
-  // With CV_NORMAL and the stop time at t_out, one call returns at t_out exactly (CV_TSTOP_RETURN or
-  // CV_SUCCESS, CVODE then sets *tret = tout itself) or at a root. The loop is a guard should a SUNDIALS
+  // With CV_NORMAL, one call returns at t_out exactly (CV_TSTOP_RETURN, or CV_SUCCESS with *tret = tout,
+  // interpolated when t_n passed it) or at a root. The loop is a guard should a SUNDIALS
   // version return early; it is bounded so that a misbehaving return cannot spin forever.
   for (int call = 0; call < 16; ++call) {
     sunrealtype tret = s.t;

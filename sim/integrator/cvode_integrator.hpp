@@ -101,7 +101,13 @@ class CvodeIntegrator {
   /// Integrates to t_out ≥ time() and returns the time reached: exactly t_out (CVODE stops there, it never
   /// steps past it), or the time of a root, earlier, when root_found(). Calling it again after a root goes
   /// on from the root. t_out == time() returns at once.
-  double advance_to(double t_out);
+  double advance_to(double t_out) { return advance_to(t_out, t_out); }
+
+  /// The same, but CVODE may step past t_out up to t_stop ≥ t_out (the last instant where the system's
+  /// inputs are known and smooth): state() is then CVODE's dense output at t_out (CVodeGetDky, the step's
+  /// interpolating polynomial, accurate to the local error test), and a later t_out that the steps already
+  /// cover costs an interpolation and no step. t_stop < t_out is InputError.
+  double advance_to(double t_out, double t_stop);
 
   /// Whether the last advance_to() stopped at a root, and which: root_info()[i] is +1 (g_i increasing),
   /// −1 (decreasing) or 0 (g_i did not cross zero).

@@ -1,6 +1,7 @@
 #include "sim/plant/plant.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -21,8 +22,9 @@ class Plant::Inputs final : public FlowInputs {
       : act_(act), p0_(p0_psia), profile_(profile), hole_(hole), throat_(throat), p0_noise_(p0) {}
   double hole_open(double t_s) const override { return hole_.opening(t_s); }
   double phi_deg(double t_s) const override {
-    // CVODE evaluates inside [t_k, t_{k+1}] only (a stop time at every sample); the mode logic asks at t_{k+1}.
-    const double lo = act_.interval_begin_s(), hi = act_.interval_end_s();
+    // CVODE evaluates inside [t_k, horizon] only (its stop time: t_{k+1}, or the actuator's look-ahead
+    // horizon with dense output); the mode logic asks at t_{k+1}.
+    const double lo = act_.interval_begin_s(), hi = act_.horizon_s();
     return act_.phi_deg(t_s < lo ? lo : (t_s > hi ? hi : t_s));
   }
   double p0_set_psia(double t_s) const override {
@@ -60,12 +62,39 @@ double HoleConfig::opening(double t_s) const {
   return s * s * (3.0 - 2.0 * s);
 }
 
+const char* sampling_name(Sampling s) {
+  switch (s) {
+    case Sampling::dense_output: return "dense";
+    case Sampling::stop_at_samples: return "stop";
+    default: return "auto";
+  }
+}
+
+namespace {
+
+Sampling resolve(const PlantConfig& c) {
+  if (c.sampling != Sampling::automatic) return c.sampling;
+  return c.actuator.sample_period_s < c.dense_max_step_s * (1.0 - 1e-9) ? Sampling::dense_output
+                                                                         : Sampling::stop_at_samples;
+}
+
+FlowConfig flow_for(const PlantConfig& c) {
+  FlowConfig f = c.flow;
+  if (resolve(c) == Sampling::dense_output) f.max_step_s = c.dense_max_step_s;
+  return f;
+}
+
+}  // namespace
+
 Plant::Plant(const PlantConfig& config)
     : cfg_(config),
+      sampling_(resolve(config)),
       actuator_(config.actuator),
       inputs_(std::make_unique<Inputs>(actuator_, config.op.p0_psia, cfg_.p0_profile, cfg_.hole, throat_noise_,
                                        p0_noise_)),
-      flow_(make_flow_solver(config.flow)) {
+      flow_(make_flow_solver(flow_for(config))) {
+  if (!(std::isfinite(cfg_.dense_max_step_s) && cfg_.dense_max_step_s > 0.0 && cfg_.dense_max_step_s <= 0.1))
+    throw InputError("dense_max_step_s", std::to_string(cfg_.dense_max_step_s) + " s: expected 0 < step <= 0.1 s");
   for (std::size_t k = 0; k < cfg_.p0_profile.points.size(); ++k) {
     const auto& [t, p] = cfg_.p0_profile.points[k];
     if (!(std::isfinite(t) && std::isfinite(p) && p > 0.0 && p <= 100.0) ||
@@ -111,23 +140,27 @@ void Plant::generate_forcing(double t_s) {
 
 void Plant::step(double command_deg) {
   actuator_.begin_sample(command_deg);
-  generate_forcing(actuator_.interval_end_s());
-  flow_->advance_to(actuator_.interval_end_s());
+  const double t_sample = actuator_.interval_end_s();
+  // Every input is known and C¹ up to the actuator's horizon: the angle (the delay line holds the commands
+  // that act until then), the forcing (generated ahead, its knots never change), the P0 profile and the hole
+  // (smoothsteps). So CVODE may step on to there and the sample is read from its dense output.
+  const double t_stop = sampling_ == Sampling::dense_output ? actuator_.horizon_s() : t_sample;
+  generate_forcing(t_stop);
+  flow_->advance_to(t_sample, t_stop);
   sample_transducers();
 }
 
 void Plant::sample_transducers() {
   const FlowTruth tr = flow_->truth();
-  const FlowProfile pr = flow_->profile();
-  // q₁: the dynamic pressure ½ γ p M² of the supersonic core just upstream of the LE.
-  const double g = cfg_.flow.gamma;
-  auto it = std::lower_bound(pr.x_in.begin(), pr.x_in.end(), std::min(tr.x_le_in, pr.x_in.back()));
-  std::size_t j = static_cast<std::size_t>(it - pr.x_in.begin());
-  j = j >= 2 ? j - 2 : 0;
-  const double q1 = 0.5 * g * pr.p_psia[j] * pr.mach[j] * pr.mach[j];
-  const double ell = cfg_.transducers.wall_interaction_length_in;
-  auto p_at = [&pr, ell](double x_in) { return wall_pressure(pr.x_in, pr.p_psia, x_in, ell); };
-  frame_ = chain_->sample(p_at, {tr.formed ? tr.x_le_in : 1e9, q1, tr.p0_psia, cfg_.op.t0_R, phi_meas_deg()});
+  const auto x_eval = chain_->begin_sample();  // the stations, moved by the chain's jitter
+  std::array<double, kStations> p{};
+  const double q1 = flow_->core_sample(x_eval, p);
+  if (const double ell = cfg_.transducers.wall_interaction_length_in; ell > 0.0) {
+    // The wall sees the core profile smoothed over the interaction: the whole profile is needed.
+    const FlowProfile pr = flow_->profile();
+    for (std::size_t i = 0; i < kStations; ++i) p[i] = wall_pressure(pr.x_in, pr.p_psia, x_eval[i], ell);
+  }
+  frame_ = chain_->finish_sample(p, {tr.formed ? tr.x_le_in : 1e9, q1, tr.p0_psia, cfg_.op.t0_R, phi_meas_deg()});
 }
 
 void Plant::sample_without_flow(double p_psia, double t0_R) {

@@ -46,7 +46,28 @@ struct HoleConfig {
   double opening(double t_s) const;
 };
 
+/// How the flow is sampled. Both integrate the same ODE to the same tolerances; they differ in where CVODE's
+/// steps end (docs/physics.md, "Sampling the flow"; BENCHMARKS.md, "Plant speed").
+enum class Sampling {
+  /// dense_output when samples come faster than PlantConfig::dense_max_step_s (10 kHz), else
+  /// stop_at_samples (1 kHz, where the two cost the same and the stopping path is the calibrated plant).
+  automatic,
+  /// CVODE steps across sample instants, up to the actuator's look-ahead horizon (its delay), steps capped
+  /// at dense_max_step_s, and each sample is its dense output at t_{k+1}.
+  dense_output,
+  /// A stop time at every sample instant: every sample is a step end, at least one step per sample.
+  stop_at_samples,
+};
+
+/// "auto", "dense" or "stop": the names of the CLI and the scenario key plant.sampling.
+const char* sampling_name(Sampling s);
+
 struct PlantConfig {
+  Sampling sampling = Sampling::automatic;
+  /// The step cap of dense output, s. The plant's tolerance (fitted.rtol 1e-3) was validated with the 1 ms
+  /// steps that stopping at every 1 kHz sample imposes; uncapped, dense output at the same tolerance lets the
+  /// steps grow to ≈ 10 ms on smooth stretches and the LE err 0.1 in rms in closed loop (BENCHMARKS.md).
+  double dense_max_step_s = 1e-3;
   FlowConfig flow;
   HoleConfig hole;
   RampActuatorParams actuator;
@@ -88,12 +109,15 @@ class Plant final : public SampledPlant {
   double phi_deg() const override;  ///< the ramp's true angle now
   double phi_meas_deg() const;  ///< what its sensor reads now
   const FlowSolver& flow() const { return *flow_; }
+  /// The sampling in force (automatic resolved by the sample rate).
+  Sampling sampling() const { return sampling_; }
 
  private:
   class Inputs;
   void generate_forcing(double t_s);
   void sample_transducers();
   PlantConfig cfg_;
+  Sampling sampling_;
   DelayedRampActuator actuator_;
   std::optional<OrnsteinUhlenbeck> throat_noise_, p0_noise_;
   std::unique_ptr<Inputs> inputs_;

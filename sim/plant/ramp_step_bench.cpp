@@ -16,6 +16,7 @@ RampStepBenchResult run_ramp_step_bench(const PlantConfig& config, const RampSte
   for (long k = 0; k < n_settle; ++k) plant.step(b.phi0_deg);
   RampStepBenchResult r;
   r.solver = plant.flow().name();
+  r.sampling = sampling_name(plant.sampling());
   r.cells = plant.flow().cells();
   r.x_le_before_in = plant.truth().x_le_in;
   const IntegratorStats s0 = plant.flow().stats();
@@ -37,6 +38,7 @@ RampStepBenchResult run_ramp_step_bench(const PlantConfig& config, const RampSte
   r.newton_failures = s1.newton_conv_fails - s0.newton_conv_fails;
   r.error_test_failures = s1.err_test_fails - s0.err_test_fails;
   r.rhs_evals = (s1.rhs_evals + s1.rhs_evals_jac) - (s0.rhs_evals + s0.rhs_evals_jac);
+  r.jac_evals = s1.jac_evals - s0.jac_evals;
   // Mean and RMS over the second half; t63 from the settled value before to that mean.
   const std::size_t half = x.size() / 2;
   double sum = 0, sq = 0;

@@ -16,12 +16,13 @@ struct RampStepBench {
 
 struct RampStepBenchResult {
   std::string solver;
+  std::string sampling;      ///< the sampling in force: "dense" or "stop"
   int cells = 0;
   double rtf = 0;            ///< simulated seconds per wall-clock second over the timed part
   double wall_s = 0;
   double rtf_cpu = 0;        ///< the same per CPU second of this thread (a fair figure on a shared machine)
   double cpu_s = 0;
-  long steps = 0, newton_failures = 0, error_test_failures = 0, rhs_evals = 0;  ///< over the timed part
+  long steps = 0, newton_failures = 0, error_test_failures = 0, rhs_evals = 0, jac_evals = 0;  ///< over the timed part
   double x_le_before_in = 0; ///< the LE at the step command
   double x_le_mean_in = 0;   ///< the LE's mean over the second half of the timed part
   double x_le_rms_in = 0;    ///< its RMS about that mean

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 #include <stdexcept>
 #include <string>
 
@@ -209,9 +210,43 @@ TEST(ActuatorErrors, BadCommandsAndTimes) {
   EXPECT_THROW(act.begin_sample(std::numeric_limits<double>::quiet_NaN()), InputError);
   act.begin_sample(10.0);
   EXPECT_DOUBLE_EQ(act.interval_begin_s(), 1.0);
-  EXPECT_THROW((void)act.phi_deg(1.0011), std::out_of_range);
+  // The window is the current interval and the delay's 18 ahead: [t_0, t_19].
+  EXPECT_DOUBLE_EQ(act.horizon_s(), 1.019);
+  EXPECT_THROW((void)act.phi_deg(1.0191), std::out_of_range);
   EXPECT_THROW((void)act.phi_deg(0.9999), std::out_of_range);
   EXPECT_NO_THROW((void)act.phi_deg(1.001));
+  EXPECT_NO_THROW((void)act.phi_deg(1.019));
+}
+
+// The look-ahead window answers what the actuator will do: φ at t_k + s (s up to the delay) after the command
+// at t_k equals, to rounding, φ at that instant once the actuator has been stepped there, whatever commands
+// are issued in between (they act only after the window). With and without the rate limit, at 1 and 10 kHz.
+TEST(DelayedActuator, LookAheadWindowMatchesTheStepByStepAnswer) {
+  for (double period : {1e-3, 1e-4})
+    for (double rate : {std::numeric_limits<double>::infinity(), 300.0}) {
+      RampActuatorParams p;
+      p.sample_period_s = period;
+      p.rate_max_deg_per_s = rate;
+      DelayedRampActuator ahead{p};
+      ahead.reset(0.0, 12.0);
+      auto command = [period](long k) { return 12.0 + 6.0 * std::sin(7.0 * static_cast<double>(k) * period) +
+                                               (k % 37 == 0 ? 3.0 : 0.0); };
+      const long n = std::lround(0.2 / period), d = static_cast<long>(ahead.model().delay_samples());
+      std::vector<double> predicted(static_cast<std::size_t>(n + d + 2), 0.0);
+      double worst = 0.0;
+      for (long k = 0; k < n; ++k) {
+        ahead.begin_sample(command(k));
+        if (k == n / 2)  // predict the whole window from here, at its interval ends and mid-points
+          for (long j = k; j <= k + d; ++j) {
+            predicted[static_cast<std::size_t>(j)] = ahead.phi_deg((static_cast<double>(j) + 0.5) * period);
+          }
+        if (k > n / 2 && k <= n / 2 + d)
+          worst = std::max(worst, std::fabs(ahead.phi_deg((static_cast<double>(k) + 0.5) * period) -
+                                            predicted[static_cast<std::size_t>(k)]));
+      }
+      EXPECT_LE(worst, 1e-12) << "period " << period << " rate " << rate;
+      EXPECT_NEAR(ahead.horizon_s(), static_cast<double>(n + d) * period, 1e-12);
+    }
 }
 
 }  // namespace

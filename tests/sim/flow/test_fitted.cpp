@@ -3,11 +3,14 @@
 // shock — and as a whole against the captured reference solver (issue: plant part 3).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "scenarios/flow_calibration.hpp"
 #include "sim/flow/captured_flow.hpp"
 #include "sim/flow/fitted_flow.hpp"
+#include "sim/flow/interpolate.hpp"
 #include "sim/flow/steady.hpp"
 #include "sim/flow/tare_profile.hpp"
 #include "sim/flow/upstream_flow.hpp"
@@ -185,11 +188,42 @@ TEST(FittedFlow, LookingAtThePlantNeverChangesItsTrajectory) {
       if (look) {
         (void)flow.truth();
         (void)flow.profile();
+        std::array<double, kStations> p{};
+        (void)flow.core_sample(kStationX_in, p);
       }
     }
     final[look] = flow.snapshot().y;
   }
   EXPECT_EQ(final[0], final[1]);
+}
+
+TEST(FittedFlow, CoreSampleIsTheProfileReadExactly) {
+  // What the transducers sample (core_sample: exact upstream states at the positions, the nodes behind the
+  // shock) against the same quantities read off profile() by linear interpolation (upstream nodes every
+  // 0.5 in): ahead of the shock the two differ only by that interpolation of a smooth Fanno curve (≪ 0.1 %),
+  // behind it they are the same nodes; q₁ is ½γpM² of the pre-shock state, the profile's node at x_s.
+  FittedFlow flow(calibrated(SolverKind::fitted));
+  ConstantInputs in(17.0, kP0);
+  flow.set_inputs(&in);
+  flow.reset({kP0, kT0});
+  for (int k = 1; k <= 1500; ++k) flow.advance_to(k * 1e-3);
+  const FlowTruth tr = flow.truth();
+  ASSERT_TRUE(tr.formed);
+  const FlowProfile pr = flow.profile();
+  for (double shift_in : {0.0, 0.093, -0.11}) {  // the chain's jitter moves all stations together
+    std::array<double, kStations> x{}, p{};
+    for (std::size_t s = 0; s < kStations; ++s) x[s] = kStationX_in[s] - shift_in;
+    const double q1 = flow.core_sample(x, p);
+    for (std::size_t s = 0; s < kStations; ++s) {
+      if (x[s] > pr.x_in.back()) continue;  // beyond the last cell centre the profile only holds its value
+      const double near_le = std::fabs(x[s] - tr.x_le_in) < 0.6 ? 0.02 : 1e-3;  // the profile's last node ahead of x_s
+      EXPECT_NEAR(p[s], interpolate_linear(pr.x_in, pr.p_psia, x[s]), near_le * p[s]) << "station " << s + 1;
+    }
+    const auto it = std::find(pr.x_in.begin(), pr.x_in.end(), tr.x_le_in);  // the pre-shock node
+    ASSERT_NE(it, pr.x_in.end());
+    const auto j = static_cast<std::size_t>(it - pr.x_in.begin());
+    EXPECT_NEAR(q1, 0.5 * 1.4 * pr.p_psia[j] * pr.mach[j] * pr.mach[j], 1e-9 * q1);
+  }
 }
 
 TEST(FittedFlow, SnapshotRestoreContinuesTheSameRun) {

@@ -14,6 +14,7 @@
 #include <numbers>
 #include <vector>
 
+#include "core/error.hpp"
 #include "sim/integrator/cvode_integrator.hpp"
 #include "systems.hpp"
 
@@ -209,6 +210,63 @@ TEST(CvodeIntegrator, SampleInstantsAreHitExactly) {
   // At least one step per sample: a stop time forbids stepping across an instant.
   EXPECT_GE(st.steps, 1000);
   EXPECT_EQ(st.current_time, 1.0);  // CVODE's own t_n is the last stop time, not beyond it
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Dense output: stepping across the requested instants up to a later stop time
+
+/// Decay that records the latest time its right-hand side was asked at.
+class WatchedDecay final : public OdeSystem {
+ public:
+  explicit WatchedDecay(double k) : k_(k) {}
+  std::size_t size() const override { return 1; }
+  int upper_bandwidth() const override { return 0; }
+  int lower_bandwidth() const override { return 0; }
+  RhsStatus rhs(double t, const double* y, double* ydot) const override {
+    latest_ = std::max(latest_, t);
+    ydot[0] = -k_ * y[0];
+    return RhsStatus::ok;
+  }
+  double exact(double t) const { return std::exp(-k_ * t); }
+  mutable double latest_ = -1e300;
+
+ private:
+  double k_;
+};
+
+TEST(CvodeIntegrator, DenseOutputBetweenStepsMeetsTheBound) {
+  // 10 kHz samples, each read off the dense output while CVODE steps freely up to a stop time 18 ms ahead
+  // (the plant's pattern): the samples are the solution to the same bound as step ends, CVODE takes far
+  // fewer steps than there are samples, and never evaluates the system beyond the stop time.
+  const WatchedDecay sys(5.0);
+  const double y0[] = {1.0};
+  CvodeIntegrator integ(sys, 0.0, y0, tight(1e-6, 1e-12));
+  double worst = 0.0;
+  for (int k = 1; k <= 10000; ++k) {
+    const double t = k * 1e-4, t_stop = (k + 180) * 1e-4;
+    ASSERT_EQ(integ.advance_to(t, t_stop), t) << "k = " << k;
+    ASSERT_EQ(integ.time(), t);
+    ASSERT_LE(sys.latest_, t_stop);
+    worst = std::max(worst, std::fabs(integ.state()[0] - sys.exact(t)) / error_bound(integ, sys.exact(t)));
+  }
+  const IntegratorStats st = integ.stats();
+  std::printf("dense output: worst error %.3f of the bound, %ld steps for 10000 samples\n", worst, st.steps);
+  EXPECT_LT(worst, 1.0);
+  EXPECT_LT(st.steps, 1000);  // against ≥ 10000 with a stop at every sample
+  EXPECT_GE(st.current_time, 1.0);  // CVODE's own t_n may lie beyond the last sample
+}
+
+TEST(CvodeIntegrator, DenseOutputRefusesAStopTimeBeforeTheOutput) {
+  const Decay sys(1.0);
+  const double y0[] = {1.0};
+  CvodeIntegrator integ(sys, 0.0, y0, tight(1e-6, 1e-12));
+  EXPECT_THROW(integ.advance_to(0.2, 0.1), InputError);
+  EXPECT_EQ(integ.advance_to(0.1, 0.5), 0.1);
+  // An output CVODE's steps already cover is an interpolation: no new step.
+  const long steps = integ.stats().steps;
+  const double covered = integ.stats().current_time;
+  EXPECT_EQ(integ.advance_to(0.5 * (0.1 + covered), 0.5), 0.5 * (0.1 + covered));
+  EXPECT_EQ(integ.stats().steps, steps);
 }
 
 TEST(CvodeIntegrator, AdvanceToCurrentTimeIsANoOp) {

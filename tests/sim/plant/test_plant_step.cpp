@@ -119,3 +119,64 @@ TEST(PlantStep, LoweringP0MovesTheLeadingEdgeUpstream) {
 
 }  // namespace
 }  // namespace stc::sim
+
+namespace stc::sim {
+namespace {
+
+/// The 17 → 19° step at 10 kHz, noise off: the LE's trajectory and the readings' P_BP channel.
+struct StepRun {
+  std::vector<double> x_le_in, p_bp_psia;
+  long steps = 0;
+};
+StepRun step_at_10khz(Sampling sampling) {
+  PlantConfig cfg = testing::rig_config();
+  cfg.actuator.sample_period_s = 1e-4;
+  cfg.transducers.sample_rate_hz = 1e4;
+  cfg.sampling = sampling;
+  Plant plant(cfg);
+  plant.reset(17.0);
+  StepRun r;
+  for (int k = 0; k < 15000; ++k) plant.step(17.0);
+  const long s0 = plant.flow().stats().steps;
+  for (int k = 0; k < 5000; ++k) {
+    plant.step(19.0);
+    r.x_le_in.push_back(plant.truth().x_le_in);
+    r.p_bp_psia.push_back(plant.truth().p_bp_psia);
+  }
+  r.steps = plant.flow().stats().steps - s0;
+  return r;
+}
+
+TEST(PlantSampling, DenseOutputAt10kHzFollowsTheStoppingPath) {
+  // Dense output (the default at 10 kHz, steps capped at 1 ms) against a stop at every 0.1 ms sample over
+  // the step's 0.5 s: the same trajectory to within what the 1e-3 tolerance allows. Bound: the LE's error
+  // against a 1e-5 reference is 0.004 in rms and 0.07 in at most in the closed-loop step of BENCHMARKS.md;
+  // here the step is open loop and smooth, 0.03 in leaves a margin. And the point of it: ≤ 1 step per ms
+  // against ≥ 10.
+  const StepRun stop = step_at_10khz(Sampling::stop_at_samples);
+  const StepRun dense = step_at_10khz(Sampling::automatic);
+  double worst_x = 0.0, worst_p = 0.0;
+  for (std::size_t k = 0; k < stop.x_le_in.size(); ++k) {
+    worst_x = std::max(worst_x, std::fabs(dense.x_le_in[k] - stop.x_le_in[k]));
+    worst_p = std::max(worst_p, std::fabs(dense.p_bp_psia[k] - stop.p_bp_psia[k]));
+  }
+  std::printf("10 kHz step: dense %ld steps, stop %ld; worst LE difference %.4f in, P_BP %.4f psia\n", dense.steps,
+              stop.steps, worst_x, worst_p);
+  EXPECT_LT(worst_x, 0.03);  // measured 0.008
+  EXPECT_LT(worst_p, 0.02);  // ≈ 0.5 % of P_BP's 4 psia step
+  EXPECT_GE(stop.steps, 5000);
+  EXPECT_LE(dense.steps, 550);  // 500 ms at ≤ 1 ms a step, and a few for the step's start
+}
+
+TEST(PlantSampling, AutomaticStopsAt1kHzAndStepsAcrossAt10kHz) {
+  PlantConfig cfg = testing::rig_config();
+  EXPECT_EQ(Plant(cfg).sampling(), Sampling::stop_at_samples);
+  cfg.actuator.sample_period_s = 1e-4;
+  cfg.transducers.sample_rate_hz = 1e4;
+  EXPECT_EQ(Plant(cfg).sampling(), Sampling::dense_output);
+  cfg.sampling = Sampling::stop_at_samples;
+  EXPECT_EQ(Plant(cfg).sampling(), Sampling::stop_at_samples);
+}
+
+}  // namespace
+}  // namespace stc::sim
