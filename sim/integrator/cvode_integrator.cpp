@@ -24,6 +24,7 @@
 
 #include "core/error.hpp"
 #include "sim/integrator/lapack_band_solver.hpp"
+#include "sim/integrator/serial_vector_ops.hpp"
 
 static_assert(std::is_same_v<sunrealtype, double>, "stc expects SUNDIALS built with double precision");
 static_assert(std::is_same_v<sunindextype, long int> || std::is_same_v<sunindextype, long long int>,
@@ -330,6 +331,7 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& sys, double t0, std::span<cons
   // SUNDIALS' fused vector operations (one loop for a linear combination instead of one call per term):
   // the same arithmetic in the same order, fewer passes over y (CVodeGetDky, the Nordsieck updates).
   s.check(N_VEnableFusedOps_Serial(s.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial", t0);
+  detail::install_serial_vector_ops(s.y.get());  // the same kernels, optimised (Debian builds SUNDIALS at -O0)
   std::copy(y0.begin(), y0.end(), s.y_data().begin());
 
   s.mem.reset(CVodeCreate(CV_BDF, ctx));

@@ -12,19 +12,17 @@
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_band.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdlib>
 #include <limits>
 #include <memory>
+#include <utility>
 
 // LAPACK's Fortran entry points (reference LAPACK / ATLAS / OpenBLAS, LP64: INTEGER is a 32-bit int).
-// dgbtrs takes a CHARACTER argument: gfortran-compiled code expects its length as a trailing hidden size_t
-// (LAPACK's own lapack.h passes it as FORTRAN_STRLEN); omitting it is a known source of stack corruption.
 extern "C" {
 void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab, int* ipiv,
              int* info);
-void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs, const double* ab,
-             const int* ldab, const int* ipiv, double* b, const int* ldb, int* info, std::size_t trans_len);
 }
 
 namespace stc::sim::detail {
@@ -91,23 +89,51 @@ int setup(SUNLinearSolver s, SUNMatrix a) noexcept {
   return SUNLS_SUCCESS;
 }
 
+// dgbtrs("N") for one right-hand side on dgbtrf's factors, in the same operations and order as reference
+// LAPACK's (row interchanges and the unit-lower multipliers column by column, as its DGER; then the upper band
+// of kl + ku diagonals backwards, as DTBSV). The library's is the same arithmetic behind two BLAS calls per
+// column, and Debian's BLAS runs them through its generic reference kernels: 0.5 µs of work took 2 µs.
+}  // namespace
+
+void band_lu_solve(int n, int kl, int ku, const double* ab, int ldab, const int* ipiv, double* b) noexcept {
+  const int kd = kl + ku;  // the diagonal's row in each column of AB (0-based)
+  if (kl > 0) {
+    for (int j = 0; j < n - 1; ++j) {
+      const int lm = std::min(kl, n - 1 - j);
+      const int l = ipiv[j] - 1;  // LAPACK's pivots count from 1
+      if (l != j) std::swap(b[l], b[j]);
+      if (b[j] == 0.0) continue;
+      const double temp = -1.0 * b[j];
+      const double* col = ab + static_cast<std::ptrdiff_t>(j) * ldab + kd + 1;
+      for (int i = 0; i < lm; ++i) b[j + 1 + i] += col[i] * temp;
+    }
+  }
+  for (int j = n - 1; j >= 0; --j) {
+    if (b[j] == 0.0) continue;
+    const double* col = ab + static_cast<std::ptrdiff_t>(j) * ldab;
+    b[j] = b[j] / col[kd];
+    const double temp = b[j];
+    for (int i = j - 1, i0 = std::max(0, j - kd); i >= i0; --i) b[i] -= temp * col[kd + i - j];
+  }
+}
+
+namespace {
+
 int solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, sunrealtype /*tol: a direct solve*/) noexcept {
   Content& c = content(s);
   if (!same_shape(c, a) || x == nullptr || b == nullptr) {
     c.last_flag = SUNLS_ILL_INPUT;
     return SUNLS_ILL_INPUT;
   }
-  N_VScale(1.0, b, x);  // dgbtrs overwrites its right-hand side with the solution
+  N_VScale(1.0, b, x);  // the solve overwrites its right-hand side with the solution
   double* xd = N_VGetArrayPointer(x);
   if (xd == nullptr) {
     c.last_flag = SUNLS_MEM_FAIL;
     return SUNLS_MEM_FAIL;
   }
-  const int nrhs = 1;
-  int info = 0;
-  dgbtrs_("N", &c.n, &c.kl, &c.ku, &nrhs, SUNBandMatrix_Data(a), &c.ldab, c.pivots, xd, &c.n, &info, 1);
-  c.last_flag = info;
-  return info < 0 ? SUNLS_PACKAGE_FAIL_UNREC : SUNLS_SUCCESS;  // dgbtrs has no failure but bad arguments
+  band_lu_solve(c.n, c.kl, c.ku, SUNBandMatrix_Data(a), c.ldab, c.pivots, xd);
+  c.last_flag = 0;
+  return SUNLS_SUCCESS;  // the shape was checked; a solve with valid factors cannot fail
 }
 
 sunindextype last_flag(SUNLinearSolver s) noexcept { return content(s).last_flag; }
@@ -148,7 +174,7 @@ bool lapack_band_fits(long long n, long long mu, long long ml) noexcept {
 
 SUNLinearSolver make_lapack_band_solver(N_Vector y, SUNMatrix a, SUNContext ctx) noexcept {
   if (y == nullptr || a == nullptr || SUNMatGetID(a) != SUNMATRIX_BAND) return nullptr;
-  if (N_VGetVectorID(y) != SUNDIALS_NVEC_SERIAL) return nullptr;  // dgbtrs needs the whole vector in memory
+  if (N_VGetVectorID(y) != SUNDIALS_NVEC_SERIAL) return nullptr;  // the solve needs the whole vector in memory
   const sunindextype n = SUNBandMatrix_Columns(a);
   const sunindextype mu = SUNBandMatrix_UpperBandwidth(a), ml = SUNBandMatrix_LowerBandwidth(a);
   const sunindextype ldim = SUNBandMatrix_LDim(a);

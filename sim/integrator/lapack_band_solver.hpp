@@ -1,5 +1,6 @@
 #pragma once
-// A SUNDIALS band linear solver (SUNLinearSolver) that factors and solves with LAPACK's dgbtrf / dgbtrs.
+// A SUNDIALS band linear solver (SUNLinearSolver) that factors with LAPACK's dgbtrf and solves on its factors
+// with band_lu_solve (dgbtrs' arithmetic without its per-column BLAS calls).
 // Internal to sim/integrator (it names SUNDIALS types); cvode_integrator.cpp is its only user.
 //
 // Why: Debian 12's libsundials 6.4.1 is built without optimisation and without its own LAPACK band module,
@@ -23,9 +24,15 @@ bool lapack_band_fits(long long n, long long mu, long long ml) noexcept;
 /// A direct linear solver for the band matrix `a` (SUNBandMatrix(n, mu, ml): stored upper bandwidth
 /// mu + ml, columns contiguous) and serial vectors like `y`, for CVodeSetLinearSolver. Setup factors `a`
 /// in place with partial pivoting (dgbtrf); an exactly singular matrix returns SUNLS_LUFACT_FAIL, which CVODE
-/// treats as recoverable (it cuts the step and retries). Solve copies b into x and solves in x (dgbtrs).
+/// treats as recoverable (it cuts the step and retries). Solve copies b into x and solves in x (band_lu_solve).
 /// Returns nullptr, like SUNDIALS' own constructors, when `a` or `y` is of another kind or size, when the
 /// matrix is outside lapack_band_fits(), or when memory runs out. Free with SUNLinSolFree.
 SUNLinearSolver make_lapack_band_solver(N_Vector y, SUNMatrix a, SUNContext ctx) noexcept;
+
+/// Reference LAPACK's dgbtrs("N") for one right-hand side b (overwritten by the solution) on dgbtrf's factors
+/// `ab` (LDAB = ldab ≥ 2·kl + ku + 1) and 1-based pivots, operation for operation: bit for bit its result
+/// (tested against the library), without two BLAS calls per column (Debian's BLAS runs them through generic
+/// kernels, 4× slower at the plant's bandwidth).
+void band_lu_solve(int n, int kl, int ku, const double* ab, int ldab, const int* ipiv, double* b) noexcept;
 
 }  // namespace stc::sim::detail

@@ -8,7 +8,7 @@ every stream are the same, so the two paths differ only by the integration):
   - the LE's mean and standard deviation over the settled second after the step (truth x_LE);
   - t63 of the seed-averaged step response (from the mean before to the mean after, less the actuator's delay);
   - the station pressures' spectra (truth p_station, Welch), in octave bands up to 2 kHz (10 kHz runs) or
-    up to 250 Hz (1 kHz runs), the ratio of band powers averaged over seeds and stations.
+    up to 250 Hz (1 kHz runs): the band power summed over the stations, its ratio averaged over the seeds.
 
 Usage:
   validation/speed/dense_output.py --stc build/default/app/stc [--seeds 8] [--rate-hz 1000 10000]
@@ -81,7 +81,8 @@ def compare(a_runs, b_runs, rate):
     sb = [stats(r, rate) for r in b_runs]
     d_mean = [b["mean"] - a["mean"] for a, b in zip(sa, sb)]
     r_std = [b["std"] / a["std"] - 1.0 for a, b in zip(sa, sb)]
-    bands = np.mean([b["bands"] / a["bands"] for a, b in zip(sa, sb)], axis=0).mean(axis=1) - 1.0
+    # Band power summed over the stations (those ahead of the LE have none: the supersonic core is steady).
+    bands = np.mean([b["bands"].sum(axis=1) / a["bands"].sum(axis=1) for a, b in zip(sa, sb)], axis=0) - 1.0
     return {
         "mean_diff_in": float(np.mean(d_mean)), "mean_diff_max_in": float(np.max(np.abs(d_mean))),
         "std_rel": float(np.mean(r_std)), "std_rel_max": float(np.max(np.abs(r_std))),

@@ -12,6 +12,8 @@
 #include <sunmatrix/sunmatrix_band.h>
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <climits>
 #include <cmath>
 #include <memory>
@@ -248,6 +250,52 @@ TEST(LapackBandFits, IntegerLimits) {
   EXPECT_FALSE(lapack_band_fits(0, 0, 0));
   EXPECT_FALSE(lapack_band_fits(5, 5, 0));  // bandwidth ≥ n
   EXPECT_FALSE(lapack_band_fits(5, 0, -1));
+}
+
+}  // namespace
+}  // namespace stc::sim
+
+// LAPACK itself, to check band_lu_solve against it (gfortran's hidden CHARACTER length as a trailing size_t).
+extern "C" {
+void dgbtrf_(const int* m, const int* n, const int* kl, const int* ku, double* ab, const int* ldab, int* ipiv,
+             int* info);
+void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, const int* nrhs, const double* ab,
+             const int* ldab, const int* ipiv, double* b, const int* ldb, int* info, std::size_t trans_len);
+}
+
+namespace stc::sim {
+namespace {
+
+TEST(BandLuSolve, IsLapacksDgbtrsBitForBit) {
+  // Random band matrices of the plant's shapes and others (kl ≠ ku, kl = 0, N small), weak diagonals so that
+  // rows are interchanged: the hand-written solve on dgbtrf's factors equals dgbtrs exactly, every element.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int compared = 0;
+  for (auto [n, kl, ku] : {std::array<int, 3>{183, 8, 8}, {453, 8, 8}, {40, 3, 5}, {40, 5, 2}, {17, 0, 4},
+                           {5, 4, 4}, {1, 0, 0}}) {
+    const int ldab = 2 * kl + ku + 1;
+    std::vector<double> ab(static_cast<std::size_t>(ldab) * static_cast<std::size_t>(n), 0.0);
+    for (int j = 0; j < n; ++j)
+      for (int i = std::max(0, j - ku); i <= std::min(n - 1, j + kl); ++i)
+        ab[static_cast<std::size_t>(j * ldab + kl + ku + i - j)] = u(rng) + (i == j ? 0.1 : 0.0);
+    std::vector<int> ipiv(static_cast<std::size_t>(n));
+    int info = 0;
+    dgbtrf_(&n, &n, &kl, &ku, ab.data(), &ldab, ipiv.data(), &info);
+    ASSERT_EQ(info, 0);
+    std::vector<double> b(static_cast<std::size_t>(n));
+    for (auto& v : b) v = u(rng);
+    std::vector<double> ours = b, lapack = b;
+    const int nrhs = 1;
+    dgbtrs_("N", &n, &kl, &ku, &nrhs, ab.data(), &ldab, ipiv.data(), lapack.data(), &n, &info, 1);
+    ASSERT_EQ(info, 0);
+    detail::band_lu_solve(n, kl, ku, ab.data(), ldab, ipiv.data(), ours.data());
+    for (int i = 0; i < n; ++i) {
+      ASSERT_EQ(ours[static_cast<std::size_t>(i)], lapack[static_cast<std::size_t>(i)]) << "n " << n << " row " << i;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 700);
 }
 
 }  // namespace
