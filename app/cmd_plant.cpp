@@ -265,7 +265,8 @@ std::vector<std::pair<double, double>> parse_pairs(const std::string& spec, cons
 
 /// Noise on: the calibration's unsteadiness (its `unsteadiness` section); off: none.
 /// --sampling: auto (the default), dense (CVODE's dense output) or stop (a stop time at every sample).
-void add_sampling(CLI::App* cmd, std::string& sampling) {
+void add_sampling(CLI::App* cmd, std::string& sampling, double& max_step_ms) {
+  cmd->add_option("--max-step-ms", max_step_ms, "dense output: CVODE's step cap, ms")->capture_default_str();
   cmd->add_option("--sampling", sampling, "dense: read each sample off CVODE's dense output, steps up to 1 ms across "
                                           "samples; stop: a CVODE stop at every sample; auto: dense at 10 kHz, stop "
                                           "at 1 kHz")
@@ -295,6 +296,7 @@ void add_run(CLI::App& parent) {
   auto noise = std::make_shared<std::string>("on");
   auto rate = std::make_shared<double>(1000.0);
   auto sampling = std::make_shared<std::string>("auto");
+  auto max_step_ms = std::make_shared<double>(1e3 * sim::PlantConfig{}.dense_max_step_s);
   auto p0_profile = std::make_shared<std::string>();
   auto hole_open_s = std::make_shared<double>(-1.0);
   auto hole_d_in = std::make_shared<double>(0.2);
@@ -321,11 +323,12 @@ void add_run(CLI::App& parent) {
   cmd->add_option("--ambient-s", *ambient_s, "run sequence: ambient readings, s")->capture_default_str();
   cmd->add_option("--vacuum-s", *vacuum_s, "run sequence: vacuum valve open before the flow, s")->capture_default_str();
   cmd->add_option("--tare-s", *tare_s, "run sequence: tare flow with the ramp down, s")->capture_default_str();
-  add_sampling(cmd, *sampling);
-  cmd->callback([a, spec, out, duration, seed, noise, rate, sampling, p0_profile, hole_open_s, hole_d_in, sequence, ambient_s,
+  add_sampling(cmd, *sampling, *max_step_ms);
+  cmd->callback([a, spec, out, duration, seed, noise, rate, sampling, max_step_ms, p0_profile, hole_open_s, hole_d_in, sequence, ambient_s,
                  vacuum_s, tare_s] {
     sim::PlantConfig cfg;
     cfg.sampling = sampling_of(*sampling);
+    cfg.dense_max_step_s = 1e-3 * *max_step_ms;
     cfg.actuator.sample_period_s = 1.0 / *rate;
     cfg.transducers.sample_rate_hz = *rate;
     cfg.flow = flow_config(*a);
@@ -443,19 +446,21 @@ void add_bench(CLI::App& parent) {
   auto seed = std::make_shared<std::uint64_t>(1);
   auto rate = std::make_shared<double>(1000.0);
   auto sampling = std::make_shared<std::string>("auto");
+  auto max_step_ms = std::make_shared<double>(1e3 * sim::PlantConfig{}.dense_max_step_s);
   cmd->add_option("--noise", *noise, "the calibration's unsteadiness (throat-area and P0 forcing) on or off")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_option("--duration", *duration, "timed seconds after the step")->capture_default_str();
   cmd->add_option("--seed", *seed, "seed of every random stream")->capture_default_str();
   cmd->add_option("--rate-hz", *rate, "sampling rate: 1000 (Ch V-VI) or 10000 (Ch IV)")
       ->check(CLI::IsMember({1000.0, 10000.0}))->capture_default_str();
-  add_sampling(cmd, *sampling);
+  add_sampling(cmd, *sampling, *max_step_ms);
   add_common(cmd, *a);
-  cmd->callback([a, noise, duration, seed, rate, sampling] {
+  cmd->callback([a, noise, duration, seed, rate, sampling, max_step_ms] {
     if (!(*duration >= 0.1 && *duration <= 600))
       throw InputError("duration", std::to_string(*duration) + " s is out of range; expected 0.1 <= duration <= 600");
     sim::PlantConfig cfg;
     cfg.sampling = sampling_of(*sampling);
+    cfg.dense_max_step_s = 1e-3 * *max_step_ms;
     cfg.actuator.sample_period_s = 1.0 / *rate;
     cfg.transducers.sample_rate_hz = *rate;
     cfg.flow = flow_config(*a);

@@ -158,7 +158,6 @@ FlowTruth FittedFlow::truth() const {
   const double x_s = formed ? y[FittedRhs::kShock] : rhs_.x_hinge();
 
   // Wall pressures: the exact upstream flow ahead of the shock, the nodes behind it.
-  if (formed) behind_shock_nodes(y);
   std::array<double, kStations> xs{};
   std::array<euler::Prim, kStations> up{};
   std::size_t n_up = 0;  // the stations ahead of the shock (ascending x)
@@ -168,7 +167,7 @@ FlowTruth FittedFlow::truth() const {
   }
   rhs_.upstream_states(t, y, xs.data(), n_up, up.data(), station_mach_.data());
   for (std::size_t s = 0; s < kStations; ++s)
-    tr.p_station_psia[s] = sc.p_psia(s < n_up ? up[s].p : interpolate_linear(nodes_x_, nodes_p_, xs[s]));
+    tr.p_station_psia[s] = sc.p_psia(s < n_up ? up[s].p : pressure_behind_shock(y, xs[s]));
   tr.p_bp_psia = tr.p_station_psia[kBackPressureStation];
   tr.x_le_in = rhs_.x_in(x_s);
   tr.formed = formed;
@@ -180,20 +179,25 @@ FlowTruth FittedFlow::truth() const {
   return tr;
 }
 
-void FittedFlow::behind_shock_nodes(const double* y) const {
-  if (nodes_valid_) return;
-  nodes_valid_ = true;
+double FittedFlow::pressure_behind_shock(const double* y, double x) const {
   const auto& d = rhs_.diagnostics();
-  nodes_x_.clear();
-  nodes_p_.clear();
-  nodes_x_.push_back(y[FittedRhs::kShock]);
-  nodes_p_.push_back(d.post.p);
-  for (int j = 0; j < rhs_.cells(); ++j) {
-    nodes_x_.push_back(rhs_.cell_x(y, j));
-    nodes_p_.push_back(rhs_.primitive(y, j).p);
-  }
-  nodes_x_.push_back(rhs_.x_hinge());
-  nodes_p_.push_back(d.outlet.p);
+  const int n = rhs_.cells();
+  const double x_s = y[FittedRhs::kShock], x_h = rhs_.x_hinge();
+  // Node k: −1 the post-jump state at x_s, 0 … n−1 the cell centres, n the outlet at the hinge.
+  auto node_x = [&](int k) { return k < 0 ? x_s : (k >= n ? x_h : rhs_.cell_x(y, k)); };
+  auto node_p = [&](int k) { return k < 0 ? d.post.p : (k >= n ? d.outlet.p : rhs_.primitive(y, k).p); };
+  if (!(x >= x_s)) return d.post.p;
+  if (x >= x_h) return d.outlet.p;
+  // The last node at or before x: the centres sit at ξ = (j + ½)/n; corrected against the nodes' own
+  // positions so that rounding picks the same pair a search would.
+  int k = static_cast<int>(std::floor((x - x_s) / (x_h - x_s) * n - 0.5));
+  k = std::clamp(k, -1, n - 1);
+  while (k + 1 <= n && node_x(k + 1) <= x) ++k;
+  while (k > -1 && node_x(k) > x) --k;
+  if (k >= n) return d.outlet.p;
+  const double xa = node_x(k), xb = node_x(k + 1);
+  const double w = (x - xa) / (xb - xa);
+  return (1.0 - w) * node_p(k) + w * node_p(k + 1);
 }
 
 double FittedFlow::core_sample(std::span<const double, kStations> x_in, std::span<double, kStations> p_psia) const {
@@ -213,9 +217,8 @@ double FittedFlow::core_sample(std::span<const double, kStations> x_in, std::spa
     if (!formed || xs[s] < x_s) n_up = s + 1;
   }
   rhs_.upstream_states(t, y, xs.data(), n_up, up.data(), sample_mach_.data());
-  if (formed && n_up < kStations) behind_shock_nodes(y);
   for (std::size_t s = 0; s < kStations; ++s)
-    p_psia[s] = sc.p_psia(s < n_up ? up[s].p : interpolate_linear(nodes_x_, nodes_p_, xs[s]));
+    p_psia[s] = sc.p_psia(s < n_up ? up[s].p : pressure_behind_shock(y, xs[s]));
   // q₁ of the core at the shock's foot: the pre-jump state (at the hinge without a train).
   const euler::Prim q1 = formed ? rhs_.diagnostics().pre : rhs_.upstream_state(t, y, rhs_.x_hinge());
   const double m1 = q1.u / euler::sound_speed(q1, cfg_.gamma);

@@ -55,13 +55,13 @@ class FittedFlow final : public FlowSolver {
   /// The diagnostics RHS of the current state, evaluated once however often truth() and profile() ask
   /// (the plant asks both every sample); any change of the state invalidates it.
   bool diagnose() const;
-  void invalidate() { diag_valid_ = false; truth_valid_ = false; nodes_valid_ = false; }
-  mutable bool diag_valid_ = false, diag_ok_ = false, truth_valid_ = false, nodes_valid_ = false;
+  void invalidate() { diag_valid_ = false; truth_valid_ = false; }
+  mutable bool diag_valid_ = false, diag_ok_ = false, truth_valid_ = false;
   mutable FlowTruth truth_cache_{};
-  mutable std::vector<double> scratch_, nodes_x_, nodes_p_;
-  /// The flow behind the shock as truth() and core_sample() interpolate it: the post-jump state at x_s, the
-  /// cell centres, the outlet at the hinge (never an interpolation across the jump), into nodes_x_/nodes_p_.
-  void behind_shock_nodes(const double* y) const;
+  /// The pressure at x (solver length) behind the shock, linear between the nodes: the post-jump state at
+  /// x_s, the cell centres, the outlet at the hinge (never an interpolation across the jump); the end nodes'
+  /// values beyond them. The two nodes around x are found from the uniform ξ grid, not by a search.
+  double pressure_behind_shock(const double* y, double x) const;
   /// Warm starts of the upstream Mach number, one per station (truth) and per sampled position.
   mutable std::array<double, kStations> station_mach_{}, sample_mach_{};
 };

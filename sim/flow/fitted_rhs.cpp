@@ -233,7 +233,11 @@ RhsStatus FittedRhs::evaluate(double t, const double* y, double* ydot) const {
   const double len = x_hinge_ - x_s;
   if (!(len > 0.0) || !std::isfinite(x_s)) return RhsStatus::recoverable;
   const double inv_n = 1.0 / n_;
+  // The boundaries alone need the first two cells (the shock's characteristic) and the last (the hinge);
+  // the hole's share, when it is open, every cell.
+  const bool all_cells = ydot != nullptr || (hole_area_nd_ > 0.0 && inputs_->hole_open(t_s) > 0.0);
   for (int j = 0; j < n_; ++j) {
+    if (!all_cells && j == 2) j = n_ - 1;
     const euler::Prim q = primitive(y, j);
     if (!physical(q)) return RhsStatus::recoverable;
     w_[static_cast<std::size_t>(j)] = q;

@@ -32,10 +32,11 @@ STEP_S, END_S, DELAY_S = 1.5, 3.5, 0.018
 PROGRAM = "0:17,1.5:19"
 
 
-def run(stc, sampling, rtol, seed, rate, folder):
-    out = os.path.join(folder, f"{sampling}_{rtol:g}_{seed}_{int(rate)}.h5")
+def run(stc, sampling, rtol, seed, rate, folder, max_step_ms=1.0):
+    out = os.path.join(folder, f"{sampling}_{rtol:g}_{seed}_{int(rate)}_{max_step_ms:g}.h5")
     cmd = [stc, "plant", "run", "--ramp-program", PROGRAM, "--duration", str(END_S), "--seed", str(seed),
-           "--rate-hz", str(int(rate)), "--sampling", sampling, "--rtol", repr(rtol), "-o", out, "--json"]
+           "--rate-hz", str(int(rate)), "--sampling", sampling, "--rtol", repr(rtol), "--max-step-ms",
+           repr(max_step_ms), "-o", out, "--json"]
     res = subprocess.run(cmd, capture_output=True, text=True, check=True)
     info = json.loads(res.stdout)
     with h5py.File(out, "r") as f:
@@ -48,12 +49,12 @@ def run(stc, sampling, rtol, seed, rate, folder):
 
 def octave_bands(rate):
     top = 2000.0 if rate >= 10000 else 250.0
-    edges = [top * 2 ** (k + 0.5) for k in range(-7, 1)]  # upper edge of the top band: top * sqrt(2)
+    edges = [top * 2 ** (k + 0.5) for k in range(-6, 1)]  # upper edge of the top band: top * sqrt(2)
     return [(lo, hi) for lo, hi in zip(edges[:-1], edges[1:])]
 
 
 def band_powers(p, rate):
-    f, s = signal.welch(p - p.mean(axis=0), fs=rate, nperseg=int(rate * 0.1), axis=0)
+    f, s = signal.welch(p - p.mean(axis=0), fs=rate, nperseg=int(rate * 0.2), axis=0)  # 5 Hz bins
     return np.array([s[(f >= lo) & (f < hi)].sum(axis=0) for lo, hi in octave_bands(rate)])  # bands x stations
 
 
@@ -107,6 +108,7 @@ def main():
     ap.add_argument("--rate-hz", type=float, nargs="+", default=[1000.0, 10000.0])
     ap.add_argument("--rtol", type=float, nargs="+", default=[1e-3])
     ap.add_argument("--reference-rtol", type=float, default=0.0, help="also compare each against a tight stop run")
+    ap.add_argument("--max-step-ms", type=float, nargs="+", default=[1.0], help="dense output's step caps to try")
     ap.add_argument("--json")
     ap.add_argument("--markdown")
     ap.add_argument("--jobs", type=int, default=2)
@@ -120,29 +122,33 @@ def main():
     seeds = list(range(1, a.seeds + 1))
     results, lines = [], []
     with tempfile.TemporaryDirectory() as folder, cf.ThreadPoolExecutor(a.jobs) as pool:
-        def batch(sampling, rtol, rate):
-            return list(pool.map(lambda s: run(a.stc, sampling, rtol, s, rate, folder), seeds))
+        def batch(sampling, rtol, rate, max_step_ms=1.0):
+            return list(pool.map(lambda s: run(a.stc, sampling, rtol, s, rate, folder, max_step_ms), seeds))
         for rate in a.rate_hz:
             ref = batch("stop", a.reference_rtol, rate) if a.reference_rtol > 0 else None
             for rtol in a.rtol:
-                stop, dense = batch("stop", rtol, rate), batch("dense", rtol, rate)
-                rows = [("dense vs stop", compare(stop, dense, rate))]
+                stop = batch("stop", rtol, rate)
+                rows = []
                 if ref is not None:
-                    rows += [(f"stop vs stop {a.reference_rtol:g}", compare(ref, stop, rate)),
-                             (f"dense vs stop {a.reference_rtol:g}", compare(ref, dense, rate))]
-                for what, c in rows:
+                    rows.append((f"stop vs stop {a.reference_rtol:g}", compare(ref, stop, rate), stop))
+                for h in a.max_step_ms:
+                    dense = batch("dense", rtol, rate, h)
+                    rows.append((f"dense {h:g} ms vs stop", compare(stop, dense, rate), dense))
+                    if ref is not None:
+                        rows.append((f"dense {h:g} ms vs stop {a.reference_rtol:g}", compare(ref, dense, rate), dense))
+                for what, c, runs in rows:
                     c.update(rate_hz=rate, rtol=rtol, what=what, verdict=verdict(c),
                              wall_stop_s=float(np.mean([r["wall_s"] for r in stop])),
-                             wall_dense_s=float(np.mean([r["wall_s"] for r in dense])))
+                             wall_s=float(np.mean([r["wall_s"] for r in runs])))
                     results.append(c)
                     line = (f"| {rate:.0f} | {rtol:g} | {what} | {c['mean_diff_in']:+.4f} ({c['mean_diff_max_in']:.4f}) | "
                             f"{100 * c['std_pooled_rel']:+.2f} ({100 * c['std_rel_max']:.1f}) | "
                             f"{c['t63_a_ms']:.1f} / {c['t63_b_ms']:.1f} | "
-                            f"{max(abs(v) for v in c['band_rel']) * 100:.1f} | {c['verdict']} |")
+                            f"{max(abs(v) for v in c['band_rel']) * 100:.1f} | {c['wall_s']:.2f} | {c['verdict']} |")
                     lines.append(line)
                     print(line, flush=True)
     header = ("| rate Hz | rtol | comparison (b vs a) | LE mean b-a, in (max over seeds) | LE std b/a-1, % "
-              "(max) | t63 a / b, ms | worst band, % | verdict |\n|---|---|---|---|---|---|---|---|")
+              "(max) | t63 a / b, ms | worst band, % | b's wall s per run | verdict |\n|---|---|---|---|---|---|---|---|---|")
     if a.markdown:
         with open(a.markdown, "w") as f:
             f.write(header + "\n" + "\n".join(lines) + "\n")
