@@ -49,6 +49,7 @@ void report_run(const scenario::Scenario& s, const RunResult& res, bool json) {
     r.add("wall_exec_mean_us_per_set", st.wall_exec_s.mean() * 1e6);
     r.add("wall_exec_max_us_per_set", st.wall_exec_s.max * 1e6);
     r.add("wake_latency_max_us", st.wake_latency_s.max * 1e6);
+    r.add("exec_cpu_max_us_per_set", st.exec_cpu_s.max * 1e6);
   }
   r.print(std::cout, json);
 }
@@ -149,7 +150,7 @@ const std::vector<std::string>& log_datasets() {
   static const std::vector<std::string> d = {
       "time_s", "readings/volts", "readings/counts", "sample/p_psia", "sample/p0_psia", "sample/t0_R",
       "actuator/phi_meas_deg", "actuator/phi_cmd_deg", "control/x_des_in", "control/x_meas_in", "control/flags",
-      "control/le_flags", "loop/flags", "loop/wake_latency_s", "loop/exec_s", "truth/x_le_in", "truth/p_bp_psia",
+      "control/le_flags", "loop/flags", "loop/wake_latency_s", "loop/exec_s", "loop/exec_cpu_s", "truth/x_le_in", "truth/p_bp_psia",
       "truth/p0_psia", "truth/mdot_bleed_kg_s", "truth/formed", "truth/unstarted", "truth/p_station_psia",
       "actuator/phi_deg"};
   return d;

@@ -82,6 +82,8 @@ int main(int argc, char** argv) {
     if (res.summary.stats.sets) {
       r.add("wake_latency_max_us", res.summary.stats.wake_latency_s.max * 1e6);
       r.add("exec_max_us", res.summary.stats.exec_s.max * 1e6);
+      r.add("exec_cpu_max_us", res.summary.stats.exec_cpu_s.max * 1e6);
+      r.add("exec_cpu_mean_us", res.summary.stats.exec_cpu_s.mean() * 1e6);
     }
     r.print(std::cout, json);
     return res.summary.exit_code();

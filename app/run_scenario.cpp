@@ -48,6 +48,9 @@ hal::SimDaqConfig sim_daq_config(const scenario::Scenario& s) {
   c.samples_per_set = s.samples_per_set;
   c.set_boundary_glitch = s.set_boundary_glitch;
   c.glitch_deg = s.glitch_deg;
+  // Paced by the clock, the plant computes ahead on its own thread (the same run: hal/sim_daq.hpp); on the
+  // virtual clock it steps in the loop's thread, which keeps campaigns to one thread per run.
+  c.run_ahead = s.clock == scenario::ClockMode::realtime;
   return c;
 }
 

@@ -41,6 +41,7 @@ constexpr Column kColumns[] = {
     {"control/residual_x_in", Kind::f64, 1, false},
     {"control/residual_phi_deg", Kind::f64, 1, false},
     {"control/u_i", Kind::f64, 1, false},
+    {"loop/exec_cpu_s", Kind::f64, 1, false},
     {"truth/x_le_in", Kind::f64, 1, true},
     {"truth/p_bp_psia", Kind::f64, 1, true},
     {"truth/p0_psia", Kind::f64, 1, true},
@@ -51,7 +52,7 @@ constexpr Column kColumns[] = {
     {"actuator/phi_deg", Kind::f64, 1, true},
 };
 constexpr std::size_t kNumColumns = sizeof(kColumns) / sizeof(kColumns[0]);
-constexpr std::size_t kFirstTruth = 18;
+constexpr std::size_t kFirstTruth = 19;
 
 /// One chunk of rows, column by column (each column's values row-major).
 struct Chunk {
@@ -242,17 +243,18 @@ struct RunLog::Impl {
     put(15, r.estimates.residual_x_in);
     put(16, r.estimates.residual_phi_deg);
     put(17, r.estimates.u_i);
+    put(18, r.exec_cpu_s);
     if (ncols > kFirstTruth) {
       static const Truth none{};
       const Truth& t = r.truth ? *r.truth : none;
-      put(18, t.x_le_in);
-      put(19, t.p_bp_psia);
-      put(20, t.p0_psia);
-      put(21, t.mdot_bleed_kg_s);
-      puti(22, t.formed ? 1 : 0);
-      puti(23, t.unstarted ? 1 : 0);
-      std::memcpy(&ch.f64[24][i * control::kStations], t.p_station_psia.data(), sizeof(double) * control::kStations);
-      put(25, t.phi_deg);
+      put(19, t.x_le_in);
+      put(20, t.p_bp_psia);
+      put(21, t.p0_psia);
+      put(22, t.mdot_bleed_kg_s);
+      puti(23, t.formed ? 1 : 0);
+      puti(24, t.unstarted ? 1 : 0);
+      std::memcpy(&ch.f64[25][i * control::kStations], t.p_station_psia.data(), sizeof(double) * control::kStations);
+      put(26, t.phi_deg);
     }
     if (++ch.rows == cfg.chunk_rows) hand_off();
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
@@ -47,6 +48,14 @@ namespace {
 std::int64_t wall_ns() noexcept {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+/// This thread's CPU time: beside the loop clock's exec time it tells what the code spent from what the
+/// machine took (preemption, a hypervisor's steal), which the wall clock counts alike.
+std::int64_t thread_cpu_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
 }
 
 /// The watchdog: a thread that retracts the ramp when the loop's heartbeat (the wall time of the last set
@@ -149,6 +158,7 @@ RunSummary run_loop(Daq& daq, control::Controller& controller, Clock& clock, con
     if (!daq.paced() && !clock.sleep_until(target)) continue;  // a signal: the stop flag decides
     const std::int64_t wake = clock.now_ns();
     const std::int64_t wall_wake = wall_ns();
+    const std::int64_t cpu_wake = thread_cpu_ns();
     const std::size_t n = cfg.samples ? static_cast<std::size_t>(std::min<std::uint64_t>(N, cfg.samples - k)) : N;
     const IoStatus st = daq.read(std::span<Reading>(readings.data(), n),
                                  std::span<Truth>(truths.data(), truth_on ? n : 0));
@@ -179,11 +189,13 @@ RunSummary run_loop(Daq& daq, control::Controller& controller, Clock& clock, con
     }
     daq.write(std::span<const control::Command>(commands.data(), n));
     const std::int64_t end = clock.now_ns();
+    const double exec_cpu_s = static_cast<double>(thread_cpu_ns() - cpu_wake) * 1e-9;
     if (dog) dog->beat();
     const double lat_s = static_cast<double>(wake - target) * 1e-9;
     const double exec_s = static_cast<double>(end - wake) * 1e-9;
     out.stats.wake_latency_s.add(lat_s);
     out.stats.exec_s.add(exec_s);
+    out.stats.exec_cpu_s.add(exec_cpu_s);
     out.stats.wall_exec_s.add(static_cast<double>(wall_ns() - wall_wake) * 1e-9);
     ++out.stats.sets;
     std::uint32_t set_flags = 0;
@@ -200,6 +212,7 @@ RunSummary run_loop(Daq& daq, control::Controller& controller, Clock& clock, con
       rows[j].loop_flags |= set_flags;
       rows[j].wake_latency_s = lat_s;
       rows[j].exec_s = exec_s;
+      rows[j].exec_cpu_s = clock.is_virtual() ? 0.0 : exec_cpu_s;  // a virtual-clock log stays byte-identical
       if (log) log->append(rows[j]);
     }
     k += n;

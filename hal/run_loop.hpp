@@ -53,6 +53,7 @@ struct TickRecord {
   std::uint32_t loop_flags = 0;
   double wake_latency_s = 0.0;  ///< of this sample's set, loop clock
   double exec_s = 0.0;          ///< of this sample's set, loop clock
+  double exec_cpu_s = 0.0;      ///< of this sample's set, the loop thread's CPU time (what the code spent)
 };
 
 class TickSink {
@@ -91,7 +92,7 @@ struct Stat {
 };
 
 struct LoopStats {
-  Stat wake_latency_s, exec_s, wall_exec_s;  ///< per set
+  Stat wake_latency_s, exec_s, wall_exec_s, exec_cpu_s;  ///< per set (exec_cpu_s: the thread's CPU time)
   std::uint64_t sets = 0, overruns = 0, skipped_sets = 0, late_wakes = 0, io_errors = 0, dropouts = 0;
 };
 

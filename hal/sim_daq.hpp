@@ -14,6 +14,7 @@
 #include <array>
 #include <atomic>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "hal/channel_map.hpp"
@@ -24,6 +25,14 @@
 namespace stc::hal {
 
 struct SimDaqConfig {
+  /// The quasi-1D plant on a worker thread that runs ahead of the loop by up to its run_ahead_samples()
+  /// (the actuator's delay, or half of it with dense output): the commands of the loop reach the flow only
+  /// after the delay, so the samples up to then are already determined. The loop's read() then only waits
+  /// for a sample already made, and a compute spike of the flow (a CVODE restart, a Newton failure's short
+  /// steps) is absorbed by the lead instead of landing in the loop's tick. The same run, bit for bit (the
+  /// plant's horizon counts from the sample, not from the commands: sim/plant/plant.hpp). For paced runs
+  /// (stc-rig); the reduced plant is never run ahead (its sample costs 0.1 µs).
+  bool run_ahead = false;
   sim::PlantConfig plant;
   std::shared_ptr<const sim::ReducedModel> reduced;  ///< set: the reduced-order plant instead of the quasi-1D one
   std::size_t samples_per_set = 1;
@@ -35,19 +44,29 @@ struct SimDaqConfig {
 class SimDaq final : public Daq {
  public:
   explicit SimDaq(const SimDaqConfig& config);
+  ~SimDaq() override;
+  SimDaq(const SimDaq&) = delete;
+  SimDaq& operator=(const SimDaq&) = delete;
   std::string_view name() const noexcept override { return cfg_.reduced ? "sim-reduced" : "sim"; }
   double period_s() const noexcept override { return cfg_.plant.actuator.sample_period_s; }
   void start(const control::Command& initial) override;
   IoStatus read(std::span<Reading> out, std::span<Truth> truth) noexcept override;
   IoStatus write(std::span<const control::Command> commands) noexcept override;
   void emergency(const control::Command& c) noexcept override;
-  void stop() noexcept override {}
+  void stop() noexcept override;
   bool has_truth() const noexcept override { return true; }
 
+  /// The plant; with run_ahead only between runs (before start(), after stop()).
   sim::SampledPlant& plant() { return *plant_; }
   double last_applied_deg() const noexcept { return last_applied_deg_; }  ///< the last command the plant held
+  bool running_ahead() const noexcept { return ahead_ != nullptr; }
 
  private:
+  /// The command of each sample of the next set, from the commands written (set-boundary glitch applied).
+  void queue_set(std::span<const double> ao);
+  /// The plant's current sample into `r`/`t`: false on a solver failure.
+  bool sample_into(Reading& r, Truth& t);
+
   SimDaqConfig cfg_;
   std::unique_ptr<sim::SampledPlant> plant_;
   std::vector<double> ao_;  // the commands of the current set
@@ -55,6 +74,8 @@ class SimDaq final : public Daq {
   std::atomic<bool> emergency_{false};
   std::atomic<double> emergency_deg_{0.0};
   bool failed_ = false;
+  struct Ahead;              // the worker and its two rings (run_ahead)
+  std::unique_ptr<Ahead> ahead_;
 };
 
 }  // namespace stc::hal

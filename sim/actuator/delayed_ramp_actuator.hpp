@@ -5,7 +5,7 @@
 //
 // The transport delay makes the future known: the command issued at t_k reaches the servo at t_{k+d}, so after
 // begin_sample(u_k) the angle is determined up to the horizon t_{k+d+1}. The actuator keeps that window as a
-// ring of d + 1 exact segments (interval j built from interval j − 1's end state under set point
+// ring of d + 2 exact segments (one spare, so that a command may be pushed before its interval moves on) (interval j built from interval j − 1's end state under set point
 // clamp(g·u_{j−d})), which lets the flow's integrator step across sample instants (CVODE's dense output) instead
 // of stopping at each: a new command changes only φ'' at a sample instant, φ and φ' stay continuous.
 //
@@ -30,8 +30,20 @@ class DelayedRampActuator {
 
   /// The command issued at the next sample instant t_k = t_s + kT (k = 0 for the first call after reset):
   /// ends the current interval and builds the exact segment of interval k + d, the one this command acts on.
-  /// Throws InputError for a non-finite command. Never allocates.
+  /// The same as push_command(command_deg) then next_interval(). Throws InputError for a non-finite
+  /// command. Never allocates.
   void begin_sample(double command_deg);
+
+  /// The two halves, for a plant that runs ahead of its commands (hal's sim backend, up to the delay):
+  /// push_command issues the next command in order (the p-th since reset builds interval p + d); it may run
+  /// at most one ahead of next_interval (std::logic_error beyond: its slot would still be in use).
+  void push_command(double command_deg);
+  /// Moves on to the next interval; std::logic_error unless its segment is built (commands_pushed() ≥
+  /// k + 1 − d for the new k).
+  void next_interval();
+  std::int64_t commands_pushed() const { return pushed_; }
+  /// The last instant up to which the angle is known now: the end of the last segment built.
+  double known_until_s() const { return instant_s(pushed_ + static_cast<std::int64_t>(delay_)); }
 
   /// φ, dφ/dt and the state at t in [interval_begin_s(), horizon_s()]: the current interval and the d ahead
   /// of it. A t outside by more than 1e-9 of a period is std::out_of_range (a programming error).
@@ -46,8 +58,10 @@ class DelayedRampActuator {
   /// t_k + T, as the plant has always computed its sample instants (a last-bit change of the stop times
   /// changes the stopping path's step count by tens of per cent: BENCHMARKS.md).
   double interval_end_s() const { return interval_begin_s() + model_.params().sample_period_s; }
-  /// The last instant up to which the angle is known: t_{k+d+1} (= interval_end_s() without delay).
+  /// The last instant up to which the angle is known when the commands keep pace (begin_sample):
+  /// t_{k+d+1} (= interval_end_s() without delay).
   double horizon_s() const { return instant_s(k_ + 1 + static_cast<std::int64_t>(delay_)); }
+  std::size_t delay_samples() const { return delay_; }
   std::int64_t sample_index() const { return k_; }  ///< k of the current interval (−1 before the first)
   double setpoint_deg() const { return segment_of(k_).setpoint_deg(); }  ///< the current interval's
   const ActuatorSegment& segment() const { return segment_of(k_); }      ///< the current interval's
@@ -63,9 +77,10 @@ class DelayedRampActuator {
 
   RampActuator model_;
   std::size_t delay_;                   // d, in samples
-  std::vector<ActuatorSegment> ring_;   // d + 1 segments; interval j at ring_[(j + 1) mod (d + 1)]
+  std::vector<ActuatorSegment> ring_;   // d + 2 segments; interval j at ring_[(j + 1) mod (d + 2)]
   double t0_s_ = 0.0;
   std::int64_t k_ = -1;
+  std::int64_t pushed_ = 0;  // commands pushed since reset
 };
 
 }  // namespace stc::sim

@@ -22,11 +22,12 @@ class Plant::Inputs final : public FlowInputs {
       : act_(act), p0_(p0_psia), profile_(profile), hole_(hole), throat_(throat), p0_noise_(p0) {}
   double hole_open(double t_s) const override { return hole_.opening(t_s); }
   double phi_deg(double t_s) const override {
-    // CVODE evaluates inside [t_k, horizon] only (its stop time: t_{k+1}, or the actuator's look-ahead
-    // horizon with dense output); the mode logic asks at t_{k+1}.
-    const double lo = act_.interval_begin_s(), hi = act_.horizon_s();
+    // CVODE evaluates inside [t_k, its stop time] only (t_{k+1}, or the plant's dense-output horizon); the
+    // mode logic asks at t_{k+1}.
+    const double lo = act_.interval_begin_s(), hi = std::max(horizon_s, act_.interval_end_s());
     return act_.phi_deg(t_s < lo ? lo : (t_s > hi ? hi : t_s));
   }
+  double horizon_s = 0.0;  ///< the stop time of the current advance
   double p0_set_psia(double t_s) const override {
     const double p0 = profile_.at(t_s, p0_);
     return p0_noise_ ? p0 * (1.0 + p0_noise_->value(t_s)) : p0;
@@ -113,6 +114,7 @@ Plant::~Plant() = default;
 
 void Plant::reset(double command_deg, bool keep_transducers) {
   actuator_.reset(0.0, command_deg);
+  inputs_->horizon_s = 0.0;
   // Fresh, reproducible streams at every reset (the same seed gives the same run).
   const auto& f = cfg_.forcing;
   throat_noise_.reset();
@@ -138,13 +140,36 @@ void Plant::generate_forcing(double t_s) {
   if (p0_noise_) p0_noise_->generate_until(t_s);
 }
 
-void Plant::step(double command_deg) {
-  actuator_.begin_sample(command_deg);
+void Plant::push_command(double command_deg) { actuator_.push_command(command_deg); }
+
+std::size_t Plant::lookahead_samples() const {
+  // Dense output steps up to half the delay ahead (4.5–9 ms ≫ its 0.5 ms step cap); the other half is what
+  // the plant may run ahead of its commands. Stopping at every sample needs no look-ahead.
+  return sampling_ == Sampling::dense_output ? actuator_.delay_samples() - actuator_.delay_samples() / 2 : 0;
+}
+
+std::size_t Plant::run_ahead_samples() const { return actuator_.delay_samples() - lookahead_samples(); }
+
+bool Plant::can_advance() const {
+  // The next interval k + 1 and its look-ahead need commands up to k + 1 + lookahead − d.
+  const std::int64_t need = actuator_.sample_index() + 2 + static_cast<std::int64_t>(lookahead_samples()) -
+                            static_cast<std::int64_t>(actuator_.delay_samples());
+  return actuator_.commands_pushed() >= need;
+}
+
+void Plant::advance() {
+  if (!can_advance()) throw std::logic_error("Plant::advance: the commands it needs have not been pushed");
+  actuator_.next_interval();
   const double t_sample = actuator_.interval_end_s();
-  // Every input is known and C¹ up to the actuator's horizon: the angle (the delay line holds the commands
-  // that act until then), the forcing (generated ahead, its knots never change), the P0 profile and the hole
-  // (smoothsteps). So CVODE may step on to there and the sample is read from its dense output.
-  const double t_stop = sampling_ == Sampling::dense_output ? actuator_.horizon_s() : t_sample;
+  // Every input is known and C¹ up to the horizon: the angle (the delay line holds the commands that act
+  // until then), the forcing (generated ahead, its knots never change), the P0 profile and the hole
+  // (smoothsteps). So CVODE may step on to there and the sample is read from its dense output. The horizon
+  // counts from the sample, not from the commands pushed: the same run whether or not the plant runs ahead.
+  const double period = cfg_.actuator.sample_period_s;
+  const double t_stop = sampling_ == Sampling::dense_output
+                            ? actuator_.interval_begin_s() + static_cast<double>(1 + lookahead_samples()) * period
+                            : t_sample;
+  inputs_->horizon_s = t_stop;
   generate_forcing(t_stop);
   flow_->advance_to(t_sample, t_stop);
   sample_transducers();

@@ -50,7 +50,7 @@ struct HoleConfig {
 /// steps end (docs/physics.md, "Sampling the flow"; BENCHMARKS.md, "Plant speed").
 enum class Sampling {
   /// dense_output when samples come faster than PlantConfig::dense_max_step_s (10 kHz), else
-  /// stop_at_samples (1 kHz, where the two cost the same and the stopping path is the calibrated plant).
+  /// stop_at_samples (1 kHz: the stops cost nothing the accuracy does not need, and it is the calibrated plant).
   automatic,
   /// CVODE steps across sample instants, up to the actuator's look-ahead horizon (its delay), steps capped
   /// at dense_max_step_s, and each sample is its dense output at t_{k+1}.
@@ -64,10 +64,13 @@ const char* sampling_name(Sampling s);
 
 struct PlantConfig {
   Sampling sampling = Sampling::automatic;
-  /// The step cap of dense output, s. The plant's tolerance (fitted.rtol 1e-3) was validated with the 1 ms
-  /// steps that stopping at every 1 kHz sample imposes; uncapped, dense output at the same tolerance lets the
-  /// steps grow to ≈ 10 ms on smooth stretches and the LE err 0.1 in rms in closed loop (BENCHMARKS.md).
-  double dense_max_step_s = 1e-3;
+  /// The step cap of dense output, s. Uncapped, dense output at the plant's tolerance (fitted.rtol 1e-3) lets
+  /// the steps grow to ≈ 10 ms on smooth stretches and the LE err 0.1 in rms in closed loop: the calibrated
+  /// plant's accuracy came from the 1 ms steps of its 1 kHz stops, not from the error test. At 1 ms the
+  /// station spectra lose 5–13 % per octave between 150 Hz and 1.4 kHz (BDF2 damps them); at 0.5 ms they are
+  /// within 5 % of the stopping path and 3.6 % of a 1e-5 reference, the LE's statistics within 0.1 %
+  /// (8 seeds at 10 kHz, BENCHMARKS.md, "Plant speed").
+  double dense_max_step_s = 5e-4;
   FlowConfig flow;
   HoleConfig hole;
   RampActuatorParams actuator;
@@ -98,8 +101,22 @@ class Plant final : public SampledPlant {
   /// t0_R, the transducers' own noise and errors on top.
   void sample_without_flow(double p_psia, double t0_R);
   /// One sample: the command issued at t_k is held (through the delay) and the plant advances to t_{k+1},
-  /// where the transducers are sampled.
-  void step(double command_deg) override;
+  /// where the transducers are sampled. The same as push_command then advance.
+  void step(double command_deg) override {
+    push_command(command_deg);
+    advance();
+  }
+  /// The two halves, for a plant that runs ahead of its commands (hal's sim backend): the command issued
+  /// at the next sample instant, in order, at most one ahead of advance(); and the next sample, which needs
+  /// only the commands that reach the servo by then and by the dense output's horizon (can_advance()).
+  /// Either way the run is the same, bit for bit. advance() without them is std::logic_error.
+  void push_command(double command_deg);
+  void advance();
+  bool can_advance() const;
+  bool can_push() const { return actuator_.commands_pushed() <= actuator_.sample_index() + 1; }
+  /// How many samples advance() may run ahead of push_command(): the delay less the dense output's
+  /// look-ahead (d with a stop at every sample, d − ⌈d/2⌉ with dense output).
+  std::size_t run_ahead_samples() const;
   /// What the DAQ read at the end of the last step: the 14 transducers, P0 (channel 14), T0, φ_meas.
   const DaqFrame& read() const override { return frame_; }
   TransducerChain& transducers() { return *chain_; }
@@ -114,6 +131,7 @@ class Plant final : public SampledPlant {
 
  private:
   class Inputs;
+  std::size_t lookahead_samples() const;
   void generate_forcing(double t_s);
   void sample_transducers();
   PlantConfig cfg_;

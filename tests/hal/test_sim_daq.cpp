@@ -3,10 +3,15 @@
 // true angle against the same run without the glitch: the two differ first at a set's first sample, downwards.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
+#include <thread>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "hal/sim_daq.hpp"
+#include "scenarios/flow_calibration.hpp"
 
 namespace stc::hal {
 namespace {
@@ -62,6 +67,91 @@ TEST(SimDaq, TheSetBoundaryGlitchDipsTheFirstSampleOfEachSet) {
     mean += d_last / 20.0;
   }
   EXPECT_LT(mean, -1e-3);
+}
+
+}  // namespace
+}  // namespace stc::hal
+
+namespace stc::hal {
+namespace {
+
+/// A closed loop on the sim backend without the run loop: each set's commands a function of the readings
+/// (a proportional law on station 8's volts), so that a wrong pairing of commands and samples shows at once.
+struct LoopRecord {
+  std::vector<double> volts, x_le, phi;
+  bool failed = false;
+};
+LoopRecord drive(bool run_ahead, std::size_t per_set, bool glitch, double period_s, int sets, int nan_at_set = -1) {
+  SimDaqConfig c;
+  c.plant.flow = scenario::calibrated_flow_config();
+  c.plant.actuator.sample_period_s = period_s;
+  c.plant.transducers.sample_rate_hz = 1.0 / period_s;
+  c.plant.forcing = scenario::calibrated_forcing();
+  c.plant.forcing.seed = 5;
+  c.samples_per_set = per_set;
+  c.set_boundary_glitch = glitch;
+  c.run_ahead = run_ahead;
+  SimDaq daq(c);
+  control::Command cmd;
+  cmd.phi_cmd_deg = 17.0;
+  daq.start(cmd);
+  EXPECT_EQ(daq.running_ahead(), run_ahead);
+  std::vector<Reading> r(per_set);
+  std::vector<Truth> t(per_set);
+  std::vector<control::Command> out(per_set, cmd);
+  LoopRecord rec;
+  for (int set = 0; set < sets; ++set) {
+    if (daq.read(r, t) != IoStatus::ok) {
+      rec.failed = true;
+      break;
+    }
+    for (std::size_t j = 0; j < per_set; ++j) {
+      rec.volts.insert(rec.volts.end(), r[j].volts.begin(), r[j].volts.end());
+      rec.x_le.push_back(t[j].x_le_in);
+      rec.phi.push_back(t[j].phi_deg);
+      const double t_s = static_cast<double>(set * static_cast<int>(per_set)) * period_s;
+      out[j].phi_cmd_deg = 17.0 + 0.3 * (r[j].volts[7] - 2.5) + (std::fmod(t_s, 0.2) < 0.1 ? 1.5 : 0.0);
+      if (set == nan_at_set) out[j].phi_cmd_deg = std::numeric_limits<double>::quiet_NaN();
+    }
+    daq.write(out);
+    // Now and then a slow tick, so that the worker fills its whole lead before the loop comes back.
+    if (run_ahead && set % 97 == 13) std::this_thread::sleep_for(std::chrono::milliseconds(3));
+  }
+  daq.stop();
+  return rec;
+}
+
+TEST(SimDaq, RunningThePlantAheadGivesTheSameRunBitForBit) {
+  // The worker thread computes up to the actuator's delay ahead of the loop; the readings, the truth and the
+  // angles must be those of the synchronous backend exactly: at 1 kHz (a stop at every sample) and 10 kHz
+  // (dense output), one sample per set and sets of 20 with the set-boundary glitch.
+  struct Case {
+    std::size_t per_set;
+    bool glitch;
+    double period_s;
+    int sets;
+  };
+  for (const Case& k : {Case{1, false, 1e-3, 1500}, Case{20, true, 1e-3, 75}, Case{1, false, 1e-4, 6000}}) {
+    const LoopRecord sync = drive(false, k.per_set, k.glitch, k.period_s, k.sets);
+    const LoopRecord ahead = drive(true, k.per_set, k.glitch, k.period_s, k.sets);
+    ASSERT_FALSE(sync.failed);
+    ASSERT_FALSE(ahead.failed);
+    EXPECT_EQ(sync.volts, ahead.volts) << "per set " << k.per_set << ", period " << k.period_s;
+    EXPECT_EQ(sync.x_le, ahead.x_le);
+    EXPECT_EQ(sync.phi, ahead.phi);
+    EXPECT_GT(*std::max_element(sync.phi.begin(), sync.phi.end()) - *std::min_element(sync.phi.begin(), sync.phi.end()), 1.0);
+  }
+}
+
+TEST(SimDaq, ARefusedCommandAheadIsADeviceErrorNotACrash) {
+  // A NaN command reaches the plant on the worker thread: the backend reports a device error to the loop
+  // (which goes to its safe state), as the synchronous backend does, and stops cleanly.
+  const LoopRecord sync = drive(false, 1, false, 1e-3, 200, 100);
+  const LoopRecord ahead = drive(true, 1, false, 1e-3, 200, 100);
+  EXPECT_TRUE(sync.failed);
+  EXPECT_TRUE(ahead.failed);
+  EXPECT_EQ(sync.x_le.size(), 101u);  // the set after the NaN fails
+  EXPECT_EQ(ahead.x_le.size(), sync.x_le.size());
 }
 
 }  // namespace

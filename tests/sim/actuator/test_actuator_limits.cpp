@@ -251,3 +251,38 @@ TEST(DelayedActuator, LookAheadWindowMatchesTheStepByStepAnswer) {
 
 }  // namespace
 }  // namespace stc::sim
+
+namespace stc::sim {
+namespace {
+
+// A plant that runs ahead of its commands (hal's sim backend) moves the actuator through its intervals with
+// the pushes lagging by up to the delay: every angle it reads must be the same bits as with the commands in
+// step (begin_sample), at the interval ends and inside them.
+TEST(DelayedActuator, RunningAheadOfTheCommandsGivesTheSameAngles) {
+  for (double period : {1e-3, 1e-4}) {
+    RampActuatorParams p;
+    p.sample_period_s = period;
+    DelayedRampActuator step{p}, ahead{p};
+    step.reset(0.0, 17.0);
+    ahead.reset(0.0, 17.0);
+    const long d = static_cast<long>(step.model().delay_samples()), n = 20 * d;
+    auto command = [](long k) { return 17.0 + 3.0 * std::sin(0.37 * static_cast<double>(k)) + (k % 11 == 0 ? 1.0 : 0.0); };
+    long pushed = 0, mismatches = 0;
+    for (long k = 0; k < n; ++k) {
+      step.begin_sample(command(k));
+      // ahead: advance first as far as allowed, pushing only when the interval needs it (lagging by ~d)
+      while (ahead.commands_pushed() < k + 1 - d + 1 && ahead.commands_pushed() <= ahead.sample_index() + 1)
+        ahead.push_command(command(pushed++));
+      ahead.next_interval();
+      for (double f : {0.0, 0.3, 1.0}) {
+        const double t = step.interval_begin_s() + f * period;
+        if (step.phi_deg(t) != ahead.phi_deg(t) || step.measured_deg(t) != ahead.measured_deg(t)) ++mismatches;
+      }
+      if (step.phi_deg(step.interval_end_s()) != ahead.phi_deg(ahead.interval_end_s())) ++mismatches;
+    }
+    EXPECT_EQ(mismatches, 0) << "period " << period;
+  }
+}
+
+}  // namespace
+}  // namespace stc::sim

@@ -148,11 +148,11 @@ StepRun step_at_10khz(Sampling sampling) {
 }
 
 TEST(PlantSampling, DenseOutputAt10kHzFollowsTheStoppingPath) {
-  // Dense output (the default at 10 kHz, steps capped at 1 ms) against a stop at every 0.1 ms sample over
-  // the step's 0.5 s: the same trajectory to within what the 1e-3 tolerance allows. Bound: the LE's error
-  // against a 1e-5 reference is 0.004 in rms and 0.07 in at most in the closed-loop step of BENCHMARKS.md;
-  // here the step is open loop and smooth, 0.03 in leaves a margin. And the point of it: ≤ 1 step per ms
-  // against ≥ 10.
+  // Dense output (the default at 10 kHz, steps capped at 0.5 ms) against a stop at every 0.1 ms sample over
+  // the step's 0.5 s: the same trajectory to within what the 1e-3 tolerance allows (measured 0.009 in; the
+  // 1 kHz stopping plant itself is 0.0025 in rms from a 1e-5 reference in BENCHMARKS.md's closed-loop step,
+  // so 0.03 in is a wide margin that a wrong dense output — a stale state, a shifted time — far exceeds).
+  // And the point of it: ≤ 2 steps per ms against ≥ 10.
   const StepRun stop = step_at_10khz(Sampling::stop_at_samples);
   const StepRun dense = step_at_10khz(Sampling::automatic);
   double worst_x = 0.0, worst_p = 0.0;
@@ -162,10 +162,10 @@ TEST(PlantSampling, DenseOutputAt10kHzFollowsTheStoppingPath) {
   }
   std::printf("10 kHz step: dense %ld steps, stop %ld; worst LE difference %.4f in, P_BP %.4f psia\n", dense.steps,
               stop.steps, worst_x, worst_p);
-  EXPECT_LT(worst_x, 0.03);  // measured 0.008
+  EXPECT_LT(worst_x, 0.03);
   EXPECT_LT(worst_p, 0.02);  // ≈ 0.5 % of P_BP's 4 psia step
   EXPECT_GE(stop.steps, 5000);
-  EXPECT_LE(dense.steps, 550);  // 500 ms at ≤ 1 ms a step, and a few for the step's start
+  EXPECT_LE(dense.steps, 1050);  // 500 ms at ≤ 0.5 ms a step, and a few for the step's start
 }
 
 TEST(PlantSampling, AutomaticStopsAt1kHzAndStepsAcrossAt10kHz) {
