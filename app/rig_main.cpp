@@ -69,7 +69,9 @@ int main(int argc, char** argv) {
       throw stc::InputError("rig", "the rig file's sample_rate_hz differs from the scenario's");
     stc::hal::ComediDaq daq(cc, s.samples_per_set);
 #else
-    stc::hal::SimDaq daq(stc::app::sim_daq_config(s));
+    stc::hal::SimDaqConfig sim = stc::app::sim_daq_config(s);
+    sim.run_ahead = true;  // stc-rig is always paced by the clock: the plant computes ahead on its own thread
+    stc::hal::SimDaq daq(sim);
 #endif
     const auto res = stc::app::run_with(s, daq, clock, o);
     stc::app::Report r;
