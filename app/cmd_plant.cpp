@@ -267,7 +267,7 @@ std::vector<std::pair<double, double>> parse_pairs(const std::string& spec, cons
 /// --sampling: auto (the default), dense (CVODE's dense output) or stop (a stop time at every sample).
 void add_sampling(CLI::App* cmd, std::string& sampling, double& max_step_ms) {
   cmd->add_option("--max-step-ms", max_step_ms, "dense output: CVODE's step cap, ms")->capture_default_str();
-  cmd->add_option("--sampling", sampling, "dense: read each sample off CVODE's dense output, steps up to 1 ms across "
+  cmd->add_option("--sampling", sampling, "dense: read each sample off CVODE's dense output, steps up to 0.5 ms across "
                                           "samples; stop: a CVODE stop at every sample; auto: dense at 10 kHz, stop "
                                           "at 1 kHz")
       ->check(CLI::IsMember({"auto", "dense", "stop"}))->capture_default_str();

@@ -41,7 +41,7 @@ const std::vector<KeyDoc>& scenario_keys() {
       {"plant.calibration", "path", "data/plant_calibration.yaml", "plant calibration file, relative to the scenario's folder"},
       {"plant.cells", "integer", "the calibration's", "finite-volume cells, 40 <= cells <= 4000"},
       {"plant.fitted_cells", "integer", "the calibration's", "fitted solver: cells from the shock to the hinge, 10 <= n <= 1000"},
-      {"plant.sampling", "auto | dense | stop", "auto", "quasi1d: dense: read each sample off CVODE's dense output (steps up to 1 ms across samples); stop: stop CVODE at every sample; auto: dense at 10 kHz, stop at 1 kHz"},
+      {"plant.sampling", "auto | dense | stop", "auto", "quasi1d: dense: read each sample off CVODE's dense output (steps up to 0.5 ms across samples); stop: stop CVODE at every sample; auto: dense at 10 kHz, stop at 1 kHz"},
       {"plant.model", "quasi1d | reduced", "quasi1d", "quasi1d: the quasi-1D flow (the reference); reduced: the identified Hammerstein/ARX plant with its noise statistics (screening campaigns, >= 1e4 x real time)"},
       {"plant.reduced_model", "path", "data/reduced_plant.yaml", "model reduced: the reduced plant's file (validation/reduced/make_reduced_model.py), relative to the scenario's folder"},
       {"noise", "map", "", "the plant's stochastic inputs"},

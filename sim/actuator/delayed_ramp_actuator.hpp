@@ -5,9 +5,11 @@
 //
 // The transport delay makes the future known: the command issued at t_k reaches the servo at t_{k+d}, so after
 // begin_sample(u_k) the angle is determined up to the horizon t_{k+d+1}. The actuator keeps that window as a
-// ring of d + 2 exact segments (one spare, so that a command may be pushed before its interval moves on) (interval j built from interval j − 1's end state under set point
-// clamp(g·u_{j−d})), which lets the flow's integrator step across sample instants (CVODE's dense output) instead
-// of stopping at each: a new command changes only φ'' at a sample instant, φ and φ' stay continuous.
+// ring of d + 2 exact segments — interval j built from interval j − 1's end state under set point
+// clamp(g·u_{j−d}), one slot spare so that a command may be pushed before its interval moves on — which lets
+// the flow's integrator step across sample instants (CVODE's dense output) instead of stopping at each (a new
+// command changes only φ'' at a sample instant, φ and φ' stay continuous), and a plant run ahead of its
+// commands by up to d samples (push_command / next_interval).
 //
 // Inside CVODE the lead uses the parts instead: CommandDelay::push at each t_k, v = setpoint_deg(delayed_deg()),
 // RampActuator::rhs for the two states. Both ways solve the same ODE (tested against each other).

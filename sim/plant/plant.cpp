@@ -143,7 +143,7 @@ void Plant::generate_forcing(double t_s) {
 void Plant::push_command(double command_deg) { actuator_.push_command(command_deg); }
 
 std::size_t Plant::lookahead_samples() const {
-  // Dense output steps up to half the delay ahead (4.5–9 ms ≫ its 0.5 ms step cap); the other half is what
+  // Dense output steps up to half the delay ahead (9 ms, ≫ its 0.5 ms step cap); the other half is what
   // the plant may run ahead of its commands. Stopping at every sample needs no look-ahead.
   return sampling_ == Sampling::dense_output ? actuator_.delay_samples() - actuator_.delay_samples() / 2 : 0;
 }
