@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <vector>
 
@@ -166,6 +167,34 @@ TEST(PlantSampling, DenseOutputAt10kHzFollowsTheStoppingPath) {
   EXPECT_LT(worst_p, 0.02);  // ≈ 0.5 % of P_BP's 4 psia step
   EXPECT_GE(stop.steps, 5000);
   EXPECT_LE(dense.steps, 1050);  // 500 ms at ≤ 0.5 ms a step, and a few for the step's start
+}
+
+TEST(PlantSampling, DenseOutputSwallowsAndReformsWhereTheStoppingPathDoes) {
+  // The swallow is a CVODE root; with dense output it is found inside a step that may reach past the sample,
+  // and the restart discards those steps. At 10 kHz, noise off: the ramp lowered to 3° swallows the train,
+  // raised again to 17° re-forms it; both within one sample of the stopping path.
+  auto transitions = [](Sampling sampling) {
+    PlantConfig cfg = testing::rig_config();
+    cfg.actuator.sample_period_s = 1e-4;
+    cfg.transducers.sample_rate_hz = 1e4;
+    cfg.sampling = sampling;
+    Plant plant(cfg);
+    plant.reset(17.0);
+    std::vector<long> k_change;
+    bool formed = plant.truth().formed;
+    for (long k = 0; k < 12000; ++k) {
+      plant.step(k < 4000 ? 17.0 : (k < 8000 ? 3.0 : 17.0));
+      if (plant.truth().formed != formed) {
+        formed = !formed;
+        k_change.push_back(k);
+      }
+    }
+    return k_change;
+  };
+  const auto stop = transitions(Sampling::stop_at_samples), dense = transitions(Sampling::dense_output);
+  ASSERT_EQ(stop.size(), 2u);  // swallowed, re-formed
+  ASSERT_EQ(dense.size(), stop.size());
+  for (std::size_t i = 0; i < stop.size(); ++i) EXPECT_LE(std::labs(dense[i] - stop[i]), 1) << "transition " << i;
 }
 
 TEST(PlantSampling, AutomaticStopsAt1kHzAndStepsAcrossAt10kHz) {
