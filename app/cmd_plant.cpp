@@ -263,7 +263,6 @@ std::vector<std::pair<double, double>> parse_pairs(const std::string& spec, cons
   return out;
 }
 
-/// Noise on: the calibration's unsteadiness (its `unsteadiness` section); off: none.
 /// --sampling: auto (the default), dense (CVODE's dense output) or stop (a stop time at every sample).
 void add_sampling(CLI::App* cmd, std::string& sampling, double& max_step_ms) {
   cmd->add_option("--max-step-ms", max_step_ms, "dense output: CVODE's step cap, ms")->capture_default_str();
@@ -277,6 +276,7 @@ sim::Sampling sampling_of(const std::string& s) {
   return s == "dense" ? sim::Sampling::dense_output : sim::Sampling::automatic;
 }
 
+/// Noise on: the calibration's unsteadiness (its `unsteadiness` section); off: none.
 void apply_noise(sim::PlantConfig& cfg, const std::string& noise, const std::string& calibration) {
   if (noise == "on") {
     const std::uint64_t seed = cfg.forcing.seed;

@@ -82,17 +82,12 @@ sim::ForcingConfig calibrated_forcing(const std::string& path) {
   if (!root.has("unsteadiness")) return f;
   const auto u = root.child("unsteadiness");
   u.only_keys({"throat_sigma", "throat_tau_s", "p0_sigma", "p0_tau_s"});
-  f.throat_sigma = u.number("throat_sigma", f.throat_sigma);
-  f.throat_tau_s = u.number("throat_tau_s", f.throat_tau_s);
-  f.p0_sigma = u.number("p0_sigma", f.p0_sigma);
-  f.p0_tau_s = u.number("p0_tau_s", f.p0_tau_s);
-  auto check = [&](const char* key, double v, double lo, double hi, const char* expected) {
-    if (!(std::isfinite(v) && v >= lo && v <= hi)) u.fail(key, std::string("expected ") + expected);
-  };
-  check("throat_sigma", f.throat_sigma, 0.0, 0.05, "0 <= throat_sigma <= 0.05");
-  check("throat_tau_s", f.throat_tau_s, 1e-3, 1.0, "0.001 <= throat_tau_s <= 1 s");
-  check("p0_sigma", f.p0_sigma, 0.0, 0.05, "0 <= p0_sigma <= 0.05");
-  check("p0_tau_s", f.p0_tau_s, 1e-3, 1.0, "0.001 <= p0_tau_s <= 1 s");
+  for (std::size_t i = 0; i < std::size(kForcingRanges); ++i) {
+    const ForcingRange& r = kForcingRanges[i];
+    double& v = forcing_field(f, i);
+    v = u.number(r.key, v);
+    if (!(std::isfinite(v) && v >= r.lo && v <= r.hi)) u.fail(r.key, std::string("expected ") + r.expected);
+  }
   return f;
 }
 

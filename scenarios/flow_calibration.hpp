@@ -1,6 +1,8 @@
 #pragma once
 // The plant's calibration file (data/plant_calibration.yaml, written by validation/calibrate_static): the
 // fitted and held parameters of the flow model, with the residual tables beside them (ignored here).
+#include <cstddef>
+#include <iterator>
 #include <string>
 
 #include "sim/flow/flow_config.hpp"
@@ -22,6 +24,25 @@ sim::FlowConfig calibrated_flow_config(const std::string& path = default_calibra
 /// regulator forcing, docs/physics.md "Unsteadiness"); what the file leaves out keeps ForcingConfig's value
 /// (off). The seed is not part of a calibration: it stays 1 here and comes from the run.
 sim::ForcingConfig calibrated_forcing(const std::string& path = default_calibration_path());
+
+/// The range each forcing parameter is accepted in, wherever it is read (the calibration's `unsteadiness`,
+/// a scenario's `noise`): one place for the bounds and for what the error says.
+struct ForcingRange {
+  const char* key;
+  double lo, hi;
+  const char* expected;
+};
+inline constexpr ForcingRange kForcingRanges[] = {
+    {"throat_sigma", 0.0, 0.05, "0 <= throat_sigma <= 0.05"},
+    {"throat_tau_s", 1e-3, 1.0, "0.001 <= throat_tau_s <= 1 s"},
+    {"p0_sigma", 0.0, 0.05, "0 <= p0_sigma <= 0.05"},
+    {"p0_tau_s", 1e-3, 1.0, "0.001 <= p0_tau_s <= 1 s"},
+};
+/// The ForcingConfig field a range is for (kForcingRanges' order).
+inline double& forcing_field(sim::ForcingConfig& f, std::size_t i) {
+  double* fields[] = {&f.throat_sigma, &f.throat_tau_s, &f.p0_sigma, &f.p0_tau_s};
+  return *fields[i];
+}
 
 /// The calibration file's `transducers` section (what the wall stations see: wall_interaction_length_in)
 /// applied to `params`; keys absent keep their values.

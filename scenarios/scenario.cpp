@@ -467,10 +467,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   if (root.has("noise")) {
     const Node nz = root.child("noise");
     auto& f = s.plant.forcing;
-    f.throat_sigma = nz.number("throat_sigma", f.throat_sigma, 0.0, 0.05, "0 <= throat_sigma <= 0.05");
-    f.throat_tau_s = nz.number("throat_tau_s", f.throat_tau_s, 1e-3, 1.0, "0.001 <= throat_tau_s <= 1");
-    f.p0_sigma = nz.number("p0_sigma", f.p0_sigma, 0.0, 0.05, "0 <= p0_sigma <= 0.05");
-    f.p0_tau_s = nz.number("p0_tau_s", f.p0_tau_s, 1e-3, 1.0, "0.001 <= p0_tau_s <= 1");
+    for (std::size_t i = 0; i < std::size(kForcingRanges); ++i) {
+      const ForcingRange& r = kForcingRanges[i];
+      double& v = forcing_field(f, i);
+      v = nz.number(r.key, v, r.lo, r.hi, r.expected);
+    }
     if (!nz.boolean("transducers", true)) {
       auto& t = s.plant.transducers;
       t.upstream_sigma_q = 0.0;

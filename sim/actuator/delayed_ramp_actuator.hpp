@@ -44,10 +44,11 @@ class DelayedRampActuator {
   /// k + 1 − d for the new k).
   void next_interval();
   std::int64_t commands_pushed() const { return pushed_; }
-  /// The last instant up to which the angle is known now: the end of the last segment built.
+  /// The last instant up to which the angle is known now: the end of the last segment built (t_{k+d+1}
+  /// when the commands keep pace, begin_sample).
   double known_until_s() const { return instant_s(pushed_ + static_cast<std::int64_t>(delay_)); }
 
-  /// φ, dφ/dt and the state at t in [interval_begin_s(), horizon_s()]: the current interval and the d ahead
+  /// φ, dφ/dt and the state at t in [interval_begin_s(), known_until_s()]: the current interval and the d ahead
   /// of it. A t outside by more than 1e-9 of a period is std::out_of_range (a programming error).
   double phi_deg(double t_s) const;
   double rate_deg_per_s(double t_s) const;
@@ -60,9 +61,6 @@ class DelayedRampActuator {
   /// t_k + T, as the plant has always computed its sample instants (a last-bit change of the stop times
   /// changes the stopping path's step count by tens of per cent: BENCHMARKS.md).
   double interval_end_s() const { return interval_begin_s() + model_.params().sample_period_s; }
-  /// The last instant up to which the angle is known when the commands keep pace (begin_sample):
-  /// t_{k+d+1} (= interval_end_s() without delay).
-  double horizon_s() const { return instant_s(k_ + 1 + static_cast<std::int64_t>(delay_)); }
   std::size_t delay_samples() const { return delay_; }
   std::int64_t sample_index() const { return k_; }  ///< k of the current interval (−1 before the first)
   double setpoint_deg() const { return segment_of(k_).setpoint_deg(); }  ///< the current interval's

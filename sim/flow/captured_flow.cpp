@@ -147,6 +147,19 @@ FlowProfile CapturedFlow::profile() const {
   return pr;
 }
 
+namespace {
+
+/// q₁ = ½γpM² (psi) of the supersonic core just ahead of the leading edge, read off the cells, over which
+/// the captured shock is smeared: at the cell two before the first at or past x_le_in.
+double core_q1_from_profile(const FlowProfile& pr, double x_le_in, double gamma) {
+  auto it = std::lower_bound(pr.x_in.begin(), pr.x_in.end(), std::min(x_le_in, pr.x_in.back()));
+  std::size_t j = static_cast<std::size_t>(it - pr.x_in.begin());
+  j = j >= 2 ? j - 2 : 0;
+  return 0.5 * gamma * pr.p_psia[j] * pr.mach[j] * pr.mach[j];
+}
+
+}  // namespace
+
 double CapturedFlow::core_sample(std::span<const double, kStations> x_in, std::span<double, kStations> p_psia) const {
   const FlowProfile pr = profile();
   for (std::size_t s = 0; s < kStations; ++s) p_psia[s] = interpolate_linear(pr.x_in, pr.p_psia, x_in[s]);

@@ -185,15 +185,15 @@ void FittedRhs::roots(double, const double* y, double* g) const {
 RhsStatus FittedRhs::evaluate_for_diagnostics(double t, const double* y) const {
   // The observer's own warm starts in place of the integrator's, for the time of the call: successive
   // samples start from the last sample's converged values, and the integrator's are left as they were.
-  std::swap(s_guess_, observer_guess_[0]);
-  std::swap(m_shock_guess_, observer_guess_[1]);
-  std::swap(m_hole_guess_, observer_guess_[2]);
-  std::swap(mb_guess_, observer_guess_[3]);
+  auto trade = [this] {
+    std::swap(s_guess_, observer_guess_[0]);
+    std::swap(m_shock_guess_, observer_guess_[1]);
+    std::swap(m_hole_guess_, observer_guess_[2]);
+    std::swap(mb_guess_, observer_guess_[3]);
+  };
+  trade();
   const RhsStatus st = evaluate(t, y, nullptr);
-  std::swap(s_guess_, observer_guess_[0]);
-  std::swap(m_shock_guess_, observer_guess_[1]);
-  std::swap(m_hole_guess_, observer_guess_[2]);
-  std::swap(mb_guess_, observer_guess_[3]);
+  trade();
   return st;
 }
 

@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <vector>
 
-#include "sim/flow/flow_truth.hpp"
-
 namespace stc::sim {
 
 inline double interpolate_linear(const std::vector<double>& x, const std::vector<double>& v, double at) {
@@ -15,15 +13,6 @@ inline double interpolate_linear(const std::vector<double>& x, const std::vector
   const auto j = static_cast<std::size_t>(it - x.begin());
   const double w = (at - x[j - 1]) / (x[j] - x[j - 1]);
   return (1.0 - w) * v[j - 1] + w * v[j];
-}
-
-/// q₁ = ½γpM² (psi) of the supersonic core just ahead of the leading edge, read off a profile whose shock is
-/// smeared over a few cells (the captured solver's): at the node two before the first at or past x_le_in.
-inline double core_q1_from_profile(const FlowProfile& pr, double x_le_in, double gamma) {
-  auto it = std::lower_bound(pr.x_in.begin(), pr.x_in.end(), std::min(x_le_in, pr.x_in.back()));
-  std::size_t j = static_cast<std::size_t>(it - pr.x_in.begin());
-  j = j >= 2 ? j - 2 : 0;
-  return 0.5 * gamma * pr.p_psia[j] * pr.mach[j] * pr.mach[j];
 }
 
 }  // namespace stc::sim

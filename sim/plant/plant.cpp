@@ -24,10 +24,10 @@ class Plant::Inputs final : public FlowInputs {
   double phi_deg(double t_s) const override {
     // CVODE evaluates inside [t_k, its stop time] only (t_{k+1}, or the plant's dense-output horizon); the
     // mode logic asks at t_{k+1}.
-    const double lo = act_.interval_begin_s(), hi = std::max(horizon_s, act_.interval_end_s());
+    const double lo = act_.interval_begin_s(), hi = horizon_s;
     return act_.phi_deg(t_s < lo ? lo : (t_s > hi ? hi : t_s));
   }
-  double horizon_s = 0.0;  ///< the stop time of the current advance
+  double horizon_s = 0.0;  ///< the stop time of the current advance (≥ its sample instant t_{k+1})
   double p0_set_psia(double t_s) const override {
     const double p0 = profile_.at(t_s, p0_);
     return p0_noise_ ? p0 * (1.0 + p0_noise_->value(t_s)) : p0;
@@ -114,7 +114,7 @@ Plant::~Plant() = default;
 
 void Plant::reset(double command_deg, bool keep_transducers) {
   actuator_.reset(0.0, command_deg);
-  inputs_->horizon_s = 0.0;
+  inputs_->horizon_s = actuator_.interval_end_s();  // t = 0: the flow's restart asks the angle there
   // Fresh, reproducible streams at every reset (the same seed gives the same run).
   const auto& f = cfg_.forcing;
   throat_noise_.reset();

@@ -211,7 +211,7 @@ TEST(ActuatorErrors, BadCommandsAndTimes) {
   act.begin_sample(10.0);
   EXPECT_DOUBLE_EQ(act.interval_begin_s(), 1.0);
   // The window is the current interval and the delay's 18 ahead: [t_0, t_19].
-  EXPECT_DOUBLE_EQ(act.horizon_s(), 1.019);
+  EXPECT_DOUBLE_EQ(act.known_until_s(), 1.019);
   EXPECT_THROW((void)act.phi_deg(1.0191), std::out_of_range);
   EXPECT_THROW((void)act.phi_deg(0.9999), std::out_of_range);
   EXPECT_NO_THROW((void)act.phi_deg(1.001));
@@ -245,7 +245,7 @@ TEST(DelayedActuator, LookAheadWindowMatchesTheStepByStepAnswer) {
                                             predicted[static_cast<std::size_t>(k)]));
       }
       EXPECT_LE(worst, 1e-12) << "period " << period << " rate " << rate;
-      EXPECT_NEAR(ahead.horizon_s(), static_cast<double>(n + d) * period, 1e-12);
+      EXPECT_NEAR(ahead.known_until_s(), static_cast<double>(n + d) * period, 1e-12);
     }
 }
 

@@ -13,4 +13,13 @@ inline PlantConfig rig_config() {
   return cfg;
 }
 
+/// The same at Ch IV's 10 kHz, sampled as asked.
+inline PlantConfig rig_config_10khz(Sampling sampling) {
+  PlantConfig cfg = rig_config();
+  cfg.actuator.sample_period_s = 1e-4;
+  cfg.transducers.sample_rate_hz = 1e4;
+  cfg.sampling = sampling;
+  return cfg;
+}
+
 }  // namespace stc::sim::testing

@@ -130,11 +130,7 @@ struct StepRun {
   long steps = 0;
 };
 StepRun step_at_10khz(Sampling sampling) {
-  PlantConfig cfg = testing::rig_config();
-  cfg.actuator.sample_period_s = 1e-4;
-  cfg.transducers.sample_rate_hz = 1e4;
-  cfg.sampling = sampling;
-  Plant plant(cfg);
+  Plant plant(testing::rig_config_10khz(sampling));
   plant.reset(17.0);
   StepRun r;
   for (int k = 0; k < 15000; ++k) plant.step(17.0);
@@ -174,11 +170,7 @@ TEST(PlantSampling, DenseOutputSwallowsAndReformsWhereTheStoppingPathDoes) {
   // and the restart discards those steps. At 10 kHz, noise off: the ramp lowered to 3° swallows the train,
   // raised again to 17° re-forms it; both within one sample of the stopping path.
   auto transitions = [](Sampling sampling) {
-    PlantConfig cfg = testing::rig_config();
-    cfg.actuator.sample_period_s = 1e-4;
-    cfg.transducers.sample_rate_hz = 1e4;
-    cfg.sampling = sampling;
-    Plant plant(cfg);
+    Plant plant(testing::rig_config_10khz(sampling));
     plant.reset(17.0);
     std::vector<long> k_change;
     bool formed = plant.truth().formed;
@@ -198,13 +190,9 @@ TEST(PlantSampling, DenseOutputSwallowsAndReformsWhereTheStoppingPathDoes) {
 }
 
 TEST(PlantSampling, AutomaticStopsAt1kHzAndStepsAcrossAt10kHz) {
-  PlantConfig cfg = testing::rig_config();
-  EXPECT_EQ(Plant(cfg).sampling(), Sampling::stop_at_samples);
-  cfg.actuator.sample_period_s = 1e-4;
-  cfg.transducers.sample_rate_hz = 1e4;
-  EXPECT_EQ(Plant(cfg).sampling(), Sampling::dense_output);
-  cfg.sampling = Sampling::stop_at_samples;
-  EXPECT_EQ(Plant(cfg).sampling(), Sampling::stop_at_samples);
+  EXPECT_EQ(Plant(testing::rig_config()).sampling(), Sampling::stop_at_samples);
+  EXPECT_EQ(Plant(testing::rig_config_10khz(Sampling::automatic)).sampling(), Sampling::dense_output);
+  EXPECT_EQ(Plant(testing::rig_config_10khz(Sampling::stop_at_samples)).sampling(), Sampling::stop_at_samples);
 }
 
 }  // namespace
