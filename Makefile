@@ -7,7 +7,7 @@ CTEST_ARGS ?=
 PYTHON ?= $(shell test -x /usr/bin/python3 && echo /usr/bin/python3 || echo python3)
 RUN_DIR := build/default/runs
 
-.PHONY: run test rig-test asan-test validate deps configure build clean
+.PHONY: run test rig-test asan-test validate reference deps configure build clean
 
 # The default scenario: its run log and its plot, then their paths.
 run: build
@@ -27,7 +27,7 @@ rig-test: deps
 	@cmake --build --preset rig-comedi -j $(JOBS) --target stc-rig test_hal_comedi
 	cd build/rig-comedi && ctest -j $(JOBS) -R "^(Comedi|cli\.rig_)" $(CTEST_ARGS)
 
-# The validation report (issue 9): the dissertation's tables reproduced from simulation, beside its numbers, with
+# The validation report: the dissertation's tables reproduced from simulation, beside its numbers, with
 # figures, errata and the plant calibration residuals → validation/report/REPORT.md, then the full regression
 # campaign (every Ch VI run against validation/regress/full_baseline.json); ≈ 4 minutes on 2 cores.
 # The report heads with the fidelity verdict (validation/targets/fidelity.yaml; SEEDS=N for N seeds per target):
@@ -38,6 +38,12 @@ validate: build
 	$(STC) regress validation/regress/full_campaign.yaml --baseline validation/regress/full_baseline.json -j $(JOBS) || exit $$?; \
 	echo "report: validation/report/REPORT.md"; \
 	if [ $$rc -ne 0 ]; then echo "validate: the report's fidelity verdict failed (exit $$rc; failing ids above)" >&2; exit $$rc; fi
+
+# The generated reference pages of the file formats (docs/reference/), from the readers' declarations; a test
+# (cli.reference_docs_current) fails when they are stale.
+reference: build
+	@for f in scenario controller; do $(STC) schema $$f > docs/reference/$$f.md; done
+	@echo "docs/reference/ regenerated"
 
 asan-test: deps
 	cmake --preset asan >/dev/null

@@ -13,7 +13,8 @@ target_link_libraries(stc_app_commands PUBLIC OpenMP::OpenMP_CXX)
 target_sources(stc_app_commands PRIVATE cmd_calibrate.cpp)
 target_compile_definitions(stc_app_commands PRIVATE STC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-target_sources(stc_app_commands PRIVATE cli.cpp)
+# `stc schema`: the file formats' reference pages (docs/reference/) from the readers' declarations.
+target_sources(stc_app_commands PRIVATE cmd_schema.cpp cli.cpp)
 add_executable(stc main.cpp)
 target_link_libraries(stc PRIVATE stc_app_commands stc_version stc_warnings)
 

@@ -8,18 +8,15 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "scenarios/yaml_input.hpp"
+#include "sim/forcing/seed.hpp"
 
 namespace stc::app {
 
 using scenario::YamlError;
-
-std::uint64_t splitmix64(std::uint64_t x) noexcept {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
+using sim::splitmix64;
+using sim::unit_open_interval;
 
 namespace {
 
@@ -28,14 +25,7 @@ std::uint64_t draw(std::uint64_t campaign_seed, std::uint64_t index, std::uint64
   return splitmix64(splitmix64(splitmix64(campaign_seed) ^ index) ^ (stream * 0xd1b54a32d192ed03ULL));
 }
 
-/// (0, 1): 53 random bits, shifted by half an ulp so that log() never sees 0.
-double unit(std::uint64_t bits) noexcept { return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53; }
-
-std::string fmt17(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+std::string fmt17(double v) { return format_g(v, 17); }
 
 bool parse_number(const std::string& s, double& out) {
   if (s.empty()) return false;
@@ -322,7 +312,7 @@ RunSpec run_spec(const Campaign& c, std::uint64_t index) {
     r.set.push_back({c.grid[d].path, c.grid[d].values[at[d]], c.grid[d].numbers[at[d]], c.grid[d].mark});
   for (std::size_t d = 0; d < c.mc.size(); ++d) {
     const Dimension& dim = c.mc[d];
-    const double u1 = unit(draw(c.seed, index, 2 * d + 1)), u2 = unit(draw(c.seed, index, 2 * d + 2));
+    const double u1 = unit_open_interval(draw(c.seed, index, 2 * d + 1)), u2 = unit_open_interval(draw(c.seed, index, 2 * d + 2));
     Override o{dim.path, "", 0.0, dim.mark};
     switch (dim.kind) {
       case Dimension::Kind::uniform: o.number = dim.a + (dim.b - dim.a) * u1; break;

@@ -21,8 +21,6 @@
 
 namespace stc::app {
 
-/// splitmix64 (Steele, Lea, Flood 2014): the counter-based mixer of every campaign draw.
-std::uint64_t splitmix64(std::uint64_t x) noexcept;
 /// The plant seed of run `index`: 53 bits (a scenario seed is < 2^53).
 std::uint64_t run_seed(std::uint64_t campaign_seed, std::uint64_t index) noexcept;
 

@@ -55,6 +55,7 @@ int run_stc(int argc, char** argv) {
   stc::app::add_sweep_commands(app);
   stc::app::add_regress_commands(app);
   stc::app::add_calibrate_commands(app);
+  stc::app::add_schema_commands(app);
 
   try {
     app.parse(argc, argv);

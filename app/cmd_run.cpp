@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "core/format.hpp"
 #include "app/report.hpp"
 #include "app/run_scenario.hpp"
 #include "core/error.hpp"
@@ -65,12 +66,12 @@ void add_run(CLI::App& app) {
   cmd->add_option("scenario", *file, "the scenario file (scenarios/library/*.yaml)");
   cmd->add_option("-o,--output", *out, "the run log (default: the scenario's output.log, runs/NAME.h5)");
   cmd->add_flag("--check", *check, "validate the scenario and exit (nothing runs, nothing is written)");
-  cmd->add_flag("--schema", *schema, "print every scenario key (Markdown) and exit");
+  cmd->add_flag("--schema", *schema, "print every scenario key (Markdown, as `stc schema scenario`) and exit");
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->add_flag("--no-progress", *no_progress, "no progress bar (it is shown only on a terminal anyway)");
   cmd->callback([=] {
     if (*schema) {
-      std::cout << scenario::scenario_reference();
+      std::cout << schema_page("scenario");
       return;
     }
     if (file->empty()) throw InputError("scenario", "missing; give a scenario file (see scenarios/library/)");
@@ -156,11 +157,7 @@ const std::vector<std::string>& log_datasets() {
   return d;
 }
 
-std::string fmt17(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+std::string fmt17(double v) { return format_g(v, 17); }
 
 void add_export(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "write a run log as CSV: DIR/samples.csv (one row per sample), "

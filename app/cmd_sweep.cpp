@@ -14,6 +14,7 @@
 #include "app/campaign.hpp"
 #include "app/campaign_results.hpp"
 #include "app/commands.hpp"
+#include "core/format.hpp"
 #include "app/report.hpp"
 #include "app/run_metrics_sink.hpp"
 #include "app/run_scenario.hpp"
@@ -26,9 +27,7 @@ namespace {
 
 std::string cell(double v) {
   if (!std::isfinite(v)) return "-";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
+  return format_g(v, 6);
 }
 std::string json_number(double v) { return std::isfinite(v) ? format_double(v) : "null"; }
 
@@ -168,9 +167,7 @@ void add_show(CLI::App& sweep) {
     auto it = t.rows.find(static_cast<std::uint64_t>(*only));
     if (it == t.rows.end()) throw InputError("run", std::to_string(*only) + " is not in '" + *f + "'");
     for (std::size_t c = 0; c < t.columns.size(); ++c) {
-      char b[40];
-      std::snprintf(b, sizeof b, "%.17g", it->second[c]);
-      std::printf("%-26s %s\n", t.columns[c].c_str(), b);
+      std::printf("%-26s %s\n", t.columns[c].c_str(), format_g(it->second[c], 17).c_str());
     }
   });
 }

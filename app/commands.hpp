@@ -5,10 +5,15 @@ namespace CLI {
 class App;
 }
 
+#include <string>
+
 namespace stc::app {
 
 /// The whole `stc` command line; returns the exit code (0, 1 a failure while running, 2 bad input).
 int run_stc(int argc, char** argv);
+
+/// `stc schema FORMAT`'s page (`stc run --schema` prints the scenario's).
+std::string schema_page(const std::string& format);
 
 void add_gas_commands(CLI::App& app);
 void add_plant_commands(CLI::App& app);
@@ -19,5 +24,6 @@ void add_run_commands(CLI::App& app);  ///< run, replay, export, summary
 void add_sweep_commands(CLI::App& app);    ///< sweep (merge, diff, show)
 void add_regress_commands(CLI::App& app);  ///< regress
 void add_calibrate_commands(CLI::App& app);  ///< calibrate (validation/calibrate/calibrate.py)
+void add_schema_commands(CLI::App& app);     ///< schema: the file formats' reference pages
 
 }  // namespace stc::app

@@ -7,13 +7,10 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "core/format.hpp"
 namespace stc::app {
 
-std::string format_double(double v) {
-  char buf[64];
-  auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+std::string format_double(double v) { return format_shortest(v); }
 
 std::string json_quote(const std::string& s) {
   std::string out = "\"";
@@ -91,9 +88,7 @@ void Report::print(std::ostream& os, bool json) const {
     os << '\n';
     for (const auto& r : tb.rows) {
       for (double v : r) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.6g", v);
-        os << std::setw(15) << buf;
+        os << std::setw(15) << format_g(v, 6);
       }
       os << '\n';
     }

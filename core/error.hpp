@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include "core/format.hpp"
 
 namespace stc {
 
@@ -25,9 +26,7 @@ class InputError : public std::invalid_argument {
 
 /// Throws the InputError every parameter check uses: "<param>: <value> is out of range; expected <range>".
 [[noreturn]] inline void throw_out_of_range(const char* param, double value, const std::string& expected) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", value);
-  throw InputError(param, std::string(buf) + " is out of range; expected " + expected);
+  throw InputError(param, format_g(value, 10) + " is out of range; expected " + expected);
 }
 
 /// A parameter check: `ok` false → throw_out_of_range.

@@ -4,18 +4,16 @@
 
 #include <charconv>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
+#include "core/format.hpp"
 #include "stc_version.hpp"
 
 namespace stc::scenario {
 namespace {
 
-std::string num(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip form
-  return std::string(buf, r.ptr);
-}
+std::string num(double v) { return format_shortest(v); }
 
 void emit_list(YAML::Emitter& e, const std::vector<double>& v) {
   e << YAML::Flow << YAML::BeginSeq;
@@ -23,23 +21,97 @@ void emit_list(YAML::Emitter& e, const std::vector<double>& v) {
   e << YAML::EndSeq;
 }
 
+std::string list(const std::vector<double>& v) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + num(v[i]);
+  return out + "]";
+}
+
+std::vector<Field> controller_fields() {
+  const control::StackConfig c;
+  const control::FeedbackConfig& f = c.feedback;
+  const control::SchedulePoint pt;
+  const std::string sf = "controller.state_feedback.";
+  const std::string sp = sf + "schedule[].";
+  return {
+      {"controller", "map", "", "the control stack (required)"},
+      {"controller.variant", "rig | literal | lqr | lqg", "rig", "rig: Ch VI's loop as the rig ran it; literal: the dissertation's equations as printed; lqr, lqg: the scheduled state feedback beyond the rig (docs/formats/controller.md)"},
+      {"controller.estimator", "string", c.estimator, "the leading-edge method the stack measures with (a `stc measure` method name)"},
+      {"controller.ki", "number", num(c.ki), "integral gain per sample, u_NL units (Table 6.1: 0.005, 0.0075, 0.01)"},
+      {"controller.delay_samples", "integer", std::to_string(c.delay_samples), "command to ramp-model input, whole loop, samples (>= 1 used)"},
+      {"controller.samples_per_set", "integer", std::to_string(c.samples_per_set), "a new command every N samples (Table 6.6: 20, 30, 40, 60)"},
+      {"controller.phi_min_deg", "number", num(c.phi_min_deg), "lowest command, deg"},
+      {"controller.phi_max_deg", "number", num(c.phi_max_deg), "highest command, deg"},
+      {"controller.rate_max_deg_s", "number", num(c.rate_max_deg_s), "command rate limit, deg/s (0: none)"},
+      {"controller.safe_deg", "number", num(c.safe_deg), "the safe state's angle (0: retracted)"},
+      {"controller.static_map", "list of numbers", list(c.forward.coefficients()), "phi -> u_NL, ascending polynomial coefficients (Eq 5.19)"},
+      {"controller.inverse_map", "list of numbers", list(c.inverse.coefficients()), "u_NL -> phi, its separately regressed inverse (Eq 5.23)"},
+      {"controller.shock_train", "map", "", "the shock train's ARX on u_NL (Eq 5.26): y(k) = sum a_i y(k-i) + sum b_j u(k-j)"},
+      {"controller.shock_train.a", "list of numbers", list(c.shock_a), "its a_i"},
+      {"controller.shock_train.b", "list of numbers", list(c.shock_b), "its b_j"},
+      {"controller.ramp", "map", "", "the ramp's ARX (Eq 3.2)"},
+      {"controller.ramp.a", "list of numbers", list(c.ramp_a), "its a_i"},
+      {"controller.ramp.b", "list of numbers", list(c.ramp_b), "its b_j"},
+      {"controller.unstart", "map", "", "the unstart detector (latches the safe angle)"},
+      {"controller.unstart.p1_over_tare", "number", num(c.unstart.p1_over_tare), "trip when station 1 reads above this times its tare"},
+      {"controller.unstart.x_le_min_in", "number", num(c.unstart.x_le_min_in), "trip when the measured LE is upstream of this, in"},
+      {"controller.unstart.debounce", "integer", std::to_string(c.unstart.debounce), "consecutive samples before it trips"},
+      {"controller.state_feedback", "map", "", "variants lqr and lqg (required there): the loop model, weights, noise and the P0 schedule"},
+      {sf + "delay_samples", "integer", std::to_string(f.model.delay_samples), "the command's transport delay, samples"},
+      {sf + "servo", "map", "", "the servo's ARX on the angle (unit DC gain)"},
+      {sf + "servo.a", "list of numbers", list(f.model.servo_a), "its a_i"},
+      {sf + "servo.b", "list of numbers", list(f.model.servo_b), "its b_j"},
+      {sf + "dist_tau_s", "number", num(f.model.dist_tau_s), "the throat forcing's correlation time, s"},
+      {sf + "slow_tau_s", "number", num(f.model.slow_tau_s), "the slow disturbance's correlation time, s"},
+      {sf + "weights", "map", "", "the LQR weights"},
+      {sf + "weights.q_x", "number", num(f.weights.q_x), "on the LE error"},
+      {sf + "weights.q_i", "number", num(f.weights.q_i), "on the integral state"},
+      {sf + "weights.r", "number", num(f.weights.r), "on the command"},
+      {sf + "noise", "map", "", "lqg: the Kalman filter's noise model"},
+      {sf + "noise.meas_sigma_in", "number", num(f.noise.meas_sigma_in), "x_Meas - x_LE, rms, in"},
+      {sf + "noise.phi_sigma_u", "number", num(f.noise.phi_sigma_u), "the measured angle through the static map, rms, u_NL units"},
+      {sf + "noise.servo_sigma_u", "number", num(f.noise.servo_sigma_u), "process noise on the servo's states"},
+      {sf + "noise.le_sigma_in", "number", num(f.noise.le_sigma_in), "process noise on the LE state"},
+      {sf + "noise.slow_sigma_u", "number", num(f.noise.slow_sigma_u), "the slow disturbance's stationary rms, u_NL units"},
+      {sf + "observer_pole", "number", num(f.observer_pole), "lqr: the LE observer's error pole"},
+      {sf + "schedule_tau_s", "number", num(f.schedule_tau_s), "low-pass of the P0 reading and of the LE estimate that schedule the gains, s"},
+      {sf + "schedule", "list of maps", "", "required: the design points, ascending p0_psia"},
+      {sp + "p0_psia", "number", "", "required: the point's P0, psia"},
+      {sp + "static_map", "list of numbers", "", "required: phi -> the steady LE, in (ascending coefficients), monotone on the branch"},
+      {sp + "phi_min_deg", "number", "", "required: the branch's lower end, deg"},
+      {sp + "phi_max_deg", "number", "", "required: its upper end, deg"},
+      {sp + "le_x_in", "list of numbers", "", "required: LE positions of the lag's knots, ascending, in"},
+      {sp + "le_tau_s", "list of numbers", "", "required: the LE's lag at each knot, s"},
+      {sp + "dist_sigma_u", "number", num(pt.dist_sigma_u), "the input disturbance's rms at this P0, u_NL units"},
+      {sf + "model_error", "map", "", "the model against the plant (robustness campaigns)"},
+      {sf + "model_error.gain_scale", "number", num(f.error.gain_scale), "the believed static gain / the map's (every variant)"},
+      {sf + "model_error.tau_scale", "number", num(f.error.tau_scale), "the model's tau_LE / the identified"},
+      {sf + "model_error.delay_offset_samples", "integer", std::to_string(f.error.delay_offset_samples), "added to the model's delay"},
+      {"design", "map", "", "written by `stc design` for the record (K_DB, observer gains, condition numbers, the model and its hash, the stc version); recomputed on load, not read", -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), "", true},
+  };
+}
+
 std::pair<std::vector<double>, std::vector<double>> arx(const YamlNode& parent, const char* key,
                                                         const std::vector<double>& a0, const std::vector<double>& b0) {
   if (!parent.has(key)) return {a0, b0};
   const YamlNode n = parent.child(key);
-  n.only_keys({"a", "b"});
-  return {n.numbers("a"), n.numbers("b")};
+  return {n.numbers("a", a0), n.numbers("b", b0)};
+}
+
+control::StaticPolynomial polynomial(const YamlNode& n, const char* key, const control::StaticPolynomial& fallback) {
+  if (!n.has(key)) return fallback;
+  try {
+    return control::StaticPolynomial(n.numbers(key));
+  } catch (const InputError& e) {
+    n.fail(key, e.message());
+  }
 }
 
 control::SchedulePoint parse_point(const YamlNode& n) {
-  n.only_keys({"p0_psia", "static_map", "phi_min_deg", "phi_max_deg", "le_x_in", "le_tau_s", "dist_sigma_u"});
   control::SchedulePoint p;
   p.p0_psia = n.number("p0_psia");
-  try {
-    p.forward = control::StaticPolynomial(n.numbers("static_map"));
-  } catch (const InputError& e) {
-    n.fail("static_map", e.message());
-  }
+  if (!n.has("static_map")) n.fail("static_map", "missing; expected a list of numbers");
+  p.forward = polynomial(n, "static_map", p.forward);
   p.phi_min_deg = n.number("phi_min_deg");
   p.phi_max_deg = n.number("phi_max_deg");
   p.le_x_in = n.numbers("le_x_in");
@@ -53,10 +125,8 @@ control::SchedulePoint parse_point(const YamlNode& n) {
   return p;
 }
 
-/// The `state_feedback` map of the lqr and lqg variants (README, "Beyond the rig").
+/// The `state_feedback` map of the lqr and lqg variants.
 control::FeedbackConfig parse_feedback(const YamlNode& n) {
-  n.only_keys({"delay_samples", "servo", "dist_tau_s", "slow_tau_s", "weights", "noise", "observer_pole", "schedule_tau_s",
-               "schedule", "model_error"});
   control::FeedbackConfig f;
   f.model.delay_samples = n.integer("delay_samples", f.model.delay_samples);
   std::tie(f.model.servo_a, f.model.servo_b) = arx(n, "servo", f.model.servo_a, f.model.servo_b);
@@ -64,14 +134,12 @@ control::FeedbackConfig parse_feedback(const YamlNode& n) {
   f.model.slow_tau_s = n.number("slow_tau_s", f.model.slow_tau_s);
   if (n.has("weights")) {
     const YamlNode w = n.child("weights");
-    w.only_keys({"q_x", "q_i", "r"});
     f.weights.q_x = w.number("q_x", f.weights.q_x);
     f.weights.q_i = w.number("q_i", f.weights.q_i);
     f.weights.r = w.number("r", f.weights.r);
   }
   if (n.has("noise")) {
     const YamlNode v = n.child("noise");
-    v.only_keys({"meas_sigma_in", "phi_sigma_u", "servo_sigma_u", "le_sigma_in", "slow_sigma_u"});
     f.noise.slow_sigma_u = v.number("slow_sigma_u", f.noise.slow_sigma_u);
     f.noise.meas_sigma_in = v.number("meas_sigma_in", f.noise.meas_sigma_in);
     f.noise.phi_sigma_u = v.number("phi_sigma_u", f.noise.phi_sigma_u);
@@ -80,18 +148,10 @@ control::FeedbackConfig parse_feedback(const YamlNode& n) {
   }
   f.observer_pole = n.number("observer_pole", f.observer_pole);
   f.schedule_tau_s = n.number("schedule_tau_s", f.schedule_tau_s);
-  if (!n.has("schedule")) n.fail("schedule", "missing; expected a list of {p0_psia, static_map, phi_min_deg, phi_max_deg, le_x_in, le_tau_s}");
-  const YAML::Node list = n.node()["schedule"];
-  if (!list.IsSequence() || list.size() == 0) n.fail("schedule", "expected a non-empty list of schedule points");
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string path = (n.path().empty() ? "" : n.path() + ".") + "schedule[" + std::to_string(i) + "]";
-    if (!list[i].IsMap()) throw YamlError(n.file(), list[i].Mark(), path, "expected a map {p0_psia, static_map, ...}");
-    const YamlNode pt(n.file(), list[i], path);
+  for (const YamlNode& pt : n.maps("schedule", "schedule points {p0_psia, static_map, phi_min_deg, phi_max_deg, le_x_in, le_tau_s}"))
     f.schedule.push_back(parse_point(pt));
-  }
   if (n.has("model_error")) {
     const YamlNode e = n.child("model_error");
-    e.only_keys({"gain_scale", "tau_scale", "delay_offset_samples"});
     f.error.gain_scale = e.number("gain_scale", f.error.gain_scale);
     f.error.tau_scale = e.number("tau_scale", f.error.tau_scale);
     f.error.delay_offset_samples = e.integer("delay_offset_samples", f.error.delay_offset_samples);
@@ -101,17 +161,22 @@ control::FeedbackConfig parse_feedback(const YamlNode& n) {
 
 }  // namespace
 
-control::StackConfig parse_stack_config(const YamlNode& n) {
-  n.only_keys({"variant", "estimator", "ki", "delay_samples", "samples_per_set", "phi_min_deg", "phi_max_deg",
-               "rate_max_deg_s", "safe_deg", "static_map", "inverse_map", "shock_train", "ramp", "unstart",
-               "state_feedback"});
+const Schema& controller_schema() {
+  static const Schema schema("CONTROLLER.yaml", controller_fields());
+  return schema;
+}
+
+control::StackConfig parse_stack_config(const YamlNode& node) {
+  // Read by CONTROLLER.yaml's schema wherever the keys sit (a file's `controller:`, a scenario's inline
+  // `controller.stack:`).
+  const YamlNode n = node.with_schema(&controller_schema(), "controller");
+  n.check_keys();
   control::StackConfig c;
-  const std::string variant = n.text("variant", "rig");
-  if (variant == "rig") c.variant = control::StackVariant::rig;
-  else if (variant == "literal") c.variant = control::StackVariant::literal;
-  else if (variant == "lqr") c.variant = control::StackVariant::lqr;
-  else if (variant == "lqg") c.variant = control::StackVariant::lqg;
-  else n.fail("variant", "'" + variant + "' is unknown; expected rig, literal, lqr or lqg");
+  const std::string variant = n.choice("variant");
+  c.variant = variant == "literal" ? control::StackVariant::literal
+              : variant == "lqr"   ? control::StackVariant::lqr
+              : variant == "lqg"   ? control::StackVariant::lqg
+                                   : control::StackVariant::rig;
   const bool feedback = c.variant == control::StackVariant::lqr || c.variant == control::StackVariant::lqg;
   if (feedback && !n.has("state_feedback")) n.fail("state_feedback", "missing; variants lqr and lqg need their loop model and schedule");
   c.estimator = n.text("estimator", c.estimator);
@@ -122,17 +187,12 @@ control::StackConfig parse_stack_config(const YamlNode& n) {
   c.phi_max_deg = n.number("phi_max_deg", c.phi_max_deg);
   c.rate_max_deg_s = n.number("rate_max_deg_s", c.rate_max_deg_s);
   c.safe_deg = n.number("safe_deg", c.safe_deg);
-  try {
-    if (n.has("static_map")) c.forward = control::StaticPolynomial(n.numbers("static_map"));
-    if (n.has("inverse_map")) c.inverse = control::StaticPolynomial(n.numbers("inverse_map"));
-  } catch (const InputError& e) {
-    n.fail(n.has("inverse_map") ? "inverse_map" : "static_map", e.message());
-  }
+  c.forward = polynomial(n, "static_map", c.forward);
+  c.inverse = polynomial(n, "inverse_map", c.inverse);
   std::tie(c.shock_a, c.shock_b) = arx(n, "shock_train", c.shock_a, c.shock_b);
   std::tie(c.ramp_a, c.ramp_b) = arx(n, "ramp", c.ramp_a, c.ramp_b);
   if (n.has("unstart")) {
     const YamlNode u = n.child("unstart");
-    u.only_keys({"p1_over_tare", "x_le_min_in", "debounce"});
     c.unstart.p1_over_tare = u.number("p1_over_tare", c.unstart.p1_over_tare);
     c.unstart.x_le_min_in = u.number("x_le_min_in", c.unstart.x_le_min_in);
     c.unstart.debounce = u.integer("debounce", c.unstart.debounce);
@@ -149,8 +209,7 @@ control::StackConfig parse_stack_config(const YamlNode& n) {
 }
 
 control::StackConfig read_controller_file(const std::string& path) {
-  const YamlNode root = YamlNode::load_file(path);
-  root.only_keys({"controller", "design"});
+  const YamlNode root = YamlNode::load_file(path, &controller_schema());
   return parse_stack_config(root.child("controller"));
 }
 

@@ -6,9 +6,13 @@
 #include <string>
 
 #include "controller/stack/control_stack.hpp"
+#include "scenarios/schema.hpp"
 #include "scenarios/yaml_input.hpp"
 
 namespace stc::scenario {
+
+/// CONTROLLER.yaml's keys, each declared once; the defaults shown are StackConfig's (`stc schema controller`).
+const Schema& controller_schema();
 
 /// The stack configuration under `node` (the keys of CONTROLLER.yaml's `controller:` map).
 control::StackConfig parse_stack_config(const YamlNode& node);

@@ -31,12 +31,13 @@ struct ForcingRange {
   const char* key;
   double lo, hi;
   const char* expected;
+  const char* help;
 };
 inline constexpr ForcingRange kForcingRanges[] = {
-    {"throat_sigma", 0.0, 0.05, "0 <= throat_sigma <= 0.05"},
-    {"throat_tau_s", 1e-3, 1.0, "0.001 <= throat_tau_s <= 1 s"},
-    {"p0_sigma", 0.0, 0.05, "0 <= p0_sigma <= 0.05"},
-    {"p0_tau_s", 1e-3, 1.0, "0.001 <= p0_tau_s <= 1 s"},
+    {"throat_sigma", 0.0, 0.05, "0 <= throat_sigma <= 0.05", "relative throat-area forcing (0: off)"},
+    {"throat_tau_s", 1e-3, 1.0, "0.001 <= throat_tau_s <= 1 s", "its correlation time, s"},
+    {"p0_sigma", 0.0, 0.05, "0 <= p0_sigma <= 0.05", "relative P0 regulator noise (0: off)"},
+    {"p0_tau_s", 1e-3, 1.0, "0.001 <= p0_tau_s <= 1 s", "its correlation time, s"},
 };
 /// The ForcingConfig field a range is for (kForcingRanges' order).
 inline double& forcing_field(sim::ForcingConfig& f, std::size_t i) {

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/format.hpp"
 #include "scenarios/yaml_input.hpp"
 
 namespace stc::scenario {
@@ -15,11 +16,7 @@ namespace {
 
 constexpr const char* kFormat = "stc-model-1";
 
-std::string num(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+std::string num(double v) { return format_shortest(v); }
 
 void emit_list(YAML::Emitter& e, const std::vector<double>& v) {
   e << YAML::Flow << YAML::BeginSeq;

@@ -1,9 +1,9 @@
 #pragma once
 // A scenario (docs/design.md, "Scenarios, logs, reports"): one YAML file that says everything a run needs —
 // operating point, run sequence, ramp program, x_Des schedule, controller, measurement, disturbances, noise
-// and seeds, duration, rates, samples per set, loop policy and outputs. The schema lives in code
-// (scenario_keys(): every key with its type, default and meaning; `stc run --schema` prints it, README links
-// it); unknown keys, duplicate keys, wrong types, missing required keys and out-of-range values are
+// and seeds, duration, rates, samples per set, loop policy and outputs. Its keys are declared once
+// (scenario_schema(): every key with its type, default, range and meaning; `stc schema scenario` prints it as
+// docs/reference/scenario.md); unknown keys, duplicate keys, wrong types, missing required keys and out-of-range values are
 // YamlErrors "file:line:column: key.path: expected …" (exit 2) thrown before anything runs. The loader fills
 // the config structs of sim/, controller/ and hal/; it runs nothing.
 #include <cstdint>
@@ -17,6 +17,7 @@
 #include "hal/run_loop.hpp"
 #include "sim/plant/plant.hpp"
 #include "sim/plant/reduced_plant.hpp"
+#include "scenarios/schema.hpp"
 
 namespace stc::scenario {
 
@@ -76,17 +77,9 @@ Scenario load_scenario(const std::string& file);
 /// The same from text; `file` names it in errors.
 Scenario parse_scenario(const std::string& text, const std::string& file);
 
-/// One key of the schema: `path` ("plant.solver"), its type, its default ("" = required or none) and what it
-/// means (with units and range).
-struct KeyDoc {
-  const char* path;
-  const char* type;
-  const char* default_value;
-  const char* doc;
-};
-const std::vector<KeyDoc>& scenario_keys();
-/// The schema as a Markdown table (what `stc run --schema` prints).
-std::string scenario_reference();
+/// The scenario format's keys, each declared once (type, default, range, meaning): the loader reads by it and
+/// `stc schema scenario` (or `stc run --schema`) prints it as docs/reference/scenario.md.
+const Schema& scenario_schema();
 
 /// The measurement methods a scenario may name (those that need no tare; "none" for no estimator).
 std::vector<std::string> scenario_measurement_methods();

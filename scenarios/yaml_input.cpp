@@ -1,67 +1,267 @@
 #include "scenarios/yaml_input.hpp"
 
+#include <climits>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/format.hpp"
+#include "scenarios/schema.hpp"
 
 namespace stc::scenario {
 
 namespace {
+
 std::string where(const std::string& file, const YAML::Mark& m) {
   if (m.is_null()) return file;
   return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
+
+std::string fmt(double v) { return format_g(v, 10); }
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+bool decode_number(const YAML::Node& v, double& x) {
+  return v.IsScalar() && YAML::convert<double>::decode(v, x) && std::isfinite(x);
+}
+
 }  // namespace
 
 YamlError::YamlError(const std::string& file, const YAML::Mark& mark, const std::string& key_path,
                      const std::string& what)
     : InputError(key_path, where(file, mark) + ": " + (key_path.empty() ? "" : key_path + ": ") + what) {}
 
-YamlNode YamlNode::load_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("file", "cannot open '" + file + "'");
+YamlNode YamlNode::parse(const std::string& text, const std::string& file, const Schema* schema) {
+  YAML::Node doc;
   try {
-    return YamlNode(file, YAML::Load(in));
+    doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw YamlError(file, e.mark, "", e.msg);
   }
+  YamlNode root(file, doc, "", schema);
+  if (schema) {
+    if (!doc.IsMap()) {
+      YAML::Mark m = doc.Mark();
+      if (m.is_null()) m = YAML::Mark();  // an empty file: line 1, column 1
+      const auto keys = schema->children("");
+      std::string some;
+      for (std::size_t i = 0; i < keys.size() && i < 2; ++i) some += keys[i] + ", ";
+      throw YamlError(file, m, "", "expected a map of " + schema->name() + " keys (" + some + "...), got " + describe(doc));
+    }
+    root.check_keys();
+  }
+  return root;
 }
 
-bool YamlNode::has(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+YamlNode YamlNode::load_file(const std::string& file, const Schema* schema) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError("file", "cannot open '" + file + "'");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse(ss.str(), file, schema);
+}
+
+std::string YamlNode::describe(const YAML::Node& v) {
+  if (!v.IsDefined() || v.IsNull()) return "nothing";
+  if (v.IsScalar()) return "'" + v.Scalar() + "'";
+  return v.IsMap() ? "a map" : "a list";
+}
+
+bool YamlNode::has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+void YamlNode::fail_at(const YAML::Node& at, const std::string& key_path, const std::string& what) const {
+  throw YamlError(file_, at.Mark(), key_path, what);
+}
+
+void YamlNode::fail_here(const std::string& what) const { fail_at(node_, path_, what); }
 
 void YamlNode::fail(const std::string& key, const std::string& what) const {
-  const YAML::Node n = has(key) ? node_[key] : node_;
-  throw YamlError(file_, n.Mark(), sub(key), what);
+  fail_at(has(key) ? node_[key] : node_, sub(key), what);
+}
+
+YamlNode YamlNode::with_schema(const Schema* schema, const std::string& schema_path) const {
+  YamlNode out = *this;
+  out.schema_ = schema;
+  out.schema_from_ = path_;
+  out.schema_to_ = schema_path;
+  return out;
+}
+
+std::string YamlNode::schema_key(const std::string& full_path) const {
+  if (schema_from_.empty() && schema_to_.empty()) return full_path;
+  if (full_path.compare(0, schema_from_.size(), schema_from_) != 0) return full_path;
+  std::string rest = full_path.substr(schema_from_.size());
+  if (schema_to_.empty() && !rest.empty() && rest[0] == '.') rest.erase(0, 1);
+  if (schema_from_.empty() && !schema_to_.empty() && !rest.empty()) rest = "." + rest;
+  return schema_to_ + rest;
+}
+
+const Field& YamlNode::field(const std::string& key) const {
+  const Field* f = schema_->find(schema_key(sub(key)));
+  if (!f) throw std::logic_error("the " + schema_->name() + " schema declares no key '" + schema_key(sub(key)) + "'");
+  return *f;
 }
 
 YamlNode YamlNode::child(const std::string& key) const {
-  if (!node_.IsMap()) throw YamlError(file_, node_.Mark(), path_, "expected a map");
+  if (!node_.IsMap()) fail_here("expected a map");
   if (!has(key)) fail(key, "missing; expected a map");
   const YAML::Node n = node_[key];
-  if (!n.IsMap()) throw YamlError(file_, n.Mark(), sub(key), "expected a map");
-  return YamlNode(file_, n, sub(key));
+  if (!n.IsMap()) fail_at(n, sub(key), "expected a map, got " + describe(n));
+  // An open map's keys belong to another reader: it gets the node without this schema.
+  const bool open = schema_ && field(key).open;
+  YamlNode out = *this;
+  out.node_.reset(n);  // reset, not =: assigning a YAML::Node overwrites the node it refers to
+  out.path_ = sub(key);
+  if (open) out.schema_ = nullptr;
+  if (schema_ && !open) out.check_keys();
+  return out;
+}
+
+std::vector<YamlNode> YamlNode::maps(const std::string& key, const std::string& expected) const {
+  if (!has(key)) fail(key, "missing; expected a list of " + expected);
+  const YAML::Node list = node_[key];
+  if (!list.IsSequence() || list.size() == 0) fail(key, "expected a non-empty list of " + expected);
+  std::vector<YamlNode> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    YamlNode e = *this;
+    e.node_.reset(list[i]);
+    e.path_ = sub(key) + "[" + std::to_string(i) + "]";
+    if (!list[i].IsMap()) e.fail_here("expected a map " + expected + ", got " + describe(list[i]));
+    if (schema_) e.check_keys();
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+double YamlNode::checked_number(const std::string& key, double lo, double hi, const std::string& range) const {
+  const YAML::Node v = node_[key];
+  double x = 0.0;
+  if (!decode_number(v, x)) fail_at(v, sub(key), "expected a finite number, got " + describe(v));
+  if (!(x >= lo && x <= hi)) fail_at(v, sub(key), fmt(x) + " is out of range; expected " + range);
+  return x;
 }
 
 double YamlNode::number(const std::string& key) const {
-  if (!has(key)) fail(key, "missing; expected a number");
-  const YAML::Node n = node_[key];
-  double v = 0.0;
-  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
-    throw YamlError(file_, n.Mark(), sub(key), "expected a finite number, got '" + (n.IsScalar() ? n.Scalar() : std::string("a ") + (n.IsMap() ? "map" : "list")) + "'");
-  return v;
+  if (!schema_) {
+    if (!has(key)) fail(key, "missing; expected a number");
+    return checked_number(key, -INFINITY, INFINITY, "");
+  }
+  const Field& f = field(key);
+  if (!has(key)) {
+    if (const auto d = numeric_default(f)) return *d;
+    fail(key, "missing; expected a number" + (f.range.empty() ? "" : ", " + f.range));
+  }
+  return checked_number(key, f.lo, f.hi, f.range);
 }
 
-double YamlNode::number(const std::string& key, double fallback) const { return has(key) ? number(key) : fallback; }
+double YamlNode::number(const std::string& key, double fallback) const {
+  if (!has(key)) return fallback;
+  if (!schema_) return checked_number(key, -INFINITY, INFINITY, "");
+  const Field& f = field(key);
+  return checked_number(key, f.lo, f.hi, f.range);
+}
+
+double YamlNode::number(const std::string& key, double fallback, double lo, double hi, const std::string& range) const {
+  return has(key) ? checked_number(key, lo, hi, range) : fallback;
+}
+
+long long YamlNode::integer(const std::string& key, long long fallback) const {
+  if (!has(key)) return fallback;
+  const YAML::Node v = node_[key];
+  long long x = 0;
+  if (!v.IsScalar() || !YAML::convert<long long>::decode(v, x))
+    fail_at(v, sub(key), "expected an integer, got " + describe(v));
+  double lo = INT_MIN, hi = INT_MAX;
+  std::string range = std::to_string(INT_MIN) + " <= " + key + " <= " + std::to_string(INT_MAX);
+  if (schema_) {
+    const Field& f = field(key);
+    lo = f.lo;
+    hi = f.hi;
+    range = f.range;
+  }
+  if (static_cast<double>(x) < lo || static_cast<double>(x) > hi)
+    fail_at(v, sub(key), std::to_string(x) + " is out of range; expected " + range);
+  return x;
+}
+
+long long YamlNode::integer(const std::string& key) const {
+  if (!has(key)) {
+    if (schema_)
+      if (const auto d = numeric_default(field(key))) return static_cast<long long>(*d);
+    fail(key, "missing; expected an integer");
+  }
+  return integer(key, 0);
+}
+
+bool YamlNode::boolean(const std::string& key, bool fallback) const {
+  if (!has(key)) return fallback;
+  const YAML::Node v = node_[key];
+  bool b = false;
+  if (!v.IsScalar() || !YAML::convert<bool>::decode(v, b)) fail_at(v, sub(key), "expected true or false, got " + describe(v));
+  return b;
+}
+
+bool YamlNode::boolean(const std::string& key) const {
+  if (!has(key) && schema_) {
+    const std::string& d = field(key).def;
+    if (d == "true" || d == "false") return d == "true";
+  }
+  if (!has(key)) fail(key, "missing; expected true or false");
+  return boolean(key, false);
+}
+
+std::string YamlNode::text(const std::string& key, const std::string& fallback) const {
+  if (!has(key)) return fallback;
+  const YAML::Node v = node_[key];
+  if (!v.IsScalar()) fail_at(v, sub(key), "expected a string, got " + describe(v));
+  return v.Scalar();
+}
+
+std::string YamlNode::text(const std::string& key) const {
+  if (!has(key) && schema_ && field(key).def == "\"\"") return "";
+  if (!has(key)) fail(key, "missing; expected a string");
+  return text(key, "");
+}
+
+std::string YamlNode::choice(const std::string& key, const std::string& fallback,
+                             const std::vector<std::string>& options) const {
+  if (!has(key)) return fallback;
+  const std::string s = text(key, fallback);
+  for (const auto& o : options)
+    if (o == s) return s;
+  fail_at(node_[key], sub(key), "'" + s + "' is not one of " + join(options));
+}
+
+std::string YamlNode::choice(const std::string& key) const {
+  const Field& f = field(key);
+  const auto options = choice_options(f);
+  if (!has(key)) {
+    for (const auto& o : options)
+      if (o == f.def) return o;
+    fail(key, "missing; expected one of " + join(options));
+  }
+  return choice(key, "", options);
+}
 
 std::vector<double> YamlNode::numbers(const std::string& key) const {
   if (!has(key)) fail(key, "missing; expected a list of numbers");
-  const YAML::Node n = node_[key];
-  if (!n.IsSequence()) throw YamlError(file_, n.Mark(), sub(key), "expected a list of numbers");
+  const YAML::Node v = node_[key];
+  if (!v.IsSequence()) fail_at(v, sub(key), "expected a list of numbers, got " + describe(v));
   std::vector<double> out;
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    double v = 0.0;
-    if (!n[i].IsScalar() || !YAML::convert<double>::decode(n[i], v) || !std::isfinite(v))
-      throw YamlError(file_, n[i].Mark(), sub(key) + "[" + std::to_string(i) + "]", "expected a finite number");
-    out.push_back(v);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    double x = 0.0;
+    if (!decode_number(v[i], x))
+      fail_at(v[i], sub(key) + "[" + std::to_string(i) + "]", "expected a finite number, got " + describe(v[i]));
+    out.push_back(x);
   }
   return out;
 }
@@ -70,33 +270,44 @@ std::vector<double> YamlNode::numbers(const std::string& key, const std::vector<
   return has(key) ? numbers(key) : fallback;
 }
 
-std::string YamlNode::text(const std::string& key, const std::string& fallback) const {
-  if (!has(key)) return fallback;
-  const YAML::Node n = node_[key];
-  if (!n.IsScalar()) throw YamlError(file_, n.Mark(), sub(key), "expected a string");
-  return n.Scalar();
-}
-
-int YamlNode::integer(const std::string& key, int fallback) const {
-  if (!has(key)) return fallback;
-  const YAML::Node n = node_[key];
-  int v = 0;
-  if (!n.IsScalar() || !YAML::convert<int>::decode(n, v))
-    throw YamlError(file_, n.Mark(), sub(key), "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : std::string("a non-scalar")) + "'");
-  return v;
+std::vector<std::pair<double, double>> YamlNode::pairs(const std::string& key, bool from_zero, double lo, double hi,
+                                                       const std::string& range) const {
+  const YAML::Node v = node_[key];
+  if (!v.IsSequence() || v.size() == 0)
+    fail_at(v.IsDefined() ? v : node_, sub(key), "expected a non-empty list of [t_s, value] pairs, got " + describe(v));
+  std::vector<std::pair<double, double>> out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::string p = sub(key) + "[" + std::to_string(i) + "]";
+    const YAML::Node e = v[i];
+    if (!e.IsSequence() || e.size() != 2) fail_at(e, p, "expected a pair [t_s, value], got " + describe(e));
+    double t = 0.0, x = 0.0;
+    if (!decode_number(e[0], t)) fail_at(e[0], p, "expected a time in s, got " + describe(e[0]));
+    if (!decode_number(e[1], x)) fail_at(e[1], p, "expected a finite number, got " + describe(e[1]));
+    if (i == 0 && from_zero && t != 0.0) fail_at(e[0], p, "the first time must be 0, got " + fmt(t));
+    if (t < 0.0 || (i > 0 && !(t > out.back().first)))
+      fail_at(e[0], p, "times must increase; " + fmt(t) + " follows " + (i ? fmt(out.back().first) : std::string("0")));
+    if (!(x >= lo && x <= hi)) fail_at(e[1], p, fmt(x) + " is out of range; expected " + range);
+    out.emplace_back(t, x);
+  }
+  return out;
 }
 
 void YamlNode::only_keys(std::initializer_list<const char*> allowed) const {
-  if (!node_.IsMap()) throw YamlError(file_, node_.Mark(), path_, "expected a map");
+  check_against(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void YamlNode::check_keys() const { check_against(schema_->children(schema_key(path_))); }
+
+void YamlNode::check_against(const std::vector<std::string>& allowed) const {
+  if (!node_.IsMap()) fail_here("expected a map, got " + describe(node_));
+  std::set<std::string> seen;
   for (const auto& kv : node_) {
-    const std::string k = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) fail_at(kv.first, path_, "expected a plain key");
+    const std::string k = kv.first.Scalar();
+    if (!seen.insert(k).second) fail_at(kv.first, sub(k), "duplicate key");
     bool ok = false;
-    std::string list;
-    for (const char* a : allowed) {
-      ok = ok || k == a;
-      list += (list.empty() ? "" : ", ") + std::string(a);
-    }
-    if (!ok) throw YamlError(file_, kv.first.Mark(), sub(k), "unknown key; expected one of " + list);
+    for (const auto& a : allowed) ok = ok || k == a;
+    if (!ok) fail_at(kv.first, sub(k), "unknown key; expected one of " + join(allowed));
   }
 }
 

@@ -21,6 +21,16 @@ constexpr std::uint64_t splitmix64_mix(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
+/// One step of SplitMix64 from state x: the generator's output for state x + gamma. Every counter-based draw
+/// of stc (the streams' seeds here, the campaigns' runs, the reduced plant's normal table) mixes with this one.
+constexpr std::uint64_t splitmix64(std::uint64_t x) { return splitmix64_mix(x + kSplitMix64Gamma); }
+
+/// A uniform deviate in (0, 1) from 64 random bits: their top 53, shifted by half an ulp so that log() never
+/// sees 0.
+constexpr double unit_open_interval(std::uint64_t bits) {
+  return (static_cast<double>(bits >> 11) + 0.5) * 0x1.0p-53;
+}
+
 /// The seed of stream `stream_id` in a run seeded `scenario_seed`: output number stream_id + 1 of a SplitMix64
 /// generator whose starting state is mix(scenario_seed). Hashing the scenario seed first keeps
 /// (s, id) and (s + gamma, id − 1) from colliding, which plain SplitMix64 counters would do.

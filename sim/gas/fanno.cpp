@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/format.hpp"
 #include "sim/gas/checks.hpp"
 #include "sim/gas/root.hpp"
 
@@ -15,11 +16,7 @@ double fanno_4fl_d_of(double m, double g) {
   return (1.0 - m2) / (g * m2) + 0.5 * (g + 1.0) / g * std::log((g + 1.0) * m2 / (2.0 + (g - 1.0) * m2));
 }
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string fmt(double v) { return format_g(v, 6); }
 
 }  // namespace
 

@@ -23,6 +23,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "sim/integrator/lapack_band_solver.hpp"
 #include "sim/integrator/serial_vector_ops.hpp"
 
@@ -96,11 +97,7 @@ std::string flag_name(int flag, FlagKind kind) {
   return name ? std::string(name.get()) : std::string("flag ") + std::to_string(flag);
 }
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string number(double v) { return format_g(v, 10); }
 
 bool all_finite(std::span<const double> v) {
   return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });

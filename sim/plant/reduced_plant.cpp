@@ -7,19 +7,13 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "sim/forcing/seed.hpp"
 #include "sim/transducers/calibration.hpp"
 #include "sim/transducers/stations.hpp"
 
 namespace stc::sim {
 
 namespace {
-
-std::uint64_t splitmix(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
 
 /// 8192 standard normal deviates as floats (32 KB: the table stays in the L1/L2 cache, which a 2^16-entry double
 /// table did not, at a third of the per-sample cost), from Box–Muller on a fixed splitmix64 stream, built once.
@@ -30,8 +24,8 @@ const std::array<float, kNormalTable>& normal_table() {
     std::array<float, kNormalTable> v{};
     std::uint64_t s = 0x5eed5eed5eedULL;
     for (std::size_t i = 0; i < v.size(); i += 2) {
-      const double u1 = (static_cast<double>(splitmix(s++) >> 11) + 0.5) * 0x1.0p-53;
-      const double u2 = (static_cast<double>(splitmix(s++) >> 11) + 0.5) * 0x1.0p-53;
+      const double u1 = unit_open_interval(splitmix64(s++));
+      const double u2 = unit_open_interval(splitmix64(s++));
       const double r = std::sqrt(-2.0 * std::log(u1));
       v[i] = static_cast<float>(r * std::cos(2.0 * std::numbers::pi * u2));
       v[i + 1] = static_cast<float>(r * std::sin(2.0 * std::numbers::pi * u2));
@@ -182,7 +176,7 @@ void ReducedPlant::reset(double command_deg, bool keep_transducers) {
   y_.fill(u0);
   u_.fill(u0);
   n_u_ = 0.0;
-  rng_ = splitmix(cfg_.forcing.seed ^ 0x7265647563656400ULL) | 1u;  // never 0: xorshift's fixed point
+  rng_ = splitmix64(cfg_.forcing.seed ^ 0x7265647563656400ULL) | 1u;  // never 0: xorshift's fixed point
   bits_left_ = 0;
   truth_ = FlowTruth{};
   truth_.x_le_in = u0;

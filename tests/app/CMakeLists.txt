@@ -153,3 +153,8 @@ stc_cli_test(calibrate_bad_param 2 "--params ramp.cd: expected unsteadiness" "^$
 add_test(NAME cli.identify_run_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/identify_run_log.sh $<TARGET_FILE:stc>
          ${CMAKE_CURRENT_SOURCE_DIR}/data/identify_log.yaml)
 set_tests_properties(cli.identify_run_log PROPERTIES LABELS cli)
+
+# The house: the generated reference pages are current, and nothing refers outside the repository.
+add_test(NAME cli.reference_docs_current COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference_docs_current.sh $<TARGET_FILE:stc> ${PROJECT_SOURCE_DIR})
+add_test(NAME docs.self_contained COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_self_contained.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.reference_docs_current docs.self_contained PROPERTIES LABELS cli)

@@ -10,6 +10,7 @@
 #include "app/campaign.hpp"
 #include "app/campaign_results.hpp"
 #include "scenarios/yaml_input.hpp"
+#include "sim/forcing/seed.hpp"
 
 namespace stc::app {
 namespace {
@@ -27,8 +28,8 @@ std::string write_campaign(const std::string& name, std::string text) {
 
 TEST(Splitmix64, MatchesTheReferenceSequence) {
   // Vigna's splitmix64.c with state 0: the first two outputs.
-  EXPECT_EQ(splitmix64(0), 0xe220a8397b1dcdafULL);
-  EXPECT_EQ(splitmix64(0x9e3779b97f4a7c15ULL), 0x6e789e6aa1b965f4ULL);
+  EXPECT_EQ(sim::splitmix64(0), 0xe220a8397b1dcdafULL);
+  EXPECT_EQ(sim::splitmix64(0x9e3779b97f4a7c15ULL), 0x6e789e6aa1b965f4ULL);
 }
 
 TEST(RunSeed, DependsOnlyOnCampaignSeedAndIndex) {

@@ -3,6 +3,7 @@
 // every key of the schema is documented, every committed scenario loads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -177,14 +178,37 @@ TEST(Scenario, ErrorsNameFileLineColumnAndKey) {
   }
 }
 
-TEST(Scenario, EveryKeyIsDocumentedOnce) {
-  const std::string ref = scenario_reference();
+TEST(Scenario, EveryKeyIsDeclaredOnceWithItsMeaning) {
+  const std::string ref = scenario_schema().markdown();
   std::set<std::string> seen;
-  for (const auto& k : scenario_keys()) {
+  for (const auto& k : scenario_schema().fields()) {
     EXPECT_TRUE(seen.insert(k.path).second) << k.path;
-    EXPECT_NE(ref.find(std::string("`") + k.path + "`"), std::string::npos) << k.path;
-    EXPECT_GT(std::string(k.doc).size(), 5u) << k.path;
+    EXPECT_NE(ref.find("`" + k.path + "`"), std::string::npos) << k.path;
+    EXPECT_GT(k.help.size(), 5u) << k.path;
+    // A key with a range says it; a choice's default is one of its options.
+    if (std::isfinite(k.lo) || std::isfinite(k.hi)) {
+      EXPECT_FALSE(k.range.empty()) << k.path;
+    }
+    const auto options = choice_options(k);
+    if (!options.empty() && !k.def.empty() && k.def != "the calibration's") {
+      EXPECT_NE(std::find(options.begin(), options.end(), k.def), options.end()) << k.path;
+    }
   }
+}
+
+TEST(Scenario, DeclaredDefaultsAreTheLoadersDefaults) {
+  // A minimal scenario takes every declared numeric default: the reference cannot say one thing and the loader
+  // do another.
+  const Scenario s = parse_scenario("name: d\nduration_s: 2\n", "d.yaml");
+  const Schema& sc = scenario_schema();
+  EXPECT_EQ(static_cast<double>(s.seed), *numeric_default(*sc.find("seed")));
+  EXPECT_EQ(s.sample_rate_hz, *numeric_default(*sc.find("sample_rate_hz")));
+  EXPECT_EQ(s.glitch_deg, *numeric_default(*sc.find("set_boundary_glitch_deg")));
+  EXPECT_EQ(s.plant.op.p0_psia, *numeric_default(*sc.find("operating_point.p0_psia")));
+  EXPECT_EQ(s.plant.op.t0_R, *numeric_default(*sc.find("operating_point.t0_R")));
+  EXPECT_EQ(s.measurement, sc.find("measurement.method")->def);
+  EXPECT_EQ(s.overrun_limit, 10u);
+  EXPECT_EQ(s.log_path, "runs/d.h5");
 }
 
 TEST(Scenario, EveryCommittedScenarioLoads) {

@@ -1,3 +1,3 @@
-# expect: duration_s: missing; expected the run.s duration in s
+# expect: duration_s: missing; expected a number, 0 < duration_s <= 600
 name: bad
 seed: 3

@@ -1,4 +1,4 @@
-# expect: controller.file: '.*nowhere.yaml' does not exist; expected a CONTROLLER.yaml
+# expect: controller.file: no such file '.*nowhere.yaml'; expected a CONTROLLER.yaml
 name: bad
 duration_s: 2
 x_des:
