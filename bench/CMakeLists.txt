@@ -21,15 +21,15 @@ target_link_libraries(stc_bench_sysid PRIVATE stc_sysid benchmark::benchmark_mai
 add_executable(stc_bench_measure bench_measure.cpp)
 target_link_libraries(stc_bench_measure PRIVATE stc_measure benchmark::benchmark_main stc_warnings)
 
-# The control stack's per-sample step (controller/stack, issue 8).
+# The control stack's per-sample step (controller/stack): the target is <= 1 us.
 add_executable(stc_bench_stack bench_stack.cpp)
 target_link_libraries(stc_bench_stack PRIVATE stc_stack stc_scenarios benchmark::benchmark_main stc_warnings)
 target_compile_definitions(stc_bench_stack PRIVATE STC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The fixed-rate loop's own overhead per tick (hal/run_loop, the run log's row copy): issue 7 asks <= 5 us.
+# The fixed-rate loop's own overhead per tick (hal/run_loop, the run log's row copy): the target is <= 5 us.
 add_executable(stc_bench_loop bench_loop.cpp)
 target_link_libraries(stc_bench_loop PRIVATE stc_hal benchmark::benchmark stc_warnings)
 
-# The reduced-order plant (plant.model: reduced): real-time factor per 1 kHz sample (issue 10 asks >= 10,000).
+# The reduced-order plant (plant.model: reduced): real-time factor per 1 kHz sample (the target: >= 10,000).
 add_executable(stc_bench_reduced_plant bench_reduced_plant.cpp)
 target_link_libraries(stc_bench_reduced_plant PRIVATE stc_sim stc_scenarios benchmark::benchmark_main stc_warnings)

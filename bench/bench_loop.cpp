@@ -1,4 +1,4 @@
-// The fixed-rate loop's own cost per tick (issue 7: ≤ 5 µs): everything but the plant and the controller —
+// The fixed-rate loop's own cost per tick (the target: ≤ 5 µs): everything but the plant and the controller —
 // the set bookkeeping, schedule, statistics, the volts → Sample conversion of the channel map, the Daq calls
 // and the run log's row copy (its HDF5 writing runs on the writer thread, which this measures only through
 // the rare waits for a free chunk). The Daq hands out fixed volts; the controller returns a constant.

@@ -1,4 +1,4 @@
-// Per-sample cost of each leading-edge method (issue 5: the PSD method for 14 stations ≤ 50 µs per sample),
+// Per-sample cost of each leading-edge method (the target: the PSD method for 14 stations ≤ 50 µs per sample),
 // fed a precomputed stream of 4096 noisy shock-train samples (the LE moving 7–11 in) so that windows hold
 // realistic, changing data. Steady state: the windows are full before timing starts.
 #include <benchmark/benchmark.h>

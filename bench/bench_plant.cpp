@@ -1,4 +1,4 @@
-// Real-time factor of the whole plant (issue: plant part 3; docs/physics.md §8, §8b): the 17 → 19° ramp step at
+// Real-time factor of the whole plant (docs/physics.md §8, §8b): the 17 → 19° ramp step at
 // P0 23.64 psia, T0 520 °R (Re ≈ 7.1e6/ft) through the actuator, the smooth forcing, the flow and the
 // transducer chain at 1 kHz, from a state settled for 1.5 s at 17°; 2 s timed after the step. Both solvers,
 // noise off and on (the calibration's unsteadiness), at their default grids and at 2× and 4×; and the fitted

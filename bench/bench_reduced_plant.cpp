@@ -1,6 +1,7 @@
-// Real-time factor of the reduced-order plant (plant.model: reduced, issue 10): the same 17 → 19° ramp step as
-// stc_bench_plant, per 1 kHz sample through the actuator, the Hammerstein/ARX LE, the 14-station profile and
-// the ADC, with its noise on (the default forcing's input disturbance and the transducer residuals) and off.
+// Real-time factor of the reduced-order plant (plant.model: reduced; the target: rtf ≥ 10,000): the same
+// 17 → 19° ramp step as stc_bench_plant, per 1 kHz sample through the actuator, the Hammerstein/ARX LE, the
+// 14-station profile and the ADC, with its noise on (the default forcing's input disturbance and the transducer
+// residuals) and off.
 // rtf = simulated seconds per wall second; one core.
 //   build/default/bench/stc_bench_reduced_plant --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>

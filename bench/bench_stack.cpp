@@ -1,6 +1,6 @@
-// The control stack's step (issue 8: ≤ 1 µs): the 50 %-rise measurement on 14 stations, the two observers,
+// The control stack's step (the target: ≤ 1 µs): the 50 %-rise measurement on 14 stations, the two observers,
 // the integral loop, the inverse map and the limits, per 1 kHz sample, both variants; and the scheduled
-// controllers beyond the rig (issue 11: scenarios/library/controllers/beyond_{lqr,lqg}.yaml, a 23-state model,
+// controllers beyond the rig (scenarios/library/controllers/beyond_{lqr,lqg}.yaml: a 23-state model,
 // the Kalman update, the gain blend over P0 and the LE, the map's inverse by Newton).
 //   build/default/bench/stc_bench_stack
 #include <benchmark/benchmark.h>

@@ -1,25 +1,27 @@
-# Validation: the calibration of the plant and (later) reproductions of the dissertation's tables.
+# Validation: the calibration of the plant and reproductions of the dissertation's tables.
 # Slow runs carry the CTest label `validation` and are not part of `make test`.
 find_package(Ceres REQUIRED)
 add_executable(calibrate_static calibrate_static.cpp)
 target_link_libraries(calibrate_static PRIVATE stc_sim stc_version CLI11::CLI11 Ceres::ceres OpenMP::OpenMP_CXX stc_warnings)
 
-# Fitted vs captured solver on the calibrated static maps (BENCHMARKS.md, issue plant part 3).
+# Fitted vs captured solver on the calibrated static maps (BENCHMARKS.md, "The plant: fitted vs captured solver").
 add_executable(solver_comparison solver_comparison.cpp)
 target_link_libraries(solver_comparison PRIVATE stc_sim stc_scenarios CLI11::CLI11 OpenMP::OpenMP_CXX stc_warnings)
 
-# Ch VI on the plant: Tables 6.1-6.7, Fig 6.17 and the unstart protection (issue 8), ~1 minute.
+# Ch VI on the plant: Tables 6.1-6.7, Fig 6.17 and the unstart protection (scenarios/library/unstart-protect.yaml),
+# ~1 minute.
 add_test(NAME validation.control_tables
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/control_tables.py --stc $<TARGET_FILE:stc>
                  --out ${CMAKE_BINARY_DIR}/validation/control)
 set_tests_properties(validation.control_tables PROPERTIES LABELS validation TIMEOUT 900)
-# Beyond the rig (issue 11): the lqr/lqg controllers against the rig loop, 600 campaign runs (about 10 minutes).
+# Beyond the rig (docs/results/beyond-the-rig.md): the lqr/lqg controllers against the rig loop, 600 campaign runs
+# (about 10 minutes).
 add_test(NAME validation.beyond
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/beyond/beyond_tables.py --stc $<TARGET_FILE:stc>
                  --out ${CMAKE_BINARY_DIR}/validation/beyond)
 set_tests_properties(validation.beyond PROPERTIES LABELS validation TIMEOUT 1800)
 
-# The whole validation report (issue 9; `make validate` writes it to validation/report/REPORT.md): Ch IV-V tables,
+# The whole validation report (`make validate` writes it to validation/report/REPORT.md): Ch IV-V tables,
 # errata, calibration residuals and the Ch VI tables above, headed by the fidelity verdict
 # (validation/targets/fidelity.yaml; the test fails when a fidelity target fails), ~4 minutes from scratch.
 add_test(NAME validation.report

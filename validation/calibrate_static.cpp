@@ -1,4 +1,4 @@
-// calibrate_static — the plant's static calibration (plant issue part 1), rerunnable:
+// calibrate_static — the plant's static calibration, rerunnable:
 //   build/default/validation/calibrate_static [--cells N] [--out data/plant_calibration.yaml]
 //
 // What it fits, and how (docs/physics.md §4). The LE position depends on the ramp only through the effective

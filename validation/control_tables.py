@@ -4,7 +4,7 @@ library, each beside the dissertation's numbers.
     validation/control_tables.py [--stc build/default/app/stc] [--out DIR] [--seeds N] [--only 6.1,6.3,...]
 Runs `stc run` on scenarios/library/*.yaml (overrides — a seed, the throat forcing off — go into a temporary
 copy), reads the run logs, prints the tables and writes DIR/control_tables.md with its figures. Exit 1 when a
-criterion of the control issue fails (each is printed with its verdict)."""
+criterion fails (each is printed with its verdict)."""
 import argparse
 import hashlib
 import os

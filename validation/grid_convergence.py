@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Grid convergence of the quantities the controller sees (plant issue part 1): steady x_LE and P_BP at N, 2N
+"""Grid convergence of the quantities the controller sees: steady x_LE and P_BP at N, 2N
 and 4N cells, the ramp raised from the tare through the given angles at the calibration's operating point.
     validation/grid_convergence.py [--stc build/default/app/stc] [--cells 200] [--angles 14,17,19]
 Runs the three grids in parallel (`stc plant static-map --json`) and prints a Markdown table."""

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""The 50 %-rise LE estimate (Eq 4.6–4.7, App H edge rules; a plain implementation until the measurement issue
-lands) on a plant-only run, against the plant's truth at the shadowgraph's 500 frames/s (Table 4.2's e_RMS).
+"""The 50 %-rise LE estimate (Eq 4.6–4.7, App H edge rules) in plain Python, independent of controller/measure's
+rise_50 (which `stc measure` scores), on a plant-only run, against the plant's truth at the shadowgraph's 500
+frames/s (Table 4.2's e_RMS).
     validation/rise_method_check.py RUN.h5 [--skip S]
 The run: e.g. a run like 4.10 — the ramp through an APRBS of angles after formation:
     stc plant run --rate-hz 10000 --p0-psia 23.64 --t0-R 520 --ramp-program "$(validation/rise_method_check.py --program)" -o r.h5"""

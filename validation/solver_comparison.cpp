@@ -1,4 +1,4 @@
-// The two flow solvers on the same calibration (issue: plant part 3): the static maps of Eq 5.16–5.18
+// The two flow solvers on the same calibration (BENCHMARKS.md, docs/results/plant.md): the static maps of Eq 5.16–5.18
 // (ramp raised 9 → 20° in half degrees from the tare, as calibrate_static verifies them), each solver's
 // residuals against the dissertation (x_LE against Eq 5.16–5.18 where they give 2–18 in; P_BP/P0 against
 // Eq 5.15 where the model's x_LE is 1–15 in — the same rules as the calibration file), and the fitted

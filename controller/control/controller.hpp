@@ -4,9 +4,10 @@
 // returns one Command. step() is noexcept and allocation-free after construction (the loop's real-time
 // path); a controller that cannot go on says so through Command::request_safe and the loop retracts the ramp.
 //
-// issue 8 brings the real ControlStack (measure → observe → deadbeat + integral → inversion) behind this same
-// interface; until then OpenLoopController plays the scenario's ramp program, optionally running one of the
-// Ch IV leading-edge estimators so that the run log carries x_Meas beside the truth.
+// Three controllers sit behind it: OpenLoopController plays the scenario's ramp program, optionally running one
+// of the Ch IV leading-edge estimators so that the run log carries x_Meas beside the truth; IntegralController
+// is a plain integral loop on x_Meas; and the Ch VI control stack (measure → observe → deadbeat + integral →
+// inversion) is StackController, controller/stack/stack_controller.hpp.
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -99,7 +100,7 @@ struct IntegralConfig {
   double start_s = 0.0;          ///< before this the open-loop program plays (tare, deployment)
 };
 
-/// A stand-in closed loop until the control stack (issue 8): a pure integral on the measured LE,
+/// The `integral` controller mode, a closed loop without the control stack: a pure integral on the measured LE,
 ///   φ(k) = clip(φ(k−1) + ki·T·(x_Meas(k) − x_Des(k)), φ_min, φ_max),
 /// engaged at `start_s` from the command the program gave then (bumpless), with the integrator clamped at
 /// the limits (no wind-up). It needs an estimator. Dissertation K_I values act on the inverse-map input,

@@ -1,7 +1,7 @@
 #pragma once
-// The loop model and the gains of the delay-compensated controllers that go beyond the rig (README, "Beyond the
-// rig"). Why a new model and not Ch VI's: the rig's deadbeat loop closed a gain of the wrong sign through 45
-// samples of delay without prediction (docs/reference.md, Control, the caution). Here
+// The loop model and the gains of the delay-compensated controllers that go beyond the rig
+// (docs/results/beyond-the-rig.md). Why a new model and not Ch VI's: the rig's deadbeat loop closed a gain of the
+// wrong sign through 45 samples of delay without prediction (docs/reference.md, Control, the caution). Here
 //   - the loop is written in u_NL units (inches of steady-state LE): the command v is turned into an angle by
 //     the inverse of the Hammerstein static map, so the model's static gain is +1 whatever the sign and size of
 //     dx/dφ = P'(φ) (the local gain, negative on this plant: raising the ramp moves the LE upstream);
@@ -70,8 +70,8 @@ struct StateFeedback {
 /// Riccati equation without a stabilising solution.
 StateFeedback design_lqr(const AugmentedModel& m, const LqrWeights& w);
 
-/// The noise statistics the Kalman filter is tuned from (README: measured on the plant with the measurement
-/// method in use, validation/beyond/make_controllers.py).
+/// The noise statistics the Kalman filter is tuned from (docs/results/beyond-the-rig.md, "How they were tuned":
+/// measured on the plant with the measurement method in use, validation/beyond/make_controllers.py).
 struct NoiseModel {
   double meas_sigma_in = 0.34;   ///< x_Meas − x_LE, rms (rise_50 on the plant's transducers)
   double phi_sigma_u = 0.02;     ///< the measured angle through the static map, u_NL units rms

@@ -1,4 +1,4 @@
-# stc_measure: the six leading-edge methods of Ch IV (issue 5), the tare, the failed-station screen and the
+# stc_measure: the six leading-edge methods of Ch IV, the tare, the failed-station screen and the
 # Welch PSD with MATLAB pwelch's defaults. FFTW3 is private (no FFTW type in a header); no SUNDIALS, YAML or
 # HDF5 here.
 add_library(stc_measure STATIC

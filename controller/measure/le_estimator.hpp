@@ -1,5 +1,5 @@
 #pragma once
-// The six leading-edge methods of Ch IV behind one interface (issue 5). Each estimator takes one Sample per
+// The six leading-edge methods of Ch IV behind one interface. Each estimator takes one Sample per
 // call and returns x_LE in inches, always finite; flags() says how the last value came about (LeFlag bits) and
 // excluded() which used stations were skipped. update() never allocates, throws nor locks; the constructors
 // allocate, plan FFTs and validate (InputError). Output is a pure function of the samples since reset().

@@ -49,8 +49,8 @@ Located sigma_locate(const std::array<double, kStations>& s, const std::array<do
                      const EdgeRule& edges, SigmaState& state);
 
 /// The PSD rule (Eq 4.13–4.15, H.4): stations with Ψ ≥ split are "downstream", the rest "upstream"; no
-/// downstream station → no_crossing_in, no upstream one → at_first_station_in (App H.4's comments, the issue's
-/// rule; its code swaps the two), else the first crossing of mean(Ψ_up) + ξ (max(Ψ_down) − mean(Ψ_up)). n ≥ 2.
+/// downstream station → no_crossing_in, no upstream one → at_first_station_in (as App H.4's comments have it;
+/// its code swaps the two), else the first crossing of mean(Ψ_up) + ξ (max(Ψ_down) − mean(Ψ_up)). n ≥ 2.
 Located psd_locate(const std::array<double, kStations>& psi, const std::array<double, kStations>& x_in,
                    const std::array<std::size_t, kStations>& active, std::size_t n, double split, double xi,
                    const EdgeRule& edges);

@@ -1,5 +1,5 @@
 #pragma once
-// Failed-station detection (issue 5): a NaN, an out-of-range or a stuck reading marks the station failed for
+// Failed-station detection: a NaN, an out-of-range or a stuck reading marks the station failed for
 // that sample. Every estimator owns one screen (14 compares per sample: cheaper than sharing state).
 #include <array>
 #include <cstddef>

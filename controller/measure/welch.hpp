@@ -1,7 +1,7 @@
 #pragma once
 // Welch's power spectral density with MATLAB pwelch's defaults (what App H.4 calls: pwelch(x, [], [], [], fs,
-// 'onesided')), the reference the PSD method's sliding estimate must equal (issue 5; tests/vectors/gen_welch.py
-// checks it against scipy.signal.welch).
+// 'onesided')), the reference the PSD method's sliding estimate must equal (tests/vectors/gen_welch.py checks
+// it against scipy.signal.welch).
 //
 // pwelch's defaults for an N-sample record (MATLAB's welchparse / computeperiodogram):
 //   L = fix(N / 4.5)           segment length: "8 segments with 50 % overlap", (8 − 7·0.5) = 4.5

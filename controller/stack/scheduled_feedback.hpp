@@ -1,5 +1,5 @@
 #pragma once
-// The delay-compensated, gain-consistent controllers beyond the rig (README, "Beyond the rig"), variants `lqr`
+// The delay-compensated, gain-consistent controllers beyond the rig (docs/results/beyond-the-rig.md), variants `lqr`
 // and `lqg` of the control stack:
 //   - the loop in u_NL units: v (inches of steady-state LE) → φ_cmd = P⁻¹(v) by safeguarded Newton on the static
 //     map P, whose derivative P'(φ) (the local gain, sign included) is what makes the command consistent with the

@@ -1,5 +1,6 @@
 # 100 Monte Carlo runs over the operating point, the disturbance's size and timing and the loop gain; each
-# run's noise seed is splitmix64(campaign seed, index). The issue-10 acceptance campaign:
+# run's noise seed is splitmix64(campaign seed, index). The sweep's throughput and its bit-for-bit equivalence
+# across threads, shards and MPI ranks are measured on it (BENCHMARKS.md, "Campaigns and the reduced plant"):
 #   stc sweep scenarios/campaigns/mc100.yaml -o mc100.h5 -j 2
 #   stc sweep scenarios/campaigns/mc100.yaml --shard 0/4 -o s0.h5   (… 3/4), stc sweep merge s*.h5 -o all.h5
 #   mpirun -n 2 build/default/app/stc-mpi sweep scenarios/campaigns/mc100.yaml -o mpi.h5

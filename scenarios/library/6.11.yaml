@@ -3,7 +3,7 @@
 # P0 from Re: 3.26e-6 psia per 1/ft (Table 5.1's ratio; the tables' Re came from the measured tare).
 # controller: the Ch VI stack, variant rig (the integral loop through the inverse static map, the observers
 # logged), designed by `stc design` from the plant's own map at Re 5.8e6/ft (controllers/plant_re5.8.yaml; how it
-# was made: validation/make_controllers.sh). measurement: x_Meas with edge rules a closed loop can use (README).
+# was made: validation/make_controllers.sh). measurement: x_Meas with closed-loop edge rules (docs/results/control.md).
 name: run-6.11
 family: "6.11"
 description: "x_Des schedule [4, 8, 6, 12, 10, 16, 14, 18] in (dwell not given: 2 s)"

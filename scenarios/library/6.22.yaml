@@ -2,7 +2,7 @@
 # Generated once from the dissertation's tables; edit freely (stc run --schema lists every key).
 # controller: the Ch VI stack, variant rig (the integral loop through the inverse static map, the observers
 # logged), designed by `stc design` from the plant's own map at Re 7.0e6/ft (controllers/plant_re7.0.yaml; how it
-# was made: validation/make_controllers.sh). measurement: x_Meas with edge rules a closed loop can use (README).
+# was made: validation/make_controllers.sh). measurement: x_Meas with closed-loop edge rules (docs/results/control.md).
 name: run-6.22
 family: "6.22"
 description: "hole at 6 s, control off from 5.5 s (the command held), x_Des 15.75 in"

@@ -3,7 +3,7 @@
 # P0 from Re: 3.26e-6 psia per 1/ft (Table 5.1's ratio; the tables' Re came from the measured tare).
 # controller: the Ch VI stack, variant rig (the integral loop through the inverse static map, the observers
 # logged), designed by `stc design` from the plant's own map at Re 7.0e6/ft (controllers/plant_re7.0.yaml; how it
-# was made: validation/make_controllers.sh). measurement: x_Meas with edge rules a closed loop can use (README).
+# was made: validation/make_controllers.sh). measurement: x_Meas with closed-loop edge rules (docs/results/control.md).
 name: run-6.23
 family: "6.23"
 description: "Disturbance I: the 13.258 in hole opened at 6 s, control on, x_Des 12.75 in"

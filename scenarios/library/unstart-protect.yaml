@@ -1,4 +1,4 @@
-# Unstart protection (issue 8; docs/physics.md §7): a disturbance larger than the loop can reject. At Re 4.5e6/ft
+# Unstart protection (docs/physics.md §7): a disturbance larger than the loop can reject. At Re 4.5e6/ft
 # with the LE held at x_Des 6 in, a 0.3 in hole opens at 6 s (the 0.1 in of runs 6.17-6.24 moves the LE
 # ~1-2 in; this one unstarts it; 0.5 in keeps the duct unstarted even with the ramp flat, 0.4 in restarts it with
 # a train standing at ~13 in on the hole alone). The detector (station 1 above 1.5x its tare for 250 samples; its x_Meas test,

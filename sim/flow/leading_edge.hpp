@@ -1,5 +1,5 @@
 #pragma once
-// The leading edge of the captured shock train (docs/physics.md §7, plant issue part 1): the captured jump is one
+// The leading edge of the captured shock train (docs/physics.md §7): the captured jump is one
 // to three cells wide, so "where it is" needs a definition that does not depend on the grid's sampling. The
 // LE is the steepest compression of the first jump: the face of largest dp/dx ahead of the first subsonic
 // cell, refined inside the cell by the vertex of the parabola through that face's gradient and its two

@@ -2,8 +2,8 @@
 // Steady solutions by time marching (the transient run to rest), and the static map x_LE(φ), P_BP(φ) as a
 // quasi-static sweep — the ramp raised in steps as in runs 5.3–5.8, each point started from the last.
 //
-// Convergence test (documented in the README): every `check_s` of simulated time the LE position, P_BP/P0
-// and the chamber P0 are compared with their values one `window_s` earlier; the state is steady when
+// Convergence test (docs/cli/plant.md, `stc plant steady`): every `check_s` of simulated time the LE position,
+// P_BP/P0 and the chamber P0 are compared with their values one `window_s` earlier; the state is steady when
 // |Δx_LE| ≤ tol_x_in, |ΔP_BP|/P0 ≤ tol_p_rel and |ΔP0|/P0 ≤ tol_p_rel over the window and the mass flows
 // balance, |ṁ_in − ṁ_out − ṁ_bleed| ≤ tol_mdot_rel ṁ_in.
 #include <vector>

@@ -1,8 +1,8 @@
 #pragma once
 // The plant as a DAQ sees it, sample by sample (docs/design.md, `stc::sim::Plant`): the ramp actuator (Eq 3.1 with
 // its delay, sim/actuator) driven by the command held over each sample, feeding the flow solver a C¹ angle.
-// It carries the actuator, the smooth stochastic forcing, the flow and the transducer chain; the run sequence
-// (ambient → tare → ramp deployed, hole, P0 profile) joins it in the rest of plant part 2.
+// It carries the actuator, the smooth stochastic forcing, the flow, the transducer chain, the hole and the P0
+// profile; the rig's run sequence (ambient → vacuum → tare → ramp deployed) drives it (sim/plant/run_sequence.hpp).
 #include <cstdint>
 #include <memory>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The plant's speed figure (issue: plant part 3; docs/physics.md §8): the 17 → 19° ramp step at Re ≈ 7.1e6/ft
+// The plant's speed figure (docs/physics.md §8; BENCHMARKS.md): the 17 → 19° ramp step at Re ≈ 7.1e6/ft
 // through the whole plant — actuator, smooth forcing, flow, transducer chain sampled every step — from a
 // settled state. Only the part after the step is timed. `stc plant bench` and bench/bench_plant print it.
 #include <string>

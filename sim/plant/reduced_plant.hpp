@@ -1,5 +1,5 @@
 #pragma once
-// The reduced-order plant (scenario key plant.model: reduced; issue 10): the quasi-1D flow replaced by what was
+// The reduced-order plant (scenario key plant.model: reduced): the quasi-1D flow replaced by what was
 // identified from it (validation/reduced/make_reduced_model.py → data/reduced_plant.yaml), behind the same
 // SampledPlant seam, for screening campaigns at ≥ 10⁴ × real time. Per sample:
 //   φ        the plant's own ramp actuator (Eq 3.1 with its 18 ms delay, sim/actuator): without a rate limit

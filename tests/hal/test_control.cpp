@@ -1,5 +1,5 @@
 // The controller seam: the open-loop program by tick (no floating-point time), clipping, the safe command;
-// the integral stand-in's sign, clamp and bumpless start, with a stub estimator.
+// the integral controller's sign, clamp and bumpless start, with a stub estimator.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -3,7 +3,7 @@
 of the C++ with scipy.linalg.solve_discrete_are. Writes tests/vectors/delay_lqg.csv: one row per case with the
 LQR gain on [xi; q], and the Kalman filter gain M (n x 2, row-major).
 
-The model (README, "Beyond the rig"): xi = [x | servo (2, companion) | d registers | w | w_s]
+The model (docs/results/beyond-the-rig.md, "What they assume"): xi = [x | servo (2, companion) | d registers | w | w_s]
   x(k+1)  = a x + (1 - a)(b2 s1 + b1 s2 + w + w_s),   s = C_s x_s = b2 s1 + b1 s2
   s1(k+1) = s2,  s2(k+1) = a2 s1 + a1 s2 + r_1,  r_i(k+1) = r_{i+1},  r_d(k+1) = v
   w(k+1) = rho w,  w_s(k+1) = rho_s w_s

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Reference vectors for controller/measure/welch (issue 5): scipy.signal.welch with MATLAB pwelch's defaults, as
+"""Reference vectors for controller/measure/welch: scipy.signal.welch with MATLAB pwelch's defaults, as
 App H.4 calls it (pwelch(x, [], [], [], fs, 'onesided')): for an N-sample record, segments of L = fix(N/4.5)
 with a symmetric Hamming window (MATLAB's hamming(L); scipy's default 'hamming' is the periodic one), noverlap =
 fix(L/2), nfft = max(256, 2^nextpow2(L)), no detrending (scipy's default removes the mean; pwelch does not),

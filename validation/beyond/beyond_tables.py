@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Beyond the rig: the delay-compensated controllers (variants lqr and lqg, README "Beyond the rig") against the
+"""Beyond the rig: the delay-compensated controllers (variants lqr and lqg, docs/results/beyond-the-rig.md) against the
 rig-equivalent loop (variant rig, the Ch VI controllers of Tables 6.1-6.7) on the same scenarios, noise, seeds
 and dwell.
     validation/beyond/beyond_tables.py [--stc build/default/app/stc] [--out DIR] [--seeds N] [--runs N]
@@ -223,9 +223,9 @@ def section_schedule(run, rep, figs):
         rig = res[fam, "rig"]
         for c in NEW:
             r = res[fam, c]
-            # The issue's target, reported, not asserted: the bound alone is above it.
+            # The e_RMS target (E_RMS_TARGET), reported, not asserted: the bound alone is above it.
             verdict = "MET" if r["e"] <= E_RMS_TARGET else "NOT MET"
-            rep.line(f"- {verdict}: run {fam} {c}: e_RMS {r['e']:.2f} in against the issue's {E_RMS_TARGET}; no linear "
+            rep.line(f"- {verdict}: run {fam} {c}: e_RMS {r['e']:.2f} in against the target {E_RMS_TARGET}; no linear "
                      f"controller does better than {r['bound']:.2f} in here (transient bound {r['bound0']:.2f}, noise "
                      f"bound {r['noise']:.2f})")
             rep.check(r["e"] <= 0.8 * rig["e"], f"run {fam} {c}: e_RMS {r['e']:.2f} in, ≤ 0.8 × the rig loop's "
@@ -325,7 +325,7 @@ def section_disturbances(run, rep, figs, seeds):
              "the runs' noise responses parting once anything differs. 'of x_Meas': the same on the measurement the "
              "loops regulate. 'offset': the paired mean of the run's last 2 s. Near the branch's downstream end "
              "(x_Des 15.75 in) the lqr and lqg sit below their undisturbed runs there: their integral skips the "
-             "samples the noise drives into the limit (README, 'When they fail'), and under the P0 decrease that "
+             "samples the noise drives into the limit (docs/results/beyond-the-rig.md, 'When they fail'), and under the P0 decrease that "
              "offset, not the transient, is most of their fig6.17-on peak.")
     rep.line()
     rows = []
@@ -460,7 +460,7 @@ def main():
     ap.add_argument("--stc", default=os.path.join(ROOT, "build", "default", "app", "stc"))
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "default", "validation", "beyond"))
     ap.add_argument("--seeds", type=int, default=16)
-    ap.add_argument("--runs", type=int, default=200, help="runs per campaign (the issue: >= 200)")
+    ap.add_argument("--runs", type=int, default=200, help="runs per campaign (the target: >= 200)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--only", default="")
     a = ap.parse_args()

@@ -1,4 +1,4 @@
-# The base scenario of the robustness campaigns (README, "Beyond the rig"): x_Des 12 -> 8 -> 15 -> 10 in and the
+# The base scenario of the robustness campaigns (docs/results/beyond-the-rig.md): x_Des 12 -> 8 -> 15 -> 10 in and the
 # hole (Disturbance I, 0.1 in) opened at 10 s; the control stack engages at 3 s. The campaigns
 # (campaign_{rig,lqr,lqg}.yaml) set the controller file and disperse the Reynolds number, the controller's model
 # errors and the noise seed. The set points stay inside every Re's reachable branch (x_LE 2.5 to 17.3 in at Re 4.5)

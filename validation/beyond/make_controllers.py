@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Identifies, on the plant, what the beyond-the-rig controllers (variants lqr, lqg; README "Beyond the rig")
+"""Identifies, on the plant, what the beyond-the-rig controllers (variants lqr, lqg; docs/results/beyond-the-rig.md)
 are scheduled on, and writes scenarios/library/controllers/beyond_{lqr,lqg}.yaml.
 
     validation/beyond/make_controllers.py [--stc build/default/app/stc] [--work build/default/beyond/make]
@@ -20,7 +20,7 @@ At each operating point of Table 6.3 (P0 14.8 / 18.81 / 22.85 psia, T0 515 R):
        the LE's measured open-loop rms;
      - phi_sigma_u: the rms of the angle reading (phi_meas - phi) through the map's local gain.
 The delay (18 samples) and the servo (Eq 3.2) are the rig's (docs/reference.md); the LQR weights are the tuning of
-the README's table (chosen on runs 6.1 and 6.12, seeds other than the library's).
+docs/results/beyond-the-rig.md, "How they were tuned" (chosen on runs 6.1 and 6.12, seeds other than the library's).
 """
 import argparse, json, os, subprocess, sys
 import numpy as np
@@ -46,7 +46,7 @@ with open(CALIBRATION) as fh:  # the input disturbance's correlation time is the
 T0_R, DELAY = 515, 18
 SERVO = {"a": [1.6958, -0.7189], "b": [0.012204, 0.0109]}
 MEASUREMENT = "{method: rise_50, no_crossing_in: 19.0, at_first_station_in: 1.5, min_rise_ratio: 1.6}"
-# The tuning (README, "Beyond the rig"): LQR weights and, for lqr, the LE observer's pole.
+# The tuning (docs/results/beyond-the-rig.md, "How they were tuned"): LQR weights and, for lqr, the LE observer's pole.
 WEIGHTS = {"q_x": 1.0, "q_i": 1e-4, "r": 0.01}
 OBSERVER_POLE = 0.8
 NOISE_EXTRA = {"servo_sigma_u": 0.01, "le_sigma_in": 0.005, "slow_sigma_u": 1.0}
@@ -157,7 +157,7 @@ def fmt(v):
 
 for variant in ("lqg", "lqr"):
     lines = [
-        f"# Beyond the rig: variant {variant} (controller/stack/scheduled_feedback.hpp, README \"Beyond the rig\").",
+        f"# Beyond the rig: variant {variant} (controller/stack/scheduled_feedback.hpp, docs/results/beyond-the-rig.md).",
         "# Written by validation/beyond/make_controllers.py from the plant's own identification; the gains are",
         "# designed on load (LQR with integral action on the delay-augmented model"
         + (", steady-state Kalman filter)." if variant == "lqg" else ", fixed-pole LE observer)."),

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The plant's figures under validation/figures/ (README, BENCHMARKS.md), from plant-only runs with the shipped
-# calibration's unsteadiness (stc plant run --noise on):
+# The plant's figures under validation/figures/ (validation/README.md, docs/cli/plant.md), from plant-only runs
+# with the shipped calibration's unsteadiness (stc plant run --noise on):
 #   plant_step_17_19.png         the 17 -> 19 deg ramp step at P0 23.64 psia, 1 kHz (plot_step.py)
 #   plant_spectra_10khz_17deg.png  17 deg held at 10 kHz: station spectra and sigma (plot_spectra.py)
 # Run from the repository root after a build; rerun whenever data/plant_calibration.yaml changes.

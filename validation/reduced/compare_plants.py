@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The reduced plant's deviation from the quasi-1D plant on held-out scenarios (issue 10), written to
+"""The reduced plant's deviation from the quasi-1D plant on held-out scenarios, written to
 validation/reduced/deviation.md:
 
     validation/reduced/compare_plants.py [--stc build/default/app/stc] [--work build/default/reduced]

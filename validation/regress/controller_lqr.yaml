@@ -1,6 +1,6 @@
 # A copy of scenarios/library/controllers/beyond_lqr.yaml for the regression campaign (its runs must not move when
 # the library's controllers are retuned; tests/app/regress_gain_change.sh edits a scratch copy of it).
-# Beyond the rig: variant lqr (controller/stack/scheduled_feedback.hpp, README "Beyond the rig").
+# Beyond the rig: variant lqr (controller/stack/scheduled_feedback.hpp, docs/results/beyond-the-rig.md).
 # Written by validation/beyond/make_controllers.py from the plant's own identification; the gains are
 # designed on load (LQR with integral action on the delay-augmented model, fixed-pole LE observer).
 controller:

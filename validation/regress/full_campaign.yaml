@@ -1,4 +1,4 @@
-# The full regression campaign of `make validate` (issue 9): every Ch VI run of the library, their metrics
+# The full regression campaign of `make validate`: every Ch VI run of the library, their metrics
 # compared with full_baseline.json. After an intended change: --update, and commit the baseline with it.
 #   build/default/app/stc regress validation/regress/full_campaign.yaml --baseline validation/regress/full_baseline.json
 name: regress-full
@@ -30,7 +30,7 @@ runs:
   - ../../scenarios/library/fig6.17-on.yaml
   - ../../scenarios/library/fig6.17-off.yaml
   - ../../scenarios/library/unstart-protect.yaml
-# The controllers beyond the rig (issue 11) on the runs that compare them with the rig loop (README, "Beyond the rig").
+# The controllers beyond the rig on the runs that compare them with the rig loop (docs/results/beyond-the-rig.md).
   - {file: ../../scenarios/library/6.2.yaml, label: 6.2-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}
   - {file: ../../scenarios/library/6.10.yaml, label: 6.10-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}
   - {file: ../../scenarios/library/6.11.yaml, label: 6.11-lqg, overrides: {controller.file: controllers/beyond_lqg.yaml}}

@@ -1,5 +1,5 @@
-# Regression run: the scheduled lqg controller (README, "Beyond the rig"; controller_lqg.yaml, a copy of the library's)
-# on the quasi-1D plant, x_Des 12 -> 14 in, noise off: the metrics show the loop's own dynamics.
+# Regression run: the scheduled lqg controller (docs/results/beyond-the-rig.md; controller_lqg.yaml, a copy of the
+# library's) on the quasi-1D plant, x_Des 12 -> 14 in, noise off: the metrics show the loop's own dynamics.
 name: regress-lqg-step
 seed: 22
 duration_s: 3.0

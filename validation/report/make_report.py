@@ -78,7 +78,7 @@ def main():
             "their difference. \"Truth\"/\"optical\" is the plant's LE (`truth/x_le_in`) at 500 frames/s. The "
             "library's scenarios are run as they are (`scenarios/library/*.yaml`).\n",
             "Contents: [Fidelity verdict](#fidelity-verdict) · [Ch IV](#ch-iv--leading-edge-measurement) · [Ch V](#ch-v--system-identification) · "
-            "[Errata](#errata-of-referencemd-with-evidence) · [Calibration](#plant-calibration-residuals-static-maps-φ--x_le) · "
+            "[Errata](#errata-of-docsreferencemd-with-evidence) · [Calibration](#plant-calibration-residuals-static-maps-φ--x_le) · "
             "[Ch VI](#ch-vi-control)\n"]
     body = head + [parts["verdict"], parts["ch4"], parts["ch5"], NOTES_CH5, parts["errata"], parts["calibration"],
                    "## Ch VI (control)\n", control_md]

@@ -13,7 +13,7 @@ every stream are the same, so the two paths differ only by the integration):
 Usage:
   validation/speed/dense_output.py --stc build/default/app/stc [--seeds 8] [--rate-hz 1000 10000]
       [--rtol 1e-3 ...] [--reference-rtol 1e-5] [--json OUT.json] [--markdown OUT.md]
-Exit status: 0; 2 for bad arguments. The criteria (the issue's): mean within 0.02 in, std within 2 %, t63
+Exit status: 0; 2 for bad arguments. The criteria: mean within 0.02 in, std within 2 %, t63
 within 1 ms, every band within 5 %; the verdict is printed, not enforced (this is a measurement).
 """
 import argparse

@@ -1,4 +1,4 @@
-# Beyond the rig: variant lqg (controller/stack/scheduled_feedback.hpp, README "Beyond the rig").
+# Beyond the rig: variant lqg (controller/stack/scheduled_feedback.hpp, docs/results/beyond-the-rig.md).
 # Written by validation/beyond/make_controllers.py from the plant's own identification; the gains are
 # designed on load (LQR with integral action on the delay-augmented model, steady-state Kalman filter).
 controller:

@@ -146,7 +146,8 @@ TEST(DelayLqg, ShippedTuningIsStableOverTheCampaignsModelErrors) {
 }
 
 TEST(DelayLqg, TheFasterTuningIsNotRobust) {
-  // r 0.003 (README: faster, not shipped) loses stability somewhere in the same box (radius 1.0017 measured).
+  // r 0.003 (docs/results/beyond-the-rig.md: faster, not shipped) loses stability somewhere in the same box
+  // (radius 1.0017 measured).
   double worst = 0.0;
   for (double tau : {0.053, 0.064})
     for (bool kalman : {true, false}) worst = std::max(worst, worst_over_box(tau, {1.0, 1e-4, 0.003}, kalman));
@@ -154,8 +155,8 @@ TEST(DelayLqg, TheFasterTuningIsNotRobust) {
 }
 
 TEST(DelayLqg, ShippedTuningKeepsAGainMarginOf2Point2) {
-  // README: stable up to 2.2× the believed gain with the delay 5 samples off and τ_LE 25 % slow (2.25-2.45
-  // measured), with the Kalman filter.
+  // docs/results/beyond-the-rig.md: stable up to 2.2× the believed gain with the delay 5 samples off and τ_LE
+  // 25 % slow (2.25-2.45 measured), with the Kalman filter.
   const AugmentedModel m = augment(model(18, 0.058));
   const StateFeedback fb = design_lqr(m, kShipped);
   const Eigen::MatrixXd mg = kalman_filter_gain(m, shipped_noise());

@@ -1,4 +1,4 @@
-# Tests of controller/measure (issue 5): synthetic pressure profiles with an exact leading edge, the location
+# Tests of controller/measure: synthetic pressure profiles with an exact leading edge, the location
 # rules with hand-computed numbers, Welch against scipy vectors (tests/vectors/gen_welch.py), failed stations.
 stc_gtest(test_controller_measure
   SOURCES test_welch.cpp test_locate.cpp test_ratio_rise.cpp test_sigma_psd.cpp test_polynomial_tare.cpp

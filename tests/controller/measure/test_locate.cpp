@@ -159,7 +159,7 @@ TEST(PsdLocate, SplitMeanAndInterpolation) {
   // ξ = 0.5: 0.465, between station 5 and 6 again; ξ = 0.75: 0.6825, between 6 (0.5) and 7 (0.9).
   r = psd_locate(psi, X, act, n, 0.1, 0.75, e);
   EXPECT_NEAR(r.x_in, 8.506 + 1.188 * 0.1825 / 0.4, 1e-12);
-  // All below the split: no shock → 0; all above: → 24 (the rule; H.4's comments).
+  // All below the split: no shock → 0; all above: → 24 (H.4's comments; its code swaps the two).
   psi.fill(0.05);
   r = psd_locate(psi, X, act, n, 0.1, 0.25, e);
   EXPECT_EQ(r.x_in, 0.0);

@@ -1,5 +1,6 @@
-// update() allocates nothing (issue 5): every method, 2000 samples with noise, a failed station and a NaN,
-// counted by a replaced global operator new that counts only while a test switches counting on.
+// update() allocates nothing (it runs on the loop's real-time path): every method, 2000 samples with noise, a
+// failed station and a NaN, counted by a replaced global operator new that counts only while a test switches
+// counting on.
 #include <gtest/gtest.h>
 
 #include <limits>

@@ -1,4 +1,4 @@
-// Pressure ratio and pressure rise on synthetic profiles with an exact leading edge (issue 5: within 0.01 in),
+// Pressure ratio and pressure rise on synthetic profiles with an exact leading edge (the target: within 0.01 in),
 // their edge rules, and failed stations (skipped, not interpolated through).
 #include <gtest/gtest.h>
 
@@ -33,7 +33,7 @@ Sample ratio_sample(const std::array<double, kStations>& tare, double x_le, doub
 
 TEST(RiseMethod, LocatesAnExactLeadingEdge) {
   // x_le from 5.1 to 15.5 in: P_1 = p_up and P_max = p_dn (see RampProfile). Linear interpolation is then exact:
-  // the tolerance is rounding, far inside the issue's 0.01 in. Noise-free profiles repeat readings exactly, so
+  // the tolerance is rounding, far inside the 0.01 in target. Noise-free profiles repeat readings exactly, so
   // the stuck test is off here (it has its own test below).
   MeasureConfig c;
   c.screen.stuck_samples = 0;

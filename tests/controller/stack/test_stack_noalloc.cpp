@@ -1,5 +1,5 @@
-// ControlStack::step allocates nothing (issues 8 and 11), in every variant, with sets of N and through an unstart;
-// the scheduled variants with P0 sweeping across their schedule.
+// ControlStack::step allocates nothing (it runs on the loop's real-time path), in every variant, with sets of N
+// and through an unstart; the scheduled variants with P0 sweeping across their schedule.
 #include <gtest/gtest.h>
 
 #include <cmath>

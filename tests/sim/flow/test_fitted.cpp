@@ -1,6 +1,6 @@
 // The shock-fitted solver (docs/physics.md §8b) checked piece by piece against independent results — the
 // isentropic/Fanno tare flow, the conservation laws of mass addition and of the jump, the published normal
-// shock — and as a whole against the captured reference solver (issue: plant part 3).
+// shock — and as a whole against the captured reference solver.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -120,7 +120,7 @@ Pair steady_pair(double phi) {
 }
 
 TEST(FittedVsCaptured, StaticMapWithinTheIssueTolerances) {
-  // Issue criterion: x_LE within 0.3 in and P_BP within 0.5 % (of P0) of the captured reference. Measured
+  // The target: x_LE within 0.3 in and P_BP within 0.5 % (of P0) of the captured reference. Measured
   // at 16–20° (BENCHMARKS.md): Δx 0.08–0.15 in; ΔP_BP/P0 0.001–0.004 from 17° up, 0.0065 at 16°, where
   // station 14 sits inside the first 3 in of the pseudo-shock that the two solvers resolve differently.
   for (double phi : {17.0, 19.0}) {

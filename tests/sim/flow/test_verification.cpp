@@ -1,4 +1,4 @@
-// Verification of the captured quasi-1D solver against analytic solutions (issue: plant part 1, "Done when").
+// Verification of the captured quasi-1D solver against analytic solutions.
 // Each case marches the transient to a steady state with the same convergence test as `stc plant steady`.
 #include <gtest/gtest.h>
 
@@ -30,7 +30,7 @@ SteadyResult settle_tare(CapturedFlow& flow, ConstantInputs& in) {
 
 TEST(Verification, TareMatchesFannoAtEveryStation) {
   // Friction on at a fixed C_f, dispersion and ramp off: p/P0 is the Fanno solution from the nozzle-exit
-  // Mach number (docs/physics.md §3 table). Tolerance: 0.5 % (the issue's criterion).
+  // Mach number (docs/physics.md §3 table). Tolerance: 0.5 % (the verification target).
   FlowConfig c = base_config();
   c.friction.cf_ref = 0.0025;
   CapturedFlow flow(c);

@@ -1,4 +1,4 @@
-// The plant under a constant ramp with the smooth throat-area forcing on (docs/physics.md §6; plant part 2):
+// The plant under a constant ramp with the smooth throat-area forcing on (docs/physics.md §6):
 // the LE's rms about its mean 0.25–0.5 D with most of its power below 100 Hz (Ch VI, §5), and runs that are
 // bit-identical for a seed and different for another.
 #include <gtest/gtest.h>

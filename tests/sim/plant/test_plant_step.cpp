@@ -1,5 +1,5 @@
 // The 17 → 19° ramp step through the real actuator (Eq 3.1 with its 18-sample delay) at Re ≈ 7.1e6/ft
-// (P0 23.41 psia, T0 512 °R, Table 5.1 runs 5.13–5.16): plant part 2's first criterion — the LE's 63 %
+// (P0 23.41 psia, T0 512 °R, Table 5.1 runs 5.13–5.16): the target — the LE's 63 %
 // response 30–80 ms after the actuator has moved (the ramp ARX's pole 0.980 at 1 kHz is τ ≈ 50 ms), and
 // P_BP leading the LE.
 #include <gtest/gtest.h>
