@@ -5,10 +5,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
 #include "core/format.hpp"
+#include "scenarios/schema.hpp"
 #include "scenarios/yaml_input.hpp"
 #include "sim/forcing/seed.hpp"
 
@@ -19,6 +21,8 @@ using sim::splitmix64;
 using sim::unit_open_interval;
 
 namespace {
+
+constexpr double kOpen = std::numeric_limits<double>::infinity();
 
 /// The draw of stream `stream` of run `index`: independent of every other run and of the order of runs.
 std::uint64_t draw(std::uint64_t campaign_seed, std::uint64_t index, std::uint64_t stream) noexcept {
@@ -40,30 +44,41 @@ std::filesystem::path beside(const std::string& file, const std::string& rel) {
   return p.lexically_normal();
 }
 
-[[noreturn]] void fail(const std::string& file, const YAML::Node& n, const std::string& path, const std::string& what) {
-  throw YamlError(file, n.Mark(), path, what);
-}
+using scenario::YamlNode;
 
-
-std::string scalar(const std::string& file, const YAML::Node& n, const std::string& path) {
-  if (!n.IsScalar()) fail(file, n, path, "expected a scalar (a number, a name or true/false)");
+/// A scalar as written (a number, a name or true/false), for the scenario tree.
+std::string scalar(const YamlNode& parent, const YAML::Node& n, const std::string& path) {
+  if (!n.IsScalar()) parent.fail_at(n, path, "expected a scalar (a number, a name or true/false)");
   return n.Scalar();
 }
 
-double number(const std::string& file, const YAML::Node& n, const std::string& path) {
+double number_at(const YamlNode& parent, const YAML::Node& n, const std::string& path) {
   double v = 0.0;
-  if (!n.IsScalar() || !parse_number(n.Scalar(), v)) fail(file, n, path, "expected a finite number");
+  if (!n.IsScalar() || !parse_number(n.Scalar(), v)) parent.fail_at(n, path, "expected a finite number");
   return v;
 }
 
+/// Scalars as written, with the numbers the results table records: the values themselves, or, when any is a
+/// name (a controller variant, a method), each one's position in the list.
+void read_values(const YamlNode& parent, const YAML::Node& list, const std::string& path, Dimension& d) {
+  bool all_numbers = true;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    d.values.push_back(scalar(parent, list[i], path + "[" + std::to_string(i) + "]"));
+    double v = 0.0;
+    all_numbers = all_numbers && parse_number(d.values.back(), v);
+    d.numbers.push_back(v);
+  }
+  if (!all_numbers)
+    for (std::size_t i = 0; i < d.numbers.size(); ++i) d.numbers[i] = static_cast<double>(i);
+}
+
 /// `overrides:` — a map of dotted scenario paths to scalars.
-std::vector<Override> read_overrides(const std::string& file, const YAML::Node& m, const std::string& path) {
-  if (!m.IsMap()) fail(file, m, path, "expected a map of scenario keys (dotted paths) to values");
+std::vector<Override> read_overrides(const YamlNode& m) {
   std::vector<Override> out;
-  for (const auto& kv : m) {
+  for (const auto& kv : m.node()) {
     Override o;
     o.path = kv.first.as<std::string>();
-    o.text = scalar(file, kv.second, path + "." + o.path);
+    o.text = scalar(m, kv.second, m.sub(o.path));
     if (!parse_number(o.text, o.number)) o.number = 0.0;
     o.mark = kv.second.Mark();
     out.push_back(std::move(o));
@@ -71,70 +86,52 @@ std::vector<Override> read_overrides(const std::string& file, const YAML::Node& 
   return out;
 }
 
-std::vector<Dimension> read_grid(const std::string& file, const YAML::Node& m) {
-  if (!m.IsMap()) fail(file, m, "grid", "expected a map of scenario keys (dotted paths) to lists of values");
+std::vector<Dimension> read_grid(const YamlNode& m) {
   std::vector<Dimension> out;
-  for (const auto& kv : m) {
+  for (const auto& kv : m.node()) {
     Dimension d;
     d.path = kv.first.as<std::string>();
     d.mark = kv.second.Mark();
-    const std::string p = "grid." + d.path;
-    if (!kv.second.IsSequence() || kv.second.size() == 0) fail(file, kv.second, p, "expected a non-empty list of values");
-    bool all_numbers = true;
-    for (std::size_t i = 0; i < kv.second.size(); ++i) {
-      d.values.push_back(scalar(file, kv.second[i], p + "[" + std::to_string(i) + "]"));
-      double v = 0.0;
-      all_numbers = all_numbers && parse_number(d.values.back(), v);
-      d.numbers.push_back(v);
-    }
-    if (!all_numbers)  // names (a controller variant, a method): the table records the position in the list
-      for (std::size_t i = 0; i < d.numbers.size(); ++i) d.numbers[i] = static_cast<double>(i);
+    const std::string p = m.sub(d.path);
+    if (!kv.second.IsSequence() || kv.second.size() == 0) m.fail_at(kv.second, p, "expected a non-empty list of values");
+    read_values(m, kv.second, p, d);
     out.push_back(std::move(d));
   }
   return out;
 }
 
-std::vector<Dimension> read_dispersions(const std::string& file, const YAML::Node& m) {
-  const std::string base = "monte_carlo.dispersions";
-  if (!m.IsMap()) fail(file, m, base, "expected a map of scenario keys to distributions");
-  std::vector<Dimension> out;
-  for (const auto& kv : m) {
-    Dimension d;
-    d.path = kv.first.as<std::string>();
-    d.mark = kv.second.Mark();
-    const std::string p = base + "." + d.path;
-    const YAML::Node& spec = kv.second;
-    if (!spec.IsMap() || spec.size() != 1)
-      fail(file, spec, p, "expected one distribution: {uniform: [lo, hi]}, {normal: [mean, sigma]}, {integer: [lo, hi]} or {choice: [...]}");
-    const std::string kind = spec.begin()->first.as<std::string>();
-    const YAML::Node args = spec.begin()->second;
-    const std::string pk = p + "." + kind;
-    if (kind == "choice") {
-      d.kind = Dimension::Kind::choice;
-      if (!args.IsSequence() || args.size() == 0) fail(file, args, pk, "expected a non-empty list of values");
-      bool all_numbers = true;
-      for (std::size_t i = 0; i < args.size(); ++i) {
-        d.values.push_back(scalar(file, args[i], pk + "[" + std::to_string(i) + "]"));
-        double v = 0.0;
-        all_numbers = all_numbers && parse_number(d.values.back(), v);
-        d.numbers.push_back(v);
-      }
-      if (!all_numbers)
-        for (std::size_t i = 0; i < d.numbers.size(); ++i) d.numbers[i] = static_cast<double>(i);
-    } else if (kind == "uniform" || kind == "normal" || kind == "integer") {
-      if (!args.IsSequence() || args.size() != 2) fail(file, args, pk, "expected two numbers");
-      d.a = number(file, args[0], pk + "[0]");
-      d.b = number(file, args[1], pk + "[1]");
-      d.kind = kind == "uniform" ? Dimension::Kind::uniform : kind == "normal" ? Dimension::Kind::normal : Dimension::Kind::integer;
-      if (d.kind == Dimension::Kind::normal ? !(d.b >= 0.0) : !(d.b >= d.a))
-        fail(file, args, pk, d.kind == Dimension::Kind::normal ? "sigma must be >= 0" : "expected lo <= hi");
-      if (d.kind == Dimension::Kind::integer && (d.a != std::floor(d.a) || d.b != std::floor(d.b)))
-        fail(file, args, pk, "expected two integers");
-    } else {
-      throw YamlError(file, spec.begin()->first.Mark(), pk, "unknown distribution; expected uniform, normal, integer or choice");
-    }
-    out.push_back(std::move(d));
+Dimension read_distribution(const YamlNode& m, const std::string& key, const YAML::Node& spec) {
+  Dimension d;
+  d.path = key;
+  d.mark = spec.Mark();
+  const std::string p = m.sub(key);
+  if (!spec.IsMap() || spec.size() != 1)
+    m.fail_at(spec, p, "expected one distribution: {uniform: [lo, hi]}, {normal: [mean, sigma]}, {integer: [lo, hi]} or {choice: [...]}");
+  const std::string kind = spec.begin()->first.as<std::string>();
+  const YAML::Node args = spec.begin()->second;
+  const std::string pk = p + "." + kind;
+  if (kind == "choice") {
+    d.kind = Dimension::Kind::choice;
+    if (!args.IsSequence() || args.size() == 0) m.fail_at(args, pk, "expected a non-empty list of values");
+    read_values(m, args, pk, d);
+    return d;
   }
+  if (kind != "uniform" && kind != "normal" && kind != "integer")
+    m.fail_at(spec.begin()->first, pk, "unknown distribution; expected uniform, normal, integer or choice");
+  if (!args.IsSequence() || args.size() != 2) m.fail_at(args, pk, "expected two numbers");
+  d.a = number_at(m, args[0], pk + "[0]");
+  d.b = number_at(m, args[1], pk + "[1]");
+  d.kind = kind == "uniform" ? Dimension::Kind::uniform : kind == "normal" ? Dimension::Kind::normal : Dimension::Kind::integer;
+  if (d.kind == Dimension::Kind::normal ? !(d.b >= 0.0) : !(d.b >= d.a))
+    m.fail_at(args, pk, d.kind == Dimension::Kind::normal ? "sigma must be >= 0" : "expected lo <= hi");
+  if (d.kind == Dimension::Kind::integer && (d.a != std::floor(d.a) || d.b != std::floor(d.b)))
+    m.fail_at(args, pk, "expected two integers");
+  return d;
+}
+
+std::vector<Dimension> read_dispersions(const YamlNode& m) {
+  std::vector<Dimension> out;
+  for (const auto& kv : m.node()) out.push_back(read_distribution(m, kv.first.as<std::string>(), kv.second));
   return out;
 }
 
@@ -186,90 +183,104 @@ std::uint64_t run_seed(std::uint64_t campaign_seed, std::uint64_t index) noexcep
   return draw(campaign_seed, index, 0) >> 11;
 }
 
-Campaign parse_campaign(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw YamlError(file, e.mark, "", e.msg);
+const scenario::Schema& campaign_schema() {
+  static const scenario::Schema schema("campaign", {
+      {"name", "string", "the file's stem", "names the campaign (the results table's title)"},
+      {"description", "string", "\"\"", "free text"},
+      {"base", "path", "", "the base scenario, relative to the campaign file (required unless runs is given)"},
+      {"seed", "integer", "1", "the campaign seed: every draw and every run's plant seed derive from it", 0, 9007199254740991.0, "0 <= seed < 2^53"},
+      {"per_run_seed", "bool", "true (false with runs)", "give each run its own plant seed (off when the campaign disperses seed itself)"},
+      {"overrides", "map", "", "dotted scenario keys set in every run, e.g. controller.ki: 0.01", -kOpen, kOpen, "", true},
+      {"grid", "map", "", "dotted scenario keys to lists of values: the runs are their Cartesian product, the last key fastest", -kOpen, kOpen, "", true},
+      {"monte_carlo", "map", "", "random draws over scenario keys (combines with grid: index = grid point x runs + draw)"},
+      {"monte_carlo.runs", "integer", "", "required: draws per grid point", 1, 1e7, "1 <= runs <= 1e7"},
+      {"monte_carlo.dispersions", "map", "", "dotted scenario keys to {uniform: [lo, hi]}, {normal: [mean, sigma]}, {integer: [lo, hi]} or {choice: [...]}", -kOpen, kOpen, "", true},
+      {"runs", "list", "", "scenario files (relative to the campaign file), each a path or {file, overrides, label}; excludes base, grid and monte_carlo"},
+      {"runs[].file", "path", "", "the scenario"},
+      {"runs[].overrides", "map", "", "dotted scenario keys set in this run", -kOpen, kOpen, "", true},
+      {"runs[].label", "string", "the file's stem", "the run's name in the results (one file run twice needs two labels)"},
+      {"tolerances", "map", "", "stc regress: metric names to {abs, rel}; a change is a regression when |now - base| > abs + rel |base|", -kOpen, kOpen, "", true},
+  });
+  return schema;
+}
+
+namespace {
+
+std::vector<CampaignRun> read_runs(const YamlNode& root, const Campaign& c) {
+  const YAML::Node rl = root.get("runs");
+  if (!rl.IsSequence() || rl.size() == 0) root.fail("runs", "expected a non-empty list of scenario files");
+  std::vector<CampaignRun> out;
+  for (std::size_t i = 0; i < rl.size(); ++i) {
+    const std::string p = "runs[" + std::to_string(i) + "]";
+    CampaignRun r;
+    YAML::Node fnode = rl[i];
+    const YamlNode entry = root.entry("runs", i);
+    if (rl[i].IsMap()) {
+      if (!entry.has("file")) entry.fail("file", "missing; expected a scenario file");
+      // reset(), not `=`: assigning a YAML::Node overwrites the node it refers to (here the list entry itself).
+      fnode.reset(rl[i]["file"]);
+      if (entry.has("overrides")) r.set = read_overrides(entry.child("overrides"));
+    }
+    r.file = beside(c.file, scalar(root, fnode, p)).string();
+    if (!std::filesystem::exists(r.file)) root.fail_at(fnode, p, "no such file '" + r.file + "'");
+    r.label = std::filesystem::path(r.file).stem().string();
+    if (rl[i].IsMap()) r.label = entry.text("label", r.label);  // one file, two runs
+    for (const CampaignRun& o : out)
+      if (o.label == r.label) root.fail_at(rl[i], p, "the label '" + r.label + "' is taken by another run; expected a label: of its own");
+    out.push_back(std::move(r));
   }
-  if (!root.IsMap()) throw YamlError(file, root.Mark(), "", "expected a map (name, base, grid / monte_carlo / runs, ...)");
-  scenario::YamlNode(file, root, "").only_keys({"name", "description", "base", "seed", "per_run_seed", "overrides", "grid", "monte_carlo", "runs", "tolerances"});
+  return out;
+}
+
+std::map<std::string, Tolerance> read_tolerances(const YamlNode& t) {
+  std::map<std::string, Tolerance> out;
+  for (const auto& kv : t.node()) {
+    const std::string k = kv.first.as<std::string>();
+    if (!kv.second.IsMap()) t.fail_at(kv.second, t.sub(k), "expected {abs: A, rel: R}");
+    const YamlNode e = t.child(k);
+    e.only_keys({"abs", "rel"});
+    Tolerance tol;
+    tol.abs = e.number("abs", 0.0);
+    tol.rel = e.number("rel", 0.0);
+    if (tol.abs < 0 || tol.rel < 0) e.fail_here("tolerances are >= 0");
+    out[k] = tol;
+  }
+  return out;
+}
+
+}  // namespace
+
+Campaign parse_campaign(const std::string& text, const std::string& file) {
+  const YamlNode root = YamlNode::parse(text, file, &campaign_schema());
   Campaign c;
   c.file = file;
   c.text = text;
-  c.name = root["name"] ? scalar(file, root["name"], "name") : std::filesystem::path(file).stem().string();
-  if (root["seed"]) {
-    const double s = number(file, root["seed"], "seed");
-    if (s < 0 || s >= 9007199254740992.0 || s != std::floor(s)) fail(file, root["seed"], "seed", "expected an integer, 0 <= seed < 2^53");
-    c.seed = static_cast<std::uint64_t>(s);
+  c.name = root.text("name", std::filesystem::path(file).stem().string());
+  c.seed = static_cast<std::uint64_t>(root.integer("seed"));
+  if (root.has("base")) {
+    c.base = beside(file, root.text("base")).string();
+    if (!std::filesystem::exists(c.base)) root.fail("base", "no such file '" + c.base + "'");
   }
-  if (root["base"]) {
-    c.base = beside(file, scalar(file, root["base"], "base")).string();
-    if (!std::filesystem::exists(c.base)) fail(file, root["base"], "base", "no such file '" + c.base + "'");
-  }
-  if (root["overrides"]) c.overrides = read_overrides(file, root["overrides"], "overrides");
-  if (root["runs"]) {
-    if (root["grid"] || root["monte_carlo"]) fail(file, root["runs"], "runs", "a runs: list excludes grid and monte_carlo");
-    const YAML::Node rl = root["runs"];
-    if (!rl.IsSequence() || rl.size() == 0) fail(file, rl, "runs", "expected a non-empty list of scenario files");
-    for (std::size_t i = 0; i < rl.size(); ++i) {
-      const std::string p = "runs[" + std::to_string(i) + "]";
-      CampaignRun r;
-      YAML::Node fnode = rl[i];
-      if (rl[i].IsMap()) {
-        scenario::YamlNode(file, rl[i], p).only_keys({"file", "overrides", "label"});
-        if (!rl[i]["file"]) fail(file, rl[i], p + ".file", "missing; expected a scenario file");
-        // reset(), not `=`: assigning a YAML::Node overwrites the node it refers to (here the list entry itself).
-        fnode.reset(rl[i]["file"]);
-        if (rl[i]["overrides"]) r.set = read_overrides(file, rl[i]["overrides"], p + ".overrides");
-      }
-      r.file = beside(file, scalar(file, fnode, p)).string();
-      if (!std::filesystem::exists(r.file)) fail(file, fnode, p, "no such file '" + r.file + "'");
-      r.label = std::filesystem::path(r.file).stem().string();
-      if (rl[i].IsMap() && rl[i]["label"]) r.label = scalar(file, rl[i]["label"], p + ".label");  // one file, two runs
-      for (const CampaignRun& o : c.runs)
-        if (o.label == r.label) fail(file, rl[i], p, "the label '" + r.label + "' is taken by another run; expected a label: of its own");
-      c.runs.push_back(std::move(r));
-    }
+  if (root.has("overrides")) c.overrides = read_overrides(root.child("overrides"));
+  if (root.has("runs")) {
+    if (root.has("grid") || root.has("monte_carlo")) root.fail("runs", "a runs: list excludes grid and monte_carlo");
+    c.runs = read_runs(root, c);
     c.per_run_seed = false;
   } else {
-    if (c.base.empty()) fail(file, root, "base", "missing; expected the base scenario file (or a runs: list)");
-    if (root["grid"]) c.grid = read_grid(file, root["grid"]);
-    if (root["monte_carlo"]) {
-      const YAML::Node m = root["monte_carlo"];
-      if (!m.IsMap()) fail(file, m, "monte_carlo", "expected a map {runs: N, dispersions: {...}}");
-      scenario::YamlNode(file, m, "monte_carlo").only_keys({"runs", "dispersions"});
-      if (!m["runs"]) fail(file, m, "monte_carlo.runs", "missing; expected the number of draws");
-      const double n = number(file, m["runs"], "monte_carlo.runs");
-      if (n < 1 || n > 1e7 || n != std::floor(n)) fail(file, m["runs"], "monte_carlo.runs", "expected an integer, 1 <= runs <= 1e7");
-      c.mc_runs = static_cast<std::size_t>(n);
-      if (m["dispersions"]) c.mc = read_dispersions(file, m["dispersions"]);
+    if (c.base.empty()) root.fail("base", "missing; expected the base scenario file (or a runs: list)");
+    if (root.has("grid")) c.grid = read_grid(root.child("grid"));
+    if (root.has("monte_carlo")) {
+      const YamlNode m = root.child("monte_carlo");
+      c.mc_runs = static_cast<std::size_t>(m.integer("runs"));
+      if (m.has("dispersions")) c.mc = read_dispersions(m.child("dispersions"));
     }
-    if (c.grid.empty() && c.mc_runs == 0) fail(file, root, "grid", "missing; expected grid, monte_carlo or runs");
+    if (c.grid.empty() && c.mc_runs == 0) root.fail("grid", "missing; expected grid, monte_carlo or runs");
   }
-  if (root["per_run_seed"]) {
-    const std::string v = scalar(file, root["per_run_seed"], "per_run_seed");
-    if (v != "true" && v != "false") fail(file, root["per_run_seed"], "per_run_seed", "expected true or false");
-    c.per_run_seed = v == "true";
-  }
+  c.per_run_seed = root.boolean("per_run_seed", c.per_run_seed);
   for (const auto* dims : {&c.grid, &c.mc})
     for (const auto& d : *dims)
       if (d.path == "seed") c.per_run_seed = false;  // the campaign disperses the seed itself
-  if (root["tolerances"]) {
-    const YAML::Node t = root["tolerances"];
-    if (!t.IsMap()) fail(file, t, "tolerances", "expected a map of metric names to {abs, rel}");
-    for (const auto& kv : t) {
-      const std::string k = kv.first.as<std::string>(), p = "tolerances." + k;
-      if (!kv.second.IsMap()) fail(file, kv.second, p, "expected {abs: A, rel: R}");
-      scenario::YamlNode(file, kv.second, p).only_keys({"abs", "rel"});
-      Tolerance tol;
-      if (kv.second["abs"]) tol.abs = number(file, kv.second["abs"], p + ".abs");
-      if (kv.second["rel"]) tol.rel = number(file, kv.second["rel"], p + ".rel");
-      if (tol.abs < 0 || tol.rel < 0) fail(file, kv.second, p, "tolerances are >= 0");
-      c.tolerances[k] = tol;
-    }
-  }
+  if (root.has("tolerances")) c.tolerances = read_tolerances(root.child("tolerances"));
   // Validate every run now, so that a bad override stops the campaign before anything runs.
   for (std::uint64_t i = 0; i < c.size(); ++i) (void)build_scenario(c, run_spec(c, i));
   return c;

@@ -77,6 +77,8 @@ struct Campaign {
   std::string label(std::uint64_t index) const;  ///< runs: the file's stem; else "run-<index>"
 };
 
+/// The campaign file's keys (`stc schema campaign`).
+const scenario::Schema& campaign_schema();
 /// Reads and validates a campaign file (YamlError with file:line:column and key path).
 Campaign load_campaign(const std::string& file);
 Campaign parse_campaign(const std::string& text, const std::string& file);

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "app/campaign.hpp"
 #include "app/commands.hpp"
 #include "core/error.hpp"
 #include "scenarios/controller_file.hpp"
@@ -30,6 +31,11 @@ const Format kFormats[] = {
      "The control stack's configuration, written by `stc design` (docs/formats/controller.md). The defaults are "
      "the stack's own; the stack checks the ranges and that the models give a usable design when it is built.",
      &scenario::controller_schema},
+    {"campaign", "The campaign file",
+     "A campaign turns one base scenario (or a list of scenario files) into numbered runs for `stc sweep` and "
+     "`stc regress` (docs/formats/campaign.md). The keys under overrides, grid and monte_carlo.dispersions are "
+     "scenario keys (docs/reference/scenario.md), written as dotted paths.",
+     &campaign_schema},
 };
 
 }  // namespace
@@ -52,7 +58,7 @@ std::string schema_page(const std::string& format) {
 void add_schema_commands(CLI::App& app) {
   auto* cmd = app.add_subcommand("schema", "print a file format's reference page (Markdown): every key with its type, default, range and meaning");
   auto format = std::make_shared<std::string>();
-  cmd->add_option("format", *format, "scenario | controller")->required();
+  cmd->add_option("format", *format, "scenario | controller | campaign")->required();
   cmd->callback([=] { std::cout << schema_page(*format); });
 }
 

@@ -126,18 +126,22 @@ YamlNode YamlNode::child(const std::string& key) const {
   return out;
 }
 
+YamlNode YamlNode::entry(const std::string& key, std::size_t i) const {
+  YamlNode e = *this;
+  e.node_.reset(node_[key][i]);
+  e.path_ = sub(key) + "[" + std::to_string(i) + "]";
+  if (schema_ && e.node_.IsMap()) e.check_keys();
+  return e;
+}
+
 std::vector<YamlNode> YamlNode::maps(const std::string& key, const std::string& expected) const {
   if (!has(key)) fail(key, "missing; expected a list of " + expected);
   const YAML::Node list = node_[key];
   if (!list.IsSequence() || list.size() == 0) fail(key, "expected a non-empty list of " + expected);
   std::vector<YamlNode> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    YamlNode e = *this;
-    e.node_.reset(list[i]);
-    e.path_ = sub(key) + "[" + std::to_string(i) + "]";
-    if (!list[i].IsMap()) e.fail_here("expected a map " + expected + ", got " + describe(list[i]));
-    if (schema_) e.check_keys();
-    out.push_back(std::move(e));
+    if (!list[i].IsMap()) fail_at(list[i], sub(key) + "[" + std::to_string(i) + "]", "expected a map " + expected + ", got " + describe(list[i]));
+    out.push_back(entry(key, i));
   }
   return out;
 }

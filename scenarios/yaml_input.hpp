@@ -44,6 +44,8 @@ class YamlNode {
   /// A required map (with a schema: its keys checked).
   YamlNode child(const std::string& key) const;
 
+  /// Entry i of the list at `key` (`key[i]`; a map's keys checked against the schema).
+  YamlNode entry(const std::string& key, std::size_t i) const;
   /// The entries of a required, non-empty list of maps (`key[i]`, with a schema: their keys checked).
   std::vector<YamlNode> maps(const std::string& key, const std::string& expected) const;
 
