@@ -125,7 +125,7 @@ void add_metrics(Report& r, const std::string& prefix, const control::Prediction
   r.add(prefix + "_fit_percent", cell(true, m.fit_percent));
 }
 
-void identify(const IdentifyArgs& a) {
+control::HammersteinOptions hammerstein_options(const IdentifyArgs& a) {
   if (a.data.empty()) throw InputError("data", "missing; expected --data RUN.h5|FILE.csv");
   if (a.input.empty()) throw InputError("input", "missing; expected --input phi_meas|p_bp|p_bp_over_p0 (or a CSV column)");
   if (a.out.empty()) throw InputError("model", "missing; expected -o MODEL.yaml");
@@ -137,42 +137,37 @@ void identify(const IdentifyArgs& a) {
   o.orders = {a.na, a.nb, a.nk};
   o.method = a.static_method == "regress" ? control::StaticMethod::regress : control::StaticMethod::two_stage;
   if (!a.terms.empty()) o.terms = control::parse_terms(a.terms);
+  return o;
+}
 
-  std::vector<IoRecord> est, val;
-  std::vector<Loaded> le, lv;
-  double dt = 0.0;
+/// The estimation and validation files, all at one sample time.
+void load_all(const IdentifyArgs& a, std::vector<Loaded>& le, std::vector<Loaded>& lv) {
   for (const auto& p : a.data) le.push_back(load(p, a));
   for (const auto& p : a.validate) lv.push_back(load(p, a));
-  dt = le.front().sample_time_s;
+  const double dt = le.front().sample_time_s;
   for (const auto* set : {&le, &lv})
     for (const auto& l : *set) {
       if (std::fabs(l.sample_time_s - dt) > 1e-6 * dt)
         throw InputError("data", "sample times differ between files; expected one rate");
     }
-  for (const auto& l : le) est.push_back(l.rec);
-  for (const auto& l : lv) val.push_back(l.rec);
+}
 
-  // The static map: fitted with the ARX first stage; FROLS then picks the dynamic terms on u_NL.
+/// The static map fitted with the ARX first stage; with --frols, FROLS then picks the dynamic terms on u_NL.
+control::HammersteinFit fit(const IdentifyArgs& a, const std::vector<IoRecord>& est, const control::HammersteinOptions& o) {
   control::HammersteinFit h = control::fit_hammerstein(est, o);
-  std::vector<control::FrolsStep> frols_steps;
-  if (a.frols) {
-    std::vector<IoRecord> mapped;
-    for (const auto& r : est) mapped.push_back({h.model.forward()(r.u), r.y});
-    const auto fr = control::frols(control::ch5_candidate_terms(), mapped, {0, control::InformationCriterion::bic, 0.0});
-    frols_steps = fr.steps;
-    frols_steps.resize(fr.chosen);
-    h = control::HammersteinFit{control::HammersteinModel(h.model.forward(), h.model.inverse(), fr.fit.model), fr.fit,
-                                h.inverse, h.static_regression, h.first_stage_rank1};
-  }
-  const control::NarxModel& dyn = h.model.dynamic();
-  auto mapped = [&](const std::vector<IoRecord>& rs) {
-    std::vector<IoRecord> m;
-    for (const auto& r : rs) m.push_back({h.model.forward()(r.u), r.y});
-    return m;
-  };
-  const auto est_m = mapped(est), val_m = mapped(val);
-  const auto e1 = control::evaluate(dyn, est_m, 1), e0 = control::evaluate(dyn, est_m, 0);
+  if (!a.frols) return h;
+  std::vector<IoRecord> mapped;
+  for (const auto& r : est) mapped.push_back({h.model.forward()(r.u), r.y});
+  const auto fr = control::frols(control::ch5_candidate_terms(), mapped, {0, control::InformationCriterion::bic, 0.0});
+  return control::HammersteinFit{control::HammersteinModel(h.model.forward(), h.model.inverse(), fr.fit.model), fr.fit,
+                                 h.inverse, h.static_regression, h.first_stage_rank1};
+}
 
+/// MODEL.yaml's content: the fit, the input's range, the provenance; metrics are added by the caller.
+scenario::ModelFile model_file(const IdentifyArgs& a, const control::HammersteinOptions& o,
+                               const control::HammersteinFit& h, const std::vector<Loaded>& le,
+                               const std::vector<IoRecord>& est, double dt) {
+  const control::NarxModel& dyn = h.model.dynamic();
   scenario::ModelFile mf;
   mf.sample_time_s = dt;
   mf.input = a.input;
@@ -181,8 +176,7 @@ void identify(const IdentifyArgs& a) {
   mf.output_unit = le.front().output_unit.empty() ? "" : le.front().output_unit;
   mf.static_coefficients = h.model.forward().coefficients();
   mf.inverse_coefficients = h.model.inverse().coefficients();
-  mf.static_input_min = h.inverse.input_min;  // the inverse's input is u_NL; record v's range below
-  double vmin = 1e300, vmax = -1e300;
+  double vmin = 1e300, vmax = -1e300;  // the static map's input range (the inverse's input is u_NL)
   for (const auto& r : est)
     for (double v : r.u) {
       vmin = std::min(vmin, v);
@@ -203,6 +197,86 @@ void identify(const IdentifyArgs& a) {
   mf.t_start_s = a.t_start_s;
   mf.t_end_s = a.t_end_s;
   for (const auto& r : est) mf.samples += r.u.size();
+  const bool lin = dyn.linear();
+  mf.dominant_pole = lin ? dyn.dominant_pole_magnitude() : 0.0;
+  mf.dc_gain = lin ? dyn.dc_gain() : 0.0;
+  mf.stc_version = kVersion;
+  mf.git_revision = kGitRevision;
+  return mf;
+}
+
+/// Residual whiteness of the one-step errors on the estimation data (99 % band).
+void add_residual_whiteness(Report& r, const control::NarxModel& dyn, const std::vector<IoRecord>& est_m) {
+  std::vector<double> e;
+  for (const auto& rec : est_m) {
+    const auto p = dyn.predict(rec.y, rec.u, 1);
+    for (std::size_t k = p.first; k < rec.y.size(); ++k) e.push_back(rec.y[k] - p.y[k]);
+  }
+  const auto ac = control::residual_autocorrelation(e, 25);
+  r.add("residual_acf_band99", ac.band99);
+  r.add("residual_acf_lag1", ac.r[1]);
+  r.add("residual_acf_lags_outside", static_cast<long long>(ac.outside));
+}
+
+/// --sweep: Table 5.3's ARX orders, Table 5.4's NARX structures, Table 5.2's continuous fits.
+void add_sweep_tables(Report& r, const std::vector<IoRecord>& est_m, const std::vector<IoRecord>& sval, double dt) {
+  const auto rows = control::arx_order_search(est_m, sval);
+  std::vector<std::vector<double>> t;
+  for (const auto& row : rows)
+    t.push_back({static_cast<double>(row.orders.na), static_cast<double>(row.orders.nb),
+                 cell(row.ok, row.one_step.e_rms), cell(row.ok, row.simulation.e_rms),
+                 cell(row.ok, row.simulation.fit_percent), cell(row.ok, row.dominant_pole)});
+  r.add_table("arx_orders", {"na", "nb", "one_step_rms", "sim_rms", "sim_fit_pct", "pole"}, t);
+  const auto nrows = control::narx_structure_search(control::ch5_narx_structures(), est_m, sval);
+  std::vector<std::vector<double>> nt;
+  for (const auto& row : nrows)
+    nt.push_back({static_cast<double>(row.number), static_cast<double>(row.terms.size()),
+                  cell(row.ok, row.one_step.e_rms), cell(row.ok, row.simulation.e_rms)});
+  r.add_table("narx_structures", {"model", "parameters", "one_step_rms", "sim_rms"}, nt);
+  std::vector<std::vector<double>> ct;
+  int idx = 1;
+  for (auto s : {control::ContinuousStructure::lag, control::ContinuousStructure::lead_lag,
+                 control::ContinuousStructure::integrator}) {
+    control::ContinuousFitOptions co;
+    co.sample_time_s = dt;
+    const auto& rec = est_m.front();
+    const auto cf = control::fit_continuous(s, rec.u, rec.y, co);
+    ct.push_back({static_cast<double>(idx++), cf.model.gain, cf.model.pole, cf.model.zero, cf.bias, cf.e_rms});
+  }
+  r.add_table("continuous", {"table5_2", "gain", "pole_per_s", "zero_per_s", "bias", "e_rms"}, ct);
+}
+
+/// The model's coefficients with their 95 % intervals, and the static map beside its inverse.
+void add_coefficient_tables(Report& r, const scenario::ModelFile& mf) {
+  std::vector<std::vector<double>> coef;
+  for (std::size_t i = 0; i < mf.coefficients.size(); ++i)
+    coef.push_back({static_cast<double>(i + 1), mf.coefficients[i], mf.ci95.empty() ? 0.0 : mf.ci95[i]});
+  r.add_table("coefficients", {"term", "value", "ci95"}, coef);
+  std::vector<std::vector<double>> st;
+  for (std::size_t i = 0; i < mf.static_coefficients.size(); ++i)
+    st.push_back({static_cast<double>(i), mf.static_coefficients[i],
+                  i < mf.inverse_coefficients.size() ? mf.inverse_coefficients[i] : 0.0});
+  r.add_table("static", {"power", "forward", "inverse"}, st);
+}
+
+void identify(const IdentifyArgs& a) {
+  const control::HammersteinOptions o = hammerstein_options(a);
+  std::vector<Loaded> le, lv;
+  load_all(a, le, lv);
+  const double dt = le.front().sample_time_s;
+  std::vector<IoRecord> est, val;
+  for (const auto& l : le) est.push_back(l.rec);
+  for (const auto& l : lv) val.push_back(l.rec);
+  const control::HammersteinFit h = fit(a, est, o);
+  const control::NarxModel& dyn = h.model.dynamic();
+  auto mapped = [&](const std::vector<IoRecord>& rs) {
+    std::vector<IoRecord> m;
+    for (const auto& r : rs) m.push_back({h.model.forward()(r.u), r.y});
+    return m;
+  };
+  const auto est_m = mapped(est), val_m = mapped(val);
+  const auto e1 = control::evaluate(dyn, est_m, 1), e0 = control::evaluate(dyn, est_m, 0);
+  scenario::ModelFile mf = model_file(a, o, h, le, est, dt);
   mf.metrics.push_back({"estimation_one_step", e1});
   mf.metrics.push_back({"estimation_simulation", e0});
   control::PredictionMetrics v1{}, v0{};
@@ -212,11 +286,6 @@ void identify(const IdentifyArgs& a) {
     mf.metrics.push_back({"validation_one_step", v1});
     mf.metrics.push_back({"validation_simulation", v0});
   }
-  const bool lin = dyn.linear();
-  mf.dominant_pole = lin ? dyn.dominant_pole_magnitude() : 0.0;
-  mf.dc_gain = lin ? dyn.dc_gain() : 0.0;
-  mf.stc_version = kVersion;
-  mf.git_revision = kGitRevision;
   scenario::write_model_file(a.out, mf);
 
   Report r;
@@ -230,7 +299,7 @@ void identify(const IdentifyArgs& a) {
   r.add("static_method", a.static_method);
   r.add("first_stage_rank1", h.first_stage_rank1);
   r.add("terms", control::format_terms(dyn.terms()));
-  if (lin) {
+  if (dyn.linear()) {
     r.add("dominant_pole", mf.dominant_pole);
     r.add("dc_gain", mf.dc_gain);
   }
@@ -240,54 +309,9 @@ void identify(const IdentifyArgs& a) {
     add_metrics(r, "validation_one_step", v1);
     add_metrics(r, "validation_simulation", v0);
   }
-  // Residual whiteness of the one-step errors on the estimation data (99 % band).
-  {
-    std::vector<double> e;
-    for (const auto& rec : est_m) {
-      const auto p = dyn.predict(rec.y, rec.u, 1);
-      for (std::size_t k = p.first; k < rec.y.size(); ++k) e.push_back(rec.y[k] - p.y[k]);
-    }
-    const auto ac = control::residual_autocorrelation(e, 25);
-    r.add("residual_acf_band99", ac.band99);
-    r.add("residual_acf_lag1", ac.r[1]);
-    r.add("residual_acf_lags_outside", static_cast<long long>(ac.outside));
-  }
-  std::vector<std::vector<double>> coef;
-  for (std::size_t i = 0; i < mf.coefficients.size(); ++i)
-    coef.push_back({static_cast<double>(i + 1), mf.coefficients[i], mf.ci95.empty() ? 0.0 : mf.ci95[i]});
-  r.add_table("coefficients", {"term", "value", "ci95"}, coef);
-  std::vector<std::vector<double>> st;
-  for (std::size_t i = 0; i < mf.static_coefficients.size(); ++i)
-    st.push_back({static_cast<double>(i), mf.static_coefficients[i],
-                  i < mf.inverse_coefficients.size() ? mf.inverse_coefficients[i] : 0.0});
-  r.add_table("static", {"power", "forward", "inverse"}, st);
-  if (a.sweep) {
-    const auto& sval = val.empty() ? est_m : val_m;
-    const auto rows = control::arx_order_search(est_m, sval);
-    std::vector<std::vector<double>> t;
-    for (const auto& row : rows)
-      t.push_back({static_cast<double>(row.orders.na), static_cast<double>(row.orders.nb),
-                   cell(row.ok, row.one_step.e_rms), cell(row.ok, row.simulation.e_rms),
-                   cell(row.ok, row.simulation.fit_percent), cell(row.ok, row.dominant_pole)});
-    r.add_table("arx_orders", {"na", "nb", "one_step_rms", "sim_rms", "sim_fit_pct", "pole"}, t);
-    const auto nrows = control::narx_structure_search(control::ch5_narx_structures(), est_m, sval);
-    std::vector<std::vector<double>> nt;
-    for (const auto& row : nrows)
-      nt.push_back({static_cast<double>(row.number), static_cast<double>(row.terms.size()),
-                    cell(row.ok, row.one_step.e_rms), cell(row.ok, row.simulation.e_rms)});
-    r.add_table("narx_structures", {"model", "parameters", "one_step_rms", "sim_rms"}, nt);
-    std::vector<std::vector<double>> ct;
-    int idx = 1;
-    for (auto s : {control::ContinuousStructure::lag, control::ContinuousStructure::lead_lag,
-                   control::ContinuousStructure::integrator}) {
-      control::ContinuousFitOptions co;
-      co.sample_time_s = dt;
-      const auto& rec = est_m.front();
-      const auto cf = control::fit_continuous(s, rec.u, rec.y, co);
-      ct.push_back({static_cast<double>(idx++), cf.model.gain, cf.model.pole, cf.model.zero, cf.bias, cf.e_rms});
-    }
-    r.add_table("continuous", {"table5_2", "gain", "pole_per_s", "zero_per_s", "bias", "e_rms"}, ct);
-  }
+  add_residual_whiteness(r, dyn, est_m);
+  add_coefficient_tables(r, mf);
+  if (a.sweep) add_sweep_tables(r, est_m, val.empty() ? est_m : val_m, dt);
   r.print(std::cout, a.json);
 }
 

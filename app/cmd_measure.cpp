@@ -77,29 +77,42 @@ std::pair<double, double> parse_window(const std::string& spec) {
   return {a, b};
 }
 
-void run_measure(const MeasureArgs& a) {
+/// What measure reads of a run log: the DAQ's volts and the truth the frames are scored against.
+struct RunData {
+  double rate = 0;
+  std::vector<double> t_s, x_true, formed, unstarted;
+  hal::H5Table volts;
+  std::size_t n = 0;
+};
+
+RunData read_run(const MeasureArgs& a) {
   const hal::H5Reader h5(a.run);
-  const double rate = h5.attribute_number("sample_rate_hz");
-  if (!(std::isfinite(rate) && rate > 0))
+  RunData d;
+  d.rate = h5.attribute_number("sample_rate_hz");
+  if (!(std::isfinite(d.rate) && d.rate > 0))
     throw InputError("file", "'" + a.run + "': sample_rate_hz is not a positive rate");
-  const auto t_s = h5.read_vector("time_s");
-  const auto volts = h5.read("readings/volts");
-  const auto x_true = h5.read_vector("truth/x_le_in");
-  const auto formed = h5.read_vector("truth/formed");
-  const auto unstarted = h5.read_vector("truth/unstarted");
-  const std::size_t n = t_s.size();
-  if (volts.rows != n || volts.columns != sim::kDaqChannels || x_true.size() != n || formed.size() != n ||
-      unstarted.size() != n)
+  d.t_s = h5.read_vector("time_s");
+  d.volts = h5.read("readings/volts");
+  d.x_true = h5.read_vector("truth/x_le_in");
+  d.formed = h5.read_vector("truth/formed");
+  d.unstarted = h5.read_vector("truth/unstarted");
+  d.n = d.t_s.size();
+  const std::size_t n = d.n;
+  if (d.volts.rows != n || d.volts.columns != sim::kDaqChannels || d.x_true.size() != n || d.formed.size() != n ||
+      d.unstarted.size() != n)
     throw InputError("file", "'" + a.run + "': readings/volts must be " + std::to_string(n) + " x " +
                                  std::to_string(sim::kDaqChannels) + " and the truth " + std::to_string(n) +
                                  " samples, as `stc plant run` writes them");
   if (n < 2) throw InputError("file", "'" + a.run + "' has fewer than 2 samples");
-  require_param(std::isfinite(a.frame_rate_hz) && a.frame_rate_hz > 0 && a.frame_rate_hz <= rate, "frame_rate_hz",
+  require_param(std::isfinite(a.frame_rate_hz) && a.frame_rate_hz > 0 && a.frame_rate_hz <= d.rate, "frame_rate_hz",
                 a.frame_rate_hz, "0 < frame_rate_hz <= the run's sample rate");
   require_param(std::isfinite(a.tare_max_deg) && a.tare_max_deg > 0, "tare_max_deg", a.tare_max_deg,
                 "a positive angle");
+  return d;
+}
 
-  // Configuration: the rig's stations, the ADC's end codes as the range, the run's rate.
+/// The rig's stations, the ADC's end codes as the range, the run's rate.
+control::MeasureConfig measure_config(const MeasureArgs& a, double rate) {
   control::MeasureConfig cfg;
   cfg.stations.x_in = sim::kStationX_in;
   if (a.stations == "odd") cfg.stations.used = 0b01'0101'0101'0101;  // §4.2: every other station removed
@@ -111,62 +124,65 @@ void run_measure(const MeasureArgs& a) {
   }
   cfg.sample_rate_hz = rate;
   control::validate(cfg);
+  return cfg;
+}
 
-  // Volts → Sample (Table G.1 for the 14 stations and P0; the chain's conditioner scales for T0 and φ).
-  const sim::TransducerChainParams chain;
-  auto sample_at = [&](std::size_t k) {
-    control::Sample s;
-    s.t_s = t_s[k];
-    for (std::size_t i = 0; i < control::kStations; ++i) s.p_psia[i] = sim::psia_from_volts(sim::kTableG1[i], volts.at(k, i));
-    s.p0_psia = sim::psia_from_volts(sim::kTableG1[sim::kP0CalibrationRow], volts.at(k, sim::daq_channel::kP0));
-    s.t0_R = chain.t0_R_at_zero_volts + chain.t0_R_per_volt * volts.at(k, sim::daq_channel::kT0);
-    s.phi_meas_deg = chain.phi_deg_at_zero_volts + chain.phi_deg_per_volt * volts.at(k, sim::daq_channel::kPhi);
-    return s;
-  };
+/// Volts → Sample (Table G.1 for the 14 stations and P0; the chain's conditioner scales for T0 and φ).
+control::Sample sample_at(const RunData& d, std::size_t k) {
+  static const sim::TransducerChainParams chain;
+  control::Sample s;
+  s.t_s = d.t_s[k];
+  for (std::size_t i = 0; i < control::kStations; ++i) s.p_psia[i] = sim::psia_from_volts(sim::kTableG1[i], d.volts.at(k, i));
+  s.p0_psia = sim::psia_from_volts(sim::kTableG1[sim::kP0CalibrationRow], d.volts.at(k, sim::daq_channel::kP0));
+  s.t0_R = chain.t0_R_at_zero_volts + chain.t0_R_per_volt * d.volts.at(k, sim::daq_channel::kT0);
+  s.phi_meas_deg = chain.phi_deg_at_zero_volts + chain.phi_deg_per_volt * d.volts.at(k, sim::daq_channel::kPhi);
+  return s;
+}
 
-  // The tare window.
-  std::size_t tare_begin = 0, tare_end = 0;  // [begin, end)
+/// The tare window [begin, end): --tare-s, or the samples before the measured angle moves (at most the last 2 s).
+std::pair<std::size_t, std::size_t> tare_window(const MeasureArgs& a, const RunData& d) {
+  std::size_t tare_begin = 0, tare_end = 0;
   if (!a.tare_s.empty()) {
     const auto [t0, t1] = parse_window(a.tare_s);
-    while (tare_begin < n && t_s[tare_begin] < t0) ++tare_begin;
+    while (tare_begin < d.n && d.t_s[tare_begin] < t0) ++tare_begin;
     tare_end = tare_begin;
-    while (tare_end < n && t_s[tare_end] < t1) ++tare_end;
+    while (tare_end < d.n && d.t_s[tare_end] < t1) ++tare_end;
   } else {
-    while (tare_end < n && std::abs(sample_at(tare_end).phi_meas_deg) < a.tare_max_deg) ++tare_end;
-    const auto two_s = static_cast<std::size_t>(std::llround(2.0 * rate));
+    while (tare_end < d.n && std::abs(sample_at(d, tare_end).phi_meas_deg) < a.tare_max_deg) ++tare_end;
+    const auto two_s = static_cast<std::size_t>(std::llround(2.0 * d.rate));
     tare_begin = tare_end > two_s ? tare_end - two_s : 0;
   }
   if (tare_end - tare_begin < 10)
     throw InputError("tare_s", "the run has " + std::to_string(tare_end - tare_begin) +
                                    " tare samples; expected a run that starts with the ramp at rest (e.g. "
                                    "--ramp-program 0:0,1:17.5,...) or a window --tare-s START:END of 10 or more");
-  control::TareEstimator tare_est(cfg.screen);
-  for (std::size_t k = tare_begin; k < tare_end; ++k) tare_est.add(sample_at(k));
-  const control::Tare tare = tare_est.result();
+  return {tare_begin, tare_end};
+}
 
-  std::vector<std::string> names;
-  if (a.method == "all")
-    names = control::estimator_names();
-  else
-    names = {a.method};
-  std::vector<std::unique_ptr<control::LeEstimator>> est;
-  for (const auto& m : names) est.push_back(control::make_estimator(m, cfg, &tare));
-
-  // The frames.
+/// The first frame: --from-s, or the first formed LE inside the array plus the PSD's 512-sample window, so that
+/// every method's window holds shock-train data only.
+double first_frame_s(const MeasureArgs& a, const RunData& d) {
+  if (!(a.from_s < 0)) return a.from_s;
   const double x_lo = sim::kStationX_in.front(), x_hi = sim::kStationX_in.back();
-  double from_s = a.from_s;
-  if (from_s < 0) {
-    std::size_t k = 0;
-    while (k < n && !(formed[k] > 0.5 && unstarted[k] < 0.5 && x_true[k] >= x_lo && x_true[k] <= x_hi)) ++k;
-    if (k == n) throw InputError("from_s", "the truth never has a shock train inside the array; expected a run "
+  std::size_t k = 0;
+  while (k < d.n && !(d.formed[k] > 0.5 && d.unstarted[k] < 0.5 && d.x_true[k] >= x_lo && d.x_true[k] <= x_hi)) ++k;
+  if (k == d.n) throw InputError("from_s", "the truth never has a shock train inside the array; expected a run "
                                            "in which one forms (or give --from-s)");
-    // … plus the PSD's 512-sample window, so that every method's window holds shock-train data only.
-    from_s = t_s[k] + static_cast<double>(control::PsdParams{}.window) / rate;
-  }
-  const auto step = static_cast<std::size_t>(std::max(1.0, std::round(rate / a.frame_rate_hz)));
+  return d.t_s[k] + static_cast<double>(control::PsdParams{}.window) / d.rate;
+}
+
+/// Every method over every sample, scored on the frames (Eq 4.1–4.2); the frames also go to --series.
+struct Scoring {
+  std::vector<Score> scores;
+  std::size_t frames = 0;
+  double truth_min_in = INFINITY, truth_max_in = -INFINITY;
+};
+
+Scoring score(const MeasureArgs& a, const RunData& d, const std::vector<std::string>& names,
+              std::vector<std::unique_ptr<control::LeEstimator>>& est, std::size_t step, double from_s) {
   const std::size_t m = est.size();
   std::vector<double> sum2(m, 0), sum(m, 0), maxabs(m, 0), edges(m, 0), excl(m, 0);
-  std::size_t frames = 0;
+  Scoring out;
   std::FILE* csv = nullptr;
   if (!a.series.empty()) {
     csv = std::fopen(a.series.c_str(), "w");
@@ -175,23 +191,22 @@ void run_measure(const MeasureArgs& a) {
     for (const auto& nm : names) std::fprintf(csv, ",%s", nm.c_str());
     std::fprintf(csv, "\n");
   }
-  double tmin = INFINITY, tmax = -INFINITY;
   constexpr std::uint32_t kEdge = control::kLeNoCrossing | control::kLeFirstStation | control::kLeLastStation;
-  for (std::size_t k = 0; k < n; ++k) {
-    const control::Sample s = sample_at(k);
+  for (std::size_t k = 0; k < d.n; ++k) {
+    const control::Sample s = sample_at(d, k);
     for (auto& e : est) e->update(s);
-    const bool frame = k % step == 0 && t_s[k] >= from_s - 1e-12 && formed[k] > 0.5 && unstarted[k] < 0.5;
+    const bool frame = k % step == 0 && d.t_s[k] >= from_s - 1e-12 && d.formed[k] > 0.5 && d.unstarted[k] < 0.5;
     if (!frame) continue;
-    ++frames;
+    ++out.frames;
     if (csv) {
-      std::fprintf(csv, "%.6f,%.9g", t_s[k], x_true[k]);
+      std::fprintf(csv, "%.6f,%.9g", d.t_s[k], d.x_true[k]);
       for (const auto& e : est) std::fprintf(csv, ",%.9g", e->last_in());
       std::fprintf(csv, "\n");
     }
-    tmin = std::min(tmin, x_true[k]);
-    tmax = std::max(tmax, x_true[k]);
+    out.truth_min_in = std::min(out.truth_min_in, d.x_true[k]);
+    out.truth_max_in = std::max(out.truth_max_in, d.x_true[k]);
     for (std::size_t j = 0; j < m; ++j) {
-      const double e = est[j]->last_in() - x_true[k];  // Eq 4.1
+      const double e = est[j]->last_in() - d.x_true[k];  // Eq 4.1
       sum2[j] += e * e;
       sum[j] += e;
       maxabs[j] = std::max(maxabs[j], std::abs(e));
@@ -200,43 +215,16 @@ void run_measure(const MeasureArgs& a) {
     }
   }
   if (csv) std::fclose(csv);
-  if (frames == 0) throw InputError("from_s", "no frame with a formed, started shock train from " +
-                                                  format_double(from_s) + " s; expected an earlier time");
-
-  std::vector<Score> scores;
-  const double nf = static_cast<double>(frames);
+  if (out.frames == 0) throw InputError("from_s", "no frame with a formed, started shock train from " +
+                                                      format_double(from_s) + " s; expected an earlier time");
+  const double nf = static_cast<double>(out.frames);
   for (std::size_t j = 0; j < m; ++j)
-    scores.push_back({names[j], std::sqrt(sum2[j] / nf), sum[j] / nf, maxabs[j], edges[j] / nf, excl[j] / nf});
+    out.scores.push_back({names[j], std::sqrt(sum2[j] / nf), sum[j] / nf, maxabs[j], edges[j] / nf, excl[j] / nf});
+  return out;
+}
 
-  Report r;
-  r.add("run", a.run);
-  r.add("samples", static_cast<long long>(n));
-  r.add("sample_rate_hz", rate);
-  r.add("stations", a.stations);
-  r.add("tare_from_s", t_s[tare_begin]);
-  r.add("tare_to_s", t_s[tare_end - 1]);
-  long long tare_stations = 0;
-  for (double p : tare.p_psia) tare_stations += std::isfinite(p) ? 1 : 0;
-  r.add("tare_stations", tare_stations);
-  r.add("from_s", from_s);
-  r.add("frames", static_cast<long long>(frames));
-  r.add("frame_rate_hz", rate / static_cast<double>(step));
-  r.add("truth_min_in", tmin);
-  r.add("truth_max_in", tmax);
-  if (a.json) {
-    for (const auto& sc : scores) {
-      r.add(sc.name + "_e_rms_in", sc.e_rms_in);
-      r.add(sc.name + "_e_rms_pct_d", 100.0 * sc.e_rms_in / sim::kDuctHeight_in);
-      r.add(sc.name + "_bias_in", sc.bias_in);
-      r.add(sc.name + "_max_abs_in", sc.max_abs_in);
-      r.add(sc.name + "_edge_frac", sc.edge_frac);
-      r.add(sc.name + "_excluded_frac", sc.excluded_frac);
-    }
-    r.print(std::cout, true);
-    return;
-  }
-  r.print(std::cout, false);
-  // A table like Table 4.2, with the published e_RMS beside.
+/// A table like Table 4.2, with the published e_RMS beside.
+void print_table(const std::vector<Score>& scores) {
   auto num = [](double v, int prec) {
     if (!std::isfinite(v)) return std::string("-");
     char b[32];
@@ -253,6 +241,52 @@ void run_measure(const MeasureArgs& a) {
                 num(r49, 2).c_str(), num(r410, 2).c_str());
   }
   std::fflush(stdout);
+}
+
+void run_measure(const MeasureArgs& a) {
+  const RunData d = read_run(a);
+  const control::MeasureConfig cfg = measure_config(a, d.rate);
+  const auto [tare_begin, tare_end] = tare_window(a, d);
+  control::TareEstimator tare_est(cfg.screen);
+  for (std::size_t k = tare_begin; k < tare_end; ++k) tare_est.add(sample_at(d, k));
+  const control::Tare tare = tare_est.result();
+
+  const std::vector<std::string> names = a.method == "all" ? control::estimator_names() : std::vector<std::string>{a.method};
+  std::vector<std::unique_ptr<control::LeEstimator>> est;
+  for (const auto& m : names) est.push_back(control::make_estimator(m, cfg, &tare));
+  const double from_s = first_frame_s(a, d);
+  const auto step = static_cast<std::size_t>(std::max(1.0, std::round(d.rate / a.frame_rate_hz)));
+  const Scoring sc = score(a, d, names, est, step, from_s);
+
+  Report r;
+  r.add("run", a.run);
+  r.add("samples", static_cast<long long>(d.n));
+  r.add("sample_rate_hz", d.rate);
+  r.add("stations", a.stations);
+  r.add("tare_from_s", d.t_s[tare_begin]);
+  r.add("tare_to_s", d.t_s[tare_end - 1]);
+  long long tare_stations = 0;
+  for (double p : tare.p_psia) tare_stations += std::isfinite(p) ? 1 : 0;
+  r.add("tare_stations", tare_stations);
+  r.add("from_s", from_s);
+  r.add("frames", static_cast<long long>(sc.frames));
+  r.add("frame_rate_hz", d.rate / static_cast<double>(step));
+  r.add("truth_min_in", sc.truth_min_in);
+  r.add("truth_max_in", sc.truth_max_in);
+  if (!a.json) {
+    r.print(std::cout, false);
+    print_table(sc.scores);
+    return;
+  }
+  for (const auto& s : sc.scores) {
+    r.add(s.name + "_e_rms_in", s.e_rms_in);
+    r.add(s.name + "_e_rms_pct_d", 100.0 * s.e_rms_in / sim::kDuctHeight_in);
+    r.add(s.name + "_bias_in", s.bias_in);
+    r.add(s.name + "_max_abs_in", s.max_abs_in);
+    r.add(s.name + "_edge_frac", s.edge_frac);
+    r.add(s.name + "_excluded_frac", s.excluded_frac);
+  }
+  r.print(std::cout, true);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// `stc plant steady|static-map`: steady solutions of the quasi-1D plant and its static map.
+// `stc plant steady|static-map|run|bench`: steady solutions of the quasi-1D plant, its static map, plant-only
+// runs written to HDF5 (the plant-run log) and the plant's speed.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -285,156 +286,176 @@ void apply_noise(sim::PlantConfig& cfg, const std::string& noise, const std::str
   }
 }
 
+/// The options of `stc plant run` beyond the plant's own.
+struct PlantRunArgs {
+  std::string spec, out, noise = "on", sampling = "auto", p0_profile, sequence = "off";
+  double duration = 0.0, rate = 1000.0, max_step_ms = 1e3 * sim::PlantConfig{}.dense_max_step_s;
+  double hole_open_s = -1.0, hole_d_in = 0.2;
+  std::uint64_t seed = 1;
+  double ambient_s = sim::RunSequenceConfig{}.ambient_s, vacuum_s = sim::RunSequenceConfig{}.vacuum_s;
+  double tare_s = sim::RunSequenceConfig{}.tare_s;
+};
+
+void add_run_options(CLI::App* cmd, PlantArgs& a, PlantRunArgs& r) {
+  cmd->add_option("--ramp-program", r.spec, "ramp commands TIME_S:DEG,... from t = 0 (a step list)")->required();
+  cmd->add_option("--duration", r.duration, "seconds to run (default: the last step + 1 s)");
+  cmd->add_option("--seed", r.seed, "seed of every random stream")->capture_default_str();
+  cmd->add_option("--noise", r.noise, "the calibration's unsteadiness (throat-area and P0 forcing) on or off")
+      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  cmd->add_option("--rate-hz", r.rate, "sampling rate: 1000 (Ch V-VI) or 10000 (Ch IV)")
+      ->check(CLI::IsMember({1000.0, 10000.0}))->capture_default_str();
+  cmd->add_option("--p0-profile", r.p0_profile, "disturbance II: P0 set point TIME_S:PSIA,... (smoothsteps between)");
+  cmd->add_option("--hole-open-s", r.hole_open_s, "disturbance I: open the 13.258 in tap at this time");
+  cmd->add_option("--hole-diameter-in", r.hole_d_in, "the tap's diameter")->capture_default_str();
+  cmd->add_option("-o,--output", r.out, "HDF5 file to write")->required();
+  add_common(cmd, a);
+  cmd->add_option("--sequence", r.sequence, "the run sequence of Sec 3.2.1 first (ambient, vacuum valve, tare flow "
+                                            "with the ramp down); the ramp program's times then count from the "
+                                            "deployment")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  cmd->add_option("--ambient-s", r.ambient_s, "run sequence: ambient readings, s")->capture_default_str();
+  cmd->add_option("--vacuum-s", r.vacuum_s, "run sequence: vacuum valve open before the flow, s")->capture_default_str();
+  cmd->add_option("--tare-s", r.tare_s, "run sequence: tare flow with the ramp down, s")->capture_default_str();
+  add_sampling(cmd, r.sampling, r.max_step_ms);
+}
+
+sim::PlantConfig plant_run_config(const PlantArgs& a, const PlantRunArgs& r) {
+  sim::PlantConfig cfg;
+  cfg.sampling = sampling_of(r.sampling);
+  cfg.dense_max_step_s = 1e-3 * r.max_step_ms;
+  cfg.actuator.sample_period_s = 1.0 / r.rate;
+  cfg.transducers.sample_rate_hz = r.rate;
+  cfg.flow = flow_config(a);
+  scenario::apply_transducer_calibration(a.calibration, cfg.transducers);
+  cfg.op = {a.p0_psia, a.t0_R};
+  cfg.forcing.seed = r.seed;
+  apply_noise(cfg, r.noise, a.calibration);
+  return cfg;
+}
+
+/// What a plant run records per sample (and per shadowgraph frame).
+struct PlantRunRecord {
+  std::vector<double> t_s, cmd_deg, phi, phi_meas, x_le, p_bp, p0, formed, unstarted, p_st, volts, bleed;
+  std::vector<double> optical_t_s, optical_x_in;
+  std::vector<std::int32_t> counts, phase;
+
+  void add(const sim::RunSequence& run, double cmd, std::size_t k, const sim::Shadowgraph& camera) {
+    const auto tr = run.truth();
+    const auto& fr = run.read();
+    t_s.push_back(run.time_s());
+    cmd_deg.push_back(cmd);
+    phi.push_back(run.phi_deg());
+    phi_meas.push_back(run.phi_meas_deg());
+    x_le.push_back(tr.x_le_in);
+    p_bp.push_back(tr.p_bp_psia);
+    p0.push_back(tr.p0_psia);
+    formed.push_back(tr.formed ? 1.0 : 0.0);
+    unstarted.push_back(tr.unstarted ? 1.0 : 0.0);
+    bleed.push_back(tr.mdot_bleed_kg_s);
+    phase.push_back(static_cast<std::int32_t>(run.phase()));
+    if (camera.frame_at(static_cast<long>(k) + 1)) {
+      optical_t_s.push_back(run.time_s());
+      optical_x_in.push_back(camera.observe(tr.x_le_in, tr.formed));
+    }
+    p_st.insert(p_st.end(), tr.p_station_psia.begin(), tr.p_station_psia.end());
+    volts.insert(volts.end(), fr.volts.begin(), fr.volts.end());
+    counts.insert(counts.end(), fr.counts.begin(), fr.counts.end());
+  }
+};
+
+/// The plant-run log layout (docs/formats/run-log.md, "The plant-run log").
+void write_plant_run(const PlantArgs& a, const PlantRunArgs& r, const std::string& sampling, double t_deploy,
+                     const PlantRunRecord& rec) {
+  hal::H5Writer h5(r.out);
+  h5.attribute("stc_version", std::string(stc::kVersion));
+  h5.attribute("git_revision", std::string(stc::kGitRevision));
+  h5.attribute("ramp_program", r.spec);
+  h5.attribute("seed", static_cast<double>(r.seed));
+  h5.attribute("noise", r.noise);
+  h5.attribute("sampling", sampling);
+  h5.attribute("p0_psia", a.p0_psia);
+  h5.attribute("t0_R", a.t0_R);
+  h5.attribute("sample_rate_hz", 1.0 / (1.0 / r.rate));  // the rate the actuator's period 1/rate gives
+  h5.attribute("calibration", a.calibration);
+  h5.attribute("p0_profile", r.p0_profile);
+  h5.attribute("hole_open_s", r.hole_open_s);
+  h5.attribute("sequence", r.sequence);
+  h5.attribute("deploy_time_s", t_deploy);
+  h5.write("time_s", rec.t_s);
+  h5.write("actuator/phi_cmd_deg", rec.cmd_deg);
+  h5.write("actuator/phi_deg", rec.phi);
+  h5.write("actuator/phi_meas_deg", rec.phi_meas);
+  h5.write("truth/x_le_in", rec.x_le);
+  h5.write("truth/p_bp_psia", rec.p_bp);
+  h5.write("truth/p0_psia", rec.p0);
+  h5.write("truth/formed", rec.formed);
+  h5.write("truth/unstarted", rec.unstarted);
+  h5.write("truth/mdot_bleed_kg_s", rec.bleed);
+  h5.write("truth/phase", rec.phase);
+  h5.write("optical/time_s", rec.optical_t_s);
+  h5.write("optical/x_le_in", rec.optical_x_in);
+  h5.write("truth/p_station_psia", rec.p_st, sim::kStations);
+  h5.write("readings/volts", rec.volts, sim::kDaqChannels);
+  h5.write("readings/counts", rec.counts, sim::kDaqChannels);
+}
+
+void plant_run(const PlantArgs& a, const PlantRunArgs& r) {
+  sim::PlantConfig cfg = plant_run_config(a, r);
+  const auto prog = parse_pairs(r.spec, "ramp_program", "DEG", true);
+  if (!r.p0_profile.empty()) cfg.p0_profile.points = parse_pairs(r.p0_profile, "p0_profile", "PSIA", false);
+  if (r.hole_open_s >= 0.0) {
+    cfg.hole.open_time_s = r.hole_open_s;
+    cfg.flow.bleed.diameter_in = r.hole_d_in;
+    sim::validate(cfg.flow);
+  }
+  for (const auto& [t, deg] : prog) check_ramp(cfg.flow, deg, "ramp_program");
+  const double t_end = r.duration > 0 ? r.duration : prog.back().first + 1.0;
+  if (!(t_end > 0 && t_end <= 600)) throw InputError("duration", std::to_string(t_end) + " s is out of range; expected 0 < duration <= 600");
+  sim::RunSequenceConfig sc;
+  if (r.sequence == "on") {
+    sc.ambient_s = r.ambient_s;
+    sc.vacuum_s = r.vacuum_s;
+    sc.tare_s = r.tare_s;
+  } else {
+    sc.ambient_s = sc.vacuum_s = sc.tare_s = 0.0;  // the run starts from the started tare flow
+    sc.tare_ramp_deg = prog.front().second;        // with the ramp at rest at the first command
+  }
+  sim::RunSequence run(cfg, sc);
+  sim::Shadowgraph camera({}, r.rate);
+  run.reset();
+  const double t_deploy = run.deploy_time_s();
+  const auto n = static_cast<std::size_t>(std::llround((t_deploy + t_end) / cfg.actuator.sample_period_s));
+  PlantRunRecord rec;
+  std::size_t seg = 0;
+  const auto wall0 = std::chrono::steady_clock::now();
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * cfg.actuator.sample_period_s - t_deploy;  // program time
+    while (seg + 1 < prog.size() && prog[seg + 1].first <= t + 1e-12) ++seg;
+    run.step(prog[seg].second);
+    rec.add(run, run.phase() == sim::RunPhase::deployed ? prog[seg].second : sc.tare_ramp_deg, k, camera);
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  write_plant_run(a, r, sim::sampling_name(run.plant().sampling()), t_deploy, rec);
+  Report rep;
+  rep.add("output", r.out);
+  rep.add("samples", static_cast<long long>(n));
+  rep.add("duration_s", t_end);
+  rep.add("rtf", (t_deploy + t_end) / wall);
+  rep.add("wall_s", wall);
+  const sim::IntegratorStats st = run.plant().flow().stats();
+  rep.add("steps", static_cast<long long>(st.steps));
+  rep.add("jacobians", static_cast<long long>(st.jac_evals));
+  rep.add("error_test_failures", static_cast<long long>(st.err_test_fails));
+  rep.add("x_le_final_in", rec.x_le.back());
+  rep.print(std::cout, a.json);
+}
+
 void add_run(CLI::App& parent) {
   auto* cmd = parent.add_subcommand("run", "a plant-only run: a ramp program through the actuator, noise on, "
                                           "readings and truth written to HDF5");
   auto a = std::make_shared<PlantArgs>();
-  auto spec = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>();
-  auto duration = std::make_shared<double>(0.0);
-  auto seed = std::make_shared<std::uint64_t>(1);
-  auto noise = std::make_shared<std::string>("on");
-  auto rate = std::make_shared<double>(1000.0);
-  auto sampling = std::make_shared<std::string>("auto");
-  auto max_step_ms = std::make_shared<double>(1e3 * sim::PlantConfig{}.dense_max_step_s);
-  auto p0_profile = std::make_shared<std::string>();
-  auto hole_open_s = std::make_shared<double>(-1.0);
-  auto hole_d_in = std::make_shared<double>(0.2);
-  auto sequence = std::make_shared<std::string>("off");
-  const sim::RunSequenceConfig seq_defaults;
-  auto ambient_s = std::make_shared<double>(seq_defaults.ambient_s);
-  auto vacuum_s = std::make_shared<double>(seq_defaults.vacuum_s);
-  auto tare_s = std::make_shared<double>(seq_defaults.tare_s);
-  cmd->add_option("--ramp-program", *spec, "ramp commands TIME_S:DEG,... from t = 0 (a step list)")->required();
-  cmd->add_option("--duration", *duration, "seconds to run (default: the last step + 1 s)");
-  cmd->add_option("--seed", *seed, "seed of every random stream")->capture_default_str();
-  cmd->add_option("--noise", *noise, "the calibration's unsteadiness (throat-area and P0 forcing) on or off")
-      ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
-  cmd->add_option("--rate-hz", *rate, "sampling rate: 1000 (Ch V-VI) or 10000 (Ch IV)")
-      ->check(CLI::IsMember({1000.0, 10000.0}))->capture_default_str();
-  cmd->add_option("--p0-profile", *p0_profile, "disturbance II: P0 set point TIME_S:PSIA,... (smoothsteps between)");
-  cmd->add_option("--hole-open-s", *hole_open_s, "disturbance I: open the 13.258 in tap at this time");
-  cmd->add_option("--hole-diameter-in", *hole_d_in, "the tap's diameter")->capture_default_str();
-  cmd->add_option("-o,--output", *out, "HDF5 file to write")->required();
-  add_common(cmd, *a);
-  cmd->add_option("--sequence", *sequence, "the run sequence of Sec 3.2.1 first (ambient, vacuum valve, tare flow "
-                                          "with the ramp down); the ramp program's times then count from the "
-                                          "deployment")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
-  cmd->add_option("--ambient-s", *ambient_s, "run sequence: ambient readings, s")->capture_default_str();
-  cmd->add_option("--vacuum-s", *vacuum_s, "run sequence: vacuum valve open before the flow, s")->capture_default_str();
-  cmd->add_option("--tare-s", *tare_s, "run sequence: tare flow with the ramp down, s")->capture_default_str();
-  add_sampling(cmd, *sampling, *max_step_ms);
-  cmd->callback([a, spec, out, duration, seed, noise, rate, sampling, max_step_ms, p0_profile, hole_open_s, hole_d_in, sequence, ambient_s,
-                 vacuum_s, tare_s] {
-    sim::PlantConfig cfg;
-    cfg.sampling = sampling_of(*sampling);
-    cfg.dense_max_step_s = 1e-3 * *max_step_ms;
-    cfg.actuator.sample_period_s = 1.0 / *rate;
-    cfg.transducers.sample_rate_hz = *rate;
-    cfg.flow = flow_config(*a);
-    scenario::apply_transducer_calibration(a->calibration, cfg.transducers);
-    cfg.op = {a->p0_psia, a->t0_R};
-    cfg.forcing.seed = *seed;
-    apply_noise(cfg, *noise, a->calibration);
-    const auto prog = parse_pairs(*spec, "ramp_program", "DEG", true);
-    if (!p0_profile->empty()) cfg.p0_profile.points = parse_pairs(*p0_profile, "p0_profile", "PSIA", false);
-    if (*hole_open_s >= 0.0) {
-      cfg.hole.open_time_s = *hole_open_s;
-      cfg.flow.bleed.diameter_in = *hole_d_in;
-      sim::validate(cfg.flow);
-    }
-    for (const auto& [t, deg] : prog) check_ramp(cfg.flow, deg, "ramp_program");
-    const double t_end = *duration > 0 ? *duration : prog.back().first + 1.0;
-    if (!(t_end > 0 && t_end <= 600)) throw InputError("duration", std::to_string(t_end) + " s is out of range; expected 0 < duration <= 600");
-    sim::RunSequenceConfig sc;
-    if (*sequence == "on") {
-      sc.ambient_s = *ambient_s;
-      sc.vacuum_s = *vacuum_s;
-      sc.tare_s = *tare_s;
-    } else {
-      sc.ambient_s = sc.vacuum_s = sc.tare_s = 0.0;  // the run starts from the started tare flow
-      sc.tare_ramp_deg = prog.front().second;        // with the ramp at rest at the first command
-    }
-    sim::RunSequence run(cfg, sc);
-    sim::Shadowgraph camera({}, *rate);
-    run.reset();
-    const double t_deploy = run.deploy_time_s();
-    const auto n = static_cast<std::size_t>(std::llround((t_deploy + t_end) / cfg.actuator.sample_period_s));
-    std::vector<double> t_s, cmd_deg, phi, phi_meas, x_le, p_bp, p0, formed, unstarted, p_st, volts, bleed;
-    std::vector<double> optical_t_s, optical_x_in;
-    std::vector<std::int32_t> counts, phase;
-    std::size_t seg = 0;
-    const auto wall0 = std::chrono::steady_clock::now();
-    for (std::size_t k = 0; k < n; ++k) {
-      const double t = static_cast<double>(k) * cfg.actuator.sample_period_s - t_deploy;  // program time
-      while (seg + 1 < prog.size() && prog[seg + 1].first <= t + 1e-12) ++seg;
-      run.step(prog[seg].second);
-      const auto tr = run.truth();
-      const auto& fr = run.read();
-      t_s.push_back(run.time_s());
-      cmd_deg.push_back(run.phase() == sim::RunPhase::deployed ? prog[seg].second : sc.tare_ramp_deg);
-      phi.push_back(run.phi_deg());
-      phi_meas.push_back(run.phi_meas_deg());
-      x_le.push_back(tr.x_le_in);
-      p_bp.push_back(tr.p_bp_psia);
-      p0.push_back(tr.p0_psia);
-      formed.push_back(tr.formed ? 1.0 : 0.0);
-      unstarted.push_back(tr.unstarted ? 1.0 : 0.0);
-      bleed.push_back(tr.mdot_bleed_kg_s);
-      phase.push_back(static_cast<std::int32_t>(run.phase()));
-      if (camera.frame_at(static_cast<long>(k) + 1)) {
-        optical_t_s.push_back(run.time_s());
-        optical_x_in.push_back(camera.observe(tr.x_le_in, tr.formed));
-      }
-      p_st.insert(p_st.end(), tr.p_station_psia.begin(), tr.p_station_psia.end());
-      volts.insert(volts.end(), fr.volts.begin(), fr.volts.end());
-      counts.insert(counts.end(), fr.counts.begin(), fr.counts.end());
-    }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    hal::H5Writer h5(*out);
-    h5.attribute("stc_version", std::string(stc::kVersion));
-    h5.attribute("git_revision", std::string(stc::kGitRevision));
-    h5.attribute("ramp_program", *spec);
-    h5.attribute("seed", static_cast<double>(*seed));
-    h5.attribute("noise", *noise);
-    h5.attribute("sampling", std::string(sim::sampling_name(run.plant().sampling())));
-    h5.attribute("p0_psia", a->p0_psia);
-    h5.attribute("t0_R", a->t0_R);
-    h5.attribute("sample_rate_hz", 1.0 / cfg.actuator.sample_period_s);
-    h5.attribute("calibration", a->calibration);
-    h5.attribute("p0_profile", *p0_profile);
-    h5.attribute("hole_open_s", *hole_open_s);
-    h5.attribute("sequence", *sequence);
-    h5.attribute("deploy_time_s", t_deploy);
-    h5.write("time_s", t_s);
-    h5.write("actuator/phi_cmd_deg", cmd_deg);
-    h5.write("actuator/phi_deg", phi);
-    h5.write("actuator/phi_meas_deg", phi_meas);
-    h5.write("truth/x_le_in", x_le);
-    h5.write("truth/p_bp_psia", p_bp);
-    h5.write("truth/p0_psia", p0);
-    h5.write("truth/formed", formed);
-    h5.write("truth/unstarted", unstarted);
-    h5.write("truth/mdot_bleed_kg_s", bleed);
-    h5.write("truth/phase", phase);
-    h5.write("optical/time_s", optical_t_s);
-    h5.write("optical/x_le_in", optical_x_in);
-    h5.write("truth/p_station_psia", p_st, sim::kStations);
-    h5.write("readings/volts", volts, sim::kDaqChannels);
-    h5.write("readings/counts", counts, sim::kDaqChannels);
-    Report r;
-    r.add("output", *out);
-    r.add("samples", static_cast<long long>(n));
-    r.add("duration_s", t_end);
-    r.add("rtf", (t_deploy + t_end) / wall);
-    r.add("wall_s", wall);
-    const sim::IntegratorStats st = run.plant().flow().stats();
-    r.add("steps", static_cast<long long>(st.steps));
-    r.add("jacobians", static_cast<long long>(st.jac_evals));
-    r.add("error_test_failures", static_cast<long long>(st.err_test_fails));
-    r.add("x_le_final_in", x_le.back());
-    r.print(std::cout, a->json);
-  });
+  auto r = std::make_shared<PlantRunArgs>();
+  add_run_options(cmd, *a, *r);
+  cmd->callback([a, r] { plant_run(*a, *r); });
 }
 
 void add_bench(CLI::App& parent) {

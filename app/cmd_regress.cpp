@@ -88,6 +88,68 @@ void write_baseline(const std::string& file, const Campaign& c, const ResultTabl
   o << "\n ]}\n";
 }
 
+/// One comparison of a run's metric with its baseline value.
+struct Line {
+  std::string run, metric;
+  double base, now, tol;
+  bool pass;
+};
+
+/// Every compared metric of every run against the baseline; runs missing on either side fail.
+std::vector<Line> compare(const Campaign& c, const SweepResult& r, const std::map<std::uint64_t, BaselineRun>& base) {
+  std::vector<Line> lines;
+  auto column = [&](const std::string& n) {
+    for (std::size_t k = 0; k < r.table.columns.size(); ++k)
+      if (r.table.columns[k] == n) return k;
+    throw std::logic_error("no column " + n);
+  };
+  for (const auto& [i, row] : r.table.rows) {
+    const std::string label = c.label(i);
+    auto b = base.find(i);
+    if (b == base.end() || b->second.label != label) {
+      lines.push_back({label, "(run not in the baseline)", NAN, NAN, NAN, false});
+      continue;
+    }
+    for (const auto& [name, def] : compared()) {
+      const Tolerance tol = c.tolerances.count(name) ? c.tolerances.at(name) : def;
+      const double was = b->second.metrics.at(name), now = row[column(name)];
+      const double allowed = tol.abs + tol.rel * std::fabs(was);
+      const bool pass = (std::isnan(was) && std::isnan(now)) ||
+                        (std::isfinite(was) && std::isfinite(now) && std::fabs(now - was) <= allowed);
+      lines.push_back({label, name, was, now, allowed, pass});
+    }
+  }
+  for (const auto& [i, b] : base)
+    if (!r.table.rows.count(i)) lines.push_back({b.label, "(run no longer in the campaign)", NAN, NAN, NAN, false});
+  return lines;
+}
+
+void print_json(const Campaign& c, const SweepResult& r, const std::vector<Line>& lines, std::size_t failures) {
+  std::cout << "{\"campaign\": " << json_quote(c.name) << ", \"runs\": " << r.table.rows.size()
+            << ", \"failures\": " << failures << ", \"passed\": " << (failures ? "false" : "true") << ", \"moved\": [";
+  bool first = true;
+  for (const auto& l : lines)
+    if (!l.pass) {
+      std::cout << (first ? "" : ", ") << "{\"run\": " << json_quote(l.run) << ", \"metric\": " << json_quote(l.metric)
+                << ", \"baseline\": " << num(l.base) << ", \"now\": " << num(l.now) << ", \"tolerance\": " << num(l.tol) << "}";
+      first = false;
+    }
+  std::cout << "]}\n";
+}
+
+void print_text(const SweepResult& r, const std::vector<Line>& lines, std::size_t failures) {
+  std::printf("%-24s %-20s %12s %12s %12s %12s  %s\n", "run", "metric", "baseline", "now", "delta", "tolerance", "status");
+  for (const auto& l : lines)
+    std::printf("%-24s %-20s %12s %12s %12s %12s  %s\n", l.run.c_str(), l.metric.c_str(), cell(l.base).c_str(),
+                cell(l.now).c_str(), cell(l.now - l.base).c_str(), cell(l.tol).c_str(), l.pass ? "PASS" : "FAIL");
+  std::string moved;
+  for (const auto& l : lines)
+    if (!l.pass) moved += (moved.empty() ? "" : ", ") + l.run + ":" + l.metric;
+  if (!moved.empty()) std::printf("moved: %s\n", moved.c_str());
+  std::printf("%s: %zu of %zu comparisons moved (%zu runs, %.1f s)\n", failures ? "REGRESSION" : "PASS", failures,
+              lines.size(), r.table.rows.size(), r.wall_s);
+}
+
 void add_regress(CLI::App& app) {
   auto* cmd = app.add_subcommand("regress", "run a campaign of scenarios and compare its metrics with a baseline "
                                             "(exit 1 on a regression, with the table of what moved)");
@@ -114,65 +176,13 @@ void add_regress(CLI::App& app) {
       std::printf("baseline written: %s (%zu runs)\n", baseline->c_str(), r.table.rows.size());
       return;
     }
-    const auto base = read_baseline(*baseline);
-    struct Line {
-      std::string run, metric;
-      double base, now, tol;
-      bool pass;
-    };
-    std::vector<Line> lines;
+    const std::vector<Line> lines = compare(c, r, read_baseline(*baseline));
     std::size_t failures = 0;
-    auto column = [&](const std::string& n) {
-      for (std::size_t k = 0; k < r.table.columns.size(); ++k)
-        if (r.table.columns[k] == n) return k;
-      throw std::logic_error("no column " + n);
-    };
-    for (const auto& [i, row] : r.table.rows) {
-      const std::string label = c.label(i);
-      auto b = base.find(i);
-      if (b == base.end() || b->second.label != label) {
-        lines.push_back({label, "(run not in the baseline)", NAN, NAN, NAN, false});
-        ++failures;
-        continue;
-      }
-      for (const auto& [name, def] : compared()) {
-        const Tolerance tol = c.tolerances.count(name) ? c.tolerances.at(name) : def;
-        const double was = b->second.metrics.at(name), now = row[column(name)];
-        const double allowed = tol.abs + tol.rel * std::fabs(was);
-        const bool pass = (std::isnan(was) && std::isnan(now)) ||
-                          (std::isfinite(was) && std::isfinite(now) && std::fabs(now - was) <= allowed);
-        if (!pass) ++failures;
-        lines.push_back({label, name, was, now, allowed, pass});
-      }
-    }
-    for (const auto& [i, b] : base)
-      if (!r.table.rows.count(i)) {
-        lines.push_back({b.label, "(run no longer in the campaign)", NAN, NAN, NAN, false});
-        ++failures;
-      }
-    if (*json) {
-      std::cout << "{\"campaign\": " << json_quote(c.name) << ", \"runs\": " << r.table.rows.size()
-                << ", \"failures\": " << failures << ", \"passed\": " << (failures ? "false" : "true") << ", \"moved\": [";
-      bool first = true;
-      for (const auto& l : lines)
-        if (!l.pass) {
-          std::cout << (first ? "" : ", ") << "{\"run\": " << json_quote(l.run) << ", \"metric\": " << json_quote(l.metric)
-                    << ", \"baseline\": " << num(l.base) << ", \"now\": " << num(l.now) << ", \"tolerance\": " << num(l.tol) << "}";
-          first = false;
-        }
-      std::cout << "]}\n";
-    } else {
-      std::printf("%-24s %-20s %12s %12s %12s %12s  %s\n", "run", "metric", "baseline", "now", "delta", "tolerance", "status");
-      for (const auto& l : lines)
-        std::printf("%-24s %-20s %12s %12s %12s %12s  %s\n", l.run.c_str(), l.metric.c_str(), cell(l.base).c_str(),
-                    cell(l.now).c_str(), cell(l.now - l.base).c_str(), cell(l.tol).c_str(), l.pass ? "PASS" : "FAIL");
-      std::string moved;
-      for (const auto& l : lines)
-        if (!l.pass) moved += (moved.empty() ? "" : ", ") + l.run + ":" + l.metric;
-      if (!moved.empty()) std::printf("moved: %s\n", moved.c_str());
-      std::printf("%s: %zu of %zu comparisons moved (%zu runs, %.1f s)\n", failures ? "REGRESSION" : "PASS", failures,
-                  lines.size(), r.table.rows.size(), r.wall_s);
-    }
+    for (const auto& l : lines) failures += l.pass ? 0 : 1;
+    if (*json)
+      print_json(c, r, lines, failures);
+    else
+      print_text(r, lines, failures);
     if (failures) throw ExitWith{1};
   });
 }

@@ -33,8 +33,8 @@ Field angle(std::string path, std::string def, std::string help) {
   return {std::move(path), "number", std::move(def), std::move(help), 0.0, kPhiMaxDeg, kAngle};
 }
 
-std::vector<Field> scenario_fields() {
-  const double inf = std::numeric_limits<double>::infinity();
+/// The run's identity, rates and sets, the operating point, the plant and its noise.
+std::vector<Field> run_fields() {
   std::vector<Field> f = {
       {"name", "string", "", "required; names the run (the default log is runs/NAME.h5); letters, digits, _ - ."},
       {"description", "string", "\"\"", "free text, copied to the log"},
@@ -61,7 +61,12 @@ std::vector<Field> scenario_fields() {
   };
   for (const ForcingRange& r : kForcingRanges)
     f.push_back({std::string("noise.") + r.key, "number", "the calibration's", r.help, r.lo, r.hi, r.expected});
-  const std::vector<Field> rest = {
+  return f;
+}
+
+/// The run sequence, the ramp program and the x_Des schedule.
+std::vector<Field> program_fields() {
+  return {
       {"noise.transducers", "bool", "true", "false: the transducer chain without fluctuations, white noise and gain errors"},
       {"run_sequence", "map", "", "what happens before the ramp program (Sec 3.2.1)"},
       {"run_sequence.tare_s", "number", "0", "seconds of started flow with the ramp at tare_deg before the program; shorter than duration_s", 0.0, 10.0, "0 <= tare_s <= 10"},
@@ -81,6 +86,13 @@ std::vector<Field> scenario_fields() {
       {"x_des.schedule_in", "list of numbers", "", "set points held dwell_s each, from start_s (Table 6.3: [4, 8, 6, 12, 10, 16, 14, 18])", 0.0, 24.0, "a position in the duct, 0 <= x <= 24 in"},
       {"x_des.dwell_s", "number", "2", "time per set point of schedule_in", 0.01, 60.0, "0.01 <= dwell_s <= 60"},
       {"x_des.start_s", "number", "0", "when schedule_in starts (before: its first value)", 0.0, 600.0, "0 <= start_s <= 600"},
+  };
+}
+
+/// The controller, the measurement, the disturbances, the loop and the outputs.
+std::vector<Field> control_fields() {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {
       {"controller", "map", "", "what computes the ramp command"},
       {"controller.mode", "open_loop | integral | stack", "open_loop", "open_loop plays ramp_program; integral closes a plain integral loop on x_Meas after start_s; stack runs the Ch VI control stack (controller/stack) after start_s"},
       {"controller.file", "path", "", "stack: a CONTROLLER.yaml (stc design), relative to the scenario file"},
@@ -119,7 +131,14 @@ std::vector<Field> scenario_fields() {
       {"output.log", "path", "runs/NAME.h5", "the HDF5 run log (`stc run -o` overrides)"},
       {"output.truth", "bool", "true", "write the simulated truth (truth/...) to the log"},
   };
-  f.insert(f.end(), rest.begin(), rest.end());
+}
+
+std::vector<Field> scenario_fields() {
+  std::vector<Field> f = run_fields();
+  for (auto* part : {&program_fields, &control_fields}) {
+    const std::vector<Field> more = (*part)();
+    f.insert(f.end(), more.begin(), more.end());
+  }
   return f;
 }
 
