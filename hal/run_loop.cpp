@@ -102,36 +102,238 @@ class Watchdog {
   std::thread thread_;
 };
 
+/// The loop's constants, from the config and the device's period.
+struct LoopTiming {
+  std::size_t N = 0;        ///< samples per set
+  double T = 0.0;           ///< sample period, s
+  std::int64_t set_ns = 0;  ///< one set's span on the loop clock
+  double late_s = 0.0;      ///< a wake later than this after its instant is flagged
+};
+
+/// Checks the config (InputError naming the parameter, in the order below) and derives the loop's constants.
+LoopTiming loop_timing(const Daq& daq, const LoopConfig& cfg) {
+  LoopTiming lt;
+  lt.N = cfg.samples_per_set;
+  require_param(lt.N >= 1 && lt.N <= 1000, "samples_per_set", static_cast<double>(lt.N),
+                "1 <= samples_per_set <= 1000");
+  lt.T = daq.period_s();
+  require_param(std::isfinite(lt.T) && lt.T > 0.0, "sample_period_s", lt.T, "a positive sample period");
+  require_param(cfg.overrun_limit >= 1, "overrun_limit", cfg.overrun_limit, "overrun_limit >= 1");
+  require_param(cfg.watchdog_s == 0.0 || (cfg.watchdog_s >= 1e-3 && cfg.watchdog_s <= 60.0), "watchdog_s",
+                cfg.watchdog_s, "0 (off) or 0.001 <= watchdog_s <= 60");
+  const std::int64_t period_ns = std::llround(lt.T * 1e9);
+  lt.set_ns = period_ns * static_cast<std::int64_t>(lt.N);
+  lt.late_s = cfg.late_wake_s >= 0.0 ? cfg.late_wake_s : 0.5 * lt.T;
+  return lt;
+}
+
+/// The x_Des schedule as tick indices (no time accumulates in floating point). at() is asked in tick order,
+/// so the segment only moves forward; it does not allocate.
+class XDesSchedule {
+ public:
+  XDesSchedule(const control::RampProgram& program, double T) : program_(program) {
+    for (const auto& p : program_) tick_.push_back(control::tick_of(p.first, T));
+  }
+  /// The set point at tick k; NaN without a program.
+  double at(std::uint64_t k) noexcept {
+    if (program_.empty()) return std::numeric_limits<double>::quiet_NaN();
+    while (seg_ + 1 < tick_.size() && tick_[seg_ + 1] <= k) ++seg_;
+    return program_[seg_].second;
+  }
+
+ private:
+  const control::RampProgram& program_;
+  std::vector<std::uint64_t> tick_;
+  std::size_t seg_ = 0;
+};
+
+/// One set's buffers, sized once before the first wake: nothing on the per-set path allocates.
+struct SetBuffers {
+  SetBuffers(std::size_t N, const LoopConfig& cfg, const Daq& daq)
+      : readings(N),
+        truth_on(cfg.record_truth && daq.has_truth()),
+        truths(truth_on ? N : 0),
+        commands(N, cfg.initial),
+        rows(N) {}
+  std::vector<Reading> readings;
+  const bool truth_on;
+  std::vector<Truth> truths;
+  std::vector<control::Command> commands;
+  std::vector<TickRecord> rows;
+};
+
+/// What a run works with, fixed from the first wake on; the per-set helpers below take it by reference.
+struct RunParts {
+  Daq& daq;
+  control::Controller& controller;
+  Clock& clock;
+  const LoopConfig& cfg;
+  TickSink* log;
+  const LoopTiming& timing;
+  XDesSchedule& xdes;
+  SetBuffers& buf;
+  const control::Command& safe;
+  Watchdog* dog;    ///< null: no watchdog
+  std::int64_t t0;  ///< the loop clock at the start: set s is due at t0 + (s + 1)·set_ns
+};
+
+/// Where the loop stands: samples done, sets done (skipped ones included), the next progress report, the stop.
+struct LoopState {
+  std::uint64_t k = 0, set = 0, next_progress = 0;
+  bool stop = false;
+};
+
+/// One set's instants: its deadline, and its wake on the loop clock, the wall clock and the thread's CPU clock.
+struct SetTimes {
+  std::int64_t target, wake, wall_wake, cpu_wake;
+};
+
+/// Whether the run ends before the next set: all samples done (completed), a stop signal, the watchdog.
+bool stop_before_set(const RunParts& run, std::uint64_t k, RunSummary& out) noexcept {
+  if (run.cfg.samples && k >= run.cfg.samples) return true;
+  if (run.cfg.stop_signal && run.cfg.stop_signal->load(std::memory_order_relaxed)) {
+    out.reason = StopReason::signal;
+    return true;
+  }
+  if (run.dog && run.dog->tripped()) {
+    out.reason = StopReason::watchdog;
+    return true;
+  }
+  return false;
+}
+
+/// The samples of the set that starts at sample k: N, or what is left of `cfg.samples`.
+std::size_t set_size(const RunParts& run, std::uint64_t k) noexcept {
+  const LoopConfig& cfg = run.cfg;
+  const std::size_t N = run.timing.N;
+  return cfg.samples ? static_cast<std::size_t>(std::min<std::uint64_t>(N, cfg.samples - k)) : N;
+}
+
+/// Reads the next `n` samples, and their truth where it is recorded, into the set's buffers.
+IoStatus read_set(const RunParts& run, std::size_t n) noexcept {
+  SetBuffers& b = run.buf;
+  return run.daq.read(std::span<Reading>(b.readings.data(), n),
+                      std::span<Truth>(b.truths.data(), b.truth_on ? n : 0));
+}
+
+/// Whether a read's status ends the run: the device failed, or the replay data ended.
+bool ends_run(IoStatus st) noexcept { return st == IoStatus::device_error || st == IoStatus::end_of_data; }
+
+/// The stop reason of a status for which ends_run().
+StopReason stop_reason_of(IoStatus st) noexcept {
+  return st == IoStatus::device_error ? StopReason::device_error : StopReason::end_of_data;
+}
+
+/// Row j of the set that starts at sample k, its fields before the command filled in: the tick, the reading,
+/// the truth, the set point (x_Des looked up again) and the controller's estimates.
+TickRecord& begin_row(const RunParts& run, std::size_t j, std::uint64_t k) noexcept {
+  SetBuffers& b = run.buf;
+  TickRecord& r = b.rows[j];
+  r.k = k + j;
+  r.reading = &b.readings[j];
+  r.truth = b.truth_on ? &b.truths[j] : nullptr;
+  r.x_des_in = run.xdes.at(k + j);
+  r.estimates = run.controller.estimates();
+  return r;
+}
+
+/// Steps the controller over the set's `n` samples, filling in their commands and rows. A controller's request
+/// for the safe state stops the run, and from that sample on the safe command is what is written.
+void step_set(const RunParts& run, std::uint64_t k, std::size_t n, IoStatus st, bool& stop,
+              RunSummary& out) noexcept {
+  for (std::size_t j = 0; j < n; ++j) {
+    control::Command c = run.controller.step(run.buf.readings[j].sample, run.xdes.at(k + j));
+    TickRecord& r = begin_row(run, j, k);
+    r.loop_flags = (j == 0 ? kLoopSetStart : 0u) | (st != IoStatus::ok ? kLoopIoError : 0u);
+    if (c.request_safe && !stop) {
+      out.reason = StopReason::controller;
+      stop = true;
+    }
+    if (stop) c = run.safe;
+    run.buf.commands[j] = c;
+    r.command = c;
+  }
+}
+
+/// After the set's write: the watchdog's heartbeat, the set's timing into the statistics and into its `n`
+/// rows with the flags it earned (a late wake, an overrun), the rows to the log. Returns whether it overran.
+bool finish_set(const RunParts& run, const SetTimes& tm, std::size_t n, LoopStats& stats) noexcept {
+  const std::int64_t end = run.clock.now_ns();
+  const double exec_cpu_s = static_cast<double>(thread_cpu_ns() - tm.cpu_wake) * 1e-9;
+  if (run.dog) run.dog->beat();
+  const double lat_s = static_cast<double>(tm.wake - tm.target) * 1e-9;
+  const double exec_s = static_cast<double>(end - tm.wake) * 1e-9;
+  stats.wake_latency_s.add(lat_s);
+  stats.exec_s.add(exec_s);
+  stats.exec_cpu_s.add(exec_cpu_s);
+  stats.wall_exec_s.add(static_cast<double>(wall_ns() - tm.wall_wake) * 1e-9);
+  ++stats.sets;
+  std::uint32_t set_flags = 0;
+  if (lat_s > run.timing.late_s) {
+    set_flags |= kLoopLateWake;
+    ++stats.late_wakes;
+  }
+  const bool overrun = end > tm.target + run.timing.set_ns;
+  if (overrun) {
+    set_flags |= kLoopOverrun;
+    ++stats.overruns;
+  }
+  std::vector<TickRecord>& rows = run.buf.rows;
+  for (std::size_t j = 0; j < n; ++j) {
+    rows[j].loop_flags |= set_flags;
+    rows[j].wake_latency_s = lat_s;
+    rows[j].exec_s = exec_s;
+    rows[j].exec_cpu_s = run.clock.is_virtual() ? 0.0 : exec_cpu_s;  // a virtual-clock log stays byte-identical
+    if (run.log) run.log->append(rows[j]);
+  }
+  return overrun;
+}
+
+/// Calls cfg.progress once `progress_every` more samples are done.
+void report_progress(const LoopConfig& cfg, LoopState& ls) {
+  if (cfg.progress && ls.k >= ls.next_progress) {
+    cfg.progress(ls.k, cfg.samples);
+    ls.next_progress = ls.k + cfg.progress_every;
+  }
+}
+
+/// Policy skip, after an overrun of a set of `n` samples: catch up. Every set whose instant has passed is read
+/// and logged as skipped, the controller not stepped, that set's commands held (written again); a failed
+/// device or the end of the data stops the run.
+void catch_up(const RunParts& run, std::size_t n, LoopState& ls, RunSummary& out) noexcept {
+  const LoopConfig& cfg = run.cfg;
+  const std::int64_t now = run.clock.now_ns();
+  while (now > run.t0 + static_cast<std::int64_t>(ls.set + 1) * run.timing.set_ns &&
+         !(cfg.samples && ls.k >= cfg.samples)) {
+    const std::size_t m = set_size(run, ls.k);
+    const IoStatus s2 = read_set(run, m);
+    if (ends_run(s2)) {
+      out.reason = stop_reason_of(s2);
+      ls.stop = true;
+      break;
+    }
+    for (std::size_t j = 0; j < m; ++j) {
+      TickRecord& r = begin_row(run, j, ls.k);
+      r.command = run.buf.commands[std::min(j, n - 1)];
+      r.loop_flags = kLoopSkipped | (j == 0 ? kLoopSetStart : 0u);
+      r.wake_latency_s = 0.0;
+      r.exec_s = 0.0;
+      if (run.log) run.log->append(r);
+    }
+    run.daq.write(std::span<const control::Command>(run.buf.commands.data(), n));
+    ls.k += m;
+    ++ls.set;
+    ++out.stats.skipped_sets;
+  }
+}
+
 }  // namespace
 
 RunSummary run_loop(Daq& daq, control::Controller& controller, Clock& clock, const LoopConfig& cfg,
                     TickSink* log) {
-  const std::size_t N = cfg.samples_per_set;
-  require_param(N >= 1 && N <= 1000, "samples_per_set", static_cast<double>(N), "1 <= samples_per_set <= 1000");
-  const double T = daq.period_s();
-  require_param(std::isfinite(T) && T > 0.0, "sample_period_s", T, "a positive sample period");
-  require_param(cfg.overrun_limit >= 1, "overrun_limit", cfg.overrun_limit, "overrun_limit >= 1");
-  require_param(cfg.watchdog_s == 0.0 || (cfg.watchdog_s >= 1e-3 && cfg.watchdog_s <= 60.0), "watchdog_s",
-                cfg.watchdog_s, "0 (off) or 0.001 <= watchdog_s <= 60");
-  const std::int64_t period_ns = std::llround(T * 1e9);
-  const std::int64_t set_ns = period_ns * static_cast<std::int64_t>(N);
-  const double late_s = cfg.late_wake_s >= 0.0 ? cfg.late_wake_s : 0.5 * T;
-
-  // x_Des schedule as tick indices (no time accumulates in floating point).
-  std::vector<std::uint64_t> xdes_tick;
-  for (const auto& p : cfg.x_des) xdes_tick.push_back(control::tick_of(p.first, T));
-  std::size_t xdes_seg = 0;
-  auto x_des_at = [&](std::uint64_t k) noexcept {
-    if (cfg.x_des.empty()) return std::numeric_limits<double>::quiet_NaN();
-    while (xdes_seg + 1 < xdes_tick.size() && xdes_tick[xdes_seg + 1] <= k) ++xdes_seg;
-    return cfg.x_des[xdes_seg].second;
-  };
-
-  std::vector<Reading> readings(N);
-  const bool truth_on = cfg.record_truth && daq.has_truth();
-  std::vector<Truth> truths(truth_on ? N : 0);
-  std::vector<control::Command> commands(N, cfg.initial);
-  std::vector<TickRecord> rows(N);
+  const LoopTiming timing = loop_timing(daq, cfg);
+  XDesSchedule xdes(cfg.x_des, timing.T);
+  SetBuffers buf(timing.N, cfg, daq);
   const control::Command safe = controller.safe_command();
 
   RunSummary out;
@@ -142,131 +344,45 @@ RunSummary run_loop(Daq& daq, control::Controller& controller, Clock& clock, con
   if (cfg.watchdog_s > 0.0) dog = std::make_unique<Watchdog>(daq, safe, cfg.watchdog_s);
 
   const std::int64_t t0 = clock.now_ns();
-  std::uint64_t k = 0, set = 0, next_progress = cfg.progress_every;
-  bool stop = false;
-  while (!stop) {
-    if (cfg.samples && k >= cfg.samples) break;
-    if (cfg.stop_signal && cfg.stop_signal->load(std::memory_order_relaxed)) {
-      out.reason = StopReason::signal;
-      break;
-    }
-    if (dog && dog->tripped()) {
-      out.reason = StopReason::watchdog;
-      break;
-    }
-    const std::int64_t target = t0 + static_cast<std::int64_t>(set + 1) * set_ns;
+  const RunParts run{daq, controller, clock, cfg, log, timing, xdes, buf, safe, dog.get(), t0};
+  LoopState ls;
+  ls.next_progress = cfg.progress_every;
+  while (!ls.stop) {
+    if (stop_before_set(run, ls.k, out)) break;
+    const std::int64_t target = t0 + static_cast<std::int64_t>(ls.set + 1) * timing.set_ns;
     if (!daq.paced() && !clock.sleep_until(target)) continue;  // a signal: the stop flag decides
-    const std::int64_t wake = clock.now_ns();
-    const std::int64_t wall_wake = wall_ns();
-    const std::int64_t cpu_wake = thread_cpu_ns();
-    const std::size_t n = cfg.samples ? static_cast<std::size_t>(std::min<std::uint64_t>(N, cfg.samples - k)) : N;
-    const IoStatus st = daq.read(std::span<Reading>(readings.data(), n),
-                                 std::span<Truth>(truths.data(), truth_on ? n : 0));
+    const SetTimes times{target, clock.now_ns(), wall_ns(), thread_cpu_ns()};  // braced: the clocks read in this order
+    const std::size_t n = set_size(run, ls.k);
+    const IoStatus st = read_set(run, n);
     out.last_io = st;
     if (st == IoStatus::interrupted) continue;  // nothing read; re-check the stop flag
-    if (st == IoStatus::device_error || st == IoStatus::end_of_data) {
-      out.reason = st == IoStatus::device_error ? StopReason::device_error : StopReason::end_of_data;
+    if (ends_run(st)) {
+      out.reason = stop_reason_of(st);
       break;
     }
     if (st != IoStatus::ok) ++out.stats.io_errors;
     if (st == IoStatus::dropout) ++out.stats.dropouts;
-    for (std::size_t j = 0; j < n; ++j) {
-      control::Command c = controller.step(readings[j].sample, x_des_at(k + j));
-      TickRecord& r = rows[j];
-      r.k = k + j;
-      r.reading = &readings[j];
-      r.truth = truth_on ? &truths[j] : nullptr;
-      r.x_des_in = x_des_at(k + j);
-      r.estimates = controller.estimates();
-      r.loop_flags = (j == 0 ? kLoopSetStart : 0u) | (st != IoStatus::ok ? kLoopIoError : 0u);
-      if (c.request_safe && !stop) {
-        out.reason = StopReason::controller;
-        stop = true;
-      }
-      if (stop) c = safe;
-      commands[j] = c;
-      r.command = c;
-    }
-    daq.write(std::span<const control::Command>(commands.data(), n));
-    const std::int64_t end = clock.now_ns();
-    const double exec_cpu_s = static_cast<double>(thread_cpu_ns() - cpu_wake) * 1e-9;
-    if (dog) dog->beat();
-    const double lat_s = static_cast<double>(wake - target) * 1e-9;
-    const double exec_s = static_cast<double>(end - wake) * 1e-9;
-    out.stats.wake_latency_s.add(lat_s);
-    out.stats.exec_s.add(exec_s);
-    out.stats.exec_cpu_s.add(exec_cpu_s);
-    out.stats.wall_exec_s.add(static_cast<double>(wall_ns() - wall_wake) * 1e-9);
-    ++out.stats.sets;
-    std::uint32_t set_flags = 0;
-    if (lat_s > late_s) {
-      set_flags |= kLoopLateWake;
-      ++out.stats.late_wakes;
-    }
-    const bool overrun = end > target + set_ns;
-    if (overrun) {
-      set_flags |= kLoopOverrun;
-      ++out.stats.overruns;
-    }
-    for (std::size_t j = 0; j < n; ++j) {
-      rows[j].loop_flags |= set_flags;
-      rows[j].wake_latency_s = lat_s;
-      rows[j].exec_s = exec_s;
-      rows[j].exec_cpu_s = clock.is_virtual() ? 0.0 : exec_cpu_s;  // a virtual-clock log stays byte-identical
-      if (log) log->append(rows[j]);
-    }
-    k += n;
-    ++set;
-    if (cfg.progress && k >= next_progress) {
-      cfg.progress(k, cfg.samples);
-      next_progress = k + cfg.progress_every;
-    }
+    step_set(run, ls.k, n, st, ls.stop, out);
+    daq.write(std::span<const control::Command>(buf.commands.data(), n));
+    const bool overrun = finish_set(run, times, n, out.stats);
+    ls.k += n;
+    ++ls.set;
+    report_progress(cfg, ls);
     if (overrun && cfg.overrun_policy == OverrunPolicy::safe && out.stats.overruns >= cfg.overrun_limit) {
       out.reason = StopReason::overruns;
       break;
     }
-    if (overrun && cfg.overrun_policy == OverrunPolicy::skip) {
-      // Catch up: every set whose instant has passed is read and logged as skipped, the commands held.
-      const std::int64_t now = clock.now_ns();
-      while (now > t0 + static_cast<std::int64_t>(set + 1) * set_ns && !(cfg.samples && k >= cfg.samples)) {
-        const std::size_t m =
-            cfg.samples ? static_cast<std::size_t>(std::min<std::uint64_t>(N, cfg.samples - k)) : N;
-        const IoStatus s2 = daq.read(std::span<Reading>(readings.data(), m),
-                                     std::span<Truth>(truths.data(), truth_on ? m : 0));
-        if (s2 == IoStatus::device_error || s2 == IoStatus::end_of_data) {
-          out.reason = s2 == IoStatus::device_error ? StopReason::device_error : StopReason::end_of_data;
-          stop = true;
-          break;
-        }
-        for (std::size_t j = 0; j < m; ++j) {
-          TickRecord& r = rows[j];
-          r.k = k + j;
-          r.reading = &readings[j];
-          r.truth = truth_on ? &truths[j] : nullptr;
-          r.x_des_in = x_des_at(k + j);
-          r.estimates = controller.estimates();
-          r.command = commands[std::min(j, n - 1)];
-          r.loop_flags = kLoopSkipped | (j == 0 ? kLoopSetStart : 0u);
-          r.wake_latency_s = 0.0;
-          r.exec_s = 0.0;
-          if (log) log->append(r);
-        }
-        daq.write(std::span<const control::Command>(commands.data(), n));
-        k += m;
-        ++set;
-        ++out.stats.skipped_sets;
-      }
-    }
+    if (overrun && cfg.overrun_policy == OverrunPolicy::skip) catch_up(run, n, ls, out);
   }
   if (out.reason == StopReason::signal && cfg.stop_signal) out.signal = cfg.stop_signal->load();
   // The safe state, whatever ended the run: the ramp retracted.
-  std::fill(commands.begin(), commands.end(), safe);
-  daq.write(commands);
+  std::fill(buf.commands.begin(), buf.commands.end(), safe);
+  daq.write(buf.commands);
   daq.emergency(safe);
   dog.reset();
   daq.stop();
   out.final_command = safe;
-  out.samples = k;
+  out.samples = ls.k;
   out.wall_s = static_cast<double>(wall_ns() - wall0) * 1e-9;
   return out;
 }

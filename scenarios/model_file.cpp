@@ -24,6 +24,121 @@ void emit_list(YAML::Emitter& e, const std::vector<double>& v) {
   e << YAML::EndSeq;
 }
 
+/// The `input` and `output` maps (both required): each signal's name and unit, "" when absent.
+void read_signals(const YamlNode& root, ModelFile& m) {
+  for (const char* k : {"input", "output"}) {
+    const YamlNode n = root.child(k);
+    n.only_keys({"name", "unit"});
+    (std::string(k) == "input" ? m.input : m.output) = n.text("name", "");
+    (std::string(k) == "input" ? m.input_unit : m.output_unit) = n.text("unit", "");
+  }
+}
+
+/// The `static` map: the polynomial's coefficients (at least c0), the optional [min, max] it was fitted on, the
+/// method.
+void read_static(const YamlNode& st, ModelFile& m) {
+  st.only_keys({"coefficients", "input_range", "method"});
+  m.static_coefficients = st.numbers("coefficients");
+  if (m.static_coefficients.empty()) st.fail("coefficients", "is empty; expected at least c0");
+  if (st.has("input_range")) {
+    const auto r = st.numbers("input_range");
+    if (r.size() != 2) st.fail("input_range", "expected [min, max]");
+    m.static_input_min = r[0];
+    m.static_input_max = r[1];
+  }
+  m.static_method = st.text("method", "two_stage");
+}
+
+/// The `inverse` map: the separately regressed inverse polynomial's coefficients (at least d0).
+void read_inverse(const YamlNode& inv, ModelFile& m) {
+  inv.only_keys({"coefficients"});
+  m.inverse_coefficients = inv.numbers("coefficients");
+  if (m.inverse_coefficients.empty()) inv.fail("coefficients", "is empty; expected at least d0");
+}
+
+/// `dynamic.terms`, required: each entry parsed onto `terms_out`; a bad one is a YamlError located at that entry.
+void read_terms(const YamlNode& dyn, const std::string& path, std::vector<control::Term>& terms_out) {
+  if (!dyn.has("terms") || !dyn.node()["terms"].IsSequence())
+    dyn.fail("terms", "expected a list of terms such as y(k-1)");
+  const YAML::Node terms = dyn.node()["terms"];
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    try {
+      if (!terms[i].IsScalar()) throw InputError("terms", "expected a term such as y(k-1)");
+      terms_out.push_back(control::parse_term(terms[i].Scalar()));
+    } catch (const InputError& e) {
+      throw YamlError(path, terms[i].Mark(), "dynamic.terms[" + std::to_string(i) + "]", e.message());
+    }
+  }
+}
+
+/// The `dynamic` map: arx (with its orders) or narx, the terms with one coefficient each (and, when given, one
+/// 95 % half-width each), the dominant pole and DC gain (0 when absent).
+void read_dynamic(const YamlNode& dyn, const std::string& path, ModelFile& m) {
+  dyn.only_keys({"type", "na", "nb", "nk", "terms", "coefficients", "ci95", "dominant_pole", "dc_gain"});
+  m.dynamic_type = dyn.text("type", "");
+  if (m.dynamic_type != "arx" && m.dynamic_type != "narx") dyn.fail("type", "expected arx or narx");
+  if (m.dynamic_type == "arx") m.orders = {dyn.integer("na", 2), dyn.integer("nb", 2), dyn.integer("nk", 1)};
+  read_terms(dyn, path, m.terms);
+  m.coefficients = dyn.numbers("coefficients");
+  if (m.coefficients.size() != m.terms.size() || m.terms.empty())
+    dyn.fail("coefficients", std::to_string(m.coefficients.size()) + " coefficients for " +
+                                 std::to_string(m.terms.size()) + " terms; expected one per term");
+  if (dyn.has("ci95")) {
+    m.ci95 = dyn.numbers("ci95");
+    if (m.ci95.size() != m.coefficients.size()) dyn.fail("ci95", "expected one half-width per coefficient");
+  }
+  m.dominant_pole = dyn.number("dominant_pole", 0.0);
+  m.dc_gain = dyn.number("dc_gain", 0.0);
+}
+
+/// `provenance.data` and `provenance.validation_data`, each optional: lists of {path, hash}.
+void read_data_files(const YamlNode& pv, const std::string& path, ModelFile& m) {
+  for (const char* key : {"data", "validation_data"}) {
+    if (!pv.has(key)) continue;
+    const YAML::Node l = pv.node()[key];
+    if (!l.IsSequence()) pv.fail(key, "expected a list of {path, hash}");
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      const YamlNode f(path, l[i], pv.path() + "." + key + "[" + std::to_string(i) + "]");
+      f.only_keys({"path", "hash"});
+      (std::string(key) == "data" ? m.data : m.validation_data)
+          .emplace_back(f.text("path", ""), f.text("hash", ""));
+    }
+  }
+}
+
+/// `provenance.metrics`, optional: a map of named metrics, appended to m.metrics in the file's order.
+void read_metrics(const YamlNode& pv, ModelFile& m) {
+  if (!pv.has("metrics")) return;
+  const YamlNode mt = pv.child("metrics");
+  for (const auto& kv : mt.node()) {
+    const std::string name = kv.first.as<std::string>();
+    const YamlNode e = mt.child(name);
+    e.only_keys({"horizon", "samples", "e_rms", "bias", "fit_percent"});
+    ModelMetrics mm;
+    mm.name = name;
+    mm.metrics.horizon = static_cast<std::size_t>(e.integer("horizon", 1));
+    mm.metrics.samples = static_cast<std::size_t>(e.integer("samples", 0));
+    mm.metrics.e_rms = e.number("e_rms");
+    mm.metrics.bias = e.number("bias", 0.0);
+    mm.metrics.fit_percent = e.number("fit_percent", 0.0);
+    m.metrics.push_back(mm);
+  }
+}
+
+/// The `provenance` map: the data files and their hashes, the output's source, the window, the build, the
+/// metrics; every field optional.
+void read_provenance(const YamlNode& pv, const std::string& path, ModelFile& m) {
+  pv.only_keys({"data", "validation_data", "output_source", "t_start_s", "t_end_s", "samples", "metrics",
+                "stc_version", "git_revision"});
+  read_data_files(pv, path, m);
+  m.output_source = pv.text("output_source", "");
+  m.t_start_s = pv.number("t_start_s", 0.0);
+  m.t_end_s = pv.number("t_end_s", 0.0);
+  m.samples = static_cast<std::size_t>(pv.integer("samples", 0));
+  m.stc_version = pv.text("stc_version", "");
+  m.git_revision = pv.text("git_revision", "");
+  read_metrics(pv, m);
+}
 
 }  // namespace
 
@@ -129,90 +244,11 @@ ModelFile read_model_file(const std::string& path) {
   ModelFile m;
   m.sample_time_s = root.number("sample_time_s");
   if (!(m.sample_time_s > 0.0)) root.fail("sample_time_s", "expected a sample time > 0");
-  for (const char* k : {"input", "output"}) {
-    const YamlNode n = root.child(k);
-    n.only_keys({"name", "unit"});
-    (std::string(k) == "input" ? m.input : m.output) = n.text("name", "");
-    (std::string(k) == "input" ? m.input_unit : m.output_unit) = n.text("unit", "");
-  }
-  const YamlNode st = root.child("static");
-  st.only_keys({"coefficients", "input_range", "method"});
-  m.static_coefficients = st.numbers("coefficients");
-  if (m.static_coefficients.empty()) st.fail("coefficients", "is empty; expected at least c0");
-  if (st.has("input_range")) {
-    const auto r = st.numbers("input_range");
-    if (r.size() != 2) st.fail("input_range", "expected [min, max]");
-    m.static_input_min = r[0];
-    m.static_input_max = r[1];
-  }
-  m.static_method = st.text("method", "two_stage");
-  const YamlNode inv = root.child("inverse");
-  inv.only_keys({"coefficients"});
-  m.inverse_coefficients = inv.numbers("coefficients");
-  if (m.inverse_coefficients.empty()) inv.fail("coefficients", "is empty; expected at least d0");
-  const YamlNode dyn = root.child("dynamic");
-  dyn.only_keys({"type", "na", "nb", "nk", "terms", "coefficients", "ci95", "dominant_pole", "dc_gain"});
-  m.dynamic_type = dyn.text("type", "");
-  if (m.dynamic_type != "arx" && m.dynamic_type != "narx") dyn.fail("type", "expected arx or narx");
-  if (m.dynamic_type == "arx") m.orders = {dyn.integer("na", 2), dyn.integer("nb", 2), dyn.integer("nk", 1)};
-  if (!dyn.has("terms") || !dyn.node()["terms"].IsSequence()) dyn.fail("terms", "expected a list of terms such as y(k-1)");
-  const YAML::Node terms = dyn.node()["terms"];
-  for (std::size_t i = 0; i < terms.size(); ++i) {
-    try {
-      if (!terms[i].IsScalar()) throw InputError("terms", "expected a term such as y(k-1)");
-      m.terms.push_back(control::parse_term(terms[i].Scalar()));
-    } catch (const InputError& e) {
-      throw YamlError(path, terms[i].Mark(), "dynamic.terms[" + std::to_string(i) + "]", e.message());
-    }
-  }
-  m.coefficients = dyn.numbers("coefficients");
-  if (m.coefficients.size() != m.terms.size() || m.terms.empty())
-    dyn.fail("coefficients", std::to_string(m.coefficients.size()) + " coefficients for " +
-                                 std::to_string(m.terms.size()) + " terms; expected one per term");
-  if (dyn.has("ci95")) {
-    m.ci95 = dyn.numbers("ci95");
-    if (m.ci95.size() != m.coefficients.size()) dyn.fail("ci95", "expected one half-width per coefficient");
-  }
-  m.dominant_pole = dyn.number("dominant_pole", 0.0);
-  m.dc_gain = dyn.number("dc_gain", 0.0);
-  if (root.has("provenance")) {
-    const YamlNode pv = root.child("provenance");
-    pv.only_keys({"data", "validation_data", "output_source", "t_start_s", "t_end_s", "samples", "metrics",
-                  "stc_version", "git_revision"});
-    for (const char* key : {"data", "validation_data"}) {
-      if (!pv.has(key)) continue;
-      const YAML::Node l = pv.node()[key];
-      if (!l.IsSequence()) pv.fail(key, "expected a list of {path, hash}");
-      for (std::size_t i = 0; i < l.size(); ++i) {
-        const YamlNode f(path, l[i], pv.path() + "." + key + "[" + std::to_string(i) + "]");
-        f.only_keys({"path", "hash"});
-        (std::string(key) == "data" ? m.data : m.validation_data)
-            .emplace_back(f.text("path", ""), f.text("hash", ""));
-      }
-    }
-    m.output_source = pv.text("output_source", "");
-    m.t_start_s = pv.number("t_start_s", 0.0);
-    m.t_end_s = pv.number("t_end_s", 0.0);
-    m.samples = static_cast<std::size_t>(pv.integer("samples", 0));
-    m.stc_version = pv.text("stc_version", "");
-    m.git_revision = pv.text("git_revision", "");
-    if (pv.has("metrics")) {
-      const YamlNode mt = pv.child("metrics");
-      for (const auto& kv : mt.node()) {
-        const std::string name = kv.first.as<std::string>();
-        const YamlNode e = mt.child(name);
-        e.only_keys({"horizon", "samples", "e_rms", "bias", "fit_percent"});
-        ModelMetrics mm;
-        mm.name = name;
-        mm.metrics.horizon = static_cast<std::size_t>(e.integer("horizon", 1));
-        mm.metrics.samples = static_cast<std::size_t>(e.integer("samples", 0));
-        mm.metrics.e_rms = e.number("e_rms");
-        mm.metrics.bias = e.number("bias", 0.0);
-        mm.metrics.fit_percent = e.number("fit_percent", 0.0);
-        m.metrics.push_back(mm);
-      }
-    }
-  }
+  read_signals(root, m);
+  read_static(root.child("static"), m);
+  read_inverse(root.child("inverse"), m);
+  read_dynamic(root.child("dynamic"), path, m);
+  if (root.has("provenance")) read_provenance(root.child("provenance"), path, m);
   return m;
 }
 

@@ -89,22 +89,21 @@ struct Residual {
   }
 };
 
-}  // namespace
-
-ContinuousFit fit_continuous(ContinuousStructure s, std::span<const double> u, std::span<const double> y,
-                             const ContinuousFitOptions& o) {
+/// Throws InputError unless u and y have equal lengths, at least 20 samples, and finite values.
+void check_data(std::span<const double> u, std::span<const double> y) {
   if (u.size() != y.size())
     throw InputError("data", std::to_string(u.size()) + " input samples for " + std::to_string(y.size()) +
                                  " outputs; expected equal lengths");
-  if (u.size() < 20) throw InputError("data", "too short: " + std::to_string(u.size()) + " samples; expected at least 20");
+  if (u.size() < 20)
+    throw InputError("data", "too short: " + std::to_string(u.size()) + " samples; expected at least 20");
   for (std::size_t k = 0; k < u.size(); ++k)
     if (!std::isfinite(u[k]) || !std::isfinite(y[k]))
       throw InputError("data", "NaN or inf at sample " + std::to_string(k) + "; expected finite data");
-  const double t = o.sample_time_s;
-  require_param(std::isfinite(t) && t > 0.0, "sample_time_s", t, "sample_time_s > 0");
-  const double pmax = o.pole_max_per_s > 0.0 ? o.pole_max_per_s : 0.5 / t;
-  require_param(o.pole_min_per_s > 0.0 && pmax > o.pole_min_per_s, "pole_min_per_s", o.pole_min_per_s,
-                "0 < pole_min_per_s < pole_max_per_s");
+}
+
+/// The pole that starts the joint refinement, in [pole_min_per_s, pmax]: variable projection over log p.
+double search_pole(ContinuousStructure s, std::span<const double> u, std::span<const double> y, double t,
+                   double pmax, const ContinuousFitOptions& o) {
   // Variable projection over log p: grid, then golden section around the best grid point.
   auto cost = [&](double lp) { return project(basis(s, u, std::exp(lp), t, o.delay_samples), y, nullptr); };
   const int ng = 48;
@@ -128,13 +127,24 @@ ContinuousFit fit_continuous(ContinuousStructure s, std::span<const double> u, s
       a = c1; c1 = c2; f1 = f2; c2 = a + gr * (b - a); f2 = cost(c2);
     }
   }
-  const double p0 = std::exp(0.5 * (a + b));
+  return std::exp(0.5 * (a + b));
+}
+
+/// The start of the joint refinement, [p0, w...]: the pole and its least-squares weights at that pole.
+std::vector<double> start_parameters(ContinuousStructure s, std::span<const double> u, std::span<const double> y,
+                                     double p0, double t, std::size_t delay) {
   Eigen::VectorXd w;
-  project(basis(s, u, p0, t, o.delay_samples), y, &w);
+  project(basis(s, u, p0, t, delay), y, &w);
   std::vector<double> par(1 + static_cast<std::size_t>(w.size()));
   par[0] = p0;
   for (Eigen::Index j = 0; j < w.size(); ++j) par[1 + static_cast<std::size_t>(j)] = w(j);
+  return par;
+}
 
+/// Refines [p, w...] in place, all jointly (Ceres, Levenberg–Marquardt on central differences); returns Ceres's
+/// summary.
+ceres::Solver::Summary refine(ContinuousStructure s, std::span<const double> u, std::span<const double> y, double t,
+                              const ContinuousFitOptions& o, std::vector<double>& par) {
   auto* fn = new ceres::DynamicNumericDiffCostFunction<Residual, ceres::CENTRAL>(
       new Residual{s, u, y, t, o.delay_samples});
   fn->AddParameterBlock(static_cast<int>(par.size()));
@@ -151,15 +161,16 @@ ContinuousFit fit_continuous(ContinuousStructure s, std::span<const double> u, s
   so.parameter_tolerance = 1e-12;
   ceres::Solver::Summary sum;
   ceres::Solve(so, &problem, &sum);
+  return sum;
+}
 
-  ContinuousFit f;
-  f.iterations = static_cast<int>(sum.iterations.size());
-  f.converged = sum.termination_type == ceres::CONVERGENCE;
+/// Sets `m` from the fitted [p, w...]: the partial-fraction weights turned into the gain and the zero.
+void set_model(ContinuousModel& m, ContinuousStructure s, const std::vector<double>& par, std::size_t delay,
+               double t) {
   const double p = par[0];
-  ContinuousModel& m = f.model;
   m.structure = s;
   m.pole = p;
-  m.delay_s = static_cast<double>(o.delay_samples) * t;
+  m.delay_s = static_cast<double>(delay) * t;
   switch (s) {
     case ContinuousStructure::lag: m.gain = par[1]; break;
     case ContinuousStructure::lead_lag:  // w0 = K, w1 = K (z − p)
@@ -171,7 +182,13 @@ ContinuousFit fit_continuous(ContinuousStructure s, std::span<const double> u, s
       m.zero = m.gain != 0.0 ? par[2] * p / m.gain : 0.0;
       break;
   }
-  const Basis bb = basis(s, u, p, t, o.delay_samples);
+}
+
+/// Fills f.simulated (the fitted model's output, its initial state estimated) and the RMS and mean of y − it.
+void simulate(ContinuousFit& f, ContinuousStructure s, std::span<const double> u, std::span<const double> y,
+              const std::vector<double>& par, double t, std::size_t delay) {
+  const double p = par[0];
+  const Basis bb = basis(s, u, p, t, delay);
   f.simulated.assign(y.size(), 0.0);
   double se = 0.0, sum_e = 0.0;
   for (std::size_t k = 0; k < y.size(); ++k) {
@@ -182,6 +199,27 @@ ContinuousFit fit_continuous(ContinuousStructure s, std::span<const double> u, s
   }
   f.e_rms = std::sqrt(se / static_cast<double>(y.size()));
   f.bias = sum_e / static_cast<double>(y.size());
+}
+
+}  // namespace
+
+ContinuousFit fit_continuous(ContinuousStructure s, std::span<const double> u, std::span<const double> y,
+                             const ContinuousFitOptions& o) {
+  check_data(u, y);
+  const double t = o.sample_time_s;
+  require_param(std::isfinite(t) && t > 0.0, "sample_time_s", t, "sample_time_s > 0");
+  const double pmax = o.pole_max_per_s > 0.0 ? o.pole_max_per_s : 0.5 / t;
+  require_param(o.pole_min_per_s > 0.0 && pmax > o.pole_min_per_s, "pole_min_per_s", o.pole_min_per_s,
+                "0 < pole_min_per_s < pole_max_per_s");
+  const double p0 = search_pole(s, u, y, t, pmax, o);
+  std::vector<double> par = start_parameters(s, u, y, p0, t, o.delay_samples);
+  const ceres::Solver::Summary sum = refine(s, u, y, t, o, par);
+
+  ContinuousFit f;
+  f.iterations = static_cast<int>(sum.iterations.size());
+  f.converged = sum.termination_type == ceres::CONVERGENCE;
+  set_model(f.model, s, par, o.delay_samples, t);
+  simulate(f, s, u, y, par, t, o.delay_samples);
   return f;
 }
 

@@ -151,6 +151,16 @@ struct CvodeIntegrator::Impl {
 
   std::span<double> y_data() { return {N_VGetArrayPointer(y.get()), n}; }
 
+  // The constructor's steps, called in this order (the set-up order at the top of this file); each throws
+  // IntegratorError at (t0, h = 0) when a call fails.
+  void create_context(double t0);
+  void create_state(std::span<const double> y0, double t0);
+  void create_cvode(double t0);
+  void set_tolerances(const IntegratorOptions& opt, double t0);
+  void set_step_options(const IntegratorOptions& opt, double t0);
+  void attach_band_solver(const OdeSystem& ode, const IntegratorOptions& opt, double t0);
+  void init_roots(const OdeSystem& ode, double t0);
+
   // The C callbacks (members, to reach the private Impl; see below).
   static int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user_data) noexcept;
   static int root_callback(sunrealtype t, N_Vector y, sunrealtype* g, void* user_data) noexcept;
@@ -301,6 +311,107 @@ void validate(const OdeSystem& sys, double t0, std::span<const double> y0, const
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------------------
+// The constructor's steps
+
+// The SUNDIALS context, owned; from SUNDIALS 7 on its error handler is ours (before that CVODE's, see
+// create_cvode()).
+void CvodeIntegrator::Impl::create_context(double t0) {
+  SUNContext c = nullptr;
+#if SUNDIALS_VERSION_MAJOR < 7
+  check(SUNContext_Create(nullptr, &c), "SUNContext_Create", t0);
+#else
+  check(SUNContext_Create(SUN_COMM_NULL, &c), "SUNContext_Create", t0);
+#endif
+  ctx.reset(c);
+#if SUNDIALS_VERSION_MAJOR >= 7
+  check(SUNContext_ClearErrHandlers(c), "SUNContext_ClearErrHandlers", t0);
+  check(SUNContext_PushErrHandler(c, Impl::error_handler, this), "SUNContext_PushErrHandler", t0);
+#endif
+}
+
+// The state vector y, with the fused and optimised vector operations, holding y0.
+void CvodeIntegrator::Impl::create_state(std::span<const double> y0, double t0) {
+  y.reset(N_VNew_Serial(static_cast<sunindextype>(n), ctx.get()));
+  check_alloc(y, "N_VNew_Serial", t0);
+  // SUNDIALS' fused vector operations (one loop for a linear combination instead of one call per term):
+  // the same arithmetic in the same order, fewer passes over y (CVodeGetDky, the Nordsieck updates).
+  check(N_VEnableFusedOps_Serial(y.get(), SUNTRUE), "N_VEnableFusedOps_Serial", t0);
+  detail::install_serial_vector_ops(y.get());  // the same kernels, optimised (Debian builds SUNDIALS at -O0)
+  std::copy(y0.begin(), y0.end(), y_data().begin());
+}
+
+// CVODE's memory (BDF), its messages captured (before SUNDIALS 7), initialised at (t0, y).
+void CvodeIntegrator::Impl::create_cvode(double t0) {
+  mem.reset(CVodeCreate(CV_BDF, ctx.get()));
+  check_alloc(mem, "CVodeCreate", t0);
+#if SUNDIALS_VERSION_MAJOR < 7
+  // First, so that the messages of every later call are captured rather than printed.
+  check(CVodeSetErrHandlerFn(mem.get(), Impl::error_handler, this), "CVodeSetErrHandlerFn", t0);
+#endif
+  check(CVodeInit(mem.get(), Impl::rhs_callback, t0, y.get()), "CVodeInit", t0);
+}
+
+// rtol with the scalar atol, or with the per-component one.
+void CvodeIntegrator::Impl::set_tolerances(const IntegratorOptions& opt, double t0) {
+  if (opt.atol_per_component.empty()) {
+    check(CVodeSStolerances(mem.get(), opt.rtol, opt.atol), "CVodeSStolerances", t0);
+  } else {
+    // CVODE copies it: ours can go at the end of this scope.
+    VectorPtr atol(N_VNew_Serial(static_cast<sunindextype>(n), ctx.get()));
+    check_alloc(atol, "N_VNew_Serial", t0);
+    std::copy(opt.atol_per_component.begin(), opt.atol_per_component.end(), N_VGetArrayPointer(atol.get()));
+    check(CVodeSVtolerances(mem.get(), opt.rtol, atol.get()), "CVodeSVtolerances", t0);
+  }
+}
+
+// The order and step caps, and the set-up heuristics the options change from CVODE's defaults.
+void CvodeIntegrator::Impl::set_step_options(const IntegratorOptions& opt, double t0) {
+  void* cvode = mem.get();
+  check(CVodeSetMaxOrd(cvode, opt.max_order), "CVodeSetMaxOrd", t0);
+  check(CVodeSetMaxNumSteps(cvode, opt.max_steps), "CVodeSetMaxNumSteps", t0);
+  // Zero keeps CVODE's default for each of these (no cap, estimated first step, default set-up heuristics).
+  if (opt.max_step > 0.0) check(CVodeSetMaxStep(cvode, opt.max_step), "CVodeSetMaxStep", t0);
+  if (opt.init_step > 0.0) check(CVodeSetInitStep(cvode, opt.init_step), "CVodeSetInitStep", t0);
+  if (opt.lsetup_frequency > 0)
+    check(CVodeSetLSetupFrequency(cvode, opt.lsetup_frequency), "CVodeSetLSetupFrequency", t0);
+  if (opt.delta_gamma_max_lsetup > 0.0)
+    check(CVodeSetDeltaGammaMaxLSetup(cvode, opt.delta_gamma_max_lsetup), "CVodeSetDeltaGammaMaxLSetup", t0);
+}
+
+// The band Newton matrix and its LU (the chosen kind), attached to CVODE, and the Jacobian's reuse.
+void CvodeIntegrator::Impl::attach_band_solver(const OdeSystem& ode, const IntegratorOptions& opt, double t0) {
+  // Band storage with the system's half-bandwidths; SUNBandMatrix adds the mu + ml super-diagonals the LU
+  // fill-in needs. CVODE's default Jacobian for a band matrix is the grouped difference quotient
+  // (cvLsBandDQJac): min(mu + ml + 1, N) RHS calls per Jacobian.
+  const auto mu = static_cast<sunindextype>(ode.upper_bandwidth());
+  const auto ml = static_cast<sunindextype>(ode.lower_bandwidth());
+  a.reset(SUNBandMatrix(static_cast<sunindextype>(n), mu, ml, ctx.get()));
+  check_alloc(a, "SUNBandMatrix", t0);
+  // Both factor the matrix in place with partial pivoting and report an exactly singular one as recoverable
+  // (SUNLS_LUFACT_FAIL: CVODE cuts h and retries). The shapes LAPACK cannot index were refused in validate(),
+  // so a null solver here is an allocation failure.
+  if (opt.linear_solver == LinearSolverKind::lapack_band) {
+    ls.reset(detail::make_lapack_band_solver(y.get(), a.get(), ctx.get()));
+    check_alloc(ls, "make_lapack_band_solver", t0);
+  } else {
+    ls.reset(SUNLinSol_Band(y.get(), a.get(), ctx.get()));
+    check_alloc(ls, "SUNLinSol_Band", t0);
+  }
+  check(CVodeSetLinearSolver(mem.get(), ls.get(), a.get()), "CVodeSetLinearSolver", t0, FlagKind::cvls);
+  if (opt.jac_eval_frequency > 0)
+    check(CVodeSetJacEvalFrequency(mem.get(), opt.jac_eval_frequency), "CVodeSetJacEvalFrequency", t0,
+          FlagKind::cvls);
+}
+
+// The system's root functions, if it has any, with the buffer advance_to() reads them into.
+void CvodeIntegrator::Impl::init_roots(const OdeSystem& ode, double t0) {
+  if (const std::size_t nr = ode.num_roots(); nr > 0) {
+    roots.assign(nr, 0);
+    check(CVodeRootInit(mem.get(), static_cast<int>(nr), Impl::root_callback), "CVodeRootInit", t0);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------------
 // CvodeIntegrator
 
 CvodeIntegrator::CvodeIntegrator(const OdeSystem& sys, double t0, std::span<const double> y0,
@@ -308,84 +419,15 @@ CvodeIntegrator::CvodeIntegrator(const OdeSystem& sys, double t0, std::span<cons
   validate(sys, t0, y0, options);
   impl_ = std::make_unique<Impl>(sys, options);
   Impl& s = *impl_;
-  const auto n = static_cast<sunindextype>(s.n);
   s.t = t0;
-
-  SUNContext ctx = nullptr;
-#if SUNDIALS_VERSION_MAJOR < 7
-  s.check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create", t0);
-#else
-  s.check(SUNContext_Create(SUN_COMM_NULL, &ctx), "SUNContext_Create", t0);
-#endif
-  s.ctx.reset(ctx);
-#if SUNDIALS_VERSION_MAJOR >= 7
-  s.check(SUNContext_ClearErrHandlers(ctx), "SUNContext_ClearErrHandlers", t0);
-  s.check(SUNContext_PushErrHandler(ctx, Impl::error_handler, &s), "SUNContext_PushErrHandler", t0);
-#endif
-
-  s.y.reset(N_VNew_Serial(n, ctx));
-  s.check_alloc(s.y, "N_VNew_Serial", t0);
-  // SUNDIALS' fused vector operations (one loop for a linear combination instead of one call per term):
-  // the same arithmetic in the same order, fewer passes over y (CVodeGetDky, the Nordsieck updates).
-  s.check(N_VEnableFusedOps_Serial(s.y.get(), SUNTRUE), "N_VEnableFusedOps_Serial", t0);
-  detail::install_serial_vector_ops(s.y.get());  // the same kernels, optimised (Debian builds SUNDIALS at -O0)
-  std::copy(y0.begin(), y0.end(), s.y_data().begin());
-
-  s.mem.reset(CVodeCreate(CV_BDF, ctx));
-  s.check_alloc(s.mem, "CVodeCreate", t0);
-  void* mem = s.mem.get();
-#if SUNDIALS_VERSION_MAJOR < 7
-  // First, so that the messages of every later call are captured rather than printed.
-  s.check(CVodeSetErrHandlerFn(mem, Impl::error_handler, &s), "CVodeSetErrHandlerFn", t0);
-#endif
-  s.check(CVodeInit(mem, Impl::rhs_callback, t0, s.y.get()), "CVodeInit", t0);
-
-  if (options.atol_per_component.empty()) {
-    s.check(CVodeSStolerances(mem, options.rtol, options.atol), "CVodeSStolerances", t0);
-  } else {
-    VectorPtr atol(N_VNew_Serial(n, ctx));  // CVODE copies it: ours can go at the end of this scope
-    s.check_alloc(atol, "N_VNew_Serial", t0);
-    std::copy(options.atol_per_component.begin(), options.atol_per_component.end(), N_VGetArrayPointer(atol.get()));
-    s.check(CVodeSVtolerances(mem, options.rtol, atol.get()), "CVodeSVtolerances", t0);
-  }
-  s.check(CVodeSetUserData(mem, &s), "CVodeSetUserData", t0);  // &s is stable: Impl lives on the heap
-
-  s.check(CVodeSetMaxOrd(mem, options.max_order), "CVodeSetMaxOrd", t0);
-  s.check(CVodeSetMaxNumSteps(mem, options.max_steps), "CVodeSetMaxNumSteps", t0);
-  // Zero keeps CVODE's default for each of these (no cap, estimated first step, default set-up heuristics).
-  if (options.max_step > 0.0) s.check(CVodeSetMaxStep(mem, options.max_step), "CVodeSetMaxStep", t0);
-  if (options.init_step > 0.0) s.check(CVodeSetInitStep(mem, options.init_step), "CVodeSetInitStep", t0);
-  if (options.lsetup_frequency > 0)
-    s.check(CVodeSetLSetupFrequency(mem, options.lsetup_frequency), "CVodeSetLSetupFrequency", t0);
-  if (options.delta_gamma_max_lsetup > 0.0)
-    s.check(CVodeSetDeltaGammaMaxLSetup(mem, options.delta_gamma_max_lsetup), "CVodeSetDeltaGammaMaxLSetup", t0);
-
-  // Band storage with the system's half-bandwidths; SUNBandMatrix adds the mu + ml super-diagonals the LU
-  // fill-in needs. CVODE's default Jacobian for a band matrix is the grouped difference quotient
-  // (cvLsBandDQJac): min(mu + ml + 1, N) RHS calls per Jacobian.
-  const auto mu = static_cast<sunindextype>(sys.upper_bandwidth());
-  const auto ml = static_cast<sunindextype>(sys.lower_bandwidth());
-  s.a.reset(SUNBandMatrix(n, mu, ml, ctx));
-  s.check_alloc(s.a, "SUNBandMatrix", t0);
-  // Both factor the matrix in place with partial pivoting and report an exactly singular one as recoverable
-  // (SUNLS_LUFACT_FAIL: CVODE cuts h and retries). The shapes LAPACK cannot index were refused in validate(),
-  // so a null solver here is an allocation failure.
-  if (options.linear_solver == LinearSolverKind::lapack_band) {
-    s.ls.reset(detail::make_lapack_band_solver(s.y.get(), s.a.get(), ctx));
-    s.check_alloc(s.ls, "make_lapack_band_solver", t0);
-  } else {
-    s.ls.reset(SUNLinSol_Band(s.y.get(), s.a.get(), ctx));
-    s.check_alloc(s.ls, "SUNLinSol_Band", t0);
-  }
-  s.check(CVodeSetLinearSolver(mem, s.ls.get(), s.a.get()), "CVodeSetLinearSolver", t0, FlagKind::cvls);
-  if (options.jac_eval_frequency > 0)
-    s.check(CVodeSetJacEvalFrequency(mem, options.jac_eval_frequency), "CVodeSetJacEvalFrequency", t0,
-            FlagKind::cvls);
-
-  if (const std::size_t nr = sys.num_roots(); nr > 0) {
-    s.roots.assign(nr, 0);
-    s.check(CVodeRootInit(mem, static_cast<int>(nr), Impl::root_callback), "CVodeRootInit", t0);
-  }
+  s.create_context(t0);
+  s.create_state(y0, t0);
+  s.create_cvode(t0);
+  s.set_tolerances(options, t0);
+  s.check(CVodeSetUserData(s.mem.get(), &s), "CVodeSetUserData", t0);  // &s is stable: Impl lives on the heap
+  s.set_step_options(options, t0);
+  s.attach_band_solver(sys, options, t0);
+  s.init_roots(sys, t0);
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
