@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "hal/run_log.hpp"
 #include "core/format.hpp"
 #include "app/report.hpp"
 #include "app/run_scenario.hpp"
@@ -146,17 +147,6 @@ void add_replay(CLI::App& app) {
   });
 }
 
-/// The run log's datasets, in the log's order (hal/run_log.hpp), for export.
-const std::vector<std::string>& log_datasets() {
-  static const std::vector<std::string> d = {
-      "time_s", "readings/volts", "readings/counts", "sample/p_psia", "sample/p0_psia", "sample/t0_R",
-      "actuator/phi_meas_deg", "actuator/phi_cmd_deg", "control/x_des_in", "control/x_meas_in", "control/flags",
-      "control/le_flags", "loop/flags", "loop/wake_latency_s", "loop/exec_s", "loop/exec_cpu_s", "truth/x_le_in", "truth/p_bp_psia",
-      "truth/p0_psia", "truth/mdot_bleed_kg_s", "truth/formed", "truth/unstarted", "truth/p_station_psia",
-      "actuator/phi_deg"};
-  return d;
-}
-
 std::string fmt17(double v) { return format_g(v, 17); }
 
 void add_export(CLI::App& app) {
@@ -171,7 +161,8 @@ void add_export(CLI::App& app) {
     std::vector<std::string> header;
     std::vector<hal::H5Table> cols;
     std::size_t rows = 0;
-    for (const auto& name : log_datasets()) {
+    for (const hal::LogColumn& col : hal::run_log_columns()) {
+      const std::string name = col.name;
       if (!rd.has(name)) continue;
       hal::H5Table t = rd.read(name);
       std::string base = name;

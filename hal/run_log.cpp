@@ -12,47 +12,42 @@
 namespace stc::hal {
 namespace {
 
-enum class Kind { f64, i32 };
+using Kind = LogColumn::Kind;
+using Column = LogColumn;
 
-struct Column {
-  const char* name;
-  Kind kind;
-  std::size_t width;  // 1: a 1-D dataset
-  bool truth;
-};
-
-// The order of the columns is the order append() fills them (see fill()).
+// The order of the columns is the order append() fills them (see fill()); the truth columns come last.
 constexpr Column kColumns[] = {
-    {"time_s", Kind::f64, 1, false},
-    {"readings/volts", Kind::f64, kChannels, false},
-    {"readings/counts", Kind::i32, kChannels, false},
-    {"sample/p_psia", Kind::f64, control::kStations, false},
-    {"sample/p0_psia", Kind::f64, 1, false},
-    {"sample/t0_R", Kind::f64, 1, false},
-    {"actuator/phi_meas_deg", Kind::f64, 1, false},
-    {"actuator/phi_cmd_deg", Kind::f64, 1, false},
-    {"control/x_des_in", Kind::f64, 1, false},
-    {"control/x_meas_in", Kind::f64, 1, false},
-    {"control/flags", Kind::i32, 1, false},
-    {"control/le_flags", Kind::i32, 1, false},
-    {"loop/flags", Kind::i32, 1, false},
-    {"loop/wake_latency_s", Kind::f64, 1, false},
-    {"loop/exec_s", Kind::f64, 1, false},
-    {"control/residual_x_in", Kind::f64, 1, false},
-    {"control/residual_phi_deg", Kind::f64, 1, false},
-    {"control/u_i", Kind::f64, 1, false},
-    {"loop/exec_cpu_s", Kind::f64, 1, false},
-    {"truth/x_le_in", Kind::f64, 1, true},
-    {"truth/p_bp_psia", Kind::f64, 1, true},
-    {"truth/p0_psia", Kind::f64, 1, true},
-    {"truth/mdot_bleed_kg_s", Kind::f64, 1, true},
-    {"truth/formed", Kind::i32, 1, true},
-    {"truth/unstarted", Kind::i32, 1, true},
-    {"truth/p_station_psia", Kind::f64, control::kStations, true},
-    {"actuator/phi_deg", Kind::f64, 1, true},
+    {"time_s", Kind::f64, 1, false, "the sample instant, s (the plant's clock, or the device's)"},
+    {"readings/volts", Kind::f64, kChannels, false, "the channels as read: stations 1-14, P0, T0, phi_meas (the rig's channel map)"},
+    {"readings/counts", Kind::i32, kChannels, false, "their ADC codes (INT32_MIN: no sample)"},
+    {"sample/p_psia", Kind::f64, control::kStations, false, "the stations' pressures, psia, as the controller saw them (the volts through the calibration)"},
+    {"sample/p0_psia", Kind::f64, 1, false, "the stagnation pressure, psia"},
+    {"sample/t0_R", Kind::f64, 1, false, "the stagnation temperature, deg R"},
+    {"actuator/phi_meas_deg", Kind::f64, 1, false, "the measured ramp angle, deg"},
+    {"actuator/phi_cmd_deg", Kind::f64, 1, false, "the command computed from this sample, deg (played by the actuator over the next set)"},
+    {"control/x_des_in", Kind::f64, 1, false, "the set point x_Des, in"},
+    {"control/x_meas_in", Kind::f64, 1, false, "the controller's LE estimate, in (NaN when it has none)"},
+    {"control/flags", Kind::i32, 1, false, "command flags: 1 clipped to the controller's range, 2 the safe command, 4 the LE estimate held"},
+    {"control/le_flags", Kind::i32, 1, false, "the estimator's flags (docs/formats/run-log.md); in stack mode the stack's"},
+    {"loop/flags", Kind::i32, 1, false, "1 overrun, 2 late wake, 4 skipped (read during catch-up), 8 I/O error, 16 first of a set"},
+    {"loop/wake_latency_s", Kind::f64, 1, false, "the sample's set: its wake after the deadline, s (loop clock)"},
+    {"loop/exec_s", Kind::f64, 1, false, "the sample's set: wake to the end of its write, s (loop clock)"},
+    {"control/residual_x_in", Kind::f64, 1, false, "the shock-train observer's measurement - output, in (Tables 6.4-6.6); NaN without one"},
+    {"control/residual_phi_deg", Kind::f64, 1, false, "the ramp observer's measurement - output, deg; NaN without one"},
+    {"control/u_i", Kind::f64, 1, false, "the integral state, u_NL units; NaN without one"},
+    {"loop/exec_cpu_s", Kind::f64, 1, false, "the set's CPU time on the loop's thread, s (0 on the virtual clock, which keeps its logs byte-identical)"},
+    {"truth/x_le_in", Kind::f64, 1, true, "simulated runs: the true leading edge, in"},
+    {"truth/p_bp_psia", Kind::f64, 1, true, "the true back pressure at the P_BP port, psia"},
+    {"truth/p0_psia", Kind::f64, 1, true, "the true stagnation pressure, psia"},
+    {"truth/mdot_bleed_kg_s", Kind::f64, 1, true, "the mass flow out of the opened tap (Disturbance I), kg/s"},
+    {"truth/formed", Kind::i32, 1, true, "1 while a shock train is formed in the duct"},
+    {"truth/unstarted", Kind::i32, 1, true, "1 while the duct is unstarted"},
+    {"truth/p_station_psia", Kind::f64, control::kStations, true, "the true wall pressure at the stations, psia"},
+    {"actuator/phi_deg", Kind::f64, 1, true, "the ramp's true angle, deg"},
 };
 constexpr std::size_t kNumColumns = sizeof(kColumns) / sizeof(kColumns[0]);
 constexpr std::size_t kFirstTruth = 19;
+static_assert(!kColumns[kFirstTruth - 1].truth && kColumns[kFirstTruth].truth, "the truth columns come last");
 
 /// One chunk of rows, column by column (each column's values row-major).
 struct Chunk {
@@ -103,6 +98,8 @@ void write_attributes(hid_t file, const Attributes& a) {
 }
 
 }  // namespace
+
+std::span<const LogColumn> run_log_columns() { return kColumns; }
 
 struct RunLog::Impl {
   RunLogConfig cfg;

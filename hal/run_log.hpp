@@ -1,20 +1,8 @@
 #pragma once
 // The run log (docs/design.md, "Scenarios, logs, reports"): one HDF5 file per run, one row per sample.
 //
-// Layout (every dataset has one row per sample; [n × m] are 2-D):
-//   time_s                       sample instant, s (the plant's clock, or the device's)
-//   readings/volts [n × 17]      the channels as read (stations 1–14, P0, T0, φ_meas; Table G.1 map)
-//   readings/counts [n × 17]     their ADC codes (int32; INT32_MIN: no sample)
-//   sample/p_psia [n × 14], sample/p0_psia, sample/t0_R     the volts converted (what the controller saw)
-//   actuator/phi_meas_deg        the measured ramp angle;  actuator/phi_cmd_deg  the command computed from
-//                                this sample (played by the actuator over the next set)
-//   control/x_des_in, control/x_meas_in (the controller's LE estimate, NaN when it has none),
-//   control/flags (control::CommandFlag bits), control/le_flags (the estimator's LeFlag bits),
-//   control/residual_x_in, control/residual_phi_deg (the observers' measurement − output, Tables 6.4–6.6),
-//   control/u_i (the integral state, u_NL units); NaN where the controller has none
-//   loop/flags (hal::LoopFlag bits), loop/wake_latency_s, loop/exec_s (the sample's set, loop clock)
-//   truth/... (simulated runs): x_le_in, p_bp_psia, p0_psia, mdot_bleed_kg_s, formed, unstarted (int32),
-//   truth/p_station_psia [n × 14]; actuator/phi_deg (the ramp's true angle)
+// Layout: one dataset per run_log_columns() entry, one row per sample ([n x width] when width > 1); the list is
+// the one the writer, `stc export` and `stc schema run-log` (docs/reference/run-log.md) use.
 // Root attributes: whatever the caller gives at creation (stc_version, git_revision, scenario text, seeds,
 // ...) and at finish (samples, stop_reason, exit_code, loop statistics, final_command_deg).
 //
@@ -28,6 +16,7 @@
 // which SWMR cannot add to an open file.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,6 +24,18 @@
 #include "hal/run_loop.hpp"
 
 namespace stc::hal {
+
+/// One dataset of the run log.
+struct LogColumn {
+  enum class Kind { f64, i32 };
+  const char* name;  ///< the HDF5 path ("truth/x_le_in")
+  Kind kind;
+  std::size_t width;  ///< 1: a 1-D dataset; else [n × width]
+  bool truth;         ///< written only with RunLogConfig::truth
+  const char* meaning;
+};
+/// The run log's datasets in the order append() fills them (the truth ones last).
+std::span<const LogColumn> run_log_columns();
 
 struct Attributes {
   std::vector<std::pair<std::string, std::string>> text;
