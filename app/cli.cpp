@@ -9,7 +9,6 @@
 #include <string>
 
 #include "app/commands.hpp"
-#include "app/run_scenario.hpp"
 #include "scenarios/yaml_input.hpp"
 #include "core/error.hpp"
 #include "stc_version.hpp"

@@ -18,12 +18,14 @@
 
 #include "app/commands.hpp"
 #include "app/report.hpp"
-#include "app/run_scenario.hpp"
-#include "app/sweep.hpp"
+#include "runner/run_scenario.hpp"
+#include "runner/sweep.hpp"
 #include "core/error.hpp"
 #include "scenarios/yaml_input.hpp"
 
 namespace stc::app {
+
+using namespace stc::runner;  // the run pipeline and campaigns this command calls
 namespace {
 
 /// The compared metrics and their default tolerances. The runs are deterministic (bit for bit on one build),

@@ -19,7 +19,7 @@
 #include "hal/run_log.hpp"
 #include "core/format.hpp"
 #include "app/report.hpp"
-#include "app/run_scenario.hpp"
+#include "runner/run_scenario.hpp"
 #include "core/error.hpp"
 #include "hal/clock.hpp"
 #include "hal/h5_reader.hpp"
@@ -28,6 +28,8 @@
 #include "scenarios/scenario.hpp"
 
 namespace stc::app {
+
+using namespace stc::runner;  // the run pipeline and campaigns this command calls
 namespace {
 
 void add_if_finite(Report& r, const std::string& k, double v) {

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "app/campaign.hpp"
+#include "runner/campaign.hpp"
 #include "app/commands.hpp"
 #include "core/error.hpp"
 #include "hal/run_log.hpp"
@@ -15,6 +15,8 @@
 #include "scenarios/scenario.hpp"
 
 namespace stc::app {
+
+using namespace stc::runner;  // the run pipeline and campaigns this command calls
 
 namespace {
 

@@ -11,18 +11,20 @@
 #include <string>
 #include <vector>
 
-#include "app/campaign.hpp"
-#include "app/campaign_results.hpp"
+#include "runner/campaign.hpp"
+#include "runner/campaign_results.hpp"
 #include "app/commands.hpp"
 #include "core/format.hpp"
 #include "app/report.hpp"
-#include "app/run_metrics_sink.hpp"
-#include "app/run_scenario.hpp"
-#include "app/sweep.hpp"
-#include "app/sweep_executor.hpp"
+#include "runner/run_metrics_sink.hpp"
+#include "runner/run_scenario.hpp"
+#include "runner/sweep.hpp"
+#include "runner/sweep_executor.hpp"
 #include "core/error.hpp"
 
 namespace stc::app {
+
+using namespace stc::runner;  // the run pipeline and campaigns this command calls
 namespace {
 
 std::string cell(double v) {

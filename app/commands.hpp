@@ -12,6 +12,11 @@ namespace stc::app {
 /// The whole `stc` command line; returns the exit code (0, 1 a failure while running, 2 bad input).
 int run_stc(int argc, char** argv);
 
+/// Thrown by a subcommand to end `stc` with this exit code after its message (main catches it).
+struct ExitWith {
+  int code;
+};
+
 /// `stc schema FORMAT`'s page (`stc run --schema` prints the scenario's).
 std::string schema_page(const std::string& format);
 

@@ -5,7 +5,7 @@
 #include <mpi.h>
 
 #include "app/commands.hpp"
-#include "app/sweep_mpi.hpp"
+#include "runner/sweep_mpi.hpp"
 
 int main(int argc, char** argv) {
   int provided = 0;
@@ -13,8 +13,8 @@ int main(int argc, char** argv) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
-  stc::app::MpiExecutor ex(rank, size);
-  stc::app::set_distributed_executor(&ex);
+  stc::runner::MpiExecutor ex(rank, size);
+  stc::runner::set_distributed_executor(&ex);
   const int rc = stc::app::run_stc(argc, argv);
   if (rc != 0 && size > 1) MPI_Abort(MPI_COMM_WORLD, rc);
   MPI_Finalize();

@@ -10,7 +10,7 @@
 #include <iostream>
 
 #include "app/report.hpp"
-#include "app/run_scenario.hpp"
+#include "runner/run_scenario.hpp"
 #include "core/error.hpp"
 #include "hal/clock.hpp"
 #include "hal/realtime.hpp"
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     stc::scenario::Scenario s = stc::scenario::load_scenario(scenario_file);
     if (s.watchdog_s == 0.0) s.watchdog_s = watchdog_s;
-    stc::app::RunOptions o;
+    stc::runner::RunOptions o;
     o.log_path = out;
     o.progress = false;
     if (!no_rt) {
@@ -69,11 +69,11 @@ int main(int argc, char** argv) {
       throw stc::InputError("rig", "the rig file's sample_rate_hz differs from the scenario's");
     stc::hal::ComediDaq daq(cc, s.samples_per_set);
 #else
-    stc::hal::SimDaqConfig sim = stc::app::sim_daq_config(s);
+    stc::hal::SimDaqConfig sim = stc::runner::sim_daq_config(s);
     sim.run_ahead = true;  // stc-rig is always paced by the clock: the plant computes ahead on its own thread
     stc::hal::SimDaq daq(sim);
 #endif
-    const auto res = stc::app::run_with(s, daq, clock, o);
+    const auto res = stc::runner::run_with(s, daq, clock, o);
     stc::app::Report r;
     r.add("backend", std::string(kBackend));
     r.add("log", res.log_path);

@@ -7,12 +7,12 @@
 #include <fstream>
 #include <limits>
 
-#include "app/campaign.hpp"
-#include "app/campaign_results.hpp"
+#include "runner/campaign.hpp"
+#include "runner/campaign_results.hpp"
 #include "scenarios/yaml_input.hpp"
 #include "sim/forcing/seed.hpp"
 
-namespace stc::app {
+namespace stc::runner {
 namespace {
 
 const std::string kData = STC_TEST_APP_DATA;
@@ -176,4 +176,4 @@ TEST(Results, RoundTripIsBitExactAndMergeRefusesConflicts) {
 }
 
 }  // namespace
-}  // namespace stc::app
+}  // namespace stc::runner

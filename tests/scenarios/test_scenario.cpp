@@ -10,7 +10,7 @@
 #include <fstream>
 #include <set>
 
-#include "app/run_scenario.hpp"
+#include "runner/run_scenario.hpp"
 #include "hal/replay_daq.hpp"
 #include "scenarios/rig_file.hpp"
 #include "scenarios/scenario.hpp"
@@ -244,17 +244,17 @@ TEST(RigFile, ChannelMapAndCalibration) {
 TEST(ScenarioRun, ReplayReproducesTheCommandsBitForBit) {
   const Scenario s = load_scenario(STC_SOURCE_DIR "/tests/scenarios/data/closed_sets.yaml");
   const std::string p = (std::filesystem::temp_directory_path() / "stc_test_closed_sets.h5").string();
-  app::RunOptions o;
+  runner::RunOptions o;
   o.log_path = p;
   o.signals = false;
-  const app::RunResult r = app::run_sim(s, o);
+  const runner::RunResult r = runner::run_sim(s, o);
   EXPECT_EQ(r.summary.reason, hal::StopReason::completed);
   EXPECT_EQ(r.rows, 600u);
   hal::ReplayDaq replay(p);
   hal::VirtualClock clock;
-  app::RunOptions o2 = o;
+  runner::RunOptions o2 = o;
   o2.log_path = p + ".replay.h5";
-  app::run_with(s, replay, clock, o2);
+  runner::run_with(s, replay, clock, o2);
   const auto& rec = replay.recorded_commands_deg();
   const auto& got = replay.written_commands_deg();
   ASSERT_EQ(rec.size(), 600u);

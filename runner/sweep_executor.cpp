@@ -1,8 +1,8 @@
-#include "app/sweep_executor.hpp"
+#include "runner/sweep_executor.hpp"
 
 #include <omp.h>
 
-namespace stc::app {
+namespace stc::runner {
 
 namespace {
 SweepExecutor* g_distributed = nullptr;
@@ -25,4 +25,4 @@ void ThreadExecutor::run(const std::vector<std::uint64_t>& pending, const RunFn&
   }
 }
 
-}  // namespace stc::app
+}  // namespace stc::runner

@@ -18,7 +18,7 @@
 #include "hal/run_loop.hpp"
 #include "scenarios/scenario.hpp"
 
-namespace stc::app {
+namespace stc::runner {
 
 const std::vector<std::string>& metric_names();
 
@@ -38,4 +38,4 @@ class MetricsSink final : public hal::TickSink {
 /// the run log there (single-threaded use only: the HDF5 library here is not thread-safe).
 std::vector<double> run_metrics(const scenario::Scenario& s, const std::string& log_path = "");
 
-}  // namespace stc::app
+}  // namespace stc::runner

@@ -1,4 +1,4 @@
-#include "app/campaign_results.hpp"
+#include "runner/campaign_results.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +13,7 @@
 #include "hal/h5_writer.hpp"
 #include "stc_version.hpp"
 
-namespace stc::app {
+namespace stc::runner {
 
 namespace {
 std::string join(const std::vector<std::string>& v) {
@@ -140,4 +140,4 @@ std::size_t differing_rows(const ResultTable& a, const ResultTable& b, std::size
   return diff;
 }
 
-}  // namespace stc::app
+}  // namespace stc::runner

@@ -4,9 +4,9 @@
 // rows and alone writes the results; every other rank asks, runs, returns the row with its next request.
 // Only rank 0's main thread calls MPI (MPI_THREAD_FUNNELED). It polls with a short sleep instead of blocking
 // in MPI_Recv, whose busy wait would take a core from the runs.
-#include "app/sweep_executor.hpp"
+#include "runner/sweep_executor.hpp"
 
-namespace stc::app {
+namespace stc::runner {
 
 class MpiExecutor final : public SweepExecutor {
  public:
@@ -21,4 +21,4 @@ class MpiExecutor final : public SweepExecutor {
   int rank_, size_;
 };
 
-}  // namespace stc::app
+}  // namespace stc::runner

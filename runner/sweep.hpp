@@ -5,11 +5,11 @@
 #include <cstdint>
 #include <string>
 
-#include "app/campaign.hpp"
-#include "app/campaign_results.hpp"
-#include "app/sweep_executor.hpp"
+#include "runner/campaign.hpp"
+#include "runner/campaign_results.hpp"
+#include "runner/sweep_executor.hpp"
 
-namespace stc::app {
+namespace stc::runner {
 
 struct SweepOptions {
   std::string campaign;         ///< the campaign file
@@ -32,4 +32,4 @@ std::vector<std::string> campaign_columns(const Campaign& c);
 
 SweepResult sweep(const SweepOptions& o, SweepExecutor& ex);
 
-}  // namespace stc::app
+}  // namespace stc::runner

@@ -11,7 +11,7 @@
 #include "hal/sim_daq.hpp"
 #include "scenarios/scenario.hpp"
 
-namespace stc::app {
+namespace stc::runner {
 
 std::unique_ptr<control::Controller> make_controller(const scenario::Scenario& s);
 hal::LoopConfig loop_config(const scenario::Scenario& s);
@@ -40,9 +40,4 @@ RunResult run_with(const scenario::Scenario& s, hal::Daq& daq, hal::Clock& clock
 /// The sim backend on the scenario's clock (virtual or realtime).
 RunResult run_sim(const scenario::Scenario& s, const RunOptions& o);
 
-/// Thrown by a subcommand to end `stc` with this exit code after its message (main catches it).
-struct ExitWith {
-  int code;
-};
-
-}  // namespace stc::app
+}  // namespace stc::runner

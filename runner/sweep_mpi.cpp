@@ -1,4 +1,4 @@
-#include "app/sweep_mpi.hpp"
+#include "runner/sweep_mpi.hpp"
 
 #include <mpi.h>
 
@@ -9,7 +9,7 @@
 #include <thread>
 #include <utility>
 
-namespace stc::app {
+namespace stc::runner {
 
 namespace {
 constexpr int kTagAsk = 1;   // worker → root: [previous index, its row...] or [] on the first request
@@ -90,4 +90,4 @@ void MpiExecutor::coordinate(const std::vector<std::uint64_t>& pending, const Ru
   flush_local();
 }
 
-}  // namespace stc::app
+}  // namespace stc::runner

@@ -1,4 +1,4 @@
-#include "app/campaign.hpp"
+#include "runner/campaign.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -14,7 +14,7 @@
 #include "scenarios/yaml_input.hpp"
 #include "sim/forcing/seed.hpp"
 
-namespace stc::app {
+namespace stc::runner {
 
 using scenario::YamlError;
 using sim::splitmix64;
@@ -388,4 +388,4 @@ std::vector<double> spec_columns(const Campaign& c, const RunSpec& r) {
   return v;
 }
 
-}  // namespace stc::app
+}  // namespace stc::runner

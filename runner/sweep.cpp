@@ -1,4 +1,4 @@
-#include "app/sweep.hpp"
+#include "runner/sweep.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <limits>
 
-#include "app/run_metrics_sink.hpp"
+#include "runner/run_metrics_sink.hpp"
 #include "core/error.hpp"
 
-namespace stc::app {
+namespace stc::runner {
 
 std::vector<std::string> campaign_columns(const Campaign& c) {
   std::vector<std::string> cols = c.columns();
@@ -83,4 +83,4 @@ SweepResult sweep(const SweepOptions& o, SweepExecutor& ex) {
   return res;
 }
 
-}  // namespace stc::app
+}  // namespace stc::runner

@@ -1,6 +1,6 @@
 #pragma once
 // How a sweep spreads its runs: OpenMP threads on one machine (ThreadExecutor), or MPI ranks
-// (app/sweep_mpi.cpp, the STC_MPI build's stc-mpi). Either way a run is a pure function of its index, and
+// (runner/sweep_mpi.cpp, the STC_MPI build's stc-mpi). Either way a run is a pure function of its index, and
 // `done` is called on one thread of the coordinating process only (the one that writes the results), so the
 // results do not depend on how the runs were spread.
 #include <cstdint>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace stc::app {
+namespace stc::runner {
 
 using RunFn = std::function<std::vector<double>(std::uint64_t index)>;          ///< must not throw
 using DoneFn = std::function<void(std::uint64_t index, const std::vector<double>& row)>;
@@ -36,4 +36,4 @@ class ThreadExecutor final : public SweepExecutor {
 void set_distributed_executor(SweepExecutor* e);
 SweepExecutor* distributed_executor();
 
-}  // namespace stc::app
+}  // namespace stc::runner

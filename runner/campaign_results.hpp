@@ -2,7 +2,7 @@
 // A campaign's results: one row per run, sorted by run index, in one HDF5 file —
 //   runs/index [n]             the run indexes
 //   runs/table [n × m]         the columns named by the attribute `columns` (comma-separated): seed, the
-//                              campaign's dimensions (set.<key>), then the metrics (app/run_metrics_sink.hpp)
+//                              campaign's dimensions (set.<key>), then the metrics (runner/run_metrics_sink.hpp)
 //   summary/table [6 × m]      mean, p5, p50, p95, worst (the largest value) and the count of finite values of
 //                              each column, over the finite values (attribute `summary_rows` names the rows)
 // and root attributes `campaign` (the campaign file's text: merging refuses files of other campaigns),
@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace stc::app {
+namespace stc::runner {
 
 struct ResultTable {
   std::string campaign_text, campaign_file, campaign_name;
@@ -39,4 +39,4 @@ ResultTable merge_results(const std::vector<ResultTable>& parts);
 /// The number of rows present in both whose values differ in any bit; `missing` counts the indexes of `a` not in `b`.
 std::size_t differing_rows(const ResultTable& a, const ResultTable& b, std::size_t* missing);
 
-}  // namespace stc::app
+}  // namespace stc::runner

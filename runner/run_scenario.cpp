@@ -1,4 +1,4 @@
-#include "app/run_scenario.hpp"
+#include "runner/run_scenario.hpp"
 
 #include <unistd.h>
 
@@ -15,7 +15,7 @@
 #include "hal/signals.hpp"
 #include "stc_version.hpp"
 
-namespace stc::app {
+namespace stc::runner {
 
 std::unique_ptr<control::Controller> make_controller(const scenario::Scenario& s) {
   std::unique_ptr<control::LeEstimator> est;
@@ -185,4 +185,4 @@ RunResult run_sim(const scenario::Scenario& s, const RunOptions& o) {
   return run_with(s, daq, clock, o);
 }
 
-}  // namespace stc::app
+}  // namespace stc::runner

@@ -19,7 +19,7 @@
 
 #include "scenarios/scenario.hpp"
 
-namespace stc::app {
+namespace stc::runner {
 
 /// The plant seed of run `index`: 53 bits (a scenario seed is < 2^53).
 std::uint64_t run_seed(std::uint64_t campaign_seed, std::uint64_t index) noexcept;
@@ -91,4 +91,4 @@ scenario::Scenario build_scenario(const Campaign& c, const RunSpec& r);
 /// The values of the table's columns for a run (seed, then each dimension's number).
 std::vector<double> spec_columns(const Campaign& c, const RunSpec& r);
 
-}  // namespace stc::app
+}  // namespace stc::runner

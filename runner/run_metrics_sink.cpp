@@ -1,14 +1,14 @@
-#include "app/run_metrics_sink.hpp"
+#include "runner/run_metrics_sink.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "app/run_scenario.hpp"
+#include "runner/run_scenario.hpp"
 #include "hal/clock.hpp"
 #include "hal/run_metrics.hpp"
 
-namespace stc::app {
+namespace stc::runner {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -117,4 +117,4 @@ std::vector<double> run_metrics(const scenario::Scenario& s_in, const std::strin
   return sink.metrics(s, summary);
 }
 
-}  // namespace stc::app
+}  // namespace stc::runner
