@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "hal/run_log.hpp"
 #include "scenarios/controller_file.hpp"
+#include "scenarios/flow_calibration.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace stc::app {
@@ -57,6 +58,12 @@ const Format kFormats[] = {
      "`stc regress` (docs/formats/campaign.md). The keys under overrides, grid and monte_carlo.dispersions are "
      "scenario keys (docs/reference/scenario.md), written as dotted paths.",
      &keys_table<&campaign_schema>},
+    {"calibration", "The plant calibration file",
+     "What the plant's flow model, unsteadiness and transducers are calibrated to (data/plant_calibration.yaml, "
+     "written by validation/calibrate_static and `stc calibrate`; docs/formats/calibration.md). A scenario names "
+     "one with plant.calibration. The flow parameters' defaults are the model's own, used where the file is "
+     "silent.",
+     &keys_table<&scenario::calibration_schema>},
     {"run-log", "The run log",
      "One HDF5 file per run of `stc run`, `stc replay` and `stc-rig`, one row per sample, written as the run goes "
      "(docs/formats/run-log.md).",
@@ -79,7 +86,7 @@ std::string schema_page(const std::string& format) {
 void add_schema_commands(CLI::App& app) {
   auto* cmd = app.add_subcommand("schema", "print a file format's reference page (Markdown): every key with its type, default, range and meaning");
   auto format = std::make_shared<std::string>();
-  cmd->add_option("format", *format, "scenario | controller | campaign | run-log")->required();
+  cmd->add_option("format", *format, "scenario | controller | campaign | calibration | run-log")->required();
   cmd->callback([=] { std::cout << schema_page(*format); });
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// What `stc run`, `stc plant run`, `stc replay` and `stc-rig` share: a validated Scenario turned into a
+// The one run pipeline, what `stc run`, `stc replay`, `stc sweep` and `stc-rig` share: a validated Scenario turned into a
 // controller, a loop configuration and a run log, run through some Daq on some clock.
 #include <cstdint>
 #include <memory>

@@ -2,8 +2,12 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "core/format.hpp"
 #include "scenarios/yaml_input.hpp"
 
 namespace stc::scenario {
@@ -13,62 +17,120 @@ std::string default_calibration_path() {
   return STC_DATA_DIR "/plant_calibration.yaml";
 }
 
+namespace {
+
+using sim::FlowConfig;
+
+/// A flow parameter of the file, bound to the FlowConfig member it sets: the one place its key, meaning and
+/// default (the member's own) are named.
+struct FlowKey {
+  const char* path;
+  const char* help;
+  double& (*number)(FlowConfig&);
+  int& (*count)(FlowConfig&);
+};
+
+const FlowKey kFlowKeys[] = {
+    {"fitted.cells", "cells from the shock to the hinge (fitted solver)", nullptr, [](FlowConfig& c) -> int& { return c.fitted.cells; }},
+    {"fitted.m_plus", "M+: the fitted jump takes the flow to this Mach number relative to the shock; the dispersion does the rest (<= 0: the full jump)", [](FlowConfig& c) -> double& { return c.fitted.m_plus; }, nullptr},
+    {"fitted.form_offset_in", "at formation the shock enters this far upstream of the hinge, in", [](FlowConfig& c) -> double& { return c.fitted.form_offset_in; }, nullptr},
+    {"fitted.swallow_offset_in", "a shock that reaches this far from the hinge is swallowed, in", [](FlowConfig& c) -> double& { return c.fitted.swallow_offset_in; }, nullptr},
+    {"fitted.rtol", "CVODE's relative tolerance (fitted solver)", [](FlowConfig& c) -> double& { return c.fitted.rtol; }, nullptr},
+    {"grid.cells", "finite-volume cells from the nozzle entry to the hinge (captured solver)", nullptr, [](FlowConfig& c) -> int& { return c.grid.cells; }},
+    {"grid.nozzle_refinement", "cells per inch in the nozzle relative to the test section (the nozzle's resolution dominates the grid error)", [](FlowConfig& c) -> double& { return c.grid.nozzle_refinement; }, nullptr},
+    {"geometry.x_hinge_in", "the ramp hinge (the compact choked boundary), in", [](FlowConfig& c) -> double& { return c.geometry.x_hinge_in; }, nullptr},
+    {"friction.cf_ref", "the skin-friction coefficient at re_ref_per_ft", [](FlowConfig& c) -> double& { return c.friction.cf_ref; }, nullptr},
+    {"friction.re_ref_per_ft", "its reference unit Reynolds number, 1/ft", [](FlowConfig& c) -> double& { return c.friction.re_ref_per_ft; }, nullptr},
+    {"friction.re_exponent", "C_f ~ Re^exponent", [](FlowConfig& c) -> double& { return c.friction.re_exponent; }, nullptr},
+    {"friction.subsonic_factor", "C_f multiplier behind the shock train's front (a calibration knob)", [](FlowConfig& c) -> double& { return c.friction.subsonic_factor; }, nullptr},
+    {"ramp.cd", "the ramp throat's discharge coefficient at Re_ref", [](FlowConfig& c) -> double& { return c.ramp.cd; }, nullptr},
+    {"ramp.cd_re_exponent", "its Reynolds-number exponent", [](FlowConfig& c) -> double& { return c.ramp.cd_re_exponent; }, nullptr},
+    {"ramp.chord_in", "the effective ramp chord L_r at Re_ref, in", [](FlowConfig& c) -> double& { return c.ramp.chord_in; }, nullptr},
+    {"ramp.chord_re_exponent", "its Reynolds-number exponent", [](FlowConfig& c) -> double& { return c.ramp.chord_re_exponent; }, nullptr},
+    {"ramp.k2_per_deg2", "the blockage growing with phi (2-D ramp separation), 1/deg^2", [](FlowConfig& c) -> double& { return c.ramp.k2_per_deg2; }, nullptr},
+    {"ramp.phi_form_deg", "the formation angle: supersonic outflow below it, deg", [](FlowConfig& c) -> double& { return c.ramp.phi_form_deg; }, nullptr},
+    {"dispersion.nu0_m2_s", "the pseudo-shock's axial dispersion coefficient, m^2/s", [](FlowConfig& c) -> double& { return c.dispersion.nu0_m2_s; }, nullptr},
+    {"dispersion.mach_width", "the width of its Mach switch (it must span a few cells)", [](FlowConfig& c) -> double& { return c.dispersion.mach_width; }, nullptr},
+    {"dispersion.mach_switch", "below this Mach number the dispersion acts", [](FlowConfig& c) -> double& { return c.dispersion.mach_switch; }, nullptr},
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::vector<Field> calibration_fields() {
+  FlowConfig d;
+  const sim::TransducerChainParams t;
+  std::vector<Field> f = {{"solver", "fitted | captured", d.solver == sim::SolverKind::captured ? "captured" : "fitted",
+                           "the flow solver a scenario uses unless it names one"}};
+  const std::pair<const char*, const char*> sections[] = {
+      {"fitted", "the shock-fitted solver"}, {"grid", "the shock-capturing solver's grid"},
+      {"geometry", "the duct"},              {"friction", "wall friction (Fanno)"},
+      {"ramp", "the ramp's second throat"},  {"dispersion", "the shock train's dispersion"}};
+  for (const auto& [name, help] : sections) {
+    f.push_back({name, "map", "", help});
+    for (const FlowKey& k : kFlowKeys)
+      if (std::string(k.path).rfind(std::string(name) + ".", 0) == 0)
+        f.push_back({k.path, k.number ? "number" : "integer",
+                     k.number ? format_shortest(k.number(d)) : std::to_string(k.count(d)), k.help});
+  }
+  f.push_back({"unsteadiness", "map", "", "the plant's stochastic forcing (a scenario's noise keys override it)"});
+  const sim::ForcingConfig fd;
+  const double defaults[] = {fd.throat_sigma, fd.throat_tau_s, fd.p0_sigma, fd.p0_tau_s};
+  for (std::size_t i = 0; i < std::size(kForcingRanges); ++i) {
+    const ForcingRange& r = kForcingRanges[i];
+    f.push_back({std::string("unsteadiness.") + r.key, "number", format_shortest(defaults[i]), r.help, r.lo, r.hi, r.expected});
+  }
+  f.push_back({"transducers", "map", "", "what the wall stations see"});
+  f.push_back({"transducers.wall_interaction_length_in", "number", format_shortest(t.wall_interaction_length_in),
+               "the length over which a station averages the wall pressure, in", 0.0, 2.5,
+               "0 <= wall_interaction_length_in <= 2.5 in"});
+  for (const char* rec : {"residuals", "summary", "fidelity_residuals"})
+    f.push_back({rec, "map", "", "the fit's record (residual tables), written by the calibrators; not read", -kInf, kInf, "", true});
+  return f;
+}
+
+void read_flow(const YamlNode& root, FlowConfig& c) {
+  if (root.has("solver")) c.solver = root.choice("solver") == "captured" ? sim::SolverKind::captured : sim::SolverKind::fitted;
+  for (const FlowKey& k : kFlowKeys) {
+    const std::string path = k.path;
+    const std::string section = path.substr(0, path.find('.')), key = path.substr(path.find('.') + 1);
+    if (!root.has(section)) continue;
+    const YamlNode n = root.child(section);
+    if (k.number) k.number(c) = n.number(key, k.number(c));
+    if (k.count) k.count(c) = n.integer(key, k.count(c));
+  }
+}
+
+}  // namespace
+
+const Schema& calibration_schema() {
+  static const Schema schema("plant calibration", calibration_fields());
+  return schema;
+}
+
+PlantCalibration load_plant_calibration(const std::string& path) {
+  const YamlNode root = YamlNode::load_file(path, &calibration_schema());
+  PlantCalibration cal;
+  read_flow(root, cal.flow);
+  try {
+    sim::validate(cal.flow);
+  } catch (const InputError& e) {
+    throw InputError(e.param(), path + ": " + e.message());
+  }
+  if (root.has("unsteadiness")) {
+    const YamlNode u = root.child("unsteadiness");
+    for (std::size_t i = 0; i < std::size(kForcingRanges); ++i) {
+      double& v = forcing_field(cal.forcing, i);
+      v = u.number(kForcingRanges[i].key, v);
+    }
+  }
+  if (root.has("transducers"))
+    cal.wall_interaction_length_in = root.child("transducers").number("wall_interaction_length_in");
+  return cal;
+}
+
 void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
-  const YamlNode root = YamlNode::load_file(path);
-  root.only_keys({"solver", "fitted", "grid", "geometry", "friction", "ramp", "dispersion", "unsteadiness", "transducers", "residuals", "summary",
-                 "fidelity_residuals"});
-  if (root.has("solver")) {
-    const YAML::Node n = root.node()["solver"];
-    const std::string name = n.IsScalar() ? n.as<std::string>() : "";
-    if (name == "fitted") c.solver = sim::SolverKind::fitted;
-    else if (name == "captured") c.solver = sim::SolverKind::captured;
-    else root.fail("solver", "expected 'fitted' or 'captured'");
-  }
-  if (root.has("fitted")) {
-    const auto f = root.child("fitted");
-    f.only_keys({"cells", "m_plus", "form_offset_in", "swallow_offset_in", "rtol"});
-    c.fitted.rtol = f.number("rtol", c.fitted.rtol);
-    c.fitted.cells = f.integer("cells", c.fitted.cells);
-    c.fitted.m_plus = f.number("m_plus", c.fitted.m_plus);
-    c.fitted.form_offset_in = f.number("form_offset_in", c.fitted.form_offset_in);
-    c.fitted.swallow_offset_in = f.number("swallow_offset_in", c.fitted.swallow_offset_in);
-  }
-  if (root.has("grid")) {
-    const auto g = root.child("grid");
-    g.only_keys({"cells", "nozzle_refinement"});
-    c.grid.cells = g.integer("cells", c.grid.cells);
-    c.grid.nozzle_refinement = g.number("nozzle_refinement", c.grid.nozzle_refinement);
-  }
-  if (root.has("geometry")) {
-    const auto g = root.child("geometry");
-    g.only_keys({"x_hinge_in"});
-    c.geometry.x_hinge_in = g.number("x_hinge_in", c.geometry.x_hinge_in);
-  }
-  if (root.has("friction")) {
-    const auto f = root.child("friction");
-    f.only_keys({"cf_ref", "re_ref_per_ft", "re_exponent", "subsonic_factor"});
-    c.friction.subsonic_factor = f.number("subsonic_factor", c.friction.subsonic_factor);
-    c.friction.cf_ref = f.number("cf_ref", c.friction.cf_ref);
-    c.friction.re_ref_per_ft = f.number("re_ref_per_ft", c.friction.re_ref_per_ft);
-    c.friction.re_exponent = f.number("re_exponent", c.friction.re_exponent);
-  }
-  if (root.has("ramp")) {
-    const auto r = root.child("ramp");
-    r.only_keys({"cd", "cd_re_exponent", "chord_in", "chord_re_exponent", "k2_per_deg2", "phi_form_deg"});
-    c.ramp.chord_re_exponent = r.number("chord_re_exponent", c.ramp.chord_re_exponent);
-    c.ramp.cd = r.number("cd", c.ramp.cd);
-    c.ramp.cd_re_exponent = r.number("cd_re_exponent", c.ramp.cd_re_exponent);
-    c.ramp.chord_in = r.number("chord_in", c.ramp.chord_in);
-    c.ramp.k2_per_deg2 = r.number("k2_per_deg2", c.ramp.k2_per_deg2);
-    c.ramp.phi_form_deg = r.number("phi_form_deg", c.ramp.phi_form_deg);
-  }
-  if (root.has("dispersion")) {
-    const auto d = root.child("dispersion");
-    d.only_keys({"nu0_m2_s", "mach_width", "mach_switch"});
-    c.dispersion.mach_switch = d.number("mach_switch", c.dispersion.mach_switch);
-    c.dispersion.mach_width = d.number("mach_width", c.dispersion.mach_width);
-    c.dispersion.nu0_m2_s = d.number("nu0_m2_s", c.dispersion.nu0_m2_s);
-  }
+  const YamlNode root = YamlNode::load_file(path, &calibration_schema());
+  read_flow(root, c);
   try {
     sim::validate(c);
   } catch (const InputError& e) {
@@ -76,36 +138,16 @@ void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
   }
 }
 
-sim::ForcingConfig calibrated_forcing(const std::string& path) {
-  const YamlNode root = YamlNode::load_file(path);
-  sim::ForcingConfig f;
-  if (!root.has("unsteadiness")) return f;
-  const auto u = root.child("unsteadiness");
-  u.only_keys({"throat_sigma", "throat_tau_s", "p0_sigma", "p0_tau_s"});
-  for (std::size_t i = 0; i < std::size(kForcingRanges); ++i) {
-    const ForcingRange& r = kForcingRanges[i];
-    double& v = forcing_field(f, i);
-    v = u.number(r.key, v);
-    if (!(std::isfinite(v) && v >= r.lo && v <= r.hi)) u.fail(r.key, std::string("expected ") + r.expected);
-  }
-  return f;
-}
+sim::ForcingConfig calibrated_forcing(const std::string& path) { return load_plant_calibration(path).forcing; }
 
 void apply_transducer_calibration(const std::string& path, sim::TransducerChainParams& params) {
-  const YamlNode root = YamlNode::load_file(path);
-  if (!root.has("transducers")) return;
-  const auto t = root.child("transducers");
-  t.only_keys({"wall_interaction_length_in"});
-  const double ell = t.number("wall_interaction_length_in", params.wall_interaction_length_in);
-  if (!(std::isfinite(ell) && ell >= 0.0 && ell <= 2.5))
-    t.fail("wall_interaction_length_in", "expected 0 <= wall_interaction_length_in <= 2.5 in");
-  params.wall_interaction_length_in = ell;
+  apply_transducer_calibration(load_plant_calibration(path), params);
 }
 
-sim::FlowConfig calibrated_flow_config(const std::string& path) {
-  sim::FlowConfig c;
-  apply_flow_calibration(path, c);
-  return c;
+void apply_transducer_calibration(const PlantCalibration& cal, sim::TransducerChainParams& params) {
+  if (cal.wall_interaction_length_in) params.wall_interaction_length_in = *cal.wall_interaction_length_in;
 }
+
+sim::FlowConfig calibrated_flow_config(const std::string& path) { return load_plant_calibration(path).flow; }
 
 }  // namespace stc::scenario

@@ -3,9 +3,11 @@
 // fitted and held parameters of the flow model, with the residual tables beside them (ignored here).
 #include <cstddef>
 #include <iterator>
+#include <optional>
 #include <string>
 
 #include "sim/flow/flow_config.hpp"
+#include "scenarios/schema.hpp"
 #include "sim/plant/plant.hpp"
 
 namespace stc::scenario {
@@ -13,6 +15,19 @@ namespace stc::scenario {
 /// The calibration file the build knows (the source tree's data/plant_calibration.yaml), or the file named
 /// by the environment variable STC_PLANT_CALIBRATION.
 std::string default_calibration_path();
+
+/// The file's keys, each declared once (`stc schema calibration`); the flow parameters' defaults are FlowConfig's.
+const Schema& calibration_schema();
+
+/// Everything a calibration file says, read once: the flow (FlowConfig's defaults overlaid), the unsteadiness
+/// (ForcingConfig's where absent; the seed stays 1, it comes from the run) and the stations' wall-interaction
+/// length when given.
+struct PlantCalibration {
+  sim::FlowConfig flow;
+  sim::ForcingConfig forcing;
+  std::optional<double> wall_interaction_length_in;
+};
+PlantCalibration load_plant_calibration(const std::string& path = default_calibration_path());
 
 /// Applies the file's parameters to `config` (keys absent keep their values); located errors on bad input.
 void apply_flow_calibration(const std::string& path, sim::FlowConfig& config);
@@ -48,5 +63,6 @@ inline double& forcing_field(sim::ForcingConfig& f, std::size_t i) {
 /// The calibration file's `transducers` section (what the wall stations see: wall_interaction_length_in)
 /// applied to `params`; keys absent keep their values.
 void apply_transducer_calibration(const std::string& path, sim::TransducerChainParams& params);
+void apply_transducer_calibration(const PlantCalibration& calibration, sim::TransducerChainParams& params);
 
 }  // namespace stc::scenario

@@ -242,7 +242,8 @@ void load_plant(const YamlNode& root, Scenario& s) {
     s.reduced = read_reduced_model(s.reduced_model_file);
   }
   s.calibration = calib;
-  s.plant.flow = calibrated_flow_config(calib);
+  const PlantCalibration cal = load_plant_calibration(calib);
+  s.plant.flow = cal.flow;
   if (cells) s.plant.flow.grid.cells = cells;
   if (fitted_cells) s.plant.flow.fitted.cells = fitted_cells;
   if (s.solver == "captured") s.plant.flow.solver = sim::SolverKind::captured;
@@ -251,8 +252,8 @@ void load_plant(const YamlNode& root, Scenario& s) {
   s.plant.actuator.sample_period_s = 1.0 / s.sample_rate_hz;
   s.plant.transducers.sample_rate_hz = s.sample_rate_hz;
   // The unsteadiness is part of the plant's calibration; the scenario's noise keys override it.
-  s.plant.forcing = calibrated_forcing(calib);
-  apply_transducer_calibration(calib, s.plant.transducers);
+  s.plant.forcing = cal.forcing;
+  apply_transducer_calibration(cal, s.plant.transducers);
   s.plant.forcing.seed = s.seed;
 }
 
