@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/format.hpp"
+#include "scenarios/bound_keys.hpp"
 #include "stc_version.hpp"
 
 namespace stc::scenario {
@@ -21,102 +22,98 @@ void emit_list(YAML::Emitter& e, const std::vector<double>& v) {
   e << YAML::EndSeq;
 }
 
-std::string list(const std::vector<double>& v) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + num(v[i]);
-  return out + "]";
+using control::FeedbackConfig;
+using control::SchedulePoint;
+using control::StackConfig;
+
+/// CONTROLLER.yaml's `controller` map (variant and state_feedback apart), in the order `stc design` writes it.
+const std::vector<Bound<StackConfig>>& stack_keys() {
+  static const std::vector<Bound<StackConfig>> k = {
+      {.path = "estimator", .help = "the leading-edge method the stack measures with (a `stc measure` method name)", .text = [](StackConfig& c) -> std::string& { return c.estimator; }},
+      {.path = "ki", .help = "integral gain per sample, u_NL units (Table 6.1: 0.005, 0.0075, 0.01)", .number = [](StackConfig& c) -> double& { return c.ki; }},
+      {.path = "delay_samples", .help = "command to ramp-model input, whole loop, samples (>= 1 used)", .integer = [](StackConfig& c) -> int& { return c.delay_samples; }},
+      {.path = "samples_per_set", .help = "a new command every N samples (Table 6.6: 20, 30, 40, 60)", .integer = [](StackConfig& c) -> int& { return c.samples_per_set; }},
+      {.path = "phi_min_deg", .help = "lowest command, deg", .number = [](StackConfig& c) -> double& { return c.phi_min_deg; }},
+      {.path = "phi_max_deg", .help = "highest command, deg", .number = [](StackConfig& c) -> double& { return c.phi_max_deg; }},
+      {.path = "rate_max_deg_s", .help = "command rate limit, deg/s (0: none)", .number = [](StackConfig& c) -> double& { return c.rate_max_deg_s; }},
+      {.path = "safe_deg", .help = "the safe state's angle (0: retracted)", .number = [](StackConfig& c) -> double& { return c.safe_deg; }},
+      {.path = "static_map", .help = "phi -> u_NL, ascending polynomial coefficients (Eq 5.19)", .polynomial = [](StackConfig& c) -> control::StaticPolynomial& { return c.forward; }},
+      {.path = "inverse_map", .help = "u_NL -> phi, its separately regressed inverse (Eq 5.23)", .polynomial = [](StackConfig& c) -> control::StaticPolynomial& { return c.inverse; }},
+      {.path = "shock_train.a", .help = "its a_i", .list = [](StackConfig& c) -> std::vector<double>& { return c.shock_a; }},
+      {.path = "shock_train.b", .help = "its b_j", .list = [](StackConfig& c) -> std::vector<double>& { return c.shock_b; }},
+      {.path = "ramp.a", .help = "its a_i", .list = [](StackConfig& c) -> std::vector<double>& { return c.ramp_a; }},
+      {.path = "ramp.b", .help = "its b_j", .list = [](StackConfig& c) -> std::vector<double>& { return c.ramp_b; }},
+      {.path = "unstart.p1_over_tare", .help = "trip when station 1 reads above this times its tare", .number = [](StackConfig& c) -> double& { return c.unstart.p1_over_tare; }},
+      {.path = "unstart.x_le_min_in", .help = "trip when the measured LE is upstream of this, in", .number = [](StackConfig& c) -> double& { return c.unstart.x_le_min_in; }},
+      {.path = "unstart.debounce", .help = "consecutive samples before it trips", .integer = [](StackConfig& c) -> int& { return c.unstart.debounce; }},
+  };
+  return k;
+}
+
+/// The `state_feedback` map of the lqr and lqg variants (the schedule apart).
+const std::vector<Bound<FeedbackConfig>>& feedback_keys() {
+  static const std::vector<Bound<FeedbackConfig>> k = {
+      {.path = "delay_samples", .help = "the command's transport delay, samples", .integer = [](FeedbackConfig& f) -> int& { return f.model.delay_samples; }},
+      {.path = "servo.a", .help = "its a_i", .list = [](FeedbackConfig& f) -> std::vector<double>& { return f.model.servo_a; }},
+      {.path = "servo.b", .help = "its b_j", .list = [](FeedbackConfig& f) -> std::vector<double>& { return f.model.servo_b; }},
+      {.path = "dist_tau_s", .help = "the throat forcing's correlation time, s", .number = [](FeedbackConfig& f) -> double& { return f.model.dist_tau_s; }},
+      {.path = "slow_tau_s", .help = "the slow disturbance's correlation time, s", .number = [](FeedbackConfig& f) -> double& { return f.model.slow_tau_s; }},
+      {.path = "weights.q_x", .help = "on the LE error", .number = [](FeedbackConfig& f) -> double& { return f.weights.q_x; }},
+      {.path = "weights.q_i", .help = "on the integral state", .number = [](FeedbackConfig& f) -> double& { return f.weights.q_i; }},
+      {.path = "weights.r", .help = "on the command", .number = [](FeedbackConfig& f) -> double& { return f.weights.r; }},
+      {.path = "noise.meas_sigma_in", .help = "x_Meas - x_LE, rms, in", .number = [](FeedbackConfig& f) -> double& { return f.noise.meas_sigma_in; }},
+      {.path = "noise.phi_sigma_u", .help = "the measured angle through the static map, rms, u_NL units", .number = [](FeedbackConfig& f) -> double& { return f.noise.phi_sigma_u; }},
+      {.path = "noise.servo_sigma_u", .help = "process noise on the servo's states", .number = [](FeedbackConfig& f) -> double& { return f.noise.servo_sigma_u; }},
+      {.path = "noise.le_sigma_in", .help = "process noise on the LE state", .number = [](FeedbackConfig& f) -> double& { return f.noise.le_sigma_in; }},
+      {.path = "noise.slow_sigma_u", .help = "the slow disturbance's stationary rms, u_NL units", .number = [](FeedbackConfig& f) -> double& { return f.noise.slow_sigma_u; }},
+      {.path = "observer_pole", .help = "lqr: the LE observer's error pole", .number = [](FeedbackConfig& f) -> double& { return f.observer_pole; }},
+      {.path = "schedule_tau_s", .help = "low-pass of the P0 reading and of the LE estimate that schedule the gains, s", .number = [](FeedbackConfig& f) -> double& { return f.schedule_tau_s; }},
+      {.path = "model_error.gain_scale", .help = "the believed static gain / the map's (every variant)", .number = [](FeedbackConfig& f) -> double& { return f.error.gain_scale; }},
+      {.path = "model_error.tau_scale", .help = "the model's tau_LE / the identified", .number = [](FeedbackConfig& f) -> double& { return f.error.tau_scale; }},
+      {.path = "model_error.delay_offset_samples", .help = "added to the model's delay", .integer = [](FeedbackConfig& f) -> int& { return f.error.delay_offset_samples; }},
+  };
+  return k;
+}
+
+/// One design point of `state_feedback.schedule`.
+const std::vector<Bound<SchedulePoint>>& point_keys() {
+  static const std::vector<Bound<SchedulePoint>> k = {
+      {.path = "p0_psia", .help = "the point's P0, psia", .number = [](SchedulePoint& p) -> double& { return p.p0_psia; }, .required = true},
+      {.path = "static_map", .help = "phi -> the steady LE, in (ascending coefficients), monotone on the branch", .polynomial = [](SchedulePoint& p) -> control::StaticPolynomial& { return p.forward; }, .required = true},
+      {.path = "phi_min_deg", .help = "the branch's lower end, deg", .number = [](SchedulePoint& p) -> double& { return p.phi_min_deg; }, .required = true},
+      {.path = "phi_max_deg", .help = "its upper end, deg", .number = [](SchedulePoint& p) -> double& { return p.phi_max_deg; }, .required = true},
+      {.path = "le_x_in", .help = "LE positions of the lag's knots, ascending, in", .list = [](SchedulePoint& p) -> std::vector<double>& { return p.le_x_in; }, .required = true},
+      {.path = "le_tau_s", .help = "the LE's lag at each knot, s", .list = [](SchedulePoint& p) -> std::vector<double>& { return p.le_tau_s; }, .required = true},
+      {.path = "dist_sigma_u", .help = "the input disturbance's rms at this P0, u_NL units", .number = [](SchedulePoint& p) -> double& { return p.dist_sigma_u; }},
+  };
+  return k;
 }
 
 std::vector<Field> controller_fields() {
-  const control::StackConfig c;
-  const control::FeedbackConfig& f = c.feedback;
-  const control::SchedulePoint pt;
-  const std::string sf = "controller.state_feedback.";
-  const std::string sp = sf + "schedule[].";
-  return {
+  std::vector<Field> f = {
       {"controller", "map", "", "the control stack (required)"},
       {"controller.variant", "rig | literal | lqr | lqg", "rig", "rig: Ch VI's loop as the rig ran it; literal: the dissertation's equations as printed; lqr, lqg: the scheduled state feedback beyond the rig (docs/formats/controller.md)"},
-      {"controller.estimator", "string", c.estimator, "the leading-edge method the stack measures with (a `stc measure` method name)"},
-      {"controller.ki", "number", num(c.ki), "integral gain per sample, u_NL units (Table 6.1: 0.005, 0.0075, 0.01)"},
-      {"controller.delay_samples", "integer", std::to_string(c.delay_samples), "command to ramp-model input, whole loop, samples (>= 1 used)"},
-      {"controller.samples_per_set", "integer", std::to_string(c.samples_per_set), "a new command every N samples (Table 6.6: 20, 30, 40, 60)"},
-      {"controller.phi_min_deg", "number", num(c.phi_min_deg), "lowest command, deg"},
-      {"controller.phi_max_deg", "number", num(c.phi_max_deg), "highest command, deg"},
-      {"controller.rate_max_deg_s", "number", num(c.rate_max_deg_s), "command rate limit, deg/s (0: none)"},
-      {"controller.safe_deg", "number", num(c.safe_deg), "the safe state's angle (0: retracted)"},
-      {"controller.static_map", "list of numbers", list(c.forward.coefficients()), "phi -> u_NL, ascending polynomial coefficients (Eq 5.19)"},
-      {"controller.inverse_map", "list of numbers", list(c.inverse.coefficients()), "u_NL -> phi, its separately regressed inverse (Eq 5.23)"},
-      {"controller.shock_train", "map", "", "the shock train's ARX on u_NL (Eq 5.26): y(k) = sum a_i y(k-i) + sum b_j u(k-j)"},
-      {"controller.shock_train.a", "list of numbers", list(c.shock_a), "its a_i"},
-      {"controller.shock_train.b", "list of numbers", list(c.shock_b), "its b_j"},
-      {"controller.ramp", "map", "", "the ramp's ARX (Eq 3.2)"},
-      {"controller.ramp.a", "list of numbers", list(c.ramp_a), "its a_i"},
-      {"controller.ramp.b", "list of numbers", list(c.ramp_b), "its b_j"},
-      {"controller.unstart", "map", "", "the unstart detector (latches the safe angle)"},
-      {"controller.unstart.p1_over_tare", "number", num(c.unstart.p1_over_tare), "trip when station 1 reads above this times its tare"},
-      {"controller.unstart.x_le_min_in", "number", num(c.unstart.x_le_min_in), "trip when the measured LE is upstream of this, in"},
-      {"controller.unstart.debounce", "integer", std::to_string(c.unstart.debounce), "consecutive samples before it trips"},
-      {"controller.state_feedback", "map", "", "variants lqr and lqg (required there): the loop model, weights, noise and the P0 schedule"},
-      {sf + "delay_samples", "integer", std::to_string(f.model.delay_samples), "the command's transport delay, samples"},
-      {sf + "servo", "map", "", "the servo's ARX on the angle (unit DC gain)"},
-      {sf + "servo.a", "list of numbers", list(f.model.servo_a), "its a_i"},
-      {sf + "servo.b", "list of numbers", list(f.model.servo_b), "its b_j"},
-      {sf + "dist_tau_s", "number", num(f.model.dist_tau_s), "the throat forcing's correlation time, s"},
-      {sf + "slow_tau_s", "number", num(f.model.slow_tau_s), "the slow disturbance's correlation time, s"},
-      {sf + "weights", "map", "", "the LQR weights"},
-      {sf + "weights.q_x", "number", num(f.weights.q_x), "on the LE error"},
-      {sf + "weights.q_i", "number", num(f.weights.q_i), "on the integral state"},
-      {sf + "weights.r", "number", num(f.weights.r), "on the command"},
-      {sf + "noise", "map", "", "lqg: the Kalman filter's noise model"},
-      {sf + "noise.meas_sigma_in", "number", num(f.noise.meas_sigma_in), "x_Meas - x_LE, rms, in"},
-      {sf + "noise.phi_sigma_u", "number", num(f.noise.phi_sigma_u), "the measured angle through the static map, rms, u_NL units"},
-      {sf + "noise.servo_sigma_u", "number", num(f.noise.servo_sigma_u), "process noise on the servo's states"},
-      {sf + "noise.le_sigma_in", "number", num(f.noise.le_sigma_in), "process noise on the LE state"},
-      {sf + "noise.slow_sigma_u", "number", num(f.noise.slow_sigma_u), "the slow disturbance's stationary rms, u_NL units"},
-      {sf + "observer_pole", "number", num(f.observer_pole), "lqr: the LE observer's error pole"},
-      {sf + "schedule_tau_s", "number", num(f.schedule_tau_s), "low-pass of the P0 reading and of the LE estimate that schedule the gains, s"},
-      {sf + "schedule", "list of maps", "", "required: the design points, ascending p0_psia"},
-      {sp + "p0_psia", "number", "", "required: the point's P0, psia"},
-      {sp + "static_map", "list of numbers", "", "required: phi -> the steady LE, in (ascending coefficients), monotone on the branch"},
-      {sp + "phi_min_deg", "number", "", "required: the branch's lower end, deg"},
-      {sp + "phi_max_deg", "number", "", "required: its upper end, deg"},
-      {sp + "le_x_in", "list of numbers", "", "required: LE positions of the lag's knots, ascending, in"},
-      {sp + "le_tau_s", "list of numbers", "", "required: the LE's lag at each knot, s"},
-      {sp + "dist_sigma_u", "number", num(pt.dist_sigma_u), "the input disturbance's rms at this P0, u_NL units"},
-      {sf + "model_error", "map", "", "the model against the plant (robustness campaigns)"},
-      {sf + "model_error.gain_scale", "number", num(f.error.gain_scale), "the believed static gain / the map's (every variant)"},
-      {sf + "model_error.tau_scale", "number", num(f.error.tau_scale), "the model's tau_LE / the identified"},
-      {sf + "model_error.delay_offset_samples", "integer", std::to_string(f.error.delay_offset_samples), "added to the model's delay"},
-      {"design", "map", "", "written by `stc design` for the record (K_DB, observer gains, condition numbers, the model and its hash, the stc version); recomputed on load, not read", -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), "", true},
   };
-}
-
-std::pair<std::vector<double>, std::vector<double>> arx(const YamlNode& parent, const char* key,
-                                                        const std::vector<double>& a0, const std::vector<double>& b0) {
-  if (!parent.has(key)) return {a0, b0};
-  const YamlNode n = parent.child(key);
-  return {n.numbers("a", a0), n.numbers("b", b0)};
-}
-
-control::StaticPolynomial polynomial(const YamlNode& n, const char* key, const control::StaticPolynomial& fallback) {
-  if (!n.has(key)) return fallback;
-  try {
-    return control::StaticPolynomial(n.numbers(key));
-  } catch (const InputError& e) {
-    n.fail(key, e.message());
-  }
+  const auto add = [&f](std::vector<Field> more) { f.insert(f.end(), more.begin(), more.end()); };
+  add(bound_fields("controller.", stack_keys(), StackConfig{}));
+  f.push_back({"controller.state_feedback", "map", "", "variants lqr and lqg (required there): the loop model, weights, noise and the P0 schedule"});
+  add(bound_fields("controller.state_feedback.", feedback_keys(), FeedbackConfig{}));
+  f.push_back({"controller.state_feedback.schedule", "list of maps", "", "required: the design points, ascending p0_psia"});
+  add(bound_fields("controller.state_feedback.schedule[].", point_keys(), SchedulePoint{}));
+  insert_maps(f, {{"controller.shock_train", "the shock train's ARX on u_NL (Eq 5.26): y(k) = sum a_i y(k-i) + sum b_j u(k-j)"},
+                  {"controller.ramp", "the ramp's ARX (Eq 3.2)"},
+                  {"controller.unstart", "the unstart detector (latches the safe angle)"},
+                  {"controller.state_feedback.servo", "the servo's ARX on the angle (unit DC gain)"},
+                  {"controller.state_feedback.weights", "the LQR weights"},
+                  {"controller.state_feedback.noise", "lqg: the Kalman filter's noise model"},
+                  {"controller.state_feedback.model_error", "the model against the plant (robustness campaigns)"}});
+  f.push_back({"design", "map", "", "written by `stc design` for the record (K_DB, observer gains, condition numbers, the model and its hash, the stc version); recomputed on load, not read", -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), "", true});
+  return f;
 }
 
 control::SchedulePoint parse_point(const YamlNode& n) {
   control::SchedulePoint p;
-  p.p0_psia = n.number("p0_psia");
-  if (!n.has("static_map")) n.fail("static_map", "missing; expected a list of numbers");
-  p.forward = polynomial(n, "static_map", p.forward);
-  p.phi_min_deg = n.number("phi_min_deg");
-  p.phi_max_deg = n.number("phi_max_deg");
-  p.le_x_in = n.numbers("le_x_in");
-  p.le_tau_s = n.numbers("le_tau_s");
-  p.dist_sigma_u = n.number("dist_sigma_u", p.dist_sigma_u);
+  read_bound(n, point_keys(), p);
   try {
     control::check_point(p);
   } catch (const InputError& e) {
@@ -125,37 +122,11 @@ control::SchedulePoint parse_point(const YamlNode& n) {
   return p;
 }
 
-/// The `state_feedback` map of the lqr and lqg variants.
 control::FeedbackConfig parse_feedback(const YamlNode& n) {
   control::FeedbackConfig f;
-  f.model.delay_samples = n.integer("delay_samples", f.model.delay_samples);
-  std::tie(f.model.servo_a, f.model.servo_b) = arx(n, "servo", f.model.servo_a, f.model.servo_b);
-  f.model.dist_tau_s = n.number("dist_tau_s", f.model.dist_tau_s);
-  f.model.slow_tau_s = n.number("slow_tau_s", f.model.slow_tau_s);
-  if (n.has("weights")) {
-    const YamlNode w = n.child("weights");
-    f.weights.q_x = w.number("q_x", f.weights.q_x);
-    f.weights.q_i = w.number("q_i", f.weights.q_i);
-    f.weights.r = w.number("r", f.weights.r);
-  }
-  if (n.has("noise")) {
-    const YamlNode v = n.child("noise");
-    f.noise.slow_sigma_u = v.number("slow_sigma_u", f.noise.slow_sigma_u);
-    f.noise.meas_sigma_in = v.number("meas_sigma_in", f.noise.meas_sigma_in);
-    f.noise.phi_sigma_u = v.number("phi_sigma_u", f.noise.phi_sigma_u);
-    f.noise.servo_sigma_u = v.number("servo_sigma_u", f.noise.servo_sigma_u);
-    f.noise.le_sigma_in = v.number("le_sigma_in", f.noise.le_sigma_in);
-  }
-  f.observer_pole = n.number("observer_pole", f.observer_pole);
-  f.schedule_tau_s = n.number("schedule_tau_s", f.schedule_tau_s);
+  read_bound(n, feedback_keys(), f);
   for (const YamlNode& pt : n.maps("schedule", "schedule points {p0_psia, static_map, phi_min_deg, phi_max_deg, le_x_in, le_tau_s}"))
     f.schedule.push_back(parse_point(pt));
-  if (n.has("model_error")) {
-    const YamlNode e = n.child("model_error");
-    f.error.gain_scale = e.number("gain_scale", f.error.gain_scale);
-    f.error.tau_scale = e.number("tau_scale", f.error.tau_scale);
-    f.error.delay_offset_samples = e.integer("delay_offset_samples", f.error.delay_offset_samples);
-  }
   return f;
 }
 
@@ -179,24 +150,7 @@ control::StackConfig parse_stack_config(const YamlNode& node) {
                                    : control::StackVariant::rig;
   const bool feedback = c.variant == control::StackVariant::lqr || c.variant == control::StackVariant::lqg;
   if (feedback && !n.has("state_feedback")) n.fail("state_feedback", "missing; variants lqr and lqg need their loop model and schedule");
-  c.estimator = n.text("estimator", c.estimator);
-  c.ki = n.number("ki", c.ki);
-  c.delay_samples = n.integer("delay_samples", c.delay_samples);
-  c.samples_per_set = n.integer("samples_per_set", c.samples_per_set);
-  c.phi_min_deg = n.number("phi_min_deg", c.phi_min_deg);
-  c.phi_max_deg = n.number("phi_max_deg", c.phi_max_deg);
-  c.rate_max_deg_s = n.number("rate_max_deg_s", c.rate_max_deg_s);
-  c.safe_deg = n.number("safe_deg", c.safe_deg);
-  c.forward = polynomial(n, "static_map", c.forward);
-  c.inverse = polynomial(n, "inverse_map", c.inverse);
-  std::tie(c.shock_a, c.shock_b) = arx(n, "shock_train", c.shock_a, c.shock_b);
-  std::tie(c.ramp_a, c.ramp_b) = arx(n, "ramp", c.ramp_a, c.ramp_b);
-  if (n.has("unstart")) {
-    const YamlNode u = n.child("unstart");
-    c.unstart.p1_over_tare = u.number("p1_over_tare", c.unstart.p1_over_tare);
-    c.unstart.x_le_min_in = u.number("x_le_min_in", c.unstart.x_le_min_in);
-    c.unstart.debounce = u.integer("debounce", c.unstart.debounce);
-  }
+  read_bound(n, stack_keys(), c);
   if (n.has("state_feedback")) c.feedback = parse_feedback(n.child("state_feedback"));
   // The stack checks every range (and that the models give controllable, observable designs); report its
   // refusal at the map that holds the keys.
@@ -218,29 +172,7 @@ void write_controller_file(const std::string& path, const control::StackConfig& 
   YAML::Emitter e;
   e << YAML::BeginMap << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "variant" << YAML::Value << control::variant_name(c.variant);
-  e << YAML::Key << "estimator" << YAML::Value << c.estimator;
-  e << YAML::Key << "ki" << YAML::Value << num(c.ki);
-  e << YAML::Key << "delay_samples" << YAML::Value << c.delay_samples;
-  e << YAML::Key << "samples_per_set" << YAML::Value << c.samples_per_set;
-  e << YAML::Key << "phi_min_deg" << YAML::Value << num(c.phi_min_deg);
-  e << YAML::Key << "phi_max_deg" << YAML::Value << num(c.phi_max_deg);
-  e << YAML::Key << "rate_max_deg_s" << YAML::Value << num(c.rate_max_deg_s);
-  e << YAML::Key << "safe_deg" << YAML::Value << num(c.safe_deg);
-  e << YAML::Key << "static_map" << YAML::Value;
-  emit_list(e, c.forward.coefficients());
-  e << YAML::Key << "inverse_map" << YAML::Value;
-  emit_list(e, c.inverse.coefficients());
-  for (const auto& [key, a, b] : {std::tuple{"shock_train", c.shock_a, c.shock_b}, std::tuple{"ramp", c.ramp_a, c.ramp_b}}) {
-    e << YAML::Key << key << YAML::Value << YAML::BeginMap << YAML::Key << "a" << YAML::Value;
-    emit_list(e, a);
-    e << YAML::Key << "b" << YAML::Value;
-    emit_list(e, b);
-    e << YAML::EndMap;
-  }
-  e << YAML::Key << "unstart" << YAML::Value << YAML::BeginMap;
-  e << YAML::Key << "p1_over_tare" << YAML::Value << num(c.unstart.p1_over_tare);
-  e << YAML::Key << "x_le_min_in" << YAML::Value << num(c.unstart.x_le_min_in);
-  e << YAML::Key << "debounce" << YAML::Value << c.unstart.debounce << YAML::EndMap;
+  write_bound(e, stack_keys(), c);
   e << YAML::EndMap;
   // For the record: recomputed from the models whenever the file is loaded.
   e << YAML::Key << "design" << YAML::Value << YAML::BeginMap;

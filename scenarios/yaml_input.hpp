@@ -33,6 +33,18 @@ class YamlNode {
  public:
   YamlNode(std::string file, YAML::Node node, std::string path = "", const Schema* schema = nullptr)
       : file_(std::move(file)), node_(std::move(node)), path_(std::move(path)), schema_(schema) {}
+  YamlNode(const YamlNode&) = default;
+  /// Rebinds this node to the other's (YAML::Node's own `=` would overwrite the node it refers to, in the tree).
+  YamlNode& operator=(const YamlNode& other) {
+    if (this == &other) return *this;
+    file_ = other.file_;
+    node_.reset(other.node_);
+    path_ = other.path_;
+    schema_ = other.schema_;
+    schema_from_ = other.schema_from_;
+    schema_to_ = other.schema_to_;
+    return *this;
+  }
 
   /// Parses text (a syntax error becomes a YamlError at its position); `file` names it in errors. With a schema
   /// the top level must be a map of its keys.

@@ -271,3 +271,18 @@ TEST(ScenarioRun, ReplayReproducesTheCommandsBitForBit) {
 
 }  // namespace
 }  // namespace stc::scenario
+
+namespace stc::scenario {
+
+TEST(YamlNode, AssignmentRebindsAndLeavesTheTreeAlone) {
+  // yaml-cpp's Node `=` writes into the node it refers to; the reader's own `=` must only rebind.
+  const YamlNode root = YamlNode::parse("a: {b: 1}\nc: 2\n", "t.yaml");
+  YamlNode n = root;
+  n = root.child("a");
+  EXPECT_EQ(n.number("b"), 1.0);
+  EXPECT_TRUE(root.has("a"));
+  EXPECT_EQ(root.number("c"), 2.0);
+  EXPECT_EQ(root.child("a").number("b"), 1.0);
+}
+
+}  // namespace stc::scenario
