@@ -13,6 +13,7 @@
 #include "hal/run_log.hpp"
 #include "scenarios/controller_file.hpp"
 #include "scenarios/flow_calibration.hpp"
+#include "scenarios/model_file.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace stc::app {
@@ -58,6 +59,9 @@ const Format kFormats[] = {
      "`stc regress` (docs/formats/campaign.md). The keys under overrides, grid and monte_carlo.dispersions are "
      "scenario keys (docs/reference/scenario.md), written as dotted paths.",
      &keys_table<&campaign_schema>},
+    {"model", "MODEL.yaml",
+     "An identified Hammerstein model as `stc identify` writes it and `stc design` reads it (docs/formats/model.md).",
+     &keys_table<&scenario::model_schema>},
     {"calibration", "The plant calibration file",
      "What the plant's flow model, unsteadiness and transducers are calibrated to (data/plant_calibration.yaml, "
      "written by validation/calibrate_static and `stc calibrate`; docs/formats/calibration.md). A scenario names "
@@ -86,7 +90,7 @@ std::string schema_page(const std::string& format) {
 void add_schema_commands(CLI::App& app) {
   auto* cmd = app.add_subcommand("schema", "print a file format's reference page (Markdown): every key with its type, default, range and meaning");
   auto format = std::make_shared<std::string>();
-  cmd->add_option("format", *format, "scenario | controller | campaign | calibration | run-log")->required();
+  cmd->add_option("format", *format, "scenario | controller | model | campaign | calibration | run-log")->required();
   cmd->callback([=] { std::cout << schema_page(*format); });
 }
 

@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 #include "core/format.hpp"
+#include "scenarios/schema.hpp"
 #include "scenarios/yaml_input.hpp"
 
 namespace stc::scenario {
@@ -24,11 +26,51 @@ void emit_list(YAML::Emitter& e, const std::vector<double>& v) {
   e << YAML::EndSeq;
 }
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::vector<Field> model_fields() {
+  return {
+      {"format", "string", "", std::string("required: the format and its version, '") + kFormat + "'"},
+      {"sample_time_s", "number", "", "required: the sample time the model runs at, s", 1e-9, 10.0, "0 < sample_time_s <= 10"},
+      {"input", "map", "", "required: the input signal"},
+      {"input.name", "string", "\"\"", "e.g. phi_meas, p_bp, p_bp_over_p0 (`stc identify --input`)"},
+      {"input.unit", "string", "\"\"", "its unit"},
+      {"output", "map", "", "required: the output signal"},
+      {"output.name", "string", "\"\"", "e.g. x_meas, x_le (`stc identify --output`)"},
+      {"output.unit", "string", "\"\"", "its unit"},
+      {"static", "map", "", "required: the static map u_NL = c0 + c1 v + c2 v^2 + ..."},
+      {"static.coefficients", "list of numbers", "", "required: c0, c1, ... (at least c0)"},
+      {"static.input_range", "list of 2 numbers", "", "[min, max] of the input the map was fitted on, min <= max"},
+      {"static.method", "string", "two_stage", "how the map was fitted (`stc identify --static-method`)"},
+      {"inverse", "map", "", "required: the separately regressed inverse v = d0 + d1 u_NL + ..."},
+      {"inverse.coefficients", "list of numbers", "", "required: d0, d1, ... (at least d0)"},
+      {"dynamic", "map", "", "required: the linear-in-the-parameters dynamic part y(k) = sum coefficient * term"},
+      {"dynamic.type", "arx | narx", "", "required"},
+      {"dynamic.na", "integer", "2", "arx: output lags", 0, 100, "0 <= na <= 100"},
+      {"dynamic.nb", "integer", "2", "arx: input lags", 1, 100, "1 <= nb <= 100"},
+      {"dynamic.nk", "integer", "1", "arx: input delay, samples", 0, 1000, "0 <= nk <= 1000"},
+      {"dynamic.terms", "list of terms", "", "required: y(k-i), u(k-j) and their products, e.g. [y(k-1), u(k-1)]"},
+      {"dynamic.coefficients", "list of numbers", "", "required: one per term"},
+      {"dynamic.ci95", "list of numbers", "", "the coefficients' 95 % half-widths, one per coefficient"},
+      {"dynamic.dominant_pole", "number", "0", "arx: the largest pole magnitude (for the record)"},
+      {"dynamic.dc_gain", "number", "0", "arx: the static gain (for the record)"},
+      {"provenance", "map", "", "where the model came from (every key optional)"},
+      {"provenance.data", "list of {path, hash}", "", "the estimation files and their FNV-1a 64-bit hashes"},
+      {"provenance.validation_data", "list of {path, hash}", "", "the validation files"},
+      {"provenance.output_source", "string", "\"\"", "the dataset the output was taken from"},
+      {"provenance.t_start_s", "number", "0", "the window's start, s"},
+      {"provenance.t_end_s", "number", "0", "the window's end, s (0: the end of the data)"},
+      {"provenance.samples", "integer", "0", "the samples fitted", 0, 9.0e15, "samples >= 0"},
+      {"provenance.metrics", "map", "", "named metrics {horizon (1 one-step, 0 free run), samples, e_rms, bias, fit_percent}", -kInf, kInf, "", true},
+      {"provenance.stc_version", "string", "\"\"", "the stc that wrote it"},
+      {"provenance.git_revision", "string", "\"\"", "its git revision"},
+  };
+}
+
 /// The `input` and `output` maps (both required): each signal's name and unit, "" when absent.
 void read_signals(const YamlNode& root, ModelFile& m) {
   for (const char* k : {"input", "output"}) {
     const YamlNode n = root.child(k);
-    n.only_keys({"name", "unit"});
     (std::string(k) == "input" ? m.input : m.output) = n.text("name", "");
     (std::string(k) == "input" ? m.input_unit : m.output_unit) = n.text("unit", "");
   }
@@ -37,12 +79,11 @@ void read_signals(const YamlNode& root, ModelFile& m) {
 /// The `static` map: the polynomial's coefficients (at least c0), the optional [min, max] it was fitted on, the
 /// method.
 void read_static(const YamlNode& st, ModelFile& m) {
-  st.only_keys({"coefficients", "input_range", "method"});
   m.static_coefficients = st.numbers("coefficients");
   if (m.static_coefficients.empty()) st.fail("coefficients", "is empty; expected at least c0");
   if (st.has("input_range")) {
     const auto r = st.numbers("input_range");
-    if (r.size() != 2) st.fail("input_range", "expected [min, max]");
+    if (r.size() != 2 || !(r[0] <= r[1])) st.fail("input_range", "expected [min, max] with min <= max");
     m.static_input_min = r[0];
     m.static_input_max = r[1];
   }
@@ -51,7 +92,6 @@ void read_static(const YamlNode& st, ModelFile& m) {
 
 /// The `inverse` map: the separately regressed inverse polynomial's coefficients (at least d0).
 void read_inverse(const YamlNode& inv, ModelFile& m) {
-  inv.only_keys({"coefficients"});
   m.inverse_coefficients = inv.numbers("coefficients");
   if (m.inverse_coefficients.empty()) inv.fail("coefficients", "is empty; expected at least d0");
 }
@@ -74,9 +114,7 @@ void read_terms(const YamlNode& dyn, const std::string& path, std::vector<contro
 /// The `dynamic` map: arx (with its orders) or narx, the terms with one coefficient each (and, when given, one
 /// 95 % half-width each), the dominant pole and DC gain (0 when absent).
 void read_dynamic(const YamlNode& dyn, const std::string& path, ModelFile& m) {
-  dyn.only_keys({"type", "na", "nb", "nk", "terms", "coefficients", "ci95", "dominant_pole", "dc_gain"});
-  m.dynamic_type = dyn.text("type", "");
-  if (m.dynamic_type != "arx" && m.dynamic_type != "narx") dyn.fail("type", "expected arx or narx");
+  m.dynamic_type = dyn.choice("type");
   if (m.dynamic_type == "arx") m.orders = {dyn.integer("na", 2), dyn.integer("nb", 2), dyn.integer("nk", 1)};
   read_terms(dyn, path, m.terms);
   m.coefficients = dyn.numbers("coefficients");
@@ -128,8 +166,6 @@ void read_metrics(const YamlNode& pv, ModelFile& m) {
 /// The `provenance` map: the data files and their hashes, the output's source, the window, the build, the
 /// metrics; every field optional.
 void read_provenance(const YamlNode& pv, const std::string& path, ModelFile& m) {
-  pv.only_keys({"data", "validation_data", "output_source", "t_start_s", "t_end_s", "samples", "metrics",
-                "stc_version", "git_revision"});
   read_data_files(pv, path, m);
   m.output_source = pv.text("output_source", "");
   m.t_start_s = pv.number("t_start_s", 0.0);
@@ -141,6 +177,11 @@ void read_provenance(const YamlNode& pv, const std::string& path, ModelFile& m) 
 }
 
 }  // namespace
+
+const Schema& model_schema() {
+  static const Schema schema("MODEL.yaml", model_fields());
+  return schema;
+}
 
 std::string file_hash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -237,13 +278,10 @@ void write_model_file(const std::string& path, const ModelFile& m) {
 }
 
 ModelFile read_model_file(const std::string& path) {
-  const YamlNode root = YamlNode::load_file(path);
-  if (!root.node().IsMap()) throw YamlError(path, root.node().Mark(), "", "expected a map (a MODEL.yaml file)");
-  root.only_keys({"format", "sample_time_s", "input", "output", "static", "inverse", "dynamic", "provenance"});
+  const YamlNode root = YamlNode::load_file(path, &model_schema());
   if (root.text("format", "") != kFormat) root.fail("format", std::string("expected '") + kFormat + "'");
   ModelFile m;
   m.sample_time_s = root.number("sample_time_s");
-  if (!(m.sample_time_s > 0.0)) root.fail("sample_time_s", "expected a sample time > 0");
   read_signals(root, m);
   read_static(root.child("static"), m);
   read_inverse(root.child("inverse"), m);

@@ -12,6 +12,7 @@
 
 #include "controller/sysid/hammerstein.hpp"
 #include "controller/sysid/metrics.hpp"
+#include "scenarios/schema.hpp"
 
 namespace stc::scenario {
 
@@ -44,6 +45,8 @@ struct ModelFile {
   std::string stc_version, git_revision;
 };
 
+/// MODEL.yaml's keys (`stc schema model`).
+const Schema& model_schema();
 /// Writes `m` (overwrites). Throws std::runtime_error when the file cannot be written.
 void write_model_file(const std::string& path, const ModelFile& m);
 /// Reads and validates; InputError (YamlError) on bad content, InputError("model", …) when unreadable.
