@@ -14,6 +14,7 @@
 #include "scenarios/controller_file.hpp"
 #include "scenarios/flow_calibration.hpp"
 #include "scenarios/model_file.hpp"
+#include "scenarios/rig_file.hpp"
 #include "scenarios/scenario.hpp"
 
 namespace stc::app {
@@ -68,6 +69,10 @@ const Format kFormats[] = {
      "one with plant.calibration. The flow parameters' defaults are the model's own, used where the file is "
      "silent.",
      &keys_table<&scenario::calibration_schema>},
+    {"rig", "The rig file",
+     "The comedi board of `stc-rig` on the rig: the device, the 17 analog inputs' channels and scalings, the "
+     "ramp command's analog output (docs/formats/rig-file.md).",
+     &keys_table<&scenario::rig_schema>},
     {"run-log", "The run log",
      "One HDF5 file per run of `stc run`, `stc replay` and `stc-rig`, one row per sample, written as the run goes "
      "(docs/formats/run-log.md).",
@@ -90,7 +95,7 @@ std::string schema_page(const std::string& format) {
 void add_schema_commands(CLI::App& app) {
   auto* cmd = app.add_subcommand("schema", "print a file format's reference page (Markdown): every key with its type, default, range and meaning");
   auto format = std::make_shared<std::string>();
-  cmd->add_option("format", *format, "scenario | controller | model | campaign | calibration | run-log")->required();
+  cmd->add_option("format", *format, "scenario | controller | model | campaign | calibration | rig | run-log")->required();
   cmd->callback([=] { std::cout << schema_page(*format); });
 }
 

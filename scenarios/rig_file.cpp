@@ -6,85 +6,79 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/format.hpp"
+#include "scenarios/schema.hpp"
 #include "scenarios/yaml_input.hpp"
 
 namespace stc::scenario {
 namespace {
 
-struct R {
-  const std::string& file;
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& path, const std::string& what) const {
-    throw YamlError(file, at.Mark(), path, what);
+std::vector<Field> rig_fields() {
+  const hal::ComediConfig d;
+  const std::string ch = "analog_input.channels[].";
+  return {
+      {"device", "path", d.device, "the comedi device file"},
+      {"sample_rate_hz", "number", format_shortest(d.sample_rate_hz), "the scan rate; it must equal the scenario's sample_rate_hz", 1.0, 100000.0, "1 <= sample_rate_hz <= 100000"},
+      {"analog_input", "map", "", "the 17 input channels"},
+      {"analog_input.subdevice", "integer", std::to_string(d.ai_subdevice), "the analog-input subdevice (-1: the first)", -1, 64, "-1 <= subdevice <= 64"},
+      {"analog_input.aref", "ground | common | diff | other", "diff", "the analog reference"},
+      {"analog_input.channels", "list of 17 maps", "", "stations 1-14, P0, T0, phi_meas, in that order (all 17 when given)"},
+      {ch + "channel", "integer", "its position", "the board channel", 0, 255, "0 <= channel <= 255"},
+      {ch + "range", "integer", "0", "the comedi range index (0: the widest)", 0, 64, "0 <= range <= 64"},
+      {ch + "slope", "number", "Table G.1's (T0: 100 R/V at 459.67 R; phi: 3 deg/V)", "volts to the channel's unit: value = slope * volts + intercept", -1e6, 1e6, "-1e6 <= slope <= 1e6"},
+      {ch + "intercept", "number", "Table G.1's", "the intercept", -1e6, 1e6, "-1e6 <= intercept <= 1e6"},
+      {"analog_output", "map", "", "the ramp command"},
+      {"analog_output.subdevice", "integer", std::to_string(d.ao_subdevice), "the analog-output subdevice (-1: the first)", -1, 64, "-1 <= subdevice <= 64"},
+      {"analog_output.channel", "integer", std::to_string(d.ao_channel), "the board channel", 0, 255, "0 <= channel <= 255"},
+      {"analog_output.range", "integer", std::to_string(d.ao_range), "the comedi range index", 0, 64, "0 <= range <= 64"},
+      {"analog_output.volts_per_deg", "number", format_shortest(d.ao_volts_per_deg), "volts = volts_at_zero_deg + volts_per_deg * deg (not 0)", -10.0, 10.0, "-10 <= volts_per_deg <= 10"},
+      {"analog_output.volts_at_zero_deg", "number", format_shortest(d.ao_volts_at_zero_deg), "the command's offset, V", -10.0, 10.0, "-10 <= volts_at_zero_deg <= 10"},
+  };
+}
+
+void read_inputs(const YamlNode& ai, hal::ComediConfig& c) {
+  c.ai_subdevice = ai.integer("subdevice", c.ai_subdevice);
+  if (ai.has("aref")) {
+    const std::string s = ai.choice("aref");
+    c.aref = s == "ground" ? hal::Aref::ground : s == "common" ? hal::Aref::common : s == "other" ? hal::Aref::other : hal::Aref::diff;
   }
-  void keys(const YAML::Node& n, const std::string& path, std::initializer_list<const char*> allowed) const {
-    if (!n.IsMap()) fail(n, path, "expected a map");
-    for (const auto& kv : n) {
-      const std::string k = kv.first.Scalar();
-      bool ok = false;
-      std::string list;
-      for (const char* a : allowed) {
-        ok = ok || k == a;
-        list += (list.empty() ? "" : ", ") + std::string(a);
-      }
-      if (!ok) fail(kv.first, path.empty() ? k : path + "." + k, "unknown key; expected one of " + list);
-    }
+  if (!ai.has("channels")) return;
+  const YAML::Node list = ai.get("channels");
+  if (!list.IsSequence() || list.size() != hal::kChannels)
+    ai.fail("channels", "expected a list of 17 channels (stations 1-14, P0, T0, phi_meas)");
+  const std::vector<YamlNode> chans = ai.maps("channels", "{channel, range, slope, intercept}");
+  for (std::size_t i = 0; i < hal::kChannels; ++i) {
+    const YamlNode& n = chans[i];
+    c.ai_channel[i] = static_cast<unsigned>(n.integer("channel", static_cast<long long>(c.ai_channel[i])));
+    c.ai_range[i] = static_cast<unsigned>(n.integer("range", static_cast<long long>(c.ai_range[i])));
+    c.channels.scale[i].per_volt = n.number("slope", c.channels.scale[i].per_volt);
+    c.channels.scale[i].offset = n.number("intercept", c.channels.scale[i].offset);
   }
-  double num(const YAML::Node& n, const std::string& path, double lo, double hi) const {
-    double x = 0.0;
-    if (!n.IsScalar() || !YAML::convert<double>::decode(n, x) || !std::isfinite(x))
-      fail(n, path, "expected a finite number");
-    if (!(x >= lo && x <= hi)) fail(n, path, "out of range; expected " + std::to_string(lo) + " to " + std::to_string(hi));
-    return x;
-  }
-};
+}
+
+void read_output(const YamlNode& ao, hal::ComediConfig& c) {
+  c.ao_subdevice = ao.integer("subdevice", c.ao_subdevice);
+  c.ao_channel = static_cast<unsigned>(ao.integer("channel", static_cast<long long>(c.ao_channel)));
+  c.ao_range = static_cast<unsigned>(ao.integer("range", static_cast<long long>(c.ao_range)));
+  c.ao_volts_per_deg = ao.number("volts_per_deg", c.ao_volts_per_deg);
+  c.ao_volts_at_zero_deg = ao.number("volts_at_zero_deg", c.ao_volts_at_zero_deg);
+  if (c.ao_volts_per_deg == 0.0) ao.fail("volts_per_deg", "must not be 0");
+}
 
 }  // namespace
 
+const Schema& rig_schema() {
+  static const Schema schema("rig file", rig_fields());
+  return schema;
+}
+
 hal::ComediConfig parse_rig_file(const std::string& text, const std::string& file) {
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw YamlError(file, e.mark, "", e.msg);
-  }
-  R r{file};
-  r.keys(doc, "", {"device", "sample_rate_hz", "analog_input", "analog_output"});
+  const YamlNode root = YamlNode::parse(text, file, &rig_schema());
   hal::ComediConfig c;
-  if (doc["device"]) c.device = doc["device"].Scalar();
-  if (doc["sample_rate_hz"]) c.sample_rate_hz = r.num(doc["sample_rate_hz"], "sample_rate_hz", 1.0, 100000.0);
-  if (const YAML::Node ai = doc["analog_input"]) {
-    r.keys(ai, "analog_input", {"subdevice", "aref", "channels"});
-    if (ai["subdevice"]) c.ai_subdevice = static_cast<int>(r.num(ai["subdevice"], "analog_input.subdevice", -1, 64));
-    if (const YAML::Node a = ai["aref"]) {
-      const std::string s = a.Scalar();
-      if (s == "ground") c.aref = hal::Aref::ground;
-      else if (s == "common") c.aref = hal::Aref::common;
-      else if (s == "diff") c.aref = hal::Aref::diff;
-      else if (s == "other") c.aref = hal::Aref::other;
-      else r.fail(a, "analog_input.aref", "'" + s + "' is not one of ground, common, diff, other");
-    }
-    if (const YAML::Node ch = ai["channels"]) {
-      if (!ch.IsSequence() || ch.size() != hal::kChannels)
-        r.fail(ch, "analog_input.channels", "expected a list of 17 channels (stations 1-14, P0, T0, phi_meas)");
-      for (std::size_t i = 0; i < hal::kChannels; ++i) {
-        const std::string p = "analog_input.channels[" + std::to_string(i) + "]";
-        r.keys(ch[i], p, {"channel", "range", "slope", "intercept"});
-        if (ch[i]["channel"]) c.ai_channel[i] = static_cast<unsigned>(r.num(ch[i]["channel"], p + ".channel", 0, 255));
-        if (ch[i]["range"]) c.ai_range[i] = static_cast<unsigned>(r.num(ch[i]["range"], p + ".range", 0, 64));
-        if (ch[i]["slope"]) c.channels.scale[i].per_volt = r.num(ch[i]["slope"], p + ".slope", -1e6, 1e6);
-        if (ch[i]["intercept"]) c.channels.scale[i].offset = r.num(ch[i]["intercept"], p + ".intercept", -1e6, 1e6);
-      }
-    }
-  }
-  if (const YAML::Node ao = doc["analog_output"]) {
-    r.keys(ao, "analog_output", {"subdevice", "channel", "range", "volts_per_deg", "volts_at_zero_deg"});
-    if (ao["subdevice"]) c.ao_subdevice = static_cast<int>(r.num(ao["subdevice"], "analog_output.subdevice", -1, 64));
-    if (ao["channel"]) c.ao_channel = static_cast<unsigned>(r.num(ao["channel"], "analog_output.channel", 0, 255));
-    if (ao["range"]) c.ao_range = static_cast<unsigned>(r.num(ao["range"], "analog_output.range", 0, 64));
-    if (ao["volts_per_deg"]) c.ao_volts_per_deg = r.num(ao["volts_per_deg"], "analog_output.volts_per_deg", -10, 10);
-    if (ao["volts_at_zero_deg"]) c.ao_volts_at_zero_deg = r.num(ao["volts_at_zero_deg"], "analog_output.volts_at_zero_deg", -10, 10);
-    if (c.ao_volts_per_deg == 0.0) r.fail(ao["volts_per_deg"], "analog_output.volts_per_deg", "must not be 0");
-  }
+  c.device = root.text("device", c.device);
+  c.sample_rate_hz = root.number("sample_rate_hz", c.sample_rate_hz);
+  if (root.has("analog_input")) read_inputs(root.child("analog_input"), c);
+  if (root.has("analog_output")) read_output(root.child("analog_output"), c);
   return c;
 }
 
