@@ -14,6 +14,7 @@
 #include "scenarios/controller_file.hpp"
 #include "scenarios/flow_calibration.hpp"
 #include "scenarios/model_file.hpp"
+#include "scenarios/reduced_model_file.hpp"
 #include "scenarios/rig_file.hpp"
 #include "scenarios/scenario.hpp"
 
@@ -69,6 +70,10 @@ const Format kFormats[] = {
      "one with plant.calibration. The flow parameters' defaults are the model's own, used where the file is "
      "silent.",
      &keys_table<&scenario::calibration_schema>},
+    {"reduced-model", "The reduced plant's file",
+     "The reduced-order plant of `plant.model: reduced` (data/reduced_plant.yaml, written by "
+     "validation/reduced/make_reduced_model.py; docs/formats/reduced-model.md).",
+     &keys_table<&scenario::reduced_model_schema>},
     {"rig", "The rig file",
      "The comedi board of `stc-rig` on the rig: the device, the 17 analog inputs' channels and scalings, the "
      "ramp command's analog output (docs/formats/rig-file.md).",
@@ -95,7 +100,7 @@ std::string schema_page(const std::string& format) {
 void add_schema_commands(CLI::App& app) {
   auto* cmd = app.add_subcommand("schema", "print a file format's reference page (Markdown): every key with its type, default, range and meaning");
   auto format = std::make_shared<std::string>();
-  cmd->add_option("format", *format, "scenario | controller | model | campaign | calibration | rig | run-log")->required();
+  cmd->add_option("format", *format, "scenario | controller | model | campaign | calibration | reduced-model | rig | run-log")->required();
   cmd->callback([=] { std::cout << schema_page(*format); });
 }
 

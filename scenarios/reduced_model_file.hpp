@@ -5,12 +5,15 @@
 #include <memory>
 #include <string>
 
+#include "scenarios/schema.hpp"
 #include "sim/plant/reduced_plant.hpp"
 
 namespace stc::scenario {
 
 /// STC_DATA_DIR/reduced_plant.yaml
 std::string default_reduced_model_path();
+/// The file's keys (`stc schema reduced-model`).
+const Schema& reduced_model_schema();
 std::shared_ptr<const sim::ReducedModel> read_reduced_model(const std::string& path);
 
 }  // namespace stc::scenario
