@@ -127,16 +127,24 @@ std::vector<Line> compare(const Campaign& c, const SweepResult& r, const std::ma
 }
 
 void print_json(const Campaign& c, const SweepResult& r, const std::vector<Line>& lines, std::size_t failures) {
-  std::cout << "{\"campaign\": " << json_quote(c.name) << ", \"runs\": " << r.table.rows.size()
-            << ", \"failures\": " << failures << ", \"passed\": " << (failures ? "false" : "true") << ", \"moved\": [";
-  bool first = true;
+  Report rep;
+  rep.add("campaign", c.name);
+  rep.add("runs", static_cast<long long>(r.table.rows.size()));
+  rep.add("failures", static_cast<long long>(failures));
+  rep.add("passed", failures == 0);
+  std::vector<Report> moved;
   for (const auto& l : lines)
     if (!l.pass) {
-      std::cout << (first ? "" : ", ") << "{\"run\": " << json_quote(l.run) << ", \"metric\": " << json_quote(l.metric)
-                << ", \"baseline\": " << num(l.base) << ", \"now\": " << num(l.now) << ", \"tolerance\": " << num(l.tol) << "}";
-      first = false;
+      Report m;
+      m.add("run", l.run);
+      m.add("metric", l.metric);
+      m.add_number_or_null("baseline", l.base);
+      m.add_number_or_null("now", l.now);
+      m.add_number_or_null("tolerance", l.tol);
+      moved.push_back(std::move(m));
     }
-  std::cout << "]}\n";
+  rep.add_list("moved", std::move(moved));
+  rep.print(std::cout, true);
 }
 
 void print_text(const SweepResult& r, const std::vector<Line>& lines, std::size_t failures) {

@@ -31,20 +31,30 @@ std::string cell(double v) {
   if (!std::isfinite(v)) return "-";
   return format_g(v, 6);
 }
-std::string json_number(double v) { return std::isfinite(v) ? format_double(v) : "null"; }
 
 /// The summary: a row per column (metric or dimension) with mean, p5, p50, p95, worst and the finite count.
-void print_summary(const ResultTable& t, bool json, const std::string& extra_json) {
+/// `extra` holds what the sweep itself adds (runs done, the wall time) before the summary.
+void print_summary(const ResultTable& t, bool json, const Report& extra) {
   const auto s = summarize(t);
   if (json) {
-    std::cout << "{\"campaign\": " << json_quote(t.campaign_name) << ", \"runs\": " << t.rows.size()
-              << ", \"campaign_runs\": " << t.campaign_runs << extra_json << ", \"summary\": {";
-    for (std::size_t c = 0; c < t.columns.size(); ++c)
-      std::cout << (c ? ", " : "") << json_quote(t.columns[c]) << ": {\"mean\": " << json_number(s[c].mean)
-                << ", \"p5\": " << json_number(s[c].p5) << ", \"p50\": " << json_number(s[c].p50)
-                << ", \"p95\": " << json_number(s[c].p95) << ", \"worst\": " << json_number(s[c].worst)
-                << ", \"finite\": " << s[c].finite << "}";
-    std::cout << "}}\n";
+    Report r;
+    r.add("campaign", t.campaign_name);
+    r.add("runs", static_cast<long long>(t.rows.size()));
+    r.add("campaign_runs", static_cast<long long>(t.campaign_runs));
+    r.append(extra);
+    Report summary;
+    for (std::size_t c = 0; c < t.columns.size(); ++c) {
+      Report col;
+      col.add_number_or_null("mean", s[c].mean);
+      col.add_number_or_null("p5", s[c].p5);
+      col.add_number_or_null("p50", s[c].p50);
+      col.add_number_or_null("p95", s[c].p95);
+      col.add_number_or_null("worst", s[c].worst);
+      col.add("finite", static_cast<long long>(s[c].finite));
+      summary.add_object(t.columns[c], std::move(col));
+    }
+    r.add_object("summary", std::move(summary));
+    r.print(std::cout, true);
     return;
   }
   std::printf("campaign %s: %zu of %llu runs\n", t.campaign_name.c_str(), t.rows.size(),
@@ -107,10 +117,12 @@ void add_sweep_run(CLI::App& cmd) {
     SweepExecutor& ex = distributed_executor() ? *distributed_executor() : local;
     const SweepResult r = sweep(o, ex);
     if (!ex.coordinator()) return;
-    char extra[160];
-    std::snprintf(extra, sizeof extra, ", \"ran\": %zu, \"skipped\": %zu, \"wall_s\": %s, \"runs_per_s\": %s, \"workers\": %s",
-                  r.ran, r.skipped, json_number(r.wall_s).c_str(), json_number(r.runs_per_s).c_str(),
-                  json_quote(ex.describe()).c_str());
+    Report extra;
+    extra.add("ran", static_cast<long long>(r.ran));
+    extra.add("skipped", static_cast<long long>(r.skipped));
+    extra.add_number_or_null("wall_s", r.wall_s);
+    extra.add_number_or_null("runs_per_s", r.runs_per_s);
+    extra.add("workers", ex.describe());
     print_summary(r.table, *json, extra);
     if (!*json)
       std::printf("ran %zu (skipped %zu present) on %s in %.3f s: %.3f runs/s -> %s\n", r.ran, r.skipped,
@@ -131,7 +143,7 @@ void add_merge(CLI::App& sweep) {
     for (const auto& f : *in) parts.push_back(read_results(f));
     const ResultTable m = merge_results(parts);
     write_results(*out, m);
-    print_summary(m, *json, "");
+    print_summary(m, *json, Report{});
   });
 }
 
@@ -163,7 +175,7 @@ void add_show(CLI::App& sweep) {
   cmd->callback([=] {
     const ResultTable t = read_results(*f);
     if (*only < 0) {
-      print_summary(t, *json, "");
+      print_summary(t, *json, Report{});
       return;
     }
     auto it = t.rows.find(static_cast<std::uint64_t>(*only));

@@ -44,6 +44,27 @@ void Report::add(std::string key, std::string value) {
   items_.emplace_back(std::move(key), std::move(value));
 }
 
+void Report::add_number_or_null(std::string key, double value) {
+  if (std::isfinite(value)) {
+    items_.emplace_back(std::move(key), value);
+  } else {
+    items_.emplace_back(std::move(key), Null{});
+  }
+}
+
+void Report::add_object(std::string key, Report object) {
+  items_.emplace_back(std::move(key), std::make_shared<const Report>(std::move(object)));
+}
+
+void Report::add_list(std::string key, std::vector<Report> objects) {
+  items_.emplace_back(std::move(key), std::make_shared<const std::vector<Report>>(std::move(objects)));
+}
+
+void Report::append(const Report& other) {
+  items_.insert(items_.end(), other.items_.begin(), other.items_.end());
+  tables_.insert(tables_.end(), other.tables_.begin(), other.tables_.end());
+}
+
 void Report::add_table(std::string key, std::vector<std::string> columns, std::vector<std::vector<double>> rows) {
   for (const auto& r : rows)
     for (std::size_t c = 0; c < r.size(); ++c)
@@ -52,47 +73,88 @@ void Report::add_table(std::string key, std::vector<std::string> columns, std::v
   tables_.push_back({std::move(key), std::move(columns), std::move(rows)});
 }
 
-void Report::print(std::ostream& os, bool json) const {
-  auto text_of = [json](const Value& v) -> std::string {
-    if (auto d = std::get_if<double>(&v)) return format_double(*d);
-    if (auto i = std::get_if<long long>(&v)) return std::to_string(*i);
-    if (auto b = std::get_if<bool>(&v)) return *b ? "true" : "false";
-    const auto& s = std::get<std::string>(v);
-    return json ? json_quote(s) : s;
-  };
-  if (json) {
-    os << '{';
-    for (std::size_t i = 0; i < items_.size(); ++i)
-      os << (i ? ", " : "") << json_quote(items_[i].first) << ": " << text_of(items_[i].second);
-    for (std::size_t t = 0; t < tables_.size(); ++t) {
-      const Table& tb = tables_[t];
-      os << (items_.empty() && t == 0 ? "" : ", ") << json_quote(tb.key) << ": [";
-      for (std::size_t r = 0; r < tb.rows.size(); ++r) {
-        os << (r ? ", " : "") << '{';
-        for (std::size_t c = 0; c < tb.columns.size(); ++c)
-          os << (c ? ", " : "") << json_quote(tb.columns[c]) << ": " << format_double(tb.rows[r][c]);
-        os << '}';
+namespace {
+
+/// A scalar's text (JSON or for people); objects and lists are written by the callers.
+template <class Value>
+std::string scalar_text(const Value& v, bool json) {
+  if (auto d = std::get_if<double>(&v)) return format_double(*d);
+  if (auto i = std::get_if<long long>(&v)) return std::to_string(*i);
+  if (auto b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (auto s = std::get_if<std::string>(&v)) return json ? json_quote(*s) : *s;
+  return json ? "null" : "-";
+}
+
+}  // namespace
+
+void Report::print_json(std::ostream& os) const {
+  os << '{';
+  for (std::size_t i = 0; i < items_.size(); ++i) {
+    os << (i ? ", " : "") << json_quote(items_[i].first) << ": ";
+    const Value& v = items_[i].second;
+    if (auto o = std::get_if<std::shared_ptr<const Report>>(&v)) {
+      (*o)->print_json(os);
+    } else if (auto l = std::get_if<std::shared_ptr<const std::vector<Report>>>(&v)) {
+      os << '[';
+      for (std::size_t k = 0; k < (*l)->size(); ++k) {
+        os << (k ? ", " : "");
+        (**l)[k].print_json(os);
       }
       os << ']';
+    } else {
+      os << scalar_text(v, true);
     }
-    os << "}\n";
-    return;
   }
+  for (std::size_t t = 0; t < tables_.size(); ++t) {
+    const Table& tb = tables_[t];
+    os << (items_.empty() && t == 0 ? "" : ", ") << json_quote(tb.key) << ": [";
+    for (std::size_t r = 0; r < tb.rows.size(); ++r) {
+      os << (r ? ", " : "") << '{';
+      for (std::size_t c = 0; c < tb.columns.size(); ++c)
+        os << (c ? ", " : "") << json_quote(tb.columns[c]) << ": " << format_double(tb.rows[r][c]);
+      os << '}';
+    }
+    os << ']';
+  }
+  os << '}';
+}
+
+void Report::print_text(std::ostream& os, const std::string& indent) const {
   std::size_t width = 0;
   for (const auto& [k, v] : items_) width = std::max(width, k.size());
-  for (const auto& [k, v] : items_)
-    os << k << std::string(width + 2 - k.size(), ' ') << text_of(v) << '\n';
+  for (const auto& [k, v] : items_) {
+    if (auto o = std::get_if<std::shared_ptr<const Report>>(&v)) {
+      os << indent << k << ":\n";
+      (*o)->print_text(os, indent + "  ");
+    } else if (auto l = std::get_if<std::shared_ptr<const std::vector<Report>>>(&v)) {
+      os << indent << k << ":\n";
+      for (const Report& r : **l) {
+        os << indent << " ";
+        for (const auto& [rk, rv] : r.items_) os << ' ' << rk << '=' << scalar_text(rv, false);
+        os << '\n';
+      }
+    } else {
+      os << indent << k << std::string(width + 2 - k.size(), ' ') << scalar_text(v, false) << '\n';
+    }
+  }
   for (const Table& tb : tables_) {
-    os << '\n' << tb.key << ":\n";
+    os << '\n' << indent << tb.key << ":\n";
     for (const auto& c : tb.columns) os << std::setw(15) << c;
     os << '\n';
     for (const auto& r : tb.rows) {
-      for (double v : r) {
-        os << std::setw(15) << format_g(v, 6);
-      }
+      for (double v : r) os << std::setw(15) << format_g(v, 6);
       os << '\n';
     }
   }
+}
+
+void Report::print(std::ostream& os, bool json) const {
+  if (json) {
+    print_json(os);
+    os << '\n';
+    return;
+  }
+  print_text(os, "");
 }
 
 }  // namespace stc::app

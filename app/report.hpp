@@ -1,8 +1,11 @@
 #pragma once
 // What a subcommand prints: an ordered list of named results, written as aligned text for people or as one
-// JSON object (--json) for scripts. Keys are the quantities' names (`p_p0`, `x_le_in`, ...). A non-finite
-// number is a bug, never output: adding one throws.
+// JSON object (--json) for scripts — the one JSON writer of the command line. Keys are the quantities' names
+// (`p_p0`, `x_le_in`, ...). A non-finite number is a bug, never output: adding one throws; a quantity that may
+// have no value is added with add_number_or_null (JSON null, text "-"). Objects nest (add_object) and lists of
+// objects are arrays (add_list).
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -15,13 +18,25 @@ class Report {
   void add(std::string key, long long value);
   void add(std::string key, bool value);
   void add(std::string key, std::string value);
+  /// A number that may be missing (NaN, infinite): JSON null, text "-".
+  void add_number_or_null(std::string key, double value);
+  /// A nested object.
+  void add_object(std::string key, Report object);
+  /// An array of objects (JSON); text, one line per object.
+  void add_list(std::string key, std::vector<Report> objects);
+  /// Appends another report's results after these.
+  void append(const Report& other);
   /// A numeric table: JSON an array of objects (one per row), text an aligned table after the scalars.
   void add_table(std::string key, std::vector<std::string> columns, std::vector<std::vector<double>> rows);
 
   void print(std::ostream& os, bool json) const;
 
  private:
-  using Value = std::variant<double, long long, bool, std::string>;
+  struct Null {};
+  using Value = std::variant<double, long long, bool, std::string, Null, std::shared_ptr<const Report>,
+                             std::shared_ptr<const std::vector<Report>>>;
+  void print_json(std::ostream& os) const;
+  void print_text(std::ostream& os, const std::string& indent) const;
   struct Table {
     std::string key;
     std::vector<std::string> columns;
