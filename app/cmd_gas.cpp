@@ -81,105 +81,98 @@ std::shared_ptr<RelationArgs> add_relation_options(CLI::App* cmd, const std::vec
 
 void print(const Report& r, bool json) { r.print(std::cout, json); }
 
-void add_isentropic(CLI::App& gas) {
-  auto* cmd = gas.add_subcommand("isentropic", "isentropic relations: p/p0, T/T0, rho/rho0, A/A*");
-  auto args = add_relation_options(cmd,
-                                   {{"mach", "Mach number, 0 < M <= 100"},
-                                    {"p_p0", "static/total pressure, in (0, 1]"},
-                                    {"t_t0", "static/total temperature, in (0, 1]"},
-                                    {"rho_rho0", "static/total density, in (0, 1]"},
-                                    {"a_astar", "area ratio A/A* >= 1 (with --branch)"}},
-                                   true);
-  cmd->callback([args] {
-    namespace g = sim::gas;
+/// One input of a relation: the Mach number itself (to_mach null) or a quantity it is found from.
+struct RelationInput {
+  const char* param;
+  const char* help;
+  double (*to_mach)(double value, Branch branch, double gamma);
+};
+
+/// A relation of sim/gas: its inputs (the first is the Mach number, checked by check_mach) and the quantities
+/// it prints after the Mach number and γ.
+struct Relation {
+  const char* name;
+  const char* help;
+  bool branch;  ///< some inverse inputs have two Mach numbers: --branch picks one
+  void (*check_mach)(double mach);
+  std::vector<RelationInput> inputs;
+  void (*outputs)(Report& r, double mach, double gamma);
+};
+
+void add_relation(CLI::App& gas, const Relation& rel) {
+  auto* cmd = gas.add_subcommand(rel.name, rel.help);
+  std::vector<std::pair<std::string, std::string>> names;
+  for (const auto& in : rel.inputs) names.emplace_back(in.param, in.help);
+  auto args = add_relation_options(cmd, names, rel.branch);
+  cmd->callback([args, rel] {
     const auto& in = args->given();
     const double gm = args->gamma;
-    g::require_gamma(gm);
+    sim::gas::require_gamma(gm);
     double m = in.value;
-    if (in.param == "mach") g::require_mach(m);
-    if (in.param == "p_p0") m = g::mach_from_p_p0(in.value, gm);
-    if (in.param == "t_t0") m = g::mach_from_t_t0(in.value, gm);
-    if (in.param == "rho_rho0") m = g::mach_from_rho_rho0(in.value, gm);
-    if (in.param == "a_astar") m = g::mach_from_a_astar(in.value, args->which(), gm);
+    for (const auto& ri : rel.inputs)
+      if (in.param == ri.param) {
+        if (ri.to_mach)
+          m = ri.to_mach(in.value, args->which(), gm);
+        else
+          rel.check_mach(m);
+      }
     Report r;
     r.add("mach", m);
     r.add("gamma", gm);
-    r.add("p_p0", g::p_p0(m, gm));
-    r.add("t_t0", g::t_t0(m, gm));
-    r.add("rho_rho0", g::rho_rho0(m, gm));
-    r.add("a_astar", g::a_astar(m, gm));
-    r.add("mass_flow_parameter", g::mass_flow_parameter(m, gm));
+    rel.outputs(r, m, gm);
     print(r, args->json);
   });
 }
 
-void add_normal_shock(CLI::App& gas) {
-  auto* cmd = gas.add_subcommand("normal-shock", "normal shock: M2, p2/p1, T2/T1, rho2/rho1, p02/p01");
-  auto args = add_relation_options(cmd,
-                                   {{"mach", "upstream Mach number, 1 < M <= 100"},
-                                    {"m2", "downstream Mach number"},
-                                    {"p2_p1", "static pressure ratio > 1"},
-                                    {"t2_t1", "static temperature ratio > 1"},
-                                    {"rho2_rho1", "density ratio, 1 < r < (g+1)/(g-1)"},
-                                    {"p02_p01", "total pressure ratio, in (0, 1)"}},
-                                   false);
-  cmd->callback([args] {
-    namespace g = sim::gas;
-    const auto& in = args->given();
-    const double gm = args->gamma;
-    g::require_gamma(gm);
-    double m = in.value;
-    if (in.param == "mach") g::require_supersonic(m);
-    if (in.param == "m2") m = g::mach1_from_m2(in.value, gm);
-    if (in.param == "p2_p1") m = g::mach1_from_p2_p1(in.value, gm);
-    if (in.param == "t2_t1") m = g::mach1_from_t2_t1(in.value, gm);
-    if (in.param == "rho2_rho1") m = g::mach1_from_rho2_rho1(in.value, gm);
-    if (in.param == "p02_p01") m = g::mach1_from_p02_p01(in.value, gm);
-    const auto s = g::normal_shock(m, gm);
-    Report r;
-    r.add("mach", m);
-    r.add("gamma", gm);
-    r.add("m2", s.m2);
-    r.add("p2_p1", s.p2_p1);
-    r.add("t2_t1", s.t2_t1);
-    r.add("rho2_rho1", s.rho2_rho1);
-    r.add("p02_p01", s.p02_p01);
-    print(r, args->json);
-  });
-}
+namespace g = sim::gas;
 
-void add_fanno(CLI::App& gas) {
-  auto* cmd = gas.add_subcommand("fanno", "Fanno flow: 4fL*/D, p/p*, T/T*, rho/rho*, p0/p0*");
-  auto args = add_relation_options(cmd,
-                                   {{"mach", "Mach number, 0 < M <= 100"},
-                                    {"fanno_4fl_d", "4 f L*/D >= 0 (with --branch)"},
-                                    {"p_pstar", "static pressure / sonic static pressure"},
-                                    {"t_tstar", "static temperature / sonic static temperature"},
-                                    {"p0_p0star", "total pressure / sonic total pressure >= 1 (with --branch)"}},
-                                   true);
-  cmd->callback([args] {
-    namespace g = sim::gas;
-    const auto& in = args->given();
-    const double gm = args->gamma;
-    g::require_gamma(gm);
-    double m = in.value;
-    if (in.param == "mach") g::require_mach(m);
-    if (in.param == "fanno_4fl_d") m = g::mach_from_fanno_4fl_d(in.value, args->which(), gm);
-    if (in.param == "p_pstar") m = g::mach_from_p_pstar(in.value, gm);
-    if (in.param == "t_tstar") m = g::mach_from_t_tstar(in.value, gm);
-    if (in.param == "p0_p0star") m = g::mach_from_p0_p0star(in.value, args->which(), gm);
-    const auto f = g::fanno(m, gm);
-    Report r;
-    r.add("mach", m);
-    r.add("gamma", gm);
-    r.add("fanno_4fl_d", f.fanno_4fl_d);
-    r.add("p_pstar", f.p_pstar);
-    r.add("t_tstar", f.t_tstar);
-    r.add("rho_rhostar", f.rho_rhostar);
-    r.add("p0_p0star", f.p0_p0star);
-    print(r, args->json);
-  });
-}
+const Relation kIsentropic{
+    "isentropic", "isentropic relations: p/p0, T/T0, rho/rho0, A/A*", true, &g::require_mach,
+    {{"mach", "Mach number, 0 < M <= 100", nullptr},
+     {"p_p0", "static/total pressure, in (0, 1]", [](double v, Branch, double gm) { return g::mach_from_p_p0(v, gm); }},
+     {"t_t0", "static/total temperature, in (0, 1]", [](double v, Branch, double gm) { return g::mach_from_t_t0(v, gm); }},
+     {"rho_rho0", "static/total density, in (0, 1]", [](double v, Branch, double gm) { return g::mach_from_rho_rho0(v, gm); }},
+     {"a_astar", "area ratio A/A* >= 1 (with --branch)", [](double v, Branch b, double gm) { return g::mach_from_a_astar(v, b, gm); }}},
+    [](Report& r, double m, double gm) {
+      r.add("p_p0", g::p_p0(m, gm));
+      r.add("t_t0", g::t_t0(m, gm));
+      r.add("rho_rho0", g::rho_rho0(m, gm));
+      r.add("a_astar", g::a_astar(m, gm));
+      r.add("mass_flow_parameter", g::mass_flow_parameter(m, gm));
+    }};
+
+const Relation kNormalShock{
+    "normal-shock", "normal shock: M2, p2/p1, T2/T1, rho2/rho1, p02/p01", false, &g::require_supersonic,
+    {{"mach", "upstream Mach number, 1 < M <= 100", nullptr},
+     {"m2", "downstream Mach number", [](double v, Branch, double gm) { return g::mach1_from_m2(v, gm); }},
+     {"p2_p1", "static pressure ratio > 1", [](double v, Branch, double gm) { return g::mach1_from_p2_p1(v, gm); }},
+     {"t2_t1", "static temperature ratio > 1", [](double v, Branch, double gm) { return g::mach1_from_t2_t1(v, gm); }},
+     {"rho2_rho1", "density ratio, 1 < r < (g+1)/(g-1)", [](double v, Branch, double gm) { return g::mach1_from_rho2_rho1(v, gm); }},
+     {"p02_p01", "total pressure ratio, in (0, 1)", [](double v, Branch, double gm) { return g::mach1_from_p02_p01(v, gm); }}},
+    [](Report& r, double m, double gm) {
+      const auto s = g::normal_shock(m, gm);
+      r.add("m2", s.m2);
+      r.add("p2_p1", s.p2_p1);
+      r.add("t2_t1", s.t2_t1);
+      r.add("rho2_rho1", s.rho2_rho1);
+      r.add("p02_p01", s.p02_p01);
+    }};
+
+const Relation kFanno{
+    "fanno", "Fanno flow: 4fL*/D, p/p*, T/T*, rho/rho*, p0/p0*", true, &g::require_mach,
+    {{"mach", "Mach number, 0 < M <= 100", nullptr},
+     {"fanno_4fl_d", "4 f L*/D >= 0 (with --branch)", [](double v, Branch b, double gm) { return g::mach_from_fanno_4fl_d(v, b, gm); }},
+     {"p_pstar", "static pressure / sonic static pressure", [](double v, Branch, double gm) { return g::mach_from_p_pstar(v, gm); }},
+     {"t_tstar", "static temperature / sonic static temperature", [](double v, Branch, double gm) { return g::mach_from_t_tstar(v, gm); }},
+     {"p0_p0star", "total pressure / sonic total pressure >= 1 (with --branch)", [](double v, Branch b, double gm) { return g::mach_from_p0_p0star(v, b, gm); }}},
+    [](Report& r, double m, double gm) {
+      const auto f = g::fanno(m, gm);
+      r.add("fanno_4fl_d", f.fanno_4fl_d);
+      r.add("p_pstar", f.p_pstar);
+      r.add("t_tstar", f.t_tstar);
+      r.add("rho_rhostar", f.rho_rhostar);
+      r.add("p0_p0star", f.p0_p0star);
+    }};
 
 void add_reynolds(CLI::App& gas) {
   auto* cmd = gas.add_subcommand(
@@ -197,7 +190,6 @@ void add_reynolds(CLI::App& gas) {
   cmd->add_option("--gamma", a->gamma, "ratio of specific heats, 1 < gamma <= 1.7")->capture_default_str();
   cmd->add_flag("--json", a->json, "print one JSON object");
   cmd->callback([a] {
-    namespace g = sim::gas;
     const auto re = a->ps->count() ? g::unit_reynolds(a->p0_psia, a->t0_R, a->ps_psia, a->gamma)
                                    : g::unit_reynolds_isentropic(a->p0_psia, a->t0_R, 1.8, a->gamma);
     Report r;
@@ -217,9 +209,7 @@ void add_reynolds(CLI::App& gas) {
 void add_gas_commands(CLI::App& app) {
   auto* gas = app.add_subcommand("gas", "gas-dynamics relations (gamma a parameter, default 1.4)");
   gas->require_subcommand(1);
-  add_isentropic(*gas);
-  add_normal_shock(*gas);
-  add_fanno(*gas);
+  for (const Relation* rel : {&kIsentropic, &kNormalShock, &kFanno}) add_relation(*gas, *rel);
   add_reynolds(*gas);
 }
 

@@ -1,3 +1,5 @@
+// The channel map's rig default (hal/channel_map.hpp): Table G.1's pressure channels and the transducer chain's T0 and
+// φ scalings, checked at compile time against the sim's channel layout; and the IoStatus names.
 #include "hal/channel_map.hpp"
 
 #include "sim/transducers/transducer_chain.hpp"

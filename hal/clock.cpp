@@ -1,3 +1,5 @@
+// MonotonicClock (hal/clock.hpp): CLOCK_MONOTONIC read in nanoseconds and slept to with an absolute clock_nanosleep;
+// sleep_until() returns false only when a signal interrupted the sleep.
 #include "hal/clock.hpp"
 
 #include <cerrno>

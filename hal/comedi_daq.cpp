@@ -1,3 +1,6 @@
+// The comedi backend (hal/comedi_daq.hpp holds the contract): comedilib bound into ComediApi, the device opened and its
+// channels and ranges checked at construction, a hardware-timed scan started at exactly the loop period (else refused),
+// and each read unpacked into codes, volts (NaN: a dropout) and a Sample.
 #include "hal/comedi_daq.hpp"
 
 #include <unistd.h>

@@ -1,3 +1,5 @@
+// H5Reader over the HDF5 C++ API (hal/h5_reader.hpp): a dataset's path checked link by link before it is opened, the
+// values read as native doubles (HDF5 converts integer datasets), and every miss an InputError naming file and object.
 #include "hal/h5_reader.hpp"
 
 #include <H5Cpp.h>

@@ -1,3 +1,5 @@
+// H5Writer over the HDF5 C++ API (hal/h5_writer.hpp): the groups along a dataset's path created as needed, and every
+// dataset made with object time tracking off, so that the same run writes the same bytes.
 #include "hal/h5_writer.hpp"
 
 #include <H5Cpp.h>

@@ -1,3 +1,5 @@
+// The loop thread's real-time setup (hal/realtime.hpp): SCHED_FIFO, then mlockall, each failure returned with its
+// remedy in the message; and keep_freed_memory(), which keeps glibc's malloc from handing freed memory back.
 #include "hal/realtime.hpp"
 
 #include <malloc.h>

@@ -1,3 +1,6 @@
+// The replay backend (hal/replay_daq.hpp): the run log's times, volts, codes (when present) and commands read at
+// construction, the period from its sample_rate_hz attribute or its first time step; writes keep one command per
+// replayed sample, so the loop's final safe write is not among them.
 #include "hal/replay_daq.hpp"
 
 #include <cmath>

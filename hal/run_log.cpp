@@ -1,3 +1,6 @@
+// The run log's writer (hal/run_log.hpp holds the layout and the storage contract): the column table, in the order
+// append() fills it, truth last; chunk buffers passed between the loop and one writer thread (the loop waits only when
+// no buffer is free, counted as a stall); a write failure on that thread is reported at finish().
 #include "hal/run_log.hpp"
 
 #include <hdf5.h>

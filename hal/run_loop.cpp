@@ -1,3 +1,6 @@
+// The fixed-rate loop (hal/run_loop.hpp holds the contract): each set's steps (read, step, write, timing and flags,
+// rows to the log) as helpers over buffers sized before the first wake, the watchdog thread, the skip policy's
+// catch-up, and the safe command written and emergency() called however the run ends.
 #include "hal/run_loop.hpp"
 
 #include <algorithm>

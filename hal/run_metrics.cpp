@@ -1,3 +1,5 @@
+// The run metrics of hal/run_metrics.hpp, one pass each: e_rms over the finite pairs, the step responses (settling
+// taken from the last sample whose moving mean is outside the band), and the rising edges of a flag.
 #include "hal/run_metrics.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// The stop-signal guard (hal/signals.hpp): one process-wide lock-free atomic that the SIGINT/SIGTERM handler stores the
+// signal number in, installed without SA_RESTART; the destructor puts the previous handlers back.
 #include "hal/signals.hpp"
 
 namespace stc::hal {

@@ -1,3 +1,6 @@
+// The sim backend (hal/sim_daq.hpp): the quasi-1D or the reduced plant stepped once per Reading with the set-boundary
+// hold and dip, in the loop's thread or, with run_ahead, on a worker that makes samples ahead (its rings sized at
+// start, one FIFO priority below a real-time loop) under the same set-boundary logic, failing at the same read.
 #include "hal/sim_daq.hpp"
 
 #include <cmath>

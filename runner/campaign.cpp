@@ -1,3 +1,6 @@
+// Campaign files and their runs (runner/campaign.hpp holds the contract): the file read by its declared schema, a run
+// index decoded into grid values, counter-based draws and overrides, and each run's scenario rebuilt from the base's
+// YAML tree and parsed again, an error placed at the campaign override that caused it.
 #include "runner/campaign.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// A campaign's results file (runner/campaign_results.hpp holds the layout): the summary rows over each column's finite
+// values (percentiles interpolated linearly), the file written as PATH.partial and renamed, and merges and comparisons
+// that require bit-identical rows.
 #include "runner/campaign_results.hpp"
 
 #include <algorithm>

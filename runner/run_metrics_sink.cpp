@@ -1,3 +1,6 @@
+// A run's metrics as a campaign row (runner/run_metrics_sink.hpp defines them): the loop's rows kept in buffers
+// reserved up front (append() never reallocates), the errors taken from where the loop closes, and run_metrics(): one
+// run on the virtual clock with the truth recorded, with or without a run log.
 #include "runner/run_metrics_sink.hpp"
 
 #include <algorithm>

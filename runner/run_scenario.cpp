@@ -1,3 +1,6 @@
+// The run pipeline of runner/run_scenario.hpp: the scenario's controller, loop and sim-backend configurations and the
+// log's attributes; run_with() runs the loop into a run log (with progress and stop signals) and adds the finishing
+// attributes; run_sim() runs the sim backend on the virtual or the monotonic clock.
 #include "runner/run_scenario.hpp"
 
 #include <unistd.h>

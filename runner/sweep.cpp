@@ -1,3 +1,6 @@
+// The campaign sweep (runner/sweep.hpp): the coordinator picks up an existing results file of the same campaign and
+// this shard's missing indexes and hands them to the executor; a run that throws becomes a row of NaN metrics with
+// exit_code 1, and every finished row rewrites the results file.
 #include "runner/sweep.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// ThreadExecutor (runner/sweep_executor.hpp): the pending runs in an OpenMP loop scheduled one at a time, `done` inside
+// a named critical section; and the hook through which the MPI build installs its executor.
 #include "runner/sweep_executor.hpp"
 
 #include <omp.h>

@@ -1,3 +1,6 @@
+// MpiExecutor (runner/sweep_mpi.hpp holds the protocol): a worker sends its last row with each request and gets an
+// index or an empty message; rank 0 shares one atomic counter between its own run thread and the ranks it serves,
+// polling with MPI_Iprobe and a 500 µs sleep.
 #include "runner/sweep_mpi.hpp"
 
 #include <mpi.h>

@@ -1,3 +1,6 @@
+// CONTROLLER.yaml read and written (scenarios/controller_file.hpp): its keys bound once to the StackConfig,
+// FeedbackConfig and SchedulePoint members (scenarios/bound_keys.hpp) for the schema, the reader and the writer; a
+// stack built on load checks the whole configuration, its refusal located at the map that holds the keys.
 #include "scenarios/controller_file.hpp"
 
 #include <yaml-cpp/yaml.h>

@@ -1,3 +1,6 @@
+// The plant calibration file read by its declared schema (scenarios/flow_calibration.hpp): the flow keys bound to the
+// FlowConfig members they set (the members' defaults are the documented ones), the unsteadiness and transducer keys,
+// and the flow's validation errors prefixed with the file's path; the residual tables are declared, not read.
 #include "scenarios/flow_calibration.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// MODEL.yaml (scenarios/model_file.hpp): its declared schema (format stc-model-1), the reader section by section (a bad
+// term located at its list entry), the writer in the same key order, and the provenance's FNV-1a 64-bit file hash.
 #include "scenarios/model_file.hpp"
 
 #include <yaml-cpp/yaml.h>

@@ -1,3 +1,6 @@
+// The reduced plant's file read by its declared schema (scenarios/reduced_model_file.hpp): the static maps, the
+// 14-value profile rows (a bad value located), the noise, and the ARX of `dynamics_file` (resolved beside the file)
+// split into a, b and nk; the model's own validate() reports at the file's root.
 #include "scenarios/reduced_model_file.hpp"
 
 #include <cmath>

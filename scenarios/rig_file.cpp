@@ -1,3 +1,5 @@
+// The rig file read by its declared schema (scenarios/rig_file.hpp): every key defaults to hal::ComediConfig's value,
+// the input channels are read only as a full list of 17, and a zero volts_per_deg is refused.
 #include "scenarios/rig_file.hpp"
 
 #include <yaml-cpp/yaml.h>

@@ -1,3 +1,6 @@
+// The scenario's declared schema and its loader (scenarios/scenario.hpp holds the contract): the keys section by
+// section, one loader per section filling the sim/, controller/ and hal/ configs (the plant from its calibration file,
+// then the scenario's overrides), and the checks that span keys, each a located YamlError.
 #include "scenarios/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>

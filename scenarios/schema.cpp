@@ -1,3 +1,6 @@
+// The schema's lookups and its reference table (scenarios/schema.hpp): a path's list indices dropped before the match
+// (runs[2].file → runs[].file), a field's numeric default and choice options read from its declaration, and the
+// markdown table, `|` escaped.
 #include "scenarios/schema.hpp"
 
 #include <cstdlib>

@@ -1,3 +1,6 @@
+// The YAML reader of scenarios/yaml_input.hpp: marks made 1-based as file:line:column, a missing key placed at its
+// parent map, and with a schema each key's default, range and choices taken from its Field (a map declared open is
+// handed on without the schema); duplicate and unknown keys refused.
 #include "scenarios/yaml_input.hpp"
 
 #include <climits>

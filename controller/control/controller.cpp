@@ -1,3 +1,6 @@
+// The open-loop and integral controllers behind the loop's Controller seam (controller/control/controller.hpp): the
+// ramp program played tick by tick and clipped to the actuator's range, and the integral loop on x_Meas, which starts
+// bumplessly from the program's command at start_s.
 #include "controller/control/controller.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// The delay-augmented loop model and its gains (controller/design/delay_lqg.hpp holds the model): augment() builds ξ
+// from the servo's companion form and its delay registers, the LQR adds the integral state, the Kalman gain solves the
+// dual DARE, and closed_loop_radius() checks a design against a plant of another static gain.
 #include "controller/design/delay_lqg.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// Ackermann pole placement and, by duality, the observer gain (controller/design/pole_placement.hpp): φ(A) by Horner
+// and e_n 𝒞⁻¹ by an LU solve of 𝒞ᵀ, no explicit inverse; an uncontrollable or unobservable model is an InputError.
 #include "controller/design/pole_placement.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// The Riccati solver and the gains built on it (controller/design/riccati.hpp): the DARE by structure-preserving
+// doubling in at most 200 steps, a solution whose relative residual exceeds 1e-8 refused (no stabilising solution); the
+// discrete LQR and the steady-state Kalman predictor.
 #include "controller/design/riccati.hpp"
 
 #include <cmath>

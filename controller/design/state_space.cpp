@@ -1,3 +1,6 @@
+// The state-space builders and checks of controller/design/state_space.hpp: the ARX companion form, the series
+// connection, an input delay as shift registers, the controllability and observability matrices, the SVD condition
+// number and the characteristic polynomial by Faddeev–LeVerrier.
 #include "controller/design/state_space.hpp"
 
 #include <limits>

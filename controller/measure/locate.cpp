@@ -1,3 +1,6 @@
+// The location rules of controller/measure/locate.hpp on the active stations: the first crossing of a level (H.1/H.2,
+// interpolated back to the previous active station), the σ method's three assumptions (H.3, the last pair carried over)
+// and the PSD level between the upstream mean and the downstream maximum (H.4).
 #include "controller/measure/locate.hpp"
 
 #include <cmath>

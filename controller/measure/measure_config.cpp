@@ -1,3 +1,6 @@
+// The validate() overloads of controller/measure/measure_config.hpp, one per configuration block, each throwing
+// stc::InputError with the parameter and its valid range; and active_stations(), the used stations not excluded, in
+// upstream-to-downstream order.
 #include "controller/measure/measure_config.hpp"
 
 #include <bit>

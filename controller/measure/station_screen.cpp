@@ -1,3 +1,5 @@
+// The failed-station screen of controller/measure/station_screen.hpp, per station and sample: NaN is missing, a reading
+// outside (p_min, p_max) is out of range, and `stuck_samples` bit-identical readings in a row are stuck.
 #include "controller/measure/station_screen.hpp"
 
 #include <cmath>

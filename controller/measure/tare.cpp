@@ -1,3 +1,5 @@
+// The tare's average (controller/measure/tare.hpp): readings the station screen fails are skipped, and a station gets a
+// tare only when its good readings are at least `min_fraction` of the samples added.
 #include "controller/measure/tare.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// Welch's PSD with pwelch's defaults (controller/measure/welch.hpp holds the layout): the segment length 2N/9 in
+// integer arithmetic, the symmetric Hamming window, and an FFTW r2c plan per RealFft, made and destroyed under one
+// process-wide lock.
 #include "controller/measure/welch.hpp"
 
 #include <fftw3.h>

@@ -1,3 +1,6 @@
+// The Ch VI control stack (controller/stack/control_stack.hpp): at construction the deadbeat gain and observers from
+// the second-order ARX models and the u_I range the limits can reach, sampled from the map; per sample the observers,
+// the integral loop or the scheduled feedback, the command at set boundaries, and the delay line of issued commands.
 #include "controller/stack/control_stack.hpp"
 
 #include <algorithm>

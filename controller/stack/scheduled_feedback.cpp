@@ -1,3 +1,6 @@
+// The scheduled LQR/LQG feedback of controller/stack/scheduled_feedback.hpp: one design per (P0 point, LE knot) made at
+// construction, blended every sample by hat weights on the filtered P0 and LE, the map inverted by Newton safeguarded
+// by bisection, and the integral frozen while a limit holds the command back against the error.
 #include "controller/stack/scheduled_feedback.hpp"
 
 #include <algorithm>

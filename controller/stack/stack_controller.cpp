@@ -1,3 +1,6 @@
+// StackController (controller/stack/stack_controller.hpp): the open-loop program before start_s, the tare averaged over
+// the tare phase's last second (its last half when shorter than 2 s), then the stack built on it and engaged at the
+// last command. A stack built and dropped at construction refuses bad parameters before the run.
 #include "controller/stack/stack_controller.hpp"
 
 #include <algorithm>

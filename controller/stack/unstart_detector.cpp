@@ -1,3 +1,5 @@
+// The unstart detector of controller/stack/unstart_detector.hpp: station 1 above p1_over_tare times its tare (if it has
+// one) or the measured LE upstream of x_le_min_in, `debounce` samples in a row, latches it; reset() clears it.
 #include "controller/stack/unstart_detector.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// The App D sequence (controller/sysid/aprbs.hpp): its parameters checked (a prime modulus, a non-zero initial state),
+// the period found by Floyd's cycle detection (capped at 10^7 symbols), and the symbols held `hold_s` each, as a ramp
+// program or sampled at a fixed rate.
 #include "controller/sysid/aprbs.hpp"
 
 #include <cmath>

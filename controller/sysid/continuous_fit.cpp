@@ -1,3 +1,6 @@
+// The output-error fits of Table 5.2's continuous models (controller/sysid/continuous_fit.hpp holds the method): the
+// ZOH partial-fraction basis for a pole p, variable projection over log p (a 48-point grid, then golden section), then
+// Ceres on the pole and the weights jointly, the weights turned back into the gain and the zero.
 #include "controller/sysid/continuous_fit.hpp"
 
 #include <ceres/ceres.h>

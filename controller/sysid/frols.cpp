@@ -1,3 +1,6 @@
+// FROLS structure selection (controller/sysid/frols.hpp): the candidates orthogonalised by modified Gram–Schmidt as
+// terms are chosen (one with no new direction is skipped), the criterion from a QR refit of each prefix of the ordered
+// terms, and the chosen terms refitted by fit_narx.
 #include "controller/sysid/frols.hpp"
 
 #include <cmath>

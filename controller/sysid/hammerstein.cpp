@@ -1,3 +1,6 @@
+// Hammerstein estimation (controller/sysid/hammerstein.hpp holds the method): the two-stage fit on a centred, scaled
+// input, Θ's rank-1 SVD factor normalised to unit DC gain, or the direct static regression; then the dynamic part on
+// u_NL = f(v), an ARX's DC gain moved into f, and the inverse regressed on (u_NL, v).
 #include "controller/sysid/hammerstein.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// The least-squares fit of controller/sysid/least_squares.hpp: unit-norm columns, column-pivoted QR with the rank
+// threshold (a deficient fit names the dependent regressor), the covariance from R⁻¹, and the Student-t quantile by
+// bisection on the CDF from the incomplete beta function (Lentz's continued fraction).
 #include "controller/sysid/least_squares.hpp"
 
 #include <cmath>

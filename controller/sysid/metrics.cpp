@@ -1,3 +1,5 @@
+// The prediction metrics of controller/sysid/metrics.hpp over the predicted samples only (from `first` on), the
+// residual autocorrelation with its 99 % band, and evaluate(): a model's h-step predictions pooled over records.
 #include "controller/sysid/metrics.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// NARX models, their stacked-regressor fit and their predictions (controller/sysid/narx.hpp): the h-step prediction
+// runs the model on from each origin in a scratch history, restored to the measurements after each sample; the poles
+// are the eigenvalues of the output lags' companion matrix.
 #include "controller/sysid/narx.hpp"
 
 #include <algorithm>

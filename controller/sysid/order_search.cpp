@@ -1,3 +1,6 @@
+// The ARX order and NARX structure searches of controller/sysid/order_search.hpp: one row per model, fitted and scored
+// one-step and in free run in an OpenMP loop of one row per iteration; a fit that throws is recorded in its row, and a
+// free run that diverges is flagged.
 #include "controller/sysid/order_search.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// Static polynomial maps (controller/sysid/polynomial.hpp): Horner evaluation and derivative, the least-squares fit in
+// the centred, scaled variable z = (v − m)/s, and the binomial expansion that turns it back into raw coefficients.
 #include "controller/sysid/polynomial.hpp"
 
 #include <algorithm>

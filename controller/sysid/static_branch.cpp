@@ -1,3 +1,6 @@
+// The monotone branch of a stepped static map and its two polynomials (controller/sysid/static_branch.hpp): the points
+// from the map's maximum x on while x falls strictly, ended where x crosses x_min_in (interpolated), then the forward
+// polynomial and the separately regressed inverse fitted on them.
 #include "controller/sysid/static_branch.hpp"
 
 #include <algorithm>

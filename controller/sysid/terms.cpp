@@ -1,3 +1,5 @@
+// Regressor terms (controller/sysid/terms.hpp): the term parser and printer (factors kept sorted, powers of a repeated
+// factor merged), the ARX term lists, the Ch 5 candidates and Table 5.4's 54 NARX structures, and the regressor matrix.
 #include "controller/sysid/terms.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// Transfer-function discretisation (controller/sysid/transfer_function.hpp holds the method): ZOH through one matrix
+// exponential and two characteristic polynomials, Tustin by substitution in the polynomials, dead time as whole
+// samples, and a discrete transfer function as an ARX difference equation.
 #include "controller/sysid/transfer_function.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// The actuator's exact segment over one sample interval (sim/actuator/actuator_segment.hpp holds the method): pieces
+// built in order, each ended at the next switching instant by bisection on a monotone stretch; a state on the rate
+// limit is classified by where it is heading, within a 1e-12 relative slack.
 #include "sim/actuator/actuator_segment.hpp"
 
 #include <cmath>

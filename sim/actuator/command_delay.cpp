@@ -1,3 +1,5 @@
+// The command delay's ring buffer (sim/actuator/command_delay.hpp): delay_samples + 1 slots filled with the held
+// command; push() moves the head on and stores the new command there.
 #include "sim/actuator/command_delay.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// The delayed ramp actuator (sim/actuator/delayed_ramp_actuator.hpp holds the window): a pushed command builds the
+// segment of the interval d samples on from its predecessor's end state, and a time maps to its interval closed on the
+// right (within 1e-9 of a period), so a plant run ahead of its commands gives the same bits.
 #include "sim/actuator/delayed_ramp_actuator.hpp"
 
 #include <cmath>

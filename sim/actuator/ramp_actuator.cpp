@@ -1,3 +1,5 @@
+// The ramp actuator of sim/actuator/ramp_actuator.hpp: its parameters checked at construction (the delay a whole number
+// of sample periods), the set point clamp(g·u), the rate clamp of the two-lag right-hand side, and its exact segments.
 #include "sim/actuator/ramp_actuator.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// The duct's boundary states (sim/flow/boundaries.hpp): the chamber inflow from the outgoing Riemann invariant, the
+// subsonic Mach number of an area ratio by safeguarded Newton, the compact ramp-throat outflow (choked, or unchoked by
+// the tank in one fixed-point pass) and the orifice's mass-flux function.
 #include "sim/flow/boundaries.hpp"
 
 #include <cmath>

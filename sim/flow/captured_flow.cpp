@@ -1,3 +1,6 @@
+// The shock-capturing solver (sim/flow/captured_flow.hpp): reset to the started tare flow, the outlet switched between
+// supersonic and choked after each advance (with a CVODE restart), and the truth read off the cells, the LE by the
+// steepest compression within 3 in before the first supersonic → subsonic crossing (sim/flow/leading_edge.hpp).
 #include "sim/flow/captured_flow.hpp"
 
 #include <algorithm>

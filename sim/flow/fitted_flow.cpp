@@ -1,3 +1,6 @@
+// The shock-fitted solver (sim/flow/fitted_flow.hpp) and make_flow_solver(): formation checked after each advance, a
+// swallow root answered by a CVODE restart with the duct supersonic; wall pressures from the exact upstream flow ahead
+// of the shock and interpolated between the nodes behind it; the truth cached per state.
 #include "sim/flow/fitted_flow.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// The shock-fitted right-hand side (sim/flow/fitted_rhs.hpp holds the scheme and the state layout): the shock speed by
+// Newton from the last speed, the moving-face fluxes and cell residuals, the ramp throat at the hinge, the hole spread
+// over a 0.4 in raised-cosine kernel; evaluate_for_diagnostics() keeps warm starts of its own.
 #include "sim/flow/fitted_rhs.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// validate(FlowConfig) (sim/flow/flow_config.hpp): every parameter finite and in its range, checked group by group; the
+// first that is not throws stc::InputError naming it.
 #include "sim/flow/flow_config.hpp"
 
 #include <cmath>

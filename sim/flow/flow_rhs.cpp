@@ -1,3 +1,6 @@
+// The captured solver's right-hand side (sim/flow/flow_rhs.hpp holds the scheme and the state layout): ghost states
+// from the chamber inflow and the outlet mode (choked ramp throat, swallowed, fixed pressure, supersonic),
+// reconstruction that drops to first order where it would leave the physical set, and the lumped chamber and tank.
 #include "sim/flow/flow_rhs.hpp"
 
 #include <cmath>

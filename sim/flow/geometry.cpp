@@ -1,3 +1,5 @@
+// The duct's contour and grid (sim/flow/geometry.hpp): the nozzle's cosine area law, the dispersion mask, and the
+// three-block grid with faces at the throat and at x = 0, its cell areas and perimeters by 3-point Gauss–Legendre.
 #include "sim/flow/geometry.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// steepest_compression(), the captured LE of sim/flow/leading_edge.hpp: the face of largest dp/dx in the range, moved
+// to the vertex of the parabola through its and its neighbours' gradients, by at most half a face spacing.
 #include "sim/flow/leading_edge.hpp"
 
 #include <algorithm>

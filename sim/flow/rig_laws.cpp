@@ -1,3 +1,6 @@
+// The rig laws and lumped coefficients (sim/flow/rig_laws.hpp): C_d and the chord as powers of the relative Reynolds
+// number, the k₂ blockage held at its φ_form value below the formation angle, C_f as a power of Re; and the chamber's,
+// tank's, dispersion's and hole's constants in solver units.
 #include "sim/flow/rig_laws.hpp"
 
 #include <algorithm>

@@ -1,3 +1,5 @@
+// run_to_steady() and static_map() (sim/flow/steady.hpp holds the convergence test): each check's truth compared with
+// the one a window earlier, kept in a short queue; the sweep restarts the solver at each angle from the last point.
 #include "sim/flow/steady.hpp"
 
 #include <chrono>

@@ -1,3 +1,6 @@
+// The tare profile of sim/flow/tare_profile.hpp: the Mach number and p/P0 along the duct from the isentropic and Fanno
+// relations, and swallow_area_ratio(), the throat that passes the flow behind a normal shock at the hinge (1 when the
+// tare flow there is not supersonic).
 #include "sim/flow/tare_profile.hpp"
 
 #include <algorithm>

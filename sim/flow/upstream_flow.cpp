@@ -1,3 +1,6 @@
+// The exact upstream flow of sim/flow/upstream_flow.hpp: the isentropic nozzle, Fanno flow inverted by Newton kept on
+// the supersonic branch, and the hole's mass addition as a jump at constant impulse function; each query warm-starts
+// from the caller's last Mach number.
 #include "sim/flow/upstream_flow.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// The smooth OU forcing (sim/forcing/ornstein_uhlenbeck.hpp holds the construction): knots advanced by the exact AR(1)
+// into the ring buffer, a time mapped to the interval whose computed knot times bracket it, and the Catmull–Rom Hermite
+// cubic and its derivative evaluated there.
 #include "sim/forcing/ornstein_uhlenbeck.hpp"
 
 #include <cmath>

@@ -1,3 +1,6 @@
+// The stream's portable draws (sim/forcing/random_stream.hpp): a logarithm of fixed operation order (an atanh series by
+// Estrin's scheme, ln 2 split in two) so that no libm's log enters, and normal deviates by the Marsaglia polar method,
+// the second of each pair kept for the next call.
 #include "sim/forcing/random_stream.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// The Fanno relations of sim/gas/fanno.hpp: the direct ones in closed form; the inverses by Brent's method on the
+// bracketed branch for 4fL*/D, in closed form for p/p* and T/T*, and through the isentropic A/A* for p0/p0*.
 #include "sim/gas/fanno.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// The isentropic relations of sim/gas/isentropic.hpp: closed forms and their closed-form inverses; A/A* inverted by
+// Brent's method on ln(A/A*) with the branch bracketed. Mach numbers above 100 are refused.
 #include "sim/gas/isentropic.hpp"
 
 #include <cmath>

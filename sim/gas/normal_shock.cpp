@@ -1,3 +1,5 @@
+// The normal-shock relations of sim/gas/normal_shock.hpp: the jump in closed form (p02/p01 from the density and
+// pressure ratios, free of cancellation), and the inverses in closed form or, for T2/T1 and p02/p01, by Brent's method.
 #include "sim/gas/normal_shock.hpp"
 
 #include <cmath>

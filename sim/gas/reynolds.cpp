@@ -1,3 +1,6 @@
+// The unit Reynolds number of sim/gas/reynolds.hpp: the Mach number from the static-to-stagnation pressure ratio, then
+// T, V, ρ and Sutherland's μ in SI with air's gas constant, converted to 1/ft; the isentropic variant takes the static
+// pressure from a Mach number.
 #include "sim/gas/reynolds.hpp"
 
 #include <cmath>

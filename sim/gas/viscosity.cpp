@@ -1,3 +1,4 @@
+// Sutherland's law (sim/gas/viscosity.hpp): μ = μ_ref (T/T_ref)^(3/2) (T_ref + S)/(T + S), for a finite T > 0.
 #include "sim/gas/viscosity.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// The serial N_Vector kernels of sim/integrator/serial_vector_ops.hpp, each with SUNDIALS' case analysis and
+// per-element operation order (sums in index order); install_serial_vector_ops() sets the twelve in an ops table.
 #include "sim/integrator/serial_vector_ops.hpp"
 
 #include <cmath>

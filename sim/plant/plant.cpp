@@ -1,3 +1,6 @@
+// The plant (sim/plant/plant.hpp): the flow's inputs (the actuator's angle clamped to the current advance, the P0
+// profile and the hole as smoothsteps, the OU forcing), fresh seeded streams at every reset, and each sample advanced
+// to a horizon up to which every input is known (the sample instant, or a look-ahead for dense output), then sampled.
 #include "sim/plant/plant.hpp"
 
 #include <algorithm>

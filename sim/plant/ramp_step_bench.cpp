@@ -1,3 +1,6 @@
+// The ramp-step benchmark of sim/plant/ramp_step_bench.hpp: settled at the first angle, then the run after the step
+// timed by the wall and the thread's CPU clock, with the integrator's counters over that part and the LE's mean, RMS
+// and t63 (counted from the actuator's delay) from the truth.
 #include "sim/plant/ramp_step_bench.hpp"
 
 #include <chrono>

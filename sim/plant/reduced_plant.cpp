@@ -1,3 +1,6 @@
+// The reduced-order plant (sim/plant/reduced_plant.hpp holds the model): the model's checks and bucket indexes, the
+// linear actuator's exact one-sample update, the ARX on the steady LE plus its OU input noise, and one pass per channel
+// from pressure to ADC code, rounded by adding 1.5·2^52 (ties to even).
 #include "sim/plant/reduced_plant.hpp"
 
 #include <algorithm>

@@ -1,3 +1,6 @@
+// The run sequence of sim/plant/run_sequence.hpp: before the flow every transducer reads the ambient pressure, then its
+// exponential fall towards the vacuum; when the valves open the plant is reset to the started tare flow, its
+// transducers kept, and the command acts only once the ramp is deployed.
 #include "sim/plant/run_sequence.hpp"
 
 #include <cmath>

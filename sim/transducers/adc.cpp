@@ -1,3 +1,5 @@
+// The ADC of sim/transducers/adc.hpp: its parameters checked at construction, counts() rounding by floor(x + ½) and
+// clipping at the end codes, NaN volts mapped to kNoCounts and back.
 #include "sim/transducers/adc.hpp"
 
 #include <cmath>

@@ -1,3 +1,5 @@
+// One band of station fluctuation (sim/transducers/station_band.hpp): the correlation's Cholesky factor in plain loops
+// of fixed summation order, a stationary start y ~ N(0, σ²R), and each step one correlated drive through the AR(1).
 #include "sim/transducers/station_band.hpp"
 
 #include <cmath>

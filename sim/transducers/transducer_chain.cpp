@@ -1,3 +1,6 @@
+// The transducer chain (sim/transducers/transducer_chain.hpp holds the model and the streams): its parameters checked
+// at construction, the jittered station positions from begin_sample(), and finish_sample(), which advances every stream
+// by the same draws each sample and then applies each channel's fault (stuck, dropout, out of range).
 #include "sim/transducers/transducer_chain.hpp"
 
 #include <cmath>

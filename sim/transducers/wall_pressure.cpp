@@ -1,3 +1,6 @@
+// wall_pressure() (sim/transducers/wall_pressure.hpp): the exponential kernel integrated exactly over the
+// piecewise-linear profile, each half walked out from the point to 20 kernel lengths, the end values held past the
+// profile.
 #include "sim/transducers/wall_pressure.hpp"
 
 #include <algorithm>
