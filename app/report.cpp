@@ -1,3 +1,5 @@
+// The report writer of app/report.hpp: scalars, nested objects, lists and numeric tables as aligned text for people
+// or as one JSON object (strings escaped, numbers in their shortest round-trip form, missing numbers as null).
 #include "app/report.hpp"
 
 #include <charconv>

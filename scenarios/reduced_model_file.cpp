@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "core/format.hpp"
 #include "scenarios/model_file.hpp"
 #include "scenarios/schema.hpp"
 #include "scenarios/yaml_input.hpp"
@@ -37,7 +38,7 @@ std::vector<Field> reduced_fields() {
       {"noise.u_tau_s", "number", "", "required: its correlation time, s"},
       {"noise.p_sigma_up_rel", "number", "", "required: the stations' relative fluctuation upstream of the LE"},
       {"noise.p_sigma_down_rel", "number", "", "required: and downstream of it"},
-      {"noise.throat_sigma", "number", "0.004", "the quasi-1D plant's throat forcing the noise was identified at (scales the noise for another noise.throat_sigma)"},
+      {"noise.throat_sigma", "number", format_shortest(sim::ReducedModel{}.throat_sigma_ref), "the quasi-1D plant's throat forcing the noise was identified at (scales the noise for another noise.throat_sigma)"},
   };
 }
 
@@ -80,8 +81,8 @@ std::shared_ptr<const sim::ReducedModel> read_reduced_model(const std::string& p
   if (tare.size() != sim::kStations) pr.fail("tare_p_over_p0", "expected 14 values (stations 1-14)");
   std::copy(tare.begin(), tare.end(), m->tare_p_over_p0.begin());
   const YamlNode nz = root.child("noise");
-  // The throat forcing the noise was identified at (files written before it was recorded: the declared 0.004).
-  m->throat_sigma_ref = nz.number("throat_sigma");
+  // The throat forcing the noise was identified at (files written before it was recorded: ReducedModel's).
+  m->throat_sigma_ref = nz.number("throat_sigma", m->throat_sigma_ref);
   m->u_sigma_in = nz.number("u_sigma_in");
   m->u_tau_s = nz.number("u_tau_s");
   m->p_sigma_up_rel = nz.number("p_sigma_up_rel");
