@@ -13,6 +13,7 @@
 
 #include "app/commands.hpp"
 #include "app/report.hpp"
+#include "core/format.hpp"
 #include "controller/sysid/static_branch.hpp"
 #include "core/error.hpp"
 #include "scenarios/flow_calibration.hpp"
@@ -23,7 +24,10 @@
 #include "sim/plant/ramp_step_bench.hpp"
 #include "sim/plant/run_sequence.hpp"
 #include "sim/plant/shadowgraph.hpp"
-#include "hal/h5_writer.hpp"
+#include "hal/clock.hpp"
+#include "hal/sim_daq.hpp"
+#include "runner/run_scenario.hpp"
+#include "scenarios/scenario.hpp"
 #include "stc_version.hpp"
 
 namespace stc::app {
@@ -318,135 +322,89 @@ void add_run_options(CLI::App* cmd, PlantArgs& a, PlantRunArgs& r) {
   add_sampling(cmd, r.sampling, r.max_step_ms);
 }
 
-sim::PlantConfig plant_run_config(const PlantArgs& a, const PlantRunArgs& r) {
-  sim::PlantConfig cfg;
-  cfg.sampling = sampling_of(r.sampling);
-  cfg.dense_max_step_s = 1e-3 * r.max_step_ms;
-  cfg.actuator.sample_period_s = 1.0 / r.rate;
-  cfg.transducers.sample_rate_hz = r.rate;
-  cfg.flow = flow_config(a);
-  scenario::apply_transducer_calibration(a.calibration, cfg.transducers);
-  cfg.op = {a.p0_psia, a.t0_R};
-  cfg.forcing.seed = r.seed;
-  apply_noise(cfg, r.noise, a.calibration);
-  return cfg;
+/// A list of (t, value) pairs as YAML's flow sequence, every number exact.
+std::string yaml_pairs(const std::vector<std::pair<double, double>>& v) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < v.size(); ++i)
+    out += (i ? ", [" : "[") + format_shortest(v[i].first) + ", " + format_shortest(v[i].second) + "]";
+  return out + "]";
 }
 
-/// What a plant run records per sample (and per shadowgraph frame).
-struct PlantRunRecord {
-  std::vector<double> t_s, cmd_deg, phi, phi_meas, x_le, p_bp, p0, formed, unstarted, p_st, volts, bleed;
-  std::vector<double> optical_t_s, optical_x_in;
-  std::vector<std::int32_t> counts, phase;
-
-  void add(const sim::RunSequence& run, double cmd, std::size_t k, const sim::Shadowgraph& camera) {
-    const auto tr = run.truth();
-    const auto& fr = run.read();
-    t_s.push_back(run.time_s());
-    cmd_deg.push_back(cmd);
-    phi.push_back(run.phi_deg());
-    phi_meas.push_back(run.phi_meas_deg());
-    x_le.push_back(tr.x_le_in);
-    p_bp.push_back(tr.p_bp_psia);
-    p0.push_back(tr.p0_psia);
-    formed.push_back(tr.formed ? 1.0 : 0.0);
-    unstarted.push_back(tr.unstarted ? 1.0 : 0.0);
-    bleed.push_back(tr.mdot_bleed_kg_s);
-    phase.push_back(static_cast<std::int32_t>(run.phase()));
-    if (camera.frame_at(static_cast<long>(k) + 1)) {
-      optical_t_s.push_back(run.time_s());
-      optical_x_in.push_back(camera.observe(tr.x_le_in, tr.formed));
-    }
-    p_st.insert(p_st.end(), tr.p_station_psia.begin(), tr.p_station_psia.end());
-    volts.insert(volts.end(), fr.volts.begin(), fr.volts.end());
-    counts.insert(counts.end(), fr.counts.begin(), fr.counts.end());
+/// `stc plant run`'s options as an open-loop scenario (the log carries it as its `scenario` attribute), so the
+/// run goes through the one pipeline — the loop, the sim backend, the run log — like `stc run`.
+std::string plant_run_scenario(const PlantArgs& a, const PlantRunArgs& r, const std::vector<std::pair<double, double>>& prog,
+                               double duration_s) {
+  std::ostringstream y;
+  y << "name: plant-run\n"
+    << "description: \"stc plant run --ramp-program " << r.spec << "\"\n"
+    << "seed: " << r.seed << "\n"
+    << "duration_s: " << format_shortest(duration_s) << "\n"
+    << "sample_rate_hz: " << format_shortest(r.rate) << "\n"
+    << "operating_point: {p0_psia: " << format_shortest(a.p0_psia) << ", t0_R: " << format_shortest(a.t0_R) << "}\n"
+    << "plant:\n  calibration: '" << a.calibration << "'\n  sampling: " << r.sampling
+    << "\n  max_step_ms: " << format_shortest(r.max_step_ms) << "\n";
+  if (!a.solver.empty()) y << "  solver: " << a.solver << "\n";
+  if (a.cells != 0) y << "  cells: " << a.cells << "\n";
+  if (a.fitted_cells != 0) y << "  fitted_cells: " << a.fitted_cells << "\n";
+  if (a.rtol != 0.0) y << "  rtol: " << format_shortest(a.rtol) << "\n";
+  if (r.noise == "off") y << "noise: {throat_sigma: 0, p0_sigma: 0}\n";
+  if (r.sequence == "on")
+    y << "run_sequence: {ambient_s: " << format_shortest(r.ambient_s) << ", vacuum_s: " << format_shortest(r.vacuum_s)
+      << ", tare_s: " << format_shortest(r.tare_s) << ", tare_deg: 0}\n";
+  y << "ramp_program: {type: steps, steps: " << yaml_pairs(prog) << "}\n";
+  if (r.hole_open_s >= 0.0 || !r.p0_profile.empty()) {
+    y << "disturbances:\n";
+    if (r.hole_open_s >= 0.0)
+      y << "  hole: {open_s: " << format_shortest(r.hole_open_s) << ", diameter_in: " << format_shortest(r.hole_d_in) << "}\n";
+    if (!r.p0_profile.empty())
+      y << "  p0_profile: " << yaml_pairs(parse_pairs(r.p0_profile, "p0_profile", "PSIA", false)) << "\n";
   }
-};
+  return y.str();
+}
 
-/// The plant-run log layout (docs/formats/run-log.md, "The plant-run log").
-void write_plant_run(const PlantArgs& a, const PlantRunArgs& r, const std::string& sampling, double t_deploy,
-                     const PlantRunRecord& rec) {
-  hal::H5Writer h5(r.out);
-  h5.attribute("stc_version", std::string(stc::kVersion));
-  h5.attribute("git_revision", std::string(stc::kGitRevision));
-  h5.attribute("ramp_program", r.spec);
-  h5.attribute("seed", static_cast<double>(r.seed));
-  h5.attribute("noise", r.noise);
-  h5.attribute("sampling", sampling);
-  h5.attribute("p0_psia", a.p0_psia);
-  h5.attribute("t0_R", a.t0_R);
-  h5.attribute("sample_rate_hz", 1.0 / (1.0 / r.rate));  // the rate the actuator's period 1/rate gives
-  h5.attribute("calibration", a.calibration);
-  h5.attribute("p0_profile", r.p0_profile);
-  h5.attribute("hole_open_s", r.hole_open_s);
-  h5.attribute("sequence", r.sequence);
-  h5.attribute("deploy_time_s", t_deploy);
-  h5.write("time_s", rec.t_s);
-  h5.write("actuator/phi_cmd_deg", rec.cmd_deg);
-  h5.write("actuator/phi_deg", rec.phi);
-  h5.write("actuator/phi_meas_deg", rec.phi_meas);
-  h5.write("truth/x_le_in", rec.x_le);
-  h5.write("truth/p_bp_psia", rec.p_bp);
-  h5.write("truth/p0_psia", rec.p0);
-  h5.write("truth/formed", rec.formed);
-  h5.write("truth/unstarted", rec.unstarted);
-  h5.write("truth/mdot_bleed_kg_s", rec.bleed);
-  h5.write("truth/phase", rec.phase);
-  h5.write("optical/time_s", rec.optical_t_s);
-  h5.write("optical/x_le_in", rec.optical_x_in);
-  h5.write("truth/p_station_psia", rec.p_st, sim::kStations);
-  h5.write("readings/volts", rec.volts, sim::kDaqChannels);
-  h5.write("readings/counts", rec.counts, sim::kDaqChannels);
+/// The quasi-1D plant behind the sim backend (inside the run sequence when there is one).
+const sim::Plant& quasi1d_plant(hal::SimDaq& daq) {
+  sim::SampledPlant& p = daq.plant();
+  if (auto* seq = dynamic_cast<sim::RunSequence*>(&p)) return seq->plant();
+  return dynamic_cast<const sim::Plant&>(p);
 }
 
 void plant_run(const PlantArgs& a, const PlantRunArgs& r) {
-  sim::PlantConfig cfg = plant_run_config(a, r);
+  // The options are checked here first, so that a mistake is named by its option.
+  const sim::FlowConfig flow = flow_config(a);
   const auto prog = parse_pairs(r.spec, "ramp_program", "DEG", true);
-  if (!r.p0_profile.empty()) cfg.p0_profile.points = parse_pairs(r.p0_profile, "p0_profile", "PSIA", false);
-  if (r.hole_open_s >= 0.0) {
-    cfg.hole.open_time_s = r.hole_open_s;
-    cfg.flow.bleed.diameter_in = r.hole_d_in;
-    sim::validate(cfg.flow);
-  }
-  for (const auto& [t, deg] : prog) check_ramp(cfg.flow, deg, "ramp_program");
+  if (!r.p0_profile.empty()) (void)parse_pairs(r.p0_profile, "p0_profile", "PSIA", false);
+  for (const auto& [t, deg] : prog) check_ramp(flow, deg, "ramp_program");
   const double t_end = r.duration > 0 ? r.duration : prog.back().first + 1.0;
   if (!(t_end > 0 && t_end <= 600)) throw InputError("duration", std::to_string(t_end) + " s is out of range; expected 0 < duration <= 600");
-  sim::RunSequenceConfig sc;
-  if (r.sequence == "on") {
-    sc.ambient_s = r.ambient_s;
-    sc.vacuum_s = r.vacuum_s;
-    sc.tare_s = r.tare_s;
-  } else {
-    sc.ambient_s = sc.vacuum_s = sc.tare_s = 0.0;  // the run starts from the started tare flow
-    sc.tare_ramp_deg = prog.front().second;        // with the ramp at rest at the first command
-  }
-  sim::RunSequence run(cfg, sc);
-  sim::Shadowgraph camera({}, r.rate);
-  run.reset();
-  const double t_deploy = run.deploy_time_s();
-  const auto n = static_cast<std::size_t>(std::llround((t_deploy + t_end) / cfg.actuator.sample_period_s));
-  PlantRunRecord rec;
-  std::size_t seg = 0;
+  const double t_deploy = r.sequence == "on" ? r.ambient_s + r.vacuum_s + r.tare_s : 0.0;
+  const scenario::Scenario s = scenario::parse_scenario(plant_run_scenario(a, r, prog, t_deploy + t_end), "<stc plant run>");
+
+  hal::SimDaq daq(runner::sim_daq_config(s));
+  hal::VirtualClock clock;
+  runner::RunOptions o;
+  o.log_path = r.out;
+  o.extra.add("ramp_program", r.spec);  // the plant-run log's own attributes, for its readers
+  o.extra.add("noise", r.noise);
+  o.extra.add("sequence", r.sequence);
+  o.extra.add("deploy_time_s", t_deploy);
   const auto wall0 = std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k) * cfg.actuator.sample_period_s - t_deploy;  // program time
-    while (seg + 1 < prog.size() && prog[seg + 1].first <= t + 1e-12) ++seg;
-    run.step(prog[seg].second);
-    rec.add(run, run.phase() == sim::RunPhase::deployed ? prog[seg].second : sc.tare_ramp_deg, k, camera);
-  }
+  const runner::RunResult res = runner::run_with(s, daq, clock, o);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  write_plant_run(a, r, sim::sampling_name(run.plant().sampling()), t_deploy, rec);
+
   Report rep;
-  rep.add("output", r.out);
-  rep.add("samples", static_cast<long long>(n));
+  rep.add("output", res.log_path);
+  rep.add("samples", static_cast<long long>(res.summary.samples));
   rep.add("duration_s", t_end);
   rep.add("rtf", (t_deploy + t_end) / wall);
   rep.add("wall_s", wall);
-  const sim::IntegratorStats st = run.plant().flow().stats();
+  const sim::IntegratorStats st = quasi1d_plant(daq).flow().stats();
   rep.add("steps", static_cast<long long>(st.steps));
   rep.add("jacobians", static_cast<long long>(st.jac_evals));
   rep.add("error_test_failures", static_cast<long long>(st.err_test_fails));
-  rep.add("x_le_final_in", rec.x_le.back());
+  rep.add("x_le_final_in", res.x_le_last_in);
   rep.print(std::cout, a.json);
+  if (res.summary.exit_code() != 0) throw ExitWith{res.summary.exit_code()};
 }
 
 void add_run(CLI::App& parent) {

@@ -90,6 +90,7 @@ SimDaq::SimDaq(const SimDaqConfig& config) : cfg_(config) {
   require_param(cfg_.samples_per_set >= 1 && cfg_.samples_per_set <= 1000, "samples_per_set",
                 static_cast<double>(cfg_.samples_per_set), "1 <= samples_per_set <= 1000");
   if (cfg_.reduced) plant_ = std::make_unique<sim::ReducedPlant>(cfg_.plant, cfg_.reduced);
+  else if (cfg_.sequence) plant_ = std::make_unique<sim::RunSequence>(cfg_.plant, *cfg_.sequence);
   else plant_ = std::make_unique<sim::Plant>(cfg_.plant);
   ao_.assign(cfg_.samples_per_set, 0.0);
 }

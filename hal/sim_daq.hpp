@@ -14,6 +14,7 @@
 #include <array>
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,7 @@
 #include "hal/daq.hpp"
 #include "sim/plant/plant.hpp"
 #include "sim/plant/reduced_plant.hpp"
+#include "sim/plant/run_sequence.hpp"
 
 namespace stc::hal {
 
@@ -35,6 +37,10 @@ struct SimDaqConfig {
   bool run_ahead = false;
   sim::PlantConfig plant;
   std::shared_ptr<const sim::ReducedModel> reduced;  ///< set: the reduced-order plant instead of the quasi-1D one
+  /// Set (quasi-1D plant only): the rig's run sequence first — ambient readings, the vacuum valve, then the
+  /// started tare flow with the ramp at its tare angle; the commands act from the deployment on. Such a run is
+  /// never run ahead.
+  std::optional<sim::RunSequenceConfig> sequence;
   std::size_t samples_per_set = 1;
   bool set_boundary_glitch = false;
   double glitch_deg = 0.5;  ///< the dip of the glitch sample, deg

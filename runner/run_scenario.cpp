@@ -48,6 +48,7 @@ hal::SimDaqConfig sim_daq_config(const scenario::Scenario& s) {
   hal::SimDaqConfig c;
   c.plant = s.plant;
   c.reduced = s.reduced;
+  c.sequence = s.sequence;
   c.samples_per_set = s.samples_per_set;
   c.set_boundary_glitch = s.set_boundary_glitch;
   c.glitch_deg = s.glitch_deg;

@@ -57,6 +57,8 @@ std::vector<Field> run_fields() {
       {"plant.calibration", "path", "data/plant_calibration.yaml", "plant calibration file, relative to the scenario's folder"},
       {"plant.cells", "integer", "the calibration's", "finite-volume cells", 40, 4000, "40 <= cells <= 4000"},
       {"plant.fitted_cells", "integer", "the calibration's", "fitted solver: cells from the shock to the hinge", 10, 1000, "10 <= fitted_cells <= 1000"},
+      {"plant.rtol", "number", "the calibration's", "CVODE's relative tolerance (either solver), replacing the calibration's", 1e-9, 1e-2, "1e-9 <= rtol <= 0.01"},
+      {"plant.max_step_ms", "number", format_shortest(1e3 * sim::PlantConfig{}.dense_max_step_s), "dense sampling: CVODE's step cap, ms", 1e-3, 100.0, "0.001 <= max_step_ms <= 100"},
       {"plant.sampling", "auto | dense | stop", "auto", "quasi1d: dense: read each sample off CVODE's dense output (steps up to 0.5 ms across samples); stop: stop CVODE at every sample; auto: dense at 10 kHz, stop at 1 kHz"},
       {"plant.model", "quasi1d | reduced", "quasi1d", "quasi1d: the quasi-1D flow (the reference); reduced: the identified Hammerstein/ARX plant with its noise statistics (screening campaigns, >= 1e4 x real time)"},
       {"plant.reduced_model", "path", "data/reduced_plant.yaml", "model reduced: the reduced plant's file (validation/reduced/make_reduced_model.py), relative to the scenario's folder"},
@@ -71,8 +73,10 @@ std::vector<Field> run_fields() {
 std::vector<Field> program_fields() {
   return {
       {"noise.transducers", "bool", "true", "false: the transducer chain without fluctuations, white noise and gain errors"},
-      {"run_sequence", "map", "", "what happens before the ramp program (Sec 3.2.1)"},
-      {"run_sequence.tare_s", "number", "0", "seconds of started flow with the ramp at tare_deg before the program; shorter than duration_s", 0.0, 10.0, "0 <= tare_s <= 10"},
+      {"run_sequence", "map", "", "what happens before the ramp program (Sec 3.2.1): ambient readings, the vacuum valve, the tare flow"},
+      {"run_sequence.ambient_s", "number", "0", "quasi1d: seconds of readings at ambient, both valves shut, before the flow", 0.0, 10.0, "0 <= ambient_s <= 10"},
+      {"run_sequence.vacuum_s", "number", "0", "quasi1d: seconds with the vacuum valve open before the flow (the duct drains towards the tank)", 0.0, 10.0, "0 <= vacuum_s <= 10"},
+      {"run_sequence.tare_s", "number", "0", "seconds of started flow with the ramp at tare_deg before the program; the whole sequence shorter than duration_s", 0.0, 10.0, "0 <= tare_s <= 10"},
       angle("run_sequence.tare_deg", "0", "the ramp angle of the tare (0: flat)"),
       {"ramp_program", "map", "", "the ramp command, deg (times from the end of the tare)"},
       {"ramp_program.type", "steps | stairs | aprbs", "", "required in ramp_program"},
@@ -224,12 +228,15 @@ void load_operating_point(const YamlNode& root, Scenario& s) {
 void load_plant(const YamlNode& root, Scenario& s) {
   std::string calib = default_calibration_path();
   int cells = 0, fitted_cells = 0;
+  double rtol = 0.0;
   if (root.has("plant")) {
     const YamlNode pl = root.child("plant");
     if (pl.has("calibration")) calib = existing_beside(pl, "calibration", "");
     s.solver = pl.choice("solver", "", choice_options(*scenario_schema().find("plant.solver")));
     cells = static_cast<int>(pl.integer("cells", 0));
     fitted_cells = static_cast<int>(pl.integer("fitted_cells", 0));
+    rtol = pl.number("rtol", 0.0);
+    s.plant.dense_max_step_s = 1e-3 * pl.number("max_step_ms");
     s.plant_model = pl.choice("model");
     const std::string sampling = pl.choice("sampling");
     s.plant.sampling = sampling == "stop"    ? sim::Sampling::stop_at_samples
@@ -249,6 +256,7 @@ void load_plant(const YamlNode& root, Scenario& s) {
   s.plant.flow = cal.flow;
   if (cells) s.plant.flow.grid.cells = cells;
   if (fitted_cells) s.plant.flow.fitted.cells = fitted_cells;
+  if (rtol > 0.0) s.plant.flow.rtol = s.plant.flow.fitted.rtol = rtol;
   if (s.solver == "captured") s.plant.flow.solver = sim::SolverKind::captured;
   if (s.solver == "fitted") s.plant.flow.solver = sim::SolverKind::fitted;
   if (s.solver.empty()) s.solver = s.plant.flow.solver == sim::SolverKind::captured ? "captured" : "fitted";
@@ -280,6 +288,28 @@ void load_noise(const YamlNode& root, Scenario& s) {
     // exclude every one of them within 50 samples, so it is off for them.
     s.measure.screen.stuck_samples = 0;
   }
+}
+
+/// The run sequence before the program: the tare flow and, on the quasi-1D plant, the pre-flow phases. Returns
+/// the deployment time (the end of the tare), from which the ramp program's times count.
+double load_run_sequence(const YamlNode& root, Scenario& s) {
+  if (!root.has("run_sequence")) return 0.0;
+  const YamlNode rs = root.child("run_sequence");
+  const double ambient_s = rs.number("ambient_s"), vacuum_s = rs.number("vacuum_s"), tare_s = rs.number("tare_s");
+  s.plant_tare_deg = rs.number("tare_deg");
+  if (ambient_s + vacuum_s > 0.0) {
+    if (s.plant_model != "quasi1d") rs.fail(ambient_s > 0.0 ? "ambient_s" : "vacuum_s", "applies to model quasi1d only");
+    sim::RunSequenceConfig c;
+    c.ambient_s = ambient_s;
+    c.vacuum_s = vacuum_s;
+    c.tare_s = tare_s;
+    c.tare_ramp_deg = s.plant_tare_deg;
+    s.sequence = c;
+  }
+  const double deploy_s = ambient_s + vacuum_s + tare_s;
+  if (deploy_s >= s.duration_s)
+    rs.fail("tare_s", "the sequence (" + fmt(deploy_s) + " s) is not shorter than duration_s (" + fmt(s.duration_s) + " s)");
+  return deploy_s;
 }
 
 /// A range field's bounds, for the checks the reader cannot make alone (list entries).
@@ -500,17 +530,11 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   load_operating_point(root, s);
   load_plant(root, s);
   load_noise(root, s);
-  double tare_s = 0.0, tare_deg = 0.0;
-  if (root.has("run_sequence")) {
-    const YamlNode rs = root.child("run_sequence");
-    tare_s = rs.number("tare_s");
-    tare_deg = rs.number("tare_deg");
-    if (tare_s >= s.duration_s) rs.fail("tare_s", "is not shorter than duration_s (" + fmt(s.duration_s) + " s)");
-  }
-  load_ramp(root, s, tare_s, tare_deg);
+  const double deploy_s = load_run_sequence(root, s);
+  load_ramp(root, s, deploy_s, s.plant_tare_deg);
   load_x_des(root, s);
-  load_controller(root, s, tare_s);
-  s.tare_end_s = tare_s;
+  load_controller(root, s, deploy_s);
+  s.tare_end_s = deploy_s;
   load_measurement(root, s);
   load_disturbances(root, s);
   load_loop(root, s);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "hal/run_loop.hpp"
 #include "sim/plant/plant.hpp"
 #include "sim/plant/reduced_plant.hpp"
+#include "sim/plant/run_sequence.hpp"
 #include "scenarios/schema.hpp"
 
 namespace stc::scenario {
@@ -49,7 +51,10 @@ struct Scenario {
   ControllerMode controller = ControllerMode::open_loop;
   control::IntegralConfig integral;
   control::StackConfig stack;   ///< mode stack: from controller.file or inline controller.stack
-  double tare_end_s = 0.0;      ///< the end of the run sequence's tare (run_sequence.tare_s)
+  double tare_end_s = 0.0;      ///< the end of the run sequence's tare: the deployment, from which the program counts
+  double plant_tare_deg = 0.0;  ///< run_sequence.tare_deg
+  /// run_sequence with ambient or vacuum phases: the sim backend runs the rig's sequence (sim/plant/run_sequence.hpp).
+  std::optional<sim::RunSequenceConfig> sequence;
   double open_s = std::numeric_limits<double>::infinity();  ///< stack: controller.open_s (the loop opens)
   std::string measurement = "rise_50";  ///< a controller/measure method name, or "none"
   /// The estimator's configuration, for the open-loop/integral estimator and the stack alike: the edge rules of

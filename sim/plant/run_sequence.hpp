@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "sim/plant/plant.hpp"
+#include "sim/plant/sampled_plant.hpp"
 
 namespace stc::sim {
 
@@ -25,23 +26,27 @@ struct RunSequenceConfig {
 };
 
 /// A Plant driven through the run sequence. Times count from the start of the ambient phase; the ramp
-/// program's commands apply from the deployment on (before it the ramp is held at tare_ramp_deg).
-class RunSequence {
+/// program's commands apply from the deployment on (before it the ramp is held at tare_ramp_deg). As a
+/// SampledPlant it stands in for the plant behind the sim backend (a scenario with ambient and vacuum phases).
+class RunSequence final : public SampledPlant {
  public:
   RunSequence(const PlantConfig& plant, const RunSequenceConfig& sequence);
 
   void reset();
+  /// SampledPlant: the sequence from its start; the ramp rests at tare_ramp_deg whatever `command_deg`, and
+  /// the transducers' streams always start afresh.
+  void reset(double /*command_deg*/, bool /*keep_transducers*/) override { reset(); }
   /// One sample; `command_deg` is used only once the ramp is deployed.
-  void step(double command_deg);
+  void step(double command_deg) override;
 
-  double time_s() const { return t_s_; }
+  double time_s() const override { return t_s_; }
   RunPhase phase() const { return phase_; }
   double deploy_time_s() const { return cfg_.ambient_s + cfg_.vacuum_s + cfg_.tare_s; }
   double flow_start_s() const { return cfg_.ambient_s + cfg_.vacuum_s; }
-  const DaqFrame& read() const { return plant_.read(); }
+  const DaqFrame& read() const override { return plant_.read(); }
   /// The flow's truth once the flow runs; before it, no train and every port at the phase's pressure.
-  FlowTruth truth() const;
-  double phi_deg() const { return plant_.phi_deg(); }
+  FlowTruth truth() const override;
+  double phi_deg() const override { return plant_.phi_deg(); }
   double phi_meas_deg() const { return plant_.phi_meas_deg(); }
   Plant& plant() { return plant_; }
 

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "runner/run_scenario.hpp"
+#include "hal/h5_reader.hpp"
 #include "hal/replay_daq.hpp"
 #include "scenarios/rig_file.hpp"
 #include "scenarios/scenario.hpp"
@@ -283,6 +284,49 @@ TEST(YamlNode, AssignmentRebindsAndLeavesTheTreeAlone) {
   EXPECT_TRUE(root.has("a"));
   EXPECT_EQ(root.number("c"), 2.0);
   EXPECT_EQ(root.child("a").number("b"), 1.0);
+}
+
+}  // namespace stc::scenario
+
+namespace stc::scenario {
+
+TEST(Scenario, TheRigsRunSequenceComesBeforeTheProgram) {
+  const std::string text =
+      "name: seq\nduration_s: 1.5\nrun_sequence: {ambient_s: 0.2, vacuum_s: 0.3, tare_s: 0.5}\n"
+      "ramp_program: {type: steps, steps: [[0, 17]]}\n";
+  const Scenario s = parse_scenario(text, "seq.yaml");
+  ASSERT_TRUE(s.sequence.has_value());
+  EXPECT_EQ(s.sequence->ambient_s, 0.2);
+  EXPECT_EQ(s.sequence->vacuum_s, 0.3);
+  EXPECT_EQ(s.sequence->tare_s, 0.5);
+  EXPECT_DOUBLE_EQ(s.tare_end_s, 1.0);  // the program counts from the deployment
+  ASSERT_EQ(s.ramp.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.ramp[1].first, 1.0);
+  EXPECT_EQ(s.ramp[1].second, 17.0);
+  EXPECT_THROW(parse_scenario("name: r\nduration_s: 2\nplant: {model: reduced}\nrun_sequence: {ambient_s: 0.2}\n", "r.yaml"),
+               YamlError);
+  EXPECT_THROW(parse_scenario("name: l\nduration_s: 0.9\nrun_sequence: {ambient_s: 0.5, tare_s: 0.5}\n", "l.yaml"),
+               YamlError);
+  EXPECT_FALSE(parse_scenario("name: t\nduration_s: 2\nrun_sequence: {tare_s: 0.5}\n", "t.yaml").sequence);
+
+  // On the sim backend: ambient readings first (no flow: every station near the room's 14.4 psia), the tare flow
+  // from 0.5 s with the ramp down, the command from 1 s.
+  runner::RunOptions o;
+  o.log_path = (std::filesystem::temp_directory_path() / "stc_test_sequence.h5").string();
+  o.signals = false;
+  const runner::RunResult r = runner::run_sim(s, o);
+  EXPECT_EQ(r.summary.samples, 1500u);
+  const hal::H5Reader h5(o.log_path);
+  const auto p = h5.read("sample/p_psia");
+  const auto formed = h5.read_vector("truth/formed");
+  const auto phi = h5.read_vector("actuator/phi_deg");
+  EXPECT_NEAR(p.at(100, 0), 14.4, 0.5);  // 0.1 s: ambient
+  // 0.48 s: draining towards the 1 psia tank with the sequence's 0.3 s time constant (RunSequenceConfig).
+  const double t480 = h5.read_vector("time_s")[480];
+  EXPECT_NEAR(p.at(480, 0), 1.0 + 13.4 * std::exp(-(t480 - 0.2) / 0.3), 0.3);
+  EXPECT_EQ(formed[300], 0.0);
+  EXPECT_NEAR(phi[900], 0.0, 1e-9);      // the tare: the ramp down
+  EXPECT_NEAR(phi[1400], 17.0, 0.2);     // deployed and settled (18 ms delay, ≈ 20 ms rise)
 }
 
 }  // namespace stc::scenario
