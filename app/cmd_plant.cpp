@@ -23,7 +23,6 @@
 #include "sim/plant/plant.hpp"
 #include "sim/plant/ramp_step_bench.hpp"
 #include "sim/plant/run_sequence.hpp"
-#include "sim/plant/shadowgraph.hpp"
 #include "hal/clock.hpp"
 #include "hal/sim_daq.hpp"
 #include "runner/run_scenario.hpp"
