@@ -74,7 +74,7 @@ std::vector<Field> program_fields() {
   return {
       {"noise.transducers", "bool", "true", "false: the transducer chain without fluctuations, white noise and gain errors"},
       {"run_sequence", "map", "", "what happens before the ramp program (Sec 3.2.1): ambient readings, the vacuum valve, the tare flow"},
-      {"run_sequence.ambient_s", "number", "0", "quasi1d: seconds of readings at ambient, both valves shut, before the flow", 0.0, 10.0, "0 <= ambient_s <= 10"},
+      {"run_sequence.ambient_s", "number", "0", "quasi1d: seconds of readings at ambient, both valves shut, before the flow (the disturbances' times then count from the flow's start)", 0.0, 10.0, "0 <= ambient_s <= 10"},
       {"run_sequence.vacuum_s", "number", "0", "quasi1d: seconds with the vacuum valve open before the flow (the duct drains towards the tank)", 0.0, 10.0, "0 <= vacuum_s <= 10"},
       {"run_sequence.tare_s", "number", "0", "seconds of started flow with the ramp at tare_deg before the program; the whole sequence shorter than duration_s", 0.0, 10.0, "0 <= tare_s <= 10"},
       angle("run_sequence.tare_deg", "0", "the ramp angle of the tare (0: flat)"),
