@@ -1,4 +1,4 @@
-// `stc regress CAMPAIGN.yaml --baseline BASELINE.json [--update] [-j N] [--json]` (issue 9): runs a campaign
+// `stc regress CAMPAIGN.yaml --baseline BASELINE.json [--update] [-j N] [--json]`: runs a campaign
 // (normally a `runs:` list of short scenarios) and compares each run's metrics with the baseline; a metric has
 // moved when |now − baseline| > abs + rel·|baseline| (per-metric defaults below, overridden by the campaign's
 // `tolerances:`). NaN (a step that never settles, no set point) equals only NaN. Exit 1 on any moved metric or

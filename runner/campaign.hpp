@@ -1,5 +1,5 @@
 #pragma once
-// A campaign (issue 10, docs/notes.md "Campaigns"): one base scenario and a rule that turns a run index into a
+// A campaign (docs/notes.md "Campaigns"): one base scenario and a rule that turns a run index into a
 // scenario, so that every run can be rebuilt alone from (campaign file, index). Three ways to list runs:
 //   runs:         an explicit list of scenario files (what `stc regress` uses), each with optional overrides;
 //   grid:         the Cartesian product of listed values over scenario keys (dotted paths);

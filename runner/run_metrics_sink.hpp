@@ -1,5 +1,5 @@
 #pragma once
-// The metrics of one run as a campaign row (issue 9 and 10): collected from the loop's rows in memory, so a
+// The metrics of one run as a campaign row: collected from the loop's rows in memory, so a
 // campaign writes no run logs (and so needs no HDF5 call inside its threads). The numbers are those of
 // `stc summary` on the same run's log (hal/run_metrics.hpp), plus the steady error:
 //   e_rms_truth_in     RMS of truth x_LE − x_Des (Eq 4.2), where x_Des is defined

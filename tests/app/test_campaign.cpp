@@ -1,4 +1,4 @@
-// Campaigns (issue 10): the counter-based seeds, the grid and Monte Carlo expansion, located errors for bad
+// Campaigns: the counter-based seeds, the grid and Monte Carlo expansion, located errors for bad
 // overrides, and the results table's statistics and merge.
 #include <gtest/gtest.h>
 
