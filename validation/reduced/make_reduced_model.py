@@ -55,8 +55,9 @@ P0_LOW = 19.6
 low_p0 = stairs(f"{a.work}/stairs_p0low.h5", ["--p0-psia", f"{P0_LOW:g}"])
 aprbs = run(a.stc, "identify", "aprbs", "--duration-s", "30").strip()
 run(a.stc, "plant", "run", "--ramp-program", aprbs, "--duration", "30", "--noise", "off", "-o", f"{a.work}/aprbs.h5")
-run(a.stc, "identify", "--data", f"{a.work}/aprbs.h5", "--input", "phi", "--na", "2", "--nb", "2", "--nk", "1",
-    "-o", a.arx)
+# The plant's own LE (x_le): a plant run's log also carries the rise-50 estimate, which `--output x_meas` would take.
+run(a.stc, "identify", "--data", f"{a.work}/aprbs.h5", "--input", "phi", "--output", "x_le", "--na", "2", "--nb", "2",
+    "--nk", "1", "-o", a.arx)
 
 # Noise statistics at two held angles (default noise, seeds 5 and 6); the first 0.5 s is left out.
 profile_x = np.array([r[1] for r in base if r[3]])
