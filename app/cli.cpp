@@ -77,6 +77,9 @@ int run_stc(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << command_path(app) << ": error: " << e.what() << "\n";
     return kExitFailure;
+  } catch (...) {  // a library's own exception type (not a std::exception) that no layer translated: a bug, not a crash
+    std::cerr << command_path(app) << ": error: an unexpected failure inside a library (please report it)\n";
+    return kExitFailure;
   }
   return 0;
 }

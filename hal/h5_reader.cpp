@@ -16,6 +16,18 @@ struct H5Reader::Impl {
   [[noreturn]] void missing(const std::string& what, const std::string& name) const {
     throw InputError("file", "no " + what + " '" + name + "' in '" + path + "'");
   }
+
+  /// Runs an HDF5 read: a failure inside HDF5 (a damaged file, a wrong type) is an InputError naming the file and
+  /// the object, never an H5::Exception escaping to the caller (it is not a std::exception).
+  template <class F>
+  auto guarded(const std::string& what, F&& f) const -> decltype(f()) {
+    try {
+      return f();
+    } catch (const H5::Exception& e) {
+      throw InputError("file", "'" + path + "': cannot read " + what + " (HDF5: " + e.getDetailMsg() +
+                                   "); the file is damaged or not a run log");
+    }
+  }
 };
 
 H5Reader::H5Reader(const std::string& path) {
@@ -32,6 +44,10 @@ H5Reader::~H5Reader() = default;
 const std::string& H5Reader::path() const { return impl_->path; }
 
 bool H5Reader::has(const std::string& name) const {
+  return impl_->guarded("'" + name + "'", [&] { return has_unguarded(name); });
+}
+
+bool H5Reader::has_unguarded(const std::string& name) const {
   // Walk the path one link at a time: H5Lexists on "a/b" fails when "a" itself is absent.
   hid_t loc = impl_->file.getId();
   std::size_t start = 0;
@@ -48,6 +64,10 @@ bool H5Reader::has(const std::string& name) const {
 
 H5Table H5Reader::read(const std::string& name) const {
   if (!has(name)) impl_->missing("dataset", name);
+  return impl_->guarded("dataset '" + name + "'", [&] { return read_unguarded(name); });
+}
+
+H5Table H5Reader::read_unguarded(const std::string& name) const {
   H5::DataSet ds = impl_->file.openDataSet(name);
   H5::DataSpace space = ds.getSpace();
   const int rank = space.getSimpleExtentNdims();
@@ -82,23 +102,27 @@ std::vector<double> H5Reader::read_column(const std::string& name, std::size_t c
 }
 
 bool H5Reader::has_attribute(const std::string& name) const {
-  return impl_->file.openGroup("/").attrExists(name);
+  return impl_->guarded("attribute '" + name + "'", [&] { return impl_->file.openGroup("/").attrExists(name); });
 }
 
 std::string H5Reader::attribute_string(const std::string& name) const {
   if (!has_attribute(name)) impl_->missing("attribute", name);
-  H5::Attribute a = impl_->file.openGroup("/").openAttribute(name);
-  std::string value;
-  a.read(a.getStrType(), value);
-  return value;
+  return impl_->guarded("attribute '" + name + "'", [&] {
+    H5::Attribute a = impl_->file.openGroup("/").openAttribute(name);
+    std::string value;
+    a.read(a.getStrType(), value);
+    return value;
+  });
 }
 
 double H5Reader::attribute_number(const std::string& name) const {
   if (!has_attribute(name)) impl_->missing("attribute", name);
-  H5::Attribute a = impl_->file.openGroup("/").openAttribute(name);
-  double v = 0;
-  a.read(H5::PredType::NATIVE_DOUBLE, &v);
-  return v;
+  return impl_->guarded("attribute '" + name + "'", [&] {
+    H5::Attribute a = impl_->file.openGroup("/").openAttribute(name);
+    double v = 0;
+    a.read(H5::PredType::NATIVE_DOUBLE, &v);
+    return v;
+  });
 }
 
 }  // namespace stc::hal

@@ -36,6 +36,8 @@ class H5Reader {
   double attribute_number(const std::string& name) const;
 
  private:
+  bool has_unguarded(const std::string& name) const;
+  H5Table read_unguarded(const std::string& name) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

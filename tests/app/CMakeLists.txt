@@ -158,3 +158,7 @@ set_tests_properties(cli.identify_run_log PROPERTIES LABELS cli)
 add_test(NAME cli.reference_docs_current COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reference_docs_current.sh $<TARGET_FILE:stc> ${PROJECT_SOURCE_DIR})
 add_test(NAME docs.self_contained COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs_self_contained.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.reference_docs_current docs.self_contained PROPERTIES LABELS cli)
+
+# A damaged run log never crashes the readers (summary, export, measure): an HDF5 failure is a located error.
+add_test(NAME cli.corrupt_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_log.sh $<TARGET_FILE:stc>)
+set_tests_properties(cli.corrupt_log PROPERTIES LABELS cli)
