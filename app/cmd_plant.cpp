@@ -332,7 +332,7 @@ std::string yaml_pairs(const std::vector<std::pair<double, double>>& v) {
 /// `stc plant run`'s options as an open-loop scenario (the log carries it as its `scenario` attribute), so the
 /// run goes through the one pipeline — the loop, the sim backend, the run log — like `stc run`.
 std::string plant_run_scenario(const PlantArgs& a, const PlantRunArgs& r, const std::vector<std::pair<double, double>>& prog,
-                               double duration_s) {
+                               const std::vector<std::pair<double, double>>& p0_profile, double duration_s) {
   std::ostringstream y;
   y << "name: plant-run\n"
     << "description: \"stc plant run --ramp-program " << r.spec << "\"\n"
@@ -351,12 +351,11 @@ std::string plant_run_scenario(const PlantArgs& a, const PlantRunArgs& r, const 
     y << "run_sequence: {ambient_s: " << format_shortest(r.ambient_s) << ", vacuum_s: " << format_shortest(r.vacuum_s)
       << ", tare_s: " << format_shortest(r.tare_s) << ", tare_deg: 0}\n";
   y << "ramp_program: {type: steps, steps: " << yaml_pairs(prog) << "}\n";
-  if (r.hole_open_s >= 0.0 || !r.p0_profile.empty()) {
+  if (r.hole_open_s >= 0.0 || !p0_profile.empty()) {
     y << "disturbances:\n";
     if (r.hole_open_s >= 0.0)
       y << "  hole: {open_s: " << format_shortest(r.hole_open_s) << ", diameter_in: " << format_shortest(r.hole_d_in) << "}\n";
-    if (!r.p0_profile.empty())
-      y << "  p0_profile: " << yaml_pairs(parse_pairs(r.p0_profile, "p0_profile", "PSIA", false)) << "\n";
+    if (!p0_profile.empty()) y << "  p0_profile: " << yaml_pairs(p0_profile) << "\n";
   }
   return y.str();
 }
@@ -372,12 +371,13 @@ void plant_run(const PlantArgs& a, const PlantRunArgs& r) {
   // The options are checked here first, so that a mistake is named by its option.
   const sim::FlowConfig flow = flow_config(a);
   const auto prog = parse_pairs(r.spec, "ramp_program", "DEG", true);
-  if (!r.p0_profile.empty()) (void)parse_pairs(r.p0_profile, "p0_profile", "PSIA", false);
+  std::vector<std::pair<double, double>> p0_profile;
+  if (!r.p0_profile.empty()) p0_profile = parse_pairs(r.p0_profile, "p0_profile", "PSIA", false);
   for (const auto& [t, deg] : prog) check_ramp(flow, deg, "ramp_program");
   const double t_end = r.duration > 0 ? r.duration : prog.back().first + 1.0;
   if (!(t_end > 0 && t_end <= 600)) throw InputError("duration", std::to_string(t_end) + " s is out of range; expected 0 < duration <= 600");
   const double t_deploy = r.sequence == "on" ? r.ambient_s + r.vacuum_s + r.tare_s : 0.0;
-  const scenario::Scenario s = scenario::parse_scenario(plant_run_scenario(a, r, prog, t_deploy + t_end), "<stc plant run>");
+  const scenario::Scenario s = scenario::parse_scenario(plant_run_scenario(a, r, prog, p0_profile, t_deploy + t_end), "<stc plant run>");
 
   hal::SimDaq daq(runner::sim_daq_config(s));
   hal::VirtualClock clock;

@@ -49,8 +49,18 @@ constexpr Column kColumns[] = {
     {"actuator/phi_deg", Kind::f64, 1, true, "the ramp's true angle, deg"},
 };
 constexpr std::size_t kNumColumns = sizeof(kColumns) / sizeof(kColumns[0]);
-constexpr std::size_t kFirstTruth = 19;
-static_assert(!kColumns[kFirstTruth - 1].truth && kColumns[kFirstTruth].truth, "the truth columns come last");
+/// The first truth column: the ones before it are written by every backend.
+constexpr std::size_t first_truth() {
+  std::size_t i = 0;
+  while (i < kNumColumns && !kColumns[i].truth) ++i;
+  return i;
+}
+constexpr std::size_t kFirstTruth = first_truth();
+static_assert([] {
+  for (std::size_t i = kFirstTruth; i < kNumColumns; ++i)
+    if (!kColumns[i].truth) return false;
+  return true;
+}(), "the truth columns come last");
 
 /// One chunk of rows, column by column (each column's values row-major).
 struct Chunk {

@@ -131,16 +131,6 @@ PlantCalibration load_plant_calibration(const std::string& path) {
   return cal;
 }
 
-void apply_flow_calibration(const std::string& path, sim::FlowConfig& c) {
-  const YamlNode root = YamlNode::load_file(path, &calibration_schema());
-  read_flow(root, c);
-  try {
-    sim::validate(c);
-  } catch (const InputError& e) {
-    throw InputError(e.param(), path + ": " + e.message());
-  }
-}
-
 sim::ForcingConfig calibrated_forcing(const std::string& path) { return load_plant_calibration(path).forcing; }
 
 void apply_transducer_calibration(const std::string& path, sim::TransducerChainParams& params) {

@@ -29,9 +29,6 @@ struct PlantCalibration {
 };
 PlantCalibration load_plant_calibration(const std::string& path = default_calibration_path());
 
-/// Applies the file's parameters to `config` (keys absent keep their values); located errors on bad input.
-void apply_flow_calibration(const std::string& path, sim::FlowConfig& config);
-
 /// The default plant: FlowConfig's defaults overlaid with the calibration file.
 sim::FlowConfig calibrated_flow_config(const std::string& path = default_calibration_path());
 

@@ -232,7 +232,7 @@ void load_plant(const YamlNode& root, Scenario& s) {
   if (root.has("plant")) {
     const YamlNode pl = root.child("plant");
     if (pl.has("calibration")) calib = existing_beside(pl, "calibration", "");
-    s.solver = pl.choice("solver", "", choice_options(*scenario_schema().find("plant.solver")));
+    s.solver = pl.choice("solver");  // "": the calibration's
     cells = static_cast<int>(pl.integer("cells", 0));
     fitted_cells = static_cast<int>(pl.integer("fitted_cells", 0));
     rtol = pl.number("rtol", 0.0);
@@ -290,26 +290,31 @@ void load_noise(const YamlNode& root, Scenario& s) {
   }
 }
 
-/// The run sequence before the program: the tare flow and, on the quasi-1D plant, the pre-flow phases. Returns
-/// the deployment time (the end of the tare), from which the ramp program's times count.
-double load_run_sequence(const YamlNode& root, Scenario& s) {
-  if (!root.has("run_sequence")) return 0.0;
+/// When the ramp deploys (the end of the tare, from which the ramp program's times count) and its tare angle.
+struct Deployment {
+  double t_s = 0.0;
+  double tare_deg = 0.0;
+};
+
+/// The run sequence before the program: the tare flow and, on the quasi-1D plant, the pre-flow phases.
+Deployment load_run_sequence(const YamlNode& root, Scenario& s) {
+  if (!root.has("run_sequence")) return {};
   const YamlNode rs = root.child("run_sequence");
   const double ambient_s = rs.number("ambient_s"), vacuum_s = rs.number("vacuum_s"), tare_s = rs.number("tare_s");
-  s.plant_tare_deg = rs.number("tare_deg");
+  const double tare_deg = rs.number("tare_deg");
   if (ambient_s + vacuum_s > 0.0) {
     if (s.plant_model != "quasi1d") rs.fail(ambient_s > 0.0 ? "ambient_s" : "vacuum_s", "applies to model quasi1d only");
     sim::RunSequenceConfig c;
     c.ambient_s = ambient_s;
     c.vacuum_s = vacuum_s;
     c.tare_s = tare_s;
-    c.tare_ramp_deg = s.plant_tare_deg;
+    c.tare_ramp_deg = tare_deg;
     s.sequence = c;
   }
   const double deploy_s = ambient_s + vacuum_s + tare_s;
   if (deploy_s >= s.duration_s)
     rs.fail("tare_s", "the sequence (" + fmt(deploy_s) + " s) is not shorter than duration_s (" + fmt(s.duration_s) + " s)");
-  return deploy_s;
+  return {deploy_s, tare_deg};
 }
 
 /// A range field's bounds, for the checks the reader cannot make alone (list entries).
@@ -530,8 +535,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   load_operating_point(root, s);
   load_plant(root, s);
   load_noise(root, s);
-  const double deploy_s = load_run_sequence(root, s);
-  load_ramp(root, s, deploy_s, s.plant_tare_deg);
+  const Deployment deploy = load_run_sequence(root, s);
+  const double deploy_s = deploy.t_s;
+  load_ramp(root, s, deploy_s, deploy.tare_deg);
   load_x_des(root, s);
   load_controller(root, s, deploy_s);
   s.tare_end_s = deploy_s;

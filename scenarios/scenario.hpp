@@ -52,7 +52,6 @@ struct Scenario {
   control::IntegralConfig integral;
   control::StackConfig stack;   ///< mode stack: from controller.file or inline controller.stack
   double tare_end_s = 0.0;      ///< the end of the run sequence's tare: the deployment, from which the program counts
-  double plant_tare_deg = 0.0;  ///< run_sequence.tare_deg
   /// run_sequence with ambient or vacuum phases: the sim backend runs the rig's sequence (sim/plant/run_sequence.hpp).
   std::optional<sim::RunSequenceConfig> sequence;
   double open_s = std::numeric_limits<double>::infinity();  ///< stack: controller.open_s (the loop opens)

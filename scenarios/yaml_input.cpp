@@ -254,6 +254,7 @@ std::string YamlNode::choice(const std::string& key) const {
   if (!has(key)) {
     for (const auto& o : options)
       if (o == f.def) return o;
+    if (!f.def.empty()) return "";  // a default the caller takes from elsewhere ("the calibration's")
     fail(key, "missing; expected one of " + join(options));
   }
   return choice(key, "", options);

@@ -78,7 +78,8 @@ class YamlNode {
   /// A scalar as text; a map or list is an error.
   std::string text(const std::string& key) const;
   std::string text(const std::string& key, const std::string& fallback) const;
-  /// One of the schema's options (its type "a | b | c"), or of those given.
+  /// One of the schema's options (its type "a | b | c"), or of those given. Absent: the declared default, ""
+  /// when the declaration names a default taken from elsewhere, an error when it declares none.
   std::string choice(const std::string& key) const;
   std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& options) const;
   /// A list of finite numbers; each bad entry is located (`key[i]`).

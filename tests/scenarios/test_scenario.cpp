@@ -208,7 +208,7 @@ TEST(Scenario, DeclaredDefaultsAreTheLoadersDefaults) {
   EXPECT_EQ(s.plant.op.p0_psia, *numeric_default(*sc.find("operating_point.p0_psia")));
   EXPECT_EQ(s.plant.op.t0_R, *numeric_default(*sc.find("operating_point.t0_R")));
   EXPECT_EQ(s.measurement, sc.find("measurement.method")->def);
-  EXPECT_EQ(s.overrun_limit, 10u);
+  EXPECT_EQ(static_cast<double>(s.overrun_limit), *numeric_default(*sc.find("loop.overrun_limit")));
   EXPECT_EQ(s.log_path, "runs/d.h5");
 }
 
