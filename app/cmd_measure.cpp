@@ -24,6 +24,7 @@
 #include "app/commands.hpp"
 #include "app/report.hpp"
 #include "controller/measure/le_estimator.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "hal/h5_reader.hpp"
 #include "sim/transducers/adc.hpp"
@@ -183,13 +184,12 @@ Scoring score(const MeasureArgs& a, const RunData& d, const std::vector<std::str
   const std::size_t m = est.size();
   std::vector<double> sum2(m, 0), sum(m, 0), maxabs(m, 0), edges(m, 0), excl(m, 0);
   Scoring out;
-  std::FILE* csv = nullptr;
+  std::unique_ptr<AtomicFile> csv;  // whole or not at all
   if (!a.series.empty()) {
-    csv = std::fopen(a.series.c_str(), "w");
-    if (!csv) throw InputError("series", "cannot write '" + a.series + "'; expected a writable path");
-    std::fprintf(csv, "t_s,x_true_in");
-    for (const auto& nm : names) std::fprintf(csv, ",%s", nm.c_str());
-    std::fprintf(csv, "\n");
+    csv = std::make_unique<AtomicFile>(a.series);
+    csv->stream() << "t_s,x_true_in";
+    for (const auto& nm : names) csv->stream() << "," << nm;
+    csv->stream() << "\n";
   }
   constexpr std::uint32_t kEdge = control::kLeNoCrossing | control::kLeFirstStation | control::kLeLastStation;
   for (std::size_t k = 0; k < d.n; ++k) {
@@ -199,9 +199,14 @@ Scoring score(const MeasureArgs& a, const RunData& d, const std::vector<std::str
     if (!frame) continue;
     ++out.frames;
     if (csv) {
-      std::fprintf(csv, "%.6f,%.9g", d.t_s[k], d.x_true[k]);
-      for (const auto& e : est) std::fprintf(csv, ",%.9g", e->last_in());
-      std::fprintf(csv, "\n");
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.6f,%.9g", d.t_s[k], d.x_true[k]);
+      csv->stream() << buf;
+      for (const auto& e : est) {
+        std::snprintf(buf, sizeof buf, ",%.9g", e->last_in());
+        csv->stream() << buf;
+      }
+      csv->stream() << "\n";
     }
     out.truth_min_in = std::min(out.truth_min_in, d.x_true[k]);
     out.truth_max_in = std::max(out.truth_max_in, d.x_true[k]);
@@ -214,7 +219,7 @@ Scoring score(const MeasureArgs& a, const RunData& d, const std::vector<std::str
       if (est[j]->flags() & control::kLeStationExcluded) excl[j] += 1;
     }
   }
-  if (csv) std::fclose(csv);
+  if (csv) csv->commit();
   if (out.frames == 0) throw InputError("from_s", "no frame with a formed, started shock train from " +
                                                       format_double(from_s) + " s; expected an earlier time");
   const double nf = static_cast<double>(out.frames);

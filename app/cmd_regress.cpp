@@ -20,6 +20,7 @@
 #include "app/report.hpp"
 #include "runner/run_scenario.hpp"
 #include "runner/sweep.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "scenarios/yaml_input.hpp"
 
@@ -75,8 +76,8 @@ std::map<std::uint64_t, BaselineRun> read_baseline(const std::string& file) {
 }
 
 void write_baseline(const std::string& file, const Campaign& c, const ResultTable& t) {
-  std::ofstream o(file);
-  if (!o) throw std::runtime_error("cannot write '" + file + "'");
+  AtomicFile out(file);
+  std::ostream& o = out.stream();
   o << "{\"campaign\": " << json_quote(c.name) << ",\n \"runs\": [";
   bool first = true;
   for (const auto& [i, row] : t.rows) {
@@ -88,6 +89,7 @@ void write_baseline(const std::string& file, const Campaign& c, const ResultTabl
     first = false;
   }
   o << "\n ]}\n";
+  out.commit();
 }
 
 /// One comparison of a run's metric with its baseline value.

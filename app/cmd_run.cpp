@@ -17,8 +17,10 @@
 
 #include "app/commands.hpp"
 #include "hal/run_log.hpp"
+#include "core/atomic_file.hpp"
 #include "core/format.hpp"
 #include "app/report.hpp"
+#include "runner/run_metrics_sink.hpp"
 #include "runner/run_scenario.hpp"
 #include "core/error.hpp"
 #include "hal/clock.hpp"
@@ -149,6 +151,18 @@ void add_replay(CLI::App& app) {
   });
 }
 
+/// Whether the log's writer finished it; a log that was not is read as far as it was flushed, and said so.
+bool report_closing(const hal::H5Reader& rd, Report& r) {
+  const bool finished = rd.has_attribute("samples");
+  const bool clean = finished && !rd.writer_was_open();
+  r.add("closed_cleanly", clean);
+  if (!clean)
+    std::cerr << "stc: warning: '" << rd.path() << "' was not closed cleanly ("
+              << (rd.writer_was_open() ? "its writer never closed it: killed, a power loss or a failed write" : "its run never finished it")
+              << "); read up to the last flushed rows, without the finishing attributes\n";
+  return clean;
+}
+
 std::string fmt17(double v) { return format_g(v, 17); }
 
 void add_export(CLI::App& app) {
@@ -178,12 +192,14 @@ void add_export(CLI::App& app) {
     }
     if (cols.empty()) throw InputError("log", "'" + *file + "' has none of the run log's datasets");
     std::filesystem::create_directories(*dir);
-    const std::string csv = (std::filesystem::path(*dir) / "samples.csv").string();
-    std::ofstream o(csv);
-    if (!o) throw std::runtime_error("cannot write '" + csv + "'");
+    const auto in_dir = [&](const char* name) { return (std::filesystem::path(*dir) / name).string(); };
+    const std::string csv = in_dir("samples.csv");
+    // Each file whole or not at all: a full disk leaves no truncated CSV behind, and the command fails.
+    AtomicFile samples(csv), attributes(in_dir("attributes.csv"));
+    std::ostream& o = samples.stream();
     for (std::size_t i = 0; i < header.size(); ++i) o << (i ? "," : "") << header[i];
     o << "\n";
-    for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t r = 0; r < rows && o; ++r) {
       bool first = true;
       for (const auto& t : cols)
         for (std::size_t c = 0; c < t.columns; ++c) {
@@ -192,7 +208,7 @@ void add_export(CLI::App& app) {
         }
       o << "\n";
     }
-    std::ofstream a((std::filesystem::path(*dir) / "attributes.csv").string());
+    std::ostream& a = attributes.stream();
     a << "name,value\n";
     for (const char* k : {"stc_version", "git_revision", "scenario_name", "family", "backend", "solver", "calibration",
                           "controller", "measurement", "stop_reason", "clock", "overrun_policy"})
@@ -203,16 +219,56 @@ void add_export(CLI::App& app) {
     for (const char* k : {"seed", "sample_rate_hz", "samples_per_set", "duration_s", "p0_psia", "t0_R", "samples",
                           "exit_code", "final_command_deg", "overruns", "skipped_sets", "late_wakes", "io_errors"})
       if (rd.has_attribute(k)) a << k << "," << fmt17(rd.attribute_number(k)) << "\n";
+    samples.commit();
+    attributes.commit();
     if (rd.has_attribute("scenario")) {
-      std::ofstream y((std::filesystem::path(*dir) / "scenario.yaml").string());
-      y << rd.attribute_string("scenario");
+      AtomicFile y(in_dir("scenario.yaml"));
+      y.stream() << rd.attribute_string("scenario");
+      y.commit();
     }
     Report r;
     r.add("csv", csv);
+    report_closing(rd, r);
     r.add("rows", static_cast<long long>(rows));
     r.add("columns", static_cast<long long>(header.size()));
     r.print(std::cout, false);
   });
+}
+
+/// The first scored sample of a logged run: where its loop closes (the attribute its runner wrote; a log of an
+/// earlier version without it: from its scenario text, when that still reads, else the first sample).
+std::size_t scored_from_k(const hal::H5Reader& rd, double rate) {
+  if (rd.has_attribute("loop_closes_s"))
+    return static_cast<std::size_t>(std::max(0.0, std::round(rd.attribute_number("loop_closes_s") * rate)));
+  if (!rd.has_attribute("scenario")) return 0;
+  try {
+    return MetricsSink::loop_closes_k(scenario::parse_scenario(rd.attribute_string("scenario"), rd.path() + ":scenario"));
+  } catch (const InputError&) {
+    return 0;
+  }
+}
+
+void add_score(Report& r, const hal::RunScore& m, double rate) {
+  r.add("scored_from_s", static_cast<double>(m.from_k) / rate);
+  r.add("samples_scored", static_cast<long long>(m.samples_scored));
+  r.add("samples_without_estimate", static_cast<long long>(m.samples_without_estimate));
+  add_if_finite(r, "e_rms_meas_vs_des_in", m.e_rms_meas_vs_des_in);
+  add_if_finite(r, "e_rms_truth_vs_des_in", m.e_rms_truth_vs_des_in);
+  add_if_finite(r, "e_rms_meas_vs_truth_in", m.e_rms_meas_vs_truth_in);
+  r.add("steps", static_cast<long long>(m.steps.size()));
+  std::vector<std::vector<double>> rows;
+  for (const auto& st : m.steps)
+    rows.push_back({static_cast<double>(st.index) / rate, st.from_in, st.to_in, 100.0 * st.overshoot,
+                    std::isfinite(st.settling_s) ? st.settling_s : -1.0});
+  if (!m.steps.empty()) {
+    r.add("overshoot_max_pct", m.overshoot_max_pct);
+    add_if_finite(r, "settling_max_s", m.settling_max_s);
+    r.add("all_settled", std::isfinite(m.settling_max_s));
+  }
+  add_if_finite(r, "steady_error_in", m.steady_error_in);
+  add_if_finite(r, "phi_cmd_final_deg", m.phi_cmd_final_deg);
+  add_if_finite(r, "x_le_final_in", m.x_le_final_in);
+  if (!rows.empty()) r.add_table("step_responses", {"t_s", "from_in", "to_in", "overshoot_pct", "settling_s"}, rows);
 }
 
 void add_summary(CLI::App& app) {
@@ -228,37 +284,20 @@ void add_summary(CLI::App& app) {
     const double rate = rd.has_attribute("sample_rate_hz") ? rd.attribute_number("sample_rate_hz") : 1000.0;
     auto opt = [&](const char* n) { return rd.has(n) ? rd.read_vector(n) : std::vector<double>(t.size(), NAN); };
     const auto xdes = opt("control/x_des_in"), xmeas = opt("control/x_meas_in"), xtrue = opt("truth/x_le_in");
+    const auto unstarted = opt("truth/unstarted"), phi_cmd = opt("actuator/phi_cmd_deg");
     Report r;
     r.add("log", *file);
     if (rd.has_attribute("scenario_name")) r.add("scenario", rd.attribute_string("scenario_name"));
+    report_closing(rd, r);
     r.add("samples", static_cast<long long>(t.size()));
     r.add("duration_s", static_cast<double>(t.size()) / rate);
-    add_if_finite(r, "e_rms_meas_vs_des_in", hal::e_rms(xmeas, xdes));
-    add_if_finite(r, "e_rms_truth_vs_des_in", hal::e_rms(xtrue, xdes));
-    add_if_finite(r, "e_rms_meas_vs_truth_in", hal::e_rms(xmeas, xtrue));
-    const bool has_meas = rd.has("control/x_meas_in") && std::any_of(xmeas.begin(), xmeas.end(), [](double v) { return std::isfinite(v); });
-    const auto steps = hal::step_responses(xdes, has_meas ? xmeas : xtrue, 1.0 / rate);
-    double os = 0.0, settle = 0.0;
-    bool all_settled = !steps.empty();
-    std::vector<std::vector<double>> rows;
-    for (const auto& s : steps) {
-      os = std::max(os, s.overshoot);
-      if (std::isfinite(s.settling_s)) settle = std::max(settle, s.settling_s);
-      else all_settled = false;
-      rows.push_back({static_cast<double>(s.index) / rate, s.from_in, s.to_in, 100.0 * s.overshoot,
-                      std::isfinite(s.settling_s) ? s.settling_s : -1.0});
-    }
-    r.add("steps", static_cast<long long>(steps.size()));
-    if (!steps.empty()) {
-      r.add("overshoot_max_pct", 100.0 * os);
-      r.add("settling_max_s", settle);
-      r.add("all_settled", all_settled);
-    }
-    for (const char* k : {"overruns", "skipped_sets", "late_wakes", "io_errors", "exit_code", "final_command_deg"})
+    add_score(r, hal::score_run({xdes, xmeas, xtrue, unstarted, phi_cmd}, scored_from_k(rd, rate), 1.0 / rate), rate);
+    for (const char* k : {"overruns", "skipped_sets", "late_wakes", "io_errors", "exit_code"})
       if (rd.has_attribute(k)) r.add(k, rd.attribute_number(k));
+    // The command written when the run ended (the ramp retracted), apart from the controller's last one.
+    if (rd.has_attribute("final_command_deg")) r.add("safe_command_deg", rd.attribute_number("final_command_deg"));
     if (rd.has_attribute("stop_reason")) r.add("stop_reason", rd.attribute_string("stop_reason"));
-    if (rd.has("truth/unstarted")) r.add("unstarts", static_cast<long long>(hal::rising_edges(rd.read_vector("truth/unstarted"))));
-    if (!rows.empty()) r.add_table("step_responses", {"t_s", "from_in", "to_in", "overshoot_pct", "settling_s"}, rows);
+    if (rd.has("truth/unstarted")) r.add("unstarts", static_cast<long long>(hal::rising_edges(unstarted)));
     r.print(std::cout, *json);
   });
 }

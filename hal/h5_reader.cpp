@@ -4,6 +4,9 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "core/error.hpp"
 
 namespace stc::hal {
@@ -11,7 +14,42 @@ namespace stc::hal {
 struct H5Reader::Impl {
   std::string path;
   H5::H5File file;
-  explicit Impl(const std::string& p) : path(p), file(p, H5F_ACC_RDONLY) {}
+  bool writer_open = false;  // opened only as a SWMR reader: the writer never closed the file
+  hsize_t row_limit = 0;     // with writer_open: the shortest first dimension of any dataset
+  explicit Impl(const std::string& p) : path(p) { open(); }
+
+  /// A file whose writer was killed keeps HDF5's "open for write" mark, and a plain read-only open refuses it;
+  /// the SWMR reader's open does not, and sees every row the writer had flushed.
+  void open() {
+    try {
+      file.openFile(path, H5F_ACC_RDONLY);
+      return;
+    } catch (const H5::Exception&) {
+    }
+    file.openFile(path, H5F_ACC_RDONLY | H5F_ACC_SWMR_READ);
+    writer_open = true;
+    row_limit = shortest_dataset_rows();
+  }
+
+  /// The datasets of a killed run log may differ by the rows of the chunk being written when it died; reading
+  /// each one to the shortest keeps the samples aligned.
+  hsize_t shortest_dataset_rows() const {
+    hsize_t rows = std::numeric_limits<hsize_t>::max();
+    auto visit = [](hid_t obj, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+      if (info->type != H5O_TYPE_DATASET) return 0;
+      const hid_t ds = H5Dopen2(obj, name, H5P_DEFAULT);
+      if (ds < 0) return 0;
+      const hid_t space = H5Dget_space(ds);
+      hsize_t dims[H5S_MAX_RANK] = {0};
+      if (space >= 0 && H5Sget_simple_extent_ndims(space) >= 1 && H5Sget_simple_extent_dims(space, dims, nullptr) >= 0)
+        *static_cast<hsize_t*>(data) = std::min(*static_cast<hsize_t*>(data), dims[0]);
+      if (space >= 0) H5Sclose(space);
+      H5Dclose(ds);
+      return 0;
+    };
+    H5Ovisit2(file.getId(), H5_INDEX_NAME, H5_ITER_NATIVE, visit, &rows, H5O_INFO_BASIC);
+    return rows == std::numeric_limits<hsize_t>::max() ? 0 : rows;
+  }
 
   [[noreturn]] void missing(const std::string& what, const std::string& name) const {
     throw InputError("file", "no " + what + " '" + name + "' in '" + path + "'");
@@ -42,6 +80,8 @@ H5Reader::H5Reader(const std::string& path) {
 H5Reader::~H5Reader() = default;
 
 const std::string& H5Reader::path() const { return impl_->path; }
+
+bool H5Reader::writer_was_open() const { return impl_->writer_open; }
 
 bool H5Reader::has(const std::string& name) const {
   return impl_->guarded("'" + name + "'", [&] { return has_unguarded(name); });
@@ -76,10 +116,18 @@ H5Table H5Reader::read_unguarded(const std::string& name) const {
   hsize_t dims[2] = {0, 1};
   space.getSimpleExtentDims(dims);
   H5Table t;
-  t.rows = dims[0];
   t.columns = rank == 2 ? dims[1] : 1;
+  t.rows = impl_->writer_open ? std::min(dims[0], impl_->row_limit) : dims[0];
   t.values.resize(t.rows * t.columns);
-  if (!t.values.empty()) ds.read(t.values.data(), H5::PredType::NATIVE_DOUBLE);  // HDF5 converts integers
+  if (t.values.empty()) return t;
+  if (t.rows < dims[0]) {  // the leading rows only
+    const hsize_t start[2] = {0, 0}, count[2] = {t.rows, t.columns};
+    space.selectHyperslab(H5S_SELECT_SET, count, start);
+    H5::DataSpace mem(rank, count);
+    ds.read(t.values.data(), H5::PredType::NATIVE_DOUBLE, mem, space);
+  } else {
+    ds.read(t.values.data(), H5::PredType::NATIVE_DOUBLE);  // HDF5 converts integers
+  }
   return t;
 }
 

@@ -18,13 +18,17 @@ struct H5Table {
 
 class H5Reader {
  public:
-  /// Opens `path` read-only; throws stc::InputError("file", ...) when it is missing or not HDF5.
+  /// Opens `path` read-only (as a SWMR reader when its writer never closed it); throws stc::InputError("file",
+  /// ...) when it is missing or not HDF5.
   explicit H5Reader(const std::string& path);
   ~H5Reader();
   H5Reader(const H5Reader&) = delete;
   H5Reader& operator=(const H5Reader&) = delete;
 
   const std::string& path() const;
+  /// True when the file still carries HDF5's "open for write" mark (its writer was killed or lost power before
+  /// closing it): it was opened as a SWMR reader, and every dataset reads to the shortest one's rows.
+  bool writer_was_open() const;
   bool has(const std::string& name) const;  ///< "a/b/name": a dataset exists there
   /// The dataset converted to double (integer datasets too); throws InputError naming it if absent.
   H5Table read(const std::string& name) const;

@@ -1,16 +1,33 @@
-// H5Writer over the HDF5 C++ API (hal/h5_writer.hpp): the groups along a dataset's path created as needed, and every
-// dataset made with object time tracking off, so that the same run writes the same bytes.
+// H5Writer over the HDF5 C++ API (hal/h5_writer.hpp): the groups along a dataset's path created as needed, every
+// dataset made with object time tracking off, so that the same run writes the same bytes, and every HDF5 failure (an
+// H5::Exception, which is not a std::exception) turned into a std::runtime_error naming the file and the object.
 #include "hal/h5_writer.hpp"
+
+#include "hal/h5_failure.hpp"
 
 #include <H5Cpp.h>
 
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 
 namespace stc::hal {
 
 struct H5Writer::Impl {
+  std::string path;
   H5::H5File file;
-  explicit Impl(const std::string& path) : file(path, H5F_ACC_TRUNC) {}
+  explicit Impl(const std::string& p) : path(p), file(p, H5F_ACC_TRUNC) {}
+
+  template <class F>
+  void guarded(const std::string& what, F&& f) {
+    try {
+      f();
+    } catch (const H5::Exception& e) {
+      note_hdf5_write_failure();
+      throw std::runtime_error("cannot write " + what + " to '" + path + "' (HDF5: " + e.getDetailMsg() +
+                               "; is the disk full?)");
+    }
+  }
 
   H5::Group group_for(const std::string& name, std::string& leaf) {
     H5::Group g = file.openGroup("/");
@@ -38,33 +55,44 @@ struct H5Writer::Impl {
 };
 
 H5Writer::H5Writer(const std::string& path) {
+  H5::Exception::dontPrint();
   try {
     impl_ = std::make_unique<Impl>(path);
   } catch (const H5::Exception& e) {
-    throw std::runtime_error("cannot create the HDF5 file '" + path + "': " + e.getDetailMsg());
+    const int err = errno;
+    throw std::runtime_error("cannot create the HDF5 file '" + path + "': " + e.getDetailMsg() +
+                             (err ? std::string(" (") + std::strerror(err) + ")" : ""));
   }
 }
 
 H5Writer::~H5Writer() = default;
 
 void H5Writer::write(const std::string& name, const std::vector<double>& data, std::size_t columns) {
-  impl_->write(name, data, columns, H5::PredType::NATIVE_DOUBLE);
+  impl_->guarded("dataset '" + name + "'", [&] { impl_->write(name, data, columns, H5::PredType::NATIVE_DOUBLE); });
 }
 void H5Writer::write(const std::string& name, const std::vector<std::int32_t>& data, std::size_t columns) {
-  impl_->write(name, data, columns, H5::PredType::NATIVE_INT32);
+  impl_->guarded("dataset '" + name + "'", [&] { impl_->write(name, data, columns, H5::PredType::NATIVE_INT32); });
 }
 
 void H5Writer::attribute(const std::string& name, const std::string& value) {
-  H5::Group root = impl_->file.openGroup("/");
-  H5::StrType type(H5::PredType::C_S1, value.empty() ? 1 : value.size());
-  H5::Attribute a = root.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
-  a.write(type, value.empty() ? std::string(" ") : value);
+  impl_->guarded("attribute '" + name + "'", [&] {
+    H5::Group root = impl_->file.openGroup("/");
+    H5::StrType type(H5::PredType::C_S1, value.empty() ? 1 : value.size());
+    H5::Attribute a = root.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
+    a.write(type, value.empty() ? std::string(" ") : value);
+  });
 }
 
 void H5Writer::attribute(const std::string& name, double value) {
-  H5::Group root = impl_->file.openGroup("/");
-  H5::Attribute a = root.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
-  a.write(H5::PredType::NATIVE_DOUBLE, &value);
+  impl_->guarded("attribute '" + name + "'", [&] {
+    H5::Group root = impl_->file.openGroup("/");
+    H5::Attribute a = root.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR));
+    a.write(H5::PredType::NATIVE_DOUBLE, &value);
+  });
+}
+
+void H5Writer::close() {
+  impl_->guarded("the file's last blocks", [&] { impl_->file.close(); });
 }
 
 }  // namespace stc::hal

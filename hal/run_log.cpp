@@ -3,7 +3,11 @@
 // no buffer is free, counted as a stall); a write failure on that thread is reported at finish().
 #include "hal/run_log.hpp"
 
+#include "hal/h5_failure.hpp"
+
 #include <hdf5.h>
+
+#include <cerrno>
 
 #include <condition_variable>
 #include <cstring>
@@ -78,6 +82,7 @@ struct Chunk {
 };
 
 [[noreturn]] void h5fail(const std::string& path, const std::string& what) {
+  note_hdf5_write_failure();  // the file may be open in a state HDF5 cannot close
   throw std::runtime_error("run log '" + path + "': " + what);
 }
 
@@ -87,27 +92,26 @@ struct Plist {
   ~Plist() { H5Pclose(id); }
 };
 
-void write_attributes(hid_t file, const Attributes& a) {
-  for (const auto& [k, v] : a.text) {
-    const hid_t type = H5Tcopy(H5T_C_S1);
-    H5Tset_size(type, v.empty() ? 1 : v.size());
+/// Writes the attributes onto the file's root; false when HDF5 refused one.
+bool write_attributes(hid_t file, const Attributes& a) {
+  bool ok = true;
+  auto put = [&](const std::string& k, hid_t type, const void* value) {
     const hid_t space = H5Screate(H5S_SCALAR);
     if (H5Aexists(file, k.c_str()) > 0) H5Adelete(file, k.c_str());
     const hid_t at = H5Acreate2(file, k.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-    const std::string s = v.empty() ? std::string(" ") : v;
-    H5Awrite(at, type, s.data());
-    H5Aclose(at);
+    ok = ok && at >= 0 && H5Awrite(at, type, value) >= 0;
+    if (at >= 0) H5Aclose(at);
     H5Sclose(space);
+  };
+  for (const auto& [k, v] : a.text) {
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, v.empty() ? 1 : v.size());
+    const std::string s = v.empty() ? std::string(" ") : v;
+    put(k, type, s.data());
     H5Tclose(type);
   }
-  for (const auto& [k, v] : a.number) {
-    const hid_t space = H5Screate(H5S_SCALAR);
-    if (H5Aexists(file, k.c_str()) > 0) H5Adelete(file, k.c_str());
-    const hid_t at = H5Acreate2(file, k.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(at, H5T_NATIVE_DOUBLE, &v);
-    H5Aclose(at);
-    H5Sclose(space);
-  }
+  for (const auto& [k, v] : a.number) put(k, H5T_NATIVE_DOUBLE, &v);
+  return ok;
 }
 
 }  // namespace
@@ -142,7 +146,7 @@ struct RunLog::Impl {
     H5Pset_create_intermediate_group(lcpl.id, 1);
     file = H5Fcreate(cfg.path.c_str(), H5F_ACC_TRUNC, fcpl.id, fapl.id);
     if (file < 0) h5fail(cfg.path, "cannot create the file (does its folder exist and is it writable?)");
-    write_attributes(file, cfg.attributes);
+    if (!write_attributes(file, cfg.attributes)) h5fail(cfg.path, "cannot write the creation attributes");
     for (std::size_t c = 0; c < ncols; ++c) {
       const Column& col = kColumns[c];
       const std::string name = col.name;
@@ -178,7 +182,7 @@ struct RunLog::Impl {
   }
 
   void write_chunk(const Chunk& ch) {
-    if (ch.rows == 0) return;
+    if (ch.rows == 0 || !error.empty()) return;
     const hsize_t m = ch.rows;
     for (std::size_t c = 0; c < ncols; ++c) {
       const Column& col = kColumns[c];
@@ -195,13 +199,23 @@ struct RunLog::Impl {
                           H5P_DEFAULT, buf) >= 0;
       H5Sclose(mspace);
       H5Sclose(fspace);
-      if (!ok && error.empty()) error = std::string("cannot write ") + col.name;
+      if (!ok) return fail(std::string("cannot write ") + col.name);
     }
+    if (H5Fflush(file, H5F_SCOPE_LOCAL) < 0) return fail("cannot flush");  // SWMR readers see the rows now
     written += m;
-    H5Fflush(file, H5F_SCOPE_LOCAL);  // SWMR readers see the rows now
+  }
+
+  /// The first write failure ends the writing (later chunks are dropped: the disk that refused one refuses the
+  /// next) and is reported at finish(), with the rows the file holds.
+  void fail(const std::string& what) {
+    const int e = errno;
+    note_hdf5_write_failure();
+    error = what + " from row " + std::to_string(written) + (e ? std::string(" (") + std::strerror(e) + ")" : "") +
+            "; the file holds the rows before it, readable as a killed run's";
   }
 
   void write_loop() {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // this thread's HDF5 errors too are reported by return codes
     std::unique_lock<std::mutex> lock(mu);
     while (true) {
       cv.wait(lock, [this] { return done || !full.empty(); });
@@ -279,18 +293,23 @@ struct RunLog::Impl {
       cv.notify_all();
     }
     writer.join();
+    // HDF5 cannot close a file whose writes failed (it crashes trying): such a file is left to the process's end.
+    if (!error.empty()) h5fail(cfg.path, error);
     for (hid_t d : ds) H5Dclose(d);
     ds.clear();
-    H5Fclose(file);
+    const bool closed = H5Fclose(file) >= 0;
     file = -1;
-    if (!error.empty()) h5fail(cfg.path, error);
+    if (!closed) {
+      note_hdf5_write_failure();
+      h5fail(cfg.path, std::string("cannot close the file") + (errno ? std::string(" (") + std::strerror(errno) + ")" : ""));
+    }
     // Reopen without SWMR to add the finishing attributes.
     Plist fapl(H5P_FILE_ACCESS);
     H5Pset_libver_bounds(fapl.id, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
     const hid_t f = H5Fopen(cfg.path.c_str(), H5F_ACC_RDWR, fapl.id);
     if (f < 0) h5fail(cfg.path, "cannot reopen to finish");
-    write_attributes(f, a);
-    H5Fclose(f);
+    const bool written_ok = write_attributes(f, a);
+    if (H5Fclose(f) < 0 || !written_ok) h5fail(cfg.path, "cannot write the finishing attributes");
   }
 };
 

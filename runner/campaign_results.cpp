@@ -63,6 +63,16 @@ std::vector<ColumnSummary> summarize(const ResultTable& t) {
 
 void write_results(const std::string& path, const ResultTable& t) {
   const std::string tmp = path + ".partial";
+  // Whole or not at all: a failed write (a full disk, a read-only folder) leaves neither a partial file nor a
+  // damaged results file, whose runs a resumed sweep would otherwise trust.
+  struct RemoveUnlessDone {
+    const std::string& file;
+    bool done = false;
+    ~RemoveUnlessDone() {
+      std::error_code ec;
+      if (!done) std::filesystem::remove(file, ec);
+    }
+  } cleanup{tmp};
   {
     hal::H5Writer w(tmp);
     std::vector<double> index, table;
@@ -90,8 +100,12 @@ void write_results(const std::string& path, const ResultTable& t) {
     w.attribute("campaign_runs", static_cast<double>(t.campaign_runs));
     w.attribute("stc_version", std::string(stc::kVersion));
     w.attribute("git_revision", std::string(stc::kGitRevision));
+    w.close();
   }
-  std::filesystem::rename(tmp, path);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw std::runtime_error("cannot move '" + tmp + "' to '" + path + "': " + ec.message());
+  cleanup.done = true;
 }
 
 ResultTable read_results(const std::string& path) {

@@ -3,6 +3,8 @@
 // attributes; run_sim() runs the sim backend on the virtual or the monotonic clock.
 #include "runner/run_scenario.hpp"
 
+#include "runner/run_metrics_sink.hpp"
+
 #include <unistd.h>
 
 #include <chrono>
@@ -81,6 +83,8 @@ hal::Attributes log_attributes(const scenario::Scenario& s, const std::string& b
                                                                                      : "open_loop"));
   a.add("measurement", s.measurement);
   a.add("safe_angle_deg", s.safe_angle_deg);
+  // Where the loop closes: the first sample `stc summary` scores, as a campaign does.
+  a.add("loop_closes_s", static_cast<double>(MetricsSink::loop_closes_k(s)) / s.sample_rate_hz);
   return a;
 }
 

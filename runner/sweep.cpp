@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <limits>
 
@@ -25,13 +26,19 @@ std::vector<double> campaign_row(const Campaign& c, std::uint64_t index, const s
   const RunSpec spec = run_spec(c, index);
   std::vector<double> row = spec_columns(c, spec);
   std::vector<double> m;
-  try {
-    m = run_metrics(build_scenario(c, spec), log_path);
-  } catch (const std::exception& e) {  // a solver failure in one run must not stop the others
-    std::fprintf(stderr, "stc sweep: run %llu failed: %s\n", static_cast<unsigned long long>(index), e.what());
+  // A failure in one run must not stop the others, and nothing may escape the executor's threads.
+  auto failed = [&](const char* why) {
+    std::fprintf(stderr, "stc sweep: run %llu failed: %s\n", static_cast<unsigned long long>(index), why);
     m.assign(metric_names().size(), std::numeric_limits<double>::quiet_NaN());
     const auto& names = metric_names();
     m[static_cast<std::size_t>(std::find(names.begin(), names.end(), "exit_code") - names.begin())] = 1.0;
+  };
+  try {
+    m = run_metrics(build_scenario(c, spec), log_path);
+  } catch (const std::exception& e) {
+    failed(e.what());
+  } catch (...) {
+    failed("an unexpected failure inside a library");
   }
   row.insert(row.end(), m.begin(), m.end());
   return row;
@@ -63,26 +70,34 @@ SweepResult sweep(const SweepOptions& o, SweepExecutor& ex) {
       else pending.push_back(i);
     }
   }
+  // The results file is written before any run, so that an unwritable -o (a read-only folder, a full disk)
+  // fails at once with nothing run; a later write failure ends the sweep once the runs in flight are done.
+  if (ex.coordinator() && !o.output.empty()) write_results(o.output, t);
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t finished = 0;
   const std::size_t total = pending.size();
+  std::exception_ptr write_failure;
   ex.run(
       pending,
       [&](std::uint64_t i) { return campaign_row(c, i, o.only >= 0 ? o.log : std::string()); },
       [&](std::uint64_t i, const std::vector<double>& row) {
         t.rows[i] = row;
         ++finished;
-        if (!o.output.empty()) write_results(o.output, t);
+        if (!o.output.empty() && !write_failure) try {
+            write_results(o.output, t);
+          } catch (...) {  // an exception must not cross the executor's threads: kept, rethrown below
+            write_failure = std::current_exception();
+          }
         if (!o.quiet) {
           const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           std::fprintf(stderr, "[%zu/%zu] run %llu (%s) done, %.1f s\n", finished, total,
                        static_cast<unsigned long long>(i), c.label(i).c_str(), wall);
         }
       });
+  if (write_failure) std::rethrow_exception(write_failure);
   res.ran = finished;
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.runs_per_s = res.wall_s > 0 ? static_cast<double>(finished) / res.wall_s : 0.0;
-  if (ex.coordinator() && !o.output.empty() && finished == 0 && !std::filesystem::exists(o.output)) write_results(o.output, t);
   return res;
 }
 

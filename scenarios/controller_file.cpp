@@ -10,6 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/atomic_file.hpp"
 #include "core/format.hpp"
 #include "scenarios/bound_keys.hpp"
 #include "stc_version.hpp"
@@ -193,11 +194,11 @@ void write_controller_file(const std::string& path, const control::StackConfig& 
   e << YAML::Key << "stc_version" << YAML::Value << std::string(kVersion);
   e << YAML::Key << "git_revision" << YAML::Value << std::string(kGitRevision);
   e << YAML::EndMap << YAML::EndMap;
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write the controller file '" + path + "'");
-  f << "# Control stack configuration, written by stc design (controller/stack/control_stack.hpp).\n"
-    << "# The gains under `design` are recomputed from the models on load.\n"
-    << e.c_str() << "\n";
+  AtomicFile f(path);
+  f.stream() << "# Control stack configuration, written by stc design (controller/stack/control_stack.hpp).\n"
+             << "# The gains under `design` are recomputed from the models on load.\n"
+             << e.c_str() << "\n";
+  f.commit();
 }
 
 }  // namespace stc::scenario

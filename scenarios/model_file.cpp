@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/atomic_file.hpp"
 #include "core/format.hpp"
 #include "scenarios/schema.hpp"
 #include "scenarios/yaml_input.hpp"
@@ -272,11 +273,10 @@ void write_model_file(const std::string& path, const ModelFile& m) {
   e << YAML::Key << "git_revision" << YAML::Value << m.git_revision;
   e << YAML::EndMap;
   e << YAML::EndMap;
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  out << "# stc identification model (stc identify): a Hammerstein model u_NL = static(v), y = dynamic(u_NL)\n"
-      << e.c_str() << "\n";
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
+  AtomicFile out(path);
+  out.stream() << "# stc identification model (stc identify): a Hammerstein model u_NL = static(v), y = dynamic(u_NL)\n"
+               << e.c_str() << "\n";
+  out.commit();
 }
 
 ModelFile read_model_file(const std::string& path) {

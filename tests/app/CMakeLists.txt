@@ -162,3 +162,7 @@ set_tests_properties(cli.reference_docs_current docs.self_contained PROPERTIES L
 # A damaged run log never crashes the readers (summary, export, measure): an HDF5 failure is a located error.
 add_test(NAME cli.corrupt_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_log.sh $<TARGET_FILE:stc>)
 set_tests_properties(cli.corrupt_log PROPERTIES LABELS cli)
+
+# What the disk does to a run: SIGKILL, a full disk (a file-size limit), an unwritable output.
+add_test(NAME cli.io_failures COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/io_failures.sh $<TARGET_FILE:stc>)
+set_tests_properties(cli.io_failures PROPERTIES LABELS "cli;reliability")
