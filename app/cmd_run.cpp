@@ -282,7 +282,14 @@ void add_summary(CLI::App& app) {
     hal::H5Reader rd(*file);
     const auto t = rd.read_vector("time_s");
     const double rate = rd.has_attribute("sample_rate_hz") ? rd.attribute_number("sample_rate_hz") : 1000.0;
-    auto opt = [&](const char* n) { return rd.has(n) ? rd.read_vector(n) : std::vector<double>(t.size(), NAN); };
+    // A run log lacks a dataset only when damaged, or (the truth) when a rig wrote it: never silently.
+    const bool simulated = rd.has_attribute("backend") && rd.attribute_string("backend").rfind("sim", 0) == 0;
+    std::vector<std::string> missing;
+    auto opt = [&](const char* n) {
+      if (rd.has(n)) return rd.read_vector(n);
+      if (std::string(n).rfind("truth/", 0) != 0 || simulated) missing.emplace_back(n);
+      return std::vector<double>(t.size(), NAN);
+    };
     const auto xdes = opt("control/x_des_in"), xmeas = opt("control/x_meas_in"), xtrue = opt("truth/x_le_in");
     const auto unstarted = opt("truth/unstarted"), phi_cmd = opt("actuator/phi_cmd_deg");
     Report r;
@@ -298,6 +305,12 @@ void add_summary(CLI::App& app) {
     if (rd.has_attribute("final_command_deg")) r.add("safe_command_deg", rd.attribute_number("final_command_deg"));
     if (rd.has_attribute("stop_reason")) r.add("stop_reason", rd.attribute_string("stop_reason"));
     if (rd.has("truth/unstarted")) r.add("unstarts", static_cast<long long>(hal::rising_edges(unstarted)));
+    if (!missing.empty()) {
+      std::string list;
+      for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
+      r.add("missing_datasets", list);
+      std::cerr << "stc: warning: '" << *file << "' has no " << list << ": the metrics that need it are left out\n";
+    }
     r.print(std::cout, *json);
   });
 }
