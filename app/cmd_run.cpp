@@ -44,6 +44,7 @@ void report_run(const scenario::Scenario& s, const RunResult& res, bool json) {
   r.add("samples", static_cast<long long>(res.summary.samples));
   r.add("duration_s", static_cast<double>(res.summary.samples) / s.sample_rate_hz);
   r.add("stop_reason", std::string(hal::to_string(res.summary.reason)));
+  if (!res.summary.message.empty()) r.add("stop_message", res.summary.message);
   r.add("exit_code", static_cast<long long>(res.summary.exit_code()));
   r.add("final_command_deg", res.summary.final_command.phi_cmd_deg);
   r.add("wall_s", res.summary.wall_s);
@@ -94,10 +95,7 @@ void add_run(CLI::App& app) {
     const RunResult res = run_sim(s, o);
     report_run(s, res, *json);
     if (res.summary.exit_code() != 0) {
-      std::cerr << "stc run: stopped (" << hal::to_string(res.summary.reason)
-                << (res.summary.signal ? std::string(" ") + (res.summary.signal == SIGINT ? "SIGINT" : "SIGTERM") : "")
-                << ") after " << res.summary.samples << " samples; ramp commanded to "
-                << res.summary.final_command.phi_cmd_deg << " deg; log finalised: " << res.log_path << "\n";
+      std::cerr << "stc run: " << stop_line(res) << "\n";
       throw ExitWith{res.summary.exit_code()};
     }
   });

@@ -1,7 +1,8 @@
 // stc-rig — the rig's 1 kHz loop: the same scenario, controller and run log as `stc run`, on the backend
 // STC_DAQ chose at compile time: `sim` (the plant paced by CLOCK_MONOTONIC, a rehearsal of the loop) or
 // `comedi` (the board through comedilib, paced by its scan clock). Optional SCHED_FIFO / mlockall from the
-// scenario's realtime keys. Exit codes as stc: 0 done, 1 a failure or a safe stop, 2 bad input, 128 + signal.
+// scenario's realtime keys. Exit codes as stc: 0 done, 1 a failure or a safe stop, 2 bad input, 3 a safe
+// state the device did not confirm, 128 + signal.
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>
@@ -79,6 +80,8 @@ int main(int argc, char** argv) {
     r.add("log", res.log_path);
     r.add("samples", static_cast<long long>(res.summary.samples));
     r.add("stop_reason", std::string(stc::hal::to_string(res.summary.reason)));
+    if (!res.summary.message.empty()) r.add("stop_message", res.summary.message);
+    r.add("exit_code", static_cast<long long>(res.summary.exit_code()));
     r.add("final_command_deg", res.summary.final_command.phi_cmd_deg);
     r.add("overruns", static_cast<long long>(res.summary.stats.overruns));
     if (res.summary.stats.sets) {
@@ -88,6 +91,7 @@ int main(int argc, char** argv) {
       r.add("exec_cpu_mean_us", res.summary.stats.exec_cpu_s.mean() * 1e6);
     }
     r.print(std::cout, json);
+    if (res.summary.exit_code() != 0) std::cerr << "stc-rig: " << stc::runner::stop_line(res) << "\n";
     return res.summary.exit_code();
   } catch (const CLI::CallForVersion&) {
     std::cout << app.version() << "\n";

@@ -37,7 +37,7 @@ class NullDaq final : public hal::Daq {
     return hal::IoStatus::ok;
   }
   hal::IoStatus write(std::span<const control::Command>) noexcept override { return hal::IoStatus::ok; }
-  void emergency(const control::Command&) noexcept override {}
+  hal::IoStatus emergency(const control::Command&) noexcept override { return hal::IoStatus::ok; }
   void stop() noexcept override {}
   bool has_truth() const noexcept override { return true; }
 };

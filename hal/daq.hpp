@@ -68,8 +68,12 @@ class Daq {
   /// The commands for the next set, one per sample (the actuator plays them in order).
   virtual IoStatus write(std::span<const control::Command> commands) noexcept = 0;
   /// Commands `c` at once and for every later sample (the safe state). Must be callable from another thread
-  /// (the watchdog) while the loop is blocked; idempotent.
-  virtual void emergency(const control::Command& c) noexcept = 0;
+  /// (the watchdog) while the loop is blocked; idempotent. device_error: the device did not confirm the
+  /// command (the safe state may not have been reached).
+  virtual IoStatus emergency(const control::Command& c) noexcept = 0;
+  /// What the last failed read() or write() said (the solver's or the driver's message); empty when the
+  /// backend has nothing to add to the status. Valid until the next call on the loop's thread.
+  virtual std::string_view fault() const noexcept { return {}; }
   virtual void stop() noexcept = 0;
   virtual bool has_truth() const noexcept { return false; }
 };

@@ -22,7 +22,7 @@ class ReplayDaq final : public Daq {
   void start(const control::Command& initial) override;
   IoStatus read(std::span<Reading> out, std::span<Truth> truth) noexcept override;
   IoStatus write(std::span<const control::Command> commands) noexcept override;
-  void emergency(const control::Command&) noexcept override {}
+  IoStatus emergency(const control::Command&) noexcept override { return IoStatus::ok; }  // nothing to retract
   void stop() noexcept override {}
 
   std::size_t samples() const noexcept { return time_s_.size(); }

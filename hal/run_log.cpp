@@ -31,14 +31,15 @@ constexpr Column kColumns[] = {
     {"control/x_des_in", Kind::f64, 1, false, "the set point x_Des, in"},
     {"control/x_meas_in", Kind::f64, 1, false, "the controller's LE estimate, in (NaN when it has none)"},
     {"control/flags", Kind::i32, 1, false, "command flags: 1 clipped to the controller's range, 2 the safe command, 4 the LE estimate held"},
-    {"control/le_flags", Kind::i32, 1, false, "the estimator's flags (docs/formats/run-log.md); in stack mode the stack's"},
-    {"loop/flags", Kind::i32, 1, false, "1 overrun, 2 late wake, 4 skipped (read during catch-up), 8 I/O error, 16 first of a set"},
+    {"control/le_flags", Kind::i32, 1, false, "the LE estimator's flags (docs/formats/run-log.md), in every mode"},
+    {"loop/flags", Kind::i32, 1, false, "1 overrun, 2 late wake, 4 skipped (read during catch-up), 8 I/O error, 16 first of a set, 32 its write failed"},
     {"loop/wake_latency_s", Kind::f64, 1, false, "the sample's set: its wake after the deadline, s (loop clock)"},
     {"loop/exec_s", Kind::f64, 1, false, "the sample's set: wake to the end of its write, s (loop clock)"},
     {"control/residual_x_in", Kind::f64, 1, false, "the shock-train observer's measurement - output, in (Tables 6.4-6.6); NaN without one"},
     {"control/residual_phi_deg", Kind::f64, 1, false, "the ramp observer's measurement - output, deg; NaN without one"},
     {"control/u_i", Kind::f64, 1, false, "the integral state, u_NL units; NaN without one"},
     {"loop/exec_cpu_s", Kind::f64, 1, false, "the set's CPU time on the loop's thread, s (0 on the virtual clock, which keeps its logs byte-identical)"},
+    {"control/stack_flags", Kind::i32, 1, false, "the control stack's flags (docs/formats/run-log.md); 0 outside stack mode"},
     {"truth/x_le_in", Kind::f64, 1, true, "simulated runs: the true leading edge, in"},
     {"truth/p_bp_psia", Kind::f64, 1, true, "the true back pressure at the P_BP port, psia"},
     {"truth/p0_psia", Kind::f64, 1, true, "the true stagnation pressure, psia"},
@@ -229,6 +230,7 @@ struct RunLog::Impl {
     free.pop_front();
   }
 
+  static_assert(kFirstTruth == 20, "fill() writes columns 0-19, then the truth from 20: keep it in step with kColumns");
   void fill(const TickRecord& r) noexcept {
     Chunk& ch = *current;
     const std::size_t i = ch.rows;
@@ -254,17 +256,18 @@ struct RunLog::Impl {
     put(16, r.estimates.residual_phi_deg);
     put(17, r.estimates.u_i);
     put(18, r.exec_cpu_s);
+    puti(19, static_cast<std::int32_t>(r.estimates.stack_flags));
     if (ncols > kFirstTruth) {
       static const Truth none{};
       const Truth& t = r.truth ? *r.truth : none;
-      put(19, t.x_le_in);
-      put(20, t.p_bp_psia);
-      put(21, t.p0_psia);
-      put(22, t.mdot_bleed_kg_s);
-      puti(23, t.formed ? 1 : 0);
-      puti(24, t.unstarted ? 1 : 0);
-      std::memcpy(&ch.f64[25][i * control::kStations], t.p_station_psia.data(), sizeof(double) * control::kStations);
-      put(26, t.phi_deg);
+      put(20, t.x_le_in);
+      put(21, t.p_bp_psia);
+      put(22, t.p0_psia);
+      put(23, t.mdot_bleed_kg_s);
+      puti(24, t.formed ? 1 : 0);
+      puti(25, t.unstarted ? 1 : 0);
+      std::memcpy(&ch.f64[26][i * control::kStations], t.p_station_psia.data(), sizeof(double) * control::kStations);
+      put(27, t.phi_deg);
     }
     if (++ch.rows == cfg.chunk_rows) hand_off();
   }

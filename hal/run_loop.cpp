@@ -9,9 +9,11 @@
 #include <cmath>
 #include <condition_variable>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "core/error.hpp"
+#include "hal/fault_text.hpp"
 
 namespace stc::hal {
 
@@ -38,6 +40,7 @@ const char* to_string(StopReason r) noexcept {
 }
 
 int RunSummary::exit_code() const noexcept {
+  if (!safe_confirmed) return 3;
   switch (reason) {
     case StopReason::completed:
     case StopReason::end_of_data: return 0;
@@ -80,6 +83,8 @@ class Watchdog {
   }
   void beat() noexcept { last_ns_.store(wall_ns(), std::memory_order_relaxed); }
   bool tripped() const noexcept { return tripped_.load(std::memory_order_acquire); }
+  /// Whether its emergency write failed (the device did not confirm the safe command).
+  bool emergency_failed() const noexcept { return failed_.load(std::memory_order_acquire); }
 
  private:
   void watch() {
@@ -89,7 +94,7 @@ class Watchdog {
       cv_.wait_for(lock, check);
       if (done_) break;
       if (!tripped_ && wall_ns() - last_ns_.load(std::memory_order_relaxed) > timeout_ns_) {
-        daq_.emergency(safe_);
+        if (daq_.emergency(safe_) != IoStatus::ok) failed_.store(true, std::memory_order_release);
         tripped_.store(true, std::memory_order_release);
       }
     }
@@ -98,7 +103,7 @@ class Watchdog {
   control::Command safe_;
   std::int64_t timeout_ns_ = 0;
   std::atomic<std::int64_t> last_ns_{0};
-  std::atomic<bool> tripped_{false};
+  std::atomic<bool> tripped_{false}, failed_{false};
   std::mutex m_;
   std::condition_variable cv_;
   bool done_ = false;
@@ -180,11 +185,36 @@ struct RunParts {
   std::int64_t t0;  ///< the loop clock at the start: set s is due at t0 + (s + 1)·set_ns
 };
 
-/// Where the loop stands: samples done, sets done (skipped ones included), the next progress report, the stop.
+/// A failed call on the loop's path: which, for which set and samples, its status and the device's words
+/// (copied at once: the next call on the device may replace them; a fixed buffer, nothing allocates).
+struct LoopFault {
+  const char* call = nullptr;  ///< null: none; else "read", "write", "catch-up read", "catch-up write"
+  std::uint64_t set = 0, first = 0, n = 0;
+  IoStatus status = IoStatus::ok;
+  FaultText detail;
+};
+
+/// Where the loop stands: samples done, sets done (skipped ones included), the next progress report, the stop,
+/// and the fault that stopped it.
 struct LoopState {
   std::uint64_t k = 0, set = 0, next_progress = 0;
   bool stop = false;
+  LoopFault fault;
 };
+
+/// Records the failed `call` on the set that starts at sample `first` and stops the run as a device error.
+void record_fault(const Daq& daq, const char* call, IoStatus st, std::uint64_t first, std::size_t n, LoopState& ls,
+                  RunSummary& out) noexcept {
+  LoopFault& f = ls.fault;
+  f.call = call;
+  f.set = ls.set;
+  f.first = first;
+  f.n = n;
+  f.status = st;
+  f.detail.set(daq.fault());
+  out.reason = StopReason::device_error;
+  ls.stop = true;
+}
 
 /// One set's instants: its deadline, and its wake on the loop clock, the wall clock and the thread's CPU clock.
 struct SetTimes {
@@ -310,6 +340,10 @@ void catch_up(const RunParts& run, std::size_t n, LoopState& ls, RunSummary& out
          !(cfg.samples && ls.k >= cfg.samples)) {
     const std::size_t m = set_size(run, ls.k);
     const IoStatus s2 = read_set(run, m);
+    if (s2 == IoStatus::device_error) {
+      record_fault(run.daq, "catch-up read", s2, ls.k, m, ls, out);
+      break;
+    }
     if (ends_run(s2)) {
       out.reason = stop_reason_of(s2);
       ls.stop = true;
@@ -321,13 +355,98 @@ void catch_up(const RunParts& run, std::size_t n, LoopState& ls, RunSummary& out
       r.loop_flags = kLoopSkipped | (j == 0 ? kLoopSetStart : 0u);
       r.wake_latency_s = 0.0;
       r.exec_s = 0.0;
-      if (run.log) run.log->append(r);
     }
-    run.daq.write(std::span<const control::Command>(run.buf.commands.data(), n));
+    const IoStatus w = run.daq.write(std::span<const control::Command>(run.buf.commands.data(), n));
+    if (w != IoStatus::ok) record_fault(run.daq, "catch-up write", w, ls.k, m, ls, out);
+    for (std::size_t j = 0; j < m; ++j) {
+      if (w != IoStatus::ok) run.buf.rows[j].loop_flags |= kLoopWriteError;
+      if (run.log) run.log->append(run.buf.rows[j]);
+    }
     ls.k += m;
     ++ls.set;
     ++out.stats.skipped_sets;
+    if (ls.stop) break;
   }
+}
+
+/// What the end of the run wrote and whether the device confirmed it.
+struct SafeEnd {
+  IoStatus write = IoStatus::ok, emergency = IoStatus::ok;
+  FaultText write_detail, emergency_detail;
+  bool watchdog_failed = false;
+};
+
+/// The safe state, whatever ended the run: the safe command written for the whole set, then the emergency
+/// path (which a device honours even when its buffered write failed).
+void go_safe(Daq& daq, SetBuffers& buf, const control::Command& safe, SafeEnd& end) noexcept {
+  std::fill(buf.commands.begin(), buf.commands.end(), safe);
+  end.write = daq.write(buf.commands);
+  if (end.write != IoStatus::ok) end.write_detail.set(daq.fault());
+  end.emergency = daq.emergency(safe);
+  if (end.emergency != IoStatus::ok) end.emergency_detail.set(daq.fault());
+}
+
+/// ": the device's words", or nothing when it had none.
+std::string detail_of(const FaultText& t) {
+  return t.view().empty() ? std::string() : ": " + std::string(t.view());
+}
+
+/// RunSummary::message after the run (it may allocate now): the stop, the failed call, the safe state.
+std::string describe_stop(const RunSummary& out, const LoopState& ls, const SafeEnd& end, double watchdog_s) {
+  std::string m;
+  const LoopFault& f = ls.fault;
+  if (f.call)
+    m = std::string(f.call) + " of set " + std::to_string(f.set) + " (samples " + std::to_string(f.first) + "-" +
+        std::to_string(f.first + f.n - 1) + ") failed: " + to_string(f.status) + detail_of(f.detail);
+  else if (out.reason == StopReason::end_of_data)
+    m = "the recorded samples ended after " + std::to_string(ls.k);
+  else if (out.reason == StopReason::watchdog)
+    m = "no set finished within the watchdog's " + std::to_string(watchdog_s) + " s (wall time)";
+  else if (out.reason == StopReason::overruns)
+    m = std::to_string(out.stats.overruns) + " overruns (policy safe)";
+  else if (out.reason == StopReason::controller)
+    m = "the controller requested the safe state";
+  else if (out.reason == StopReason::signal)
+    m = "stopped by signal " + std::to_string(out.signal);
+  auto add = [&m](const std::string& s) { m += (m.empty() ? "" : "; ") + s; };
+  if (end.write != IoStatus::ok)
+    add(std::string("the safe command's write failed: ") + to_string(end.write) + detail_of(end.write_detail));
+  if (end.emergency != IoStatus::ok)
+    add(std::string("the emergency write of the safe command failed: ") + to_string(end.emergency) +
+        detail_of(end.emergency_detail) + "; the safe state may not have been reached");
+  if (end.watchdog_failed) add("the watchdog's emergency write failed; the safe state may not have been reached");
+  return m;
+}
+
+/// One set: the read (a device error or the end of the data stops the run), the controller's steps, the
+/// write (a failure stops the run, the set logged and flagged), the timing and the rows. Returns whether it
+/// overran; false too when nothing was read.
+bool run_set(const RunParts& run, const SetTimes& times, LoopState& ls, RunSummary& out) noexcept {
+  const std::size_t n = set_size(run, ls.k);
+  const IoStatus st = read_set(run, n);
+  out.last_io = st;
+  if (st == IoStatus::interrupted) return false;  // nothing read; re-check the stop flag
+  if (st == IoStatus::device_error) {
+    record_fault(run.daq, "read", st, ls.k, n, ls, out);
+    return false;
+  }
+  if (ends_run(st)) {
+    out.reason = stop_reason_of(st);
+    ls.stop = true;
+    return false;
+  }
+  if (st != IoStatus::ok) ++out.stats.io_errors;
+  if (st == IoStatus::dropout) ++out.stats.dropouts;
+  step_set(run, ls.k, n, st, ls.stop, out);
+  const IoStatus w = run.daq.write(std::span<const control::Command>(run.buf.commands.data(), n));
+  if (w != IoStatus::ok) {
+    record_fault(run.daq, "write", w, ls.k, n, ls, out);
+    for (std::size_t j = 0; j < n; ++j) run.buf.rows[j].loop_flags |= kLoopWriteError;
+  }
+  const bool overrun = finish_set(run, times, n, out.stats);
+  ls.k += n;
+  ++ls.set;
+  return overrun;
 }
 
 }  // namespace
@@ -355,35 +474,26 @@ RunSummary run_loop(Daq& daq, control::Controller& controller, Clock& clock, con
     const std::int64_t target = t0 + static_cast<std::int64_t>(ls.set + 1) * timing.set_ns;
     if (!daq.paced() && !clock.sleep_until(target)) continue;  // a signal: the stop flag decides
     const SetTimes times{target, clock.now_ns(), wall_ns(), thread_cpu_ns()};  // braced: the clocks read in this order
-    const std::size_t n = set_size(run, ls.k);
-    const IoStatus st = read_set(run, n);
-    out.last_io = st;
-    if (st == IoStatus::interrupted) continue;  // nothing read; re-check the stop flag
-    if (ends_run(st)) {
-      out.reason = stop_reason_of(st);
-      break;
-    }
-    if (st != IoStatus::ok) ++out.stats.io_errors;
-    if (st == IoStatus::dropout) ++out.stats.dropouts;
-    step_set(run, ls.k, n, st, ls.stop, out);
-    daq.write(std::span<const control::Command>(buf.commands.data(), n));
-    const bool overrun = finish_set(run, times, n, out.stats);
-    ls.k += n;
-    ++ls.set;
+    const std::uint64_t k_before = ls.k;
+    const bool overrun = run_set(run, times, ls, out);
+    if (ls.k == k_before) continue;  // nothing read (interrupted, or the run stopped)
     report_progress(cfg, ls);
+    if (ls.fault.call) break;  // the write failed: the safe state now
     if (overrun && cfg.overrun_policy == OverrunPolicy::safe && out.stats.overruns >= cfg.overrun_limit) {
       out.reason = StopReason::overruns;
       break;
     }
-    if (overrun && cfg.overrun_policy == OverrunPolicy::skip) catch_up(run, n, ls, out);
+    if (overrun && cfg.overrun_policy == OverrunPolicy::skip) catch_up(run, timing.N, ls, out);
   }
   if (out.reason == StopReason::signal && cfg.stop_signal) out.signal = cfg.stop_signal->load();
-  // The safe state, whatever ended the run: the ramp retracted.
-  std::fill(buf.commands.begin(), buf.commands.end(), safe);
-  daq.write(buf.commands);
-  daq.emergency(safe);
+  SafeEnd end;
+  go_safe(daq, buf, safe, end);
+  end.watchdog_failed = dog && dog->emergency_failed();
   dog.reset();
   daq.stop();
+  if (end.write != IoStatus::ok && out.reason == StopReason::completed) out.reason = StopReason::device_error;
+  out.safe_confirmed = end.emergency == IoStatus::ok && !end.watchdog_failed;
+  out.message = describe_stop(out, ls, end, cfg.watchdog_s);
   out.final_command = safe;
   out.samples = ls.k;
   out.wall_s = static_cast<double>(wall_ns() - wall0) * 1e-9;

@@ -12,13 +12,16 @@
 // commands held: the grid is kept and no sample is lost), safe (the K-th overrun puts the ramp to its safe
 // angle and ends the run). The watchdog is a thread that retracts the ramp through Daq::emergency when the
 // loop has not finished a set for `watchdog_s` of wall time (a hung device or solver). SIGINT/SIGTERM (the
-// stop flag of hal/signals.hpp), a device error, the end of replay data or a controller's request end the run
-// the same way: the safe command written, the rows up to the stop logged. Nothing here allocates after
-// construction of the buffers, before the first wake.
+// stop flag of hal/signals.hpp), a device error (a failed read or a failed write, in a set or in the skip
+// policy's catch-up), the end of replay data or a controller's request end the run the same way: the safe
+// command written, Daq::emergency called, the rows up to the stop logged (a set whose write failed is logged,
+// flagged), and RunSummary::message saying what failed. Nothing here allocates after construction of the
+// buffers, before the first wake, until the run has stopped.
 #include <atomic>
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "controller/control/controller.hpp"
@@ -40,6 +43,7 @@ enum LoopFlag : std::uint32_t {
   kLoopSkipped = 1u << 2,   ///< read during catch-up (policy skip): the controller did not see it
   kLoopIoError = 1u << 3,   ///< the read of this set returned a status other than ok
   kLoopSetStart = 1u << 4,  ///< the first sample of a set
+  kLoopWriteError = 1u << 5,  ///< the write of this sample's set failed (the run stops into the safe state)
 };
 
 /// One logged row.
@@ -104,7 +108,13 @@ struct RunSummary {
   LoopStats stats;
   control::Command final_command;  ///< what was commanded last (the safe command)
   double wall_s = 0.0;
-  /// 0 completed (or replay data ended), 128 + signal after SIGINT/SIGTERM, 1 any other stop.
+  /// Why the run stopped, in words: the failed call (read or write, which set and samples), its status and
+  /// the device's own message, and a safe state the device did not confirm. Empty when the run completed.
+  std::string message;
+  /// False when an emergency write (the loop's, or the watchdog's) failed: the ramp may not be retracted.
+  bool safe_confirmed = true;
+  /// 0 completed (or replay data ended), 128 + signal after SIGINT/SIGTERM, 1 any other stop; 3 whenever the
+  /// safe state was not confirmed (it wins over the others: the operator must check the ramp).
   int exit_code() const noexcept;
 };
 

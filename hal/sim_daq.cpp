@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <pthread.h>
 #include <sched.h>
@@ -13,6 +14,20 @@
 #include "core/error.hpp"
 
 namespace stc::hal {
+namespace {
+
+/// The plant's words for the exception being handled, after `what` (the call that failed), into `out`.
+void describe_current(const char* what, FaultText& out) noexcept {
+  try {
+    throw;
+  } catch (const std::exception& e) {
+    out.set(what, e.what());
+  } catch (...) {
+    out.set(what, "an unknown failure");
+  }
+}
+
+}  // namespace
 
 /// The worker of run_ahead: the loop thread queues each sample's command (write) and takes made samples
 /// (read); the worker pushes commands into the plant as its actuator takes them and advances whenever the
@@ -32,6 +47,7 @@ struct SimDaq::Ahead {
   std::uint64_t made = 0, taken = 0;
   bool quit = false;
   bool refused = false;  // a command the plant refused: the next sample reports the failure
+  FaultText why;         // the worker's failure, in the plant's words (read by the loop once made says so)
   std::thread worker;
 
   void run(SimDaq& daq) {
@@ -55,6 +71,7 @@ struct SimDaq::Ahead {
         try {
           plant->push_command(cmd);
         } catch (...) {  // a non-finite command: as the synchronous path, the device fails at this sample
+          describe_current("the plant refused the command: ", why);
           refused = true;
           break;
         }
@@ -71,9 +88,10 @@ struct SimDaq::Ahead {
         try {
           if (ok) plant->advance();
         } catch (...) {
+          describe_current("the plant failed: ", why);
           ok = false;
         }
-        if (ok) ok = daq.sample_into(m.reading, m.truth);
+        if (ok) ok = daq.sample_into(m.reading, m.truth, why);
         m.ok = ok;
         lock.lock();
         ++made;
@@ -115,6 +133,7 @@ void SimDaq::start(const control::Command& initial) {
   last_applied_deg_ = initial.phi_cmd_deg;
   emergency_ = false;
   failed_ = false;
+  fault_.clear();
   auto* quasi1d = dynamic_cast<sim::Plant*>(plant_.get());
   if (!cfg_.run_ahead || quasi1d == nullptr) return;
   ahead_ = std::make_unique<Ahead>();
@@ -126,7 +145,7 @@ void SimDaq::start(const control::Command& initial) {
   ahead_->worker = std::thread([this] { ahead_->run(*this); });
 }
 
-bool SimDaq::sample_into(Reading& r, Truth& o) {
+bool SimDaq::sample_into(Reading& r, Truth& o, FaultText& why) {
   const sim::DaqFrame& f = plant_->read();
   r.volts = f.volts;
   r.counts = f.counts;
@@ -142,6 +161,7 @@ bool SimDaq::sample_into(Reading& r, Truth& o) {
     o.unstarted = t.unstarted;
     o.p_station_psia = t.p_station_psia;
   } catch (...) {
+    describe_current("the plant's truth failed: ", why);
     return false;
   }
   return true;
@@ -168,7 +188,7 @@ void SimDaq::queue_set(std::span<const double> ao) {
 }
 
 IoStatus SimDaq::read(std::span<Reading> out, std::span<Truth> truth) noexcept {
-  if (failed_) return IoStatus::device_error;
+  if (failed_) return IoStatus::device_error;  // fault_ still says why
   IoStatus status = IoStatus::ok;
   for (std::size_t j = 0; j < out.size(); ++j) {
     if (ahead_) {
@@ -177,6 +197,7 @@ IoStatus SimDaq::read(std::span<Reading> out, std::span<Truth> truth) noexcept {
       const Ahead::Made& m = ahead_->samples[ahead_->taken % ahead_->samples.size()];
       if (!m.ok) {
         failed_ = true;
+        fault_ = ahead_->why;
         return IoStatus::device_error;
       }
       out[j] = m.reading;
@@ -195,12 +216,13 @@ IoStatus SimDaq::read(std::span<Reading> out, std::span<Truth> truth) noexcept {
       try {
         plant_->step(cmd);
       } catch (...) {  // a solver failure: the device is gone, the loop goes safe
+        describe_current("the plant failed: ", fault_);
         failed_ = true;
         return IoStatus::device_error;
       }
       last_applied_deg_ = held;
       Truth scratch;
-      if (!sample_into(out[j], j < truth.size() ? truth[j] : scratch)) {
+      if (!sample_into(out[j], j < truth.size() ? truth[j] : scratch, fault_)) {
         failed_ = true;
         return IoStatus::device_error;
       }
@@ -218,15 +240,19 @@ IoStatus SimDaq::write(std::span<const control::Command> commands) noexcept {
     // The synchronous path refuses a non-finite command at the next read (the plant throws as it is
     // pushed); the worker would meet it only later, so the refusal is made here, at the same read.
     for (double v : ao_)
-      if (!std::isfinite(v)) failed_ = true;
+      if (!std::isfinite(v) && !failed_) {
+        failed_ = true;
+        fault_.set("the plant refused the command: a non-finite ramp angle");
+      }
     if (!failed_) queue_set(ao_);
   }
   return IoStatus::ok;
 }
 
-void SimDaq::emergency(const control::Command& c) noexcept {
+IoStatus SimDaq::emergency(const control::Command& c) noexcept {
   emergency_deg_.store(c.phi_cmd_deg, std::memory_order_relaxed);
   emergency_.store(true, std::memory_order_release);
+  return IoStatus::ok;  // the plant's actuator takes it at its next sample, failed or not
 }
 
 }  // namespace stc::hal

@@ -20,6 +20,7 @@
 
 #include "hal/channel_map.hpp"
 #include "hal/daq.hpp"
+#include "hal/fault_text.hpp"
 #include "sim/plant/plant.hpp"
 #include "sim/plant/reduced_plant.hpp"
 #include "sim/plant/run_sequence.hpp"
@@ -58,9 +59,11 @@ class SimDaq final : public Daq {
   void start(const control::Command& initial) override;
   IoStatus read(std::span<Reading> out, std::span<Truth> truth) noexcept override;
   IoStatus write(std::span<const control::Command> commands) noexcept override;
-  void emergency(const control::Command& c) noexcept override;
+  IoStatus emergency(const control::Command& c) noexcept override;
   void stop() noexcept override;
   bool has_truth() const noexcept override { return true; }
+  /// After a device error: the plant's message (the solver's exception text), with the call that failed.
+  std::string_view fault() const noexcept override { return fault_.view(); }
 
   /// The plant; with run_ahead only between runs (before start(), after stop()).
   sim::SampledPlant& plant() { return *plant_; }
@@ -70,8 +73,8 @@ class SimDaq final : public Daq {
  private:
   /// The command of each sample of the next set, from the commands written (set-boundary glitch applied).
   void queue_set(std::span<const double> ao);
-  /// The plant's current sample into `r`/`t`: false on a solver failure.
-  bool sample_into(Reading& r, Truth& t);
+  /// The plant's current sample into `r`/`t`: false on a solver failure, described in `why`.
+  bool sample_into(Reading& r, Truth& t, FaultText& why);
 
   SimDaqConfig cfg_;
   std::unique_ptr<sim::SampledPlant> plant_;
@@ -80,6 +83,7 @@ class SimDaq final : public Daq {
   std::atomic<bool> emergency_{false};
   std::atomic<double> emergency_deg_{0.0};
   bool failed_ = false;
+  FaultText fault_;          // why failed_ (the plant's words)
   struct Ahead;              // the worker and its two rings (run_ahead)
   std::unique_ptr<Ahead> ahead_;
 };

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -157,6 +158,8 @@ RunResult run_with(const scenario::Scenario& s, hal::Daq& daq, hal::Clock& clock
   hal::Attributes fin;
   fin.add("samples", static_cast<double>(res.summary.samples));
   fin.add("stop_reason", std::string(hal::to_string(res.summary.reason)));
+  fin.add("stop_message", res.summary.message);
+  fin.add("safe_state_confirmed", res.summary.safe_confirmed ? 1.0 : 0.0);
   fin.add("stop_signal", static_cast<double>(res.summary.signal));
   fin.add("exit_code", static_cast<double>(res.summary.exit_code()));
   fin.add("final_command_deg", res.summary.final_command.phi_cmd_deg);
@@ -177,6 +180,18 @@ RunResult run_with(const scenario::Scenario& s, hal::Daq& daq, hal::Clock& clock
   res.rows = log.rows();
   res.x_le_last_in = tee.last_x();
   return res;
+}
+
+std::string stop_line(const RunResult& r) {
+  const hal::RunSummary& s = r.summary;
+  std::string why = hal::to_string(s.reason);
+  if (s.signal) why += s.signal == SIGINT ? " SIGINT" : s.signal == SIGTERM ? " SIGTERM" : "";
+  else if (!s.message.empty()) why += ": " + s.message;
+  char cmd[32];
+  std::snprintf(cmd, sizeof cmd, "%g", s.final_command.phi_cmd_deg);
+  return "stopped (" + why + ") after " + std::to_string(s.samples) + " samples; ramp commanded to " + cmd +
+         " deg" + (s.safe_confirmed ? "" : " but NOT confirmed by the device: check the ramp") +
+         "; log finalised: " + r.log_path;
 }
 
 RunResult run_sim(const scenario::Scenario& s, const RunOptions& o) {

@@ -35,6 +35,9 @@ struct RunResult {
   double x_le_last_in = 0.0;  ///< the truth at the last sample (simulated runs)
 };
 
+/// One line for stderr after a run that did not complete (exit_code() != 0): the stop reason and what failed,
+/// the samples run, the ramp's command, whether the device confirmed it, and the log.
+std::string stop_line(const RunResult& r);
 /// Creates the log (its folder too), runs the loop, finishes the log with the loop's statistics.
 RunResult run_with(const scenario::Scenario& s, hal::Daq& daq, hal::Clock& clock, const RunOptions& o);
 /// The sim backend on the scenario's clock (virtual or realtime).

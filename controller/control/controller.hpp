@@ -39,6 +39,7 @@ struct Command {
 struct Estimates {
   double x_meas_in = std::numeric_limits<double>::quiet_NaN();  ///< the measured leading edge (Ch IV)
   std::uint32_t le_flags = 0;                                     ///< LeEstimator::flags() of that estimate
+  std::uint32_t stack_flags = 0;  ///< the control stack's StackFlag bits (StackController only; 0 otherwise)
   double residual_x_in = std::numeric_limits<double>::quiet_NaN();     ///< x_Meas − the observer's (stack)
   double residual_phi_deg = std::numeric_limits<double>::quiet_NaN();  ///< φ_meas − the ramp observer's (stack)
   double u_i = std::numeric_limits<double>::quiet_NaN();               ///< the integral state, u_NL units (stack)

@@ -34,6 +34,9 @@ class LeEstimator {
   /// One sample → x_LE, in. Allocation-free.
   virtual double update(const Sample& s) = 0;
   virtual void reset() = 0;
+  /// The tare from now on, for the methods that use one (the ratio methods; the others ignore it). Copies
+  /// it, allocation-free: a stack built before its tare phase takes the tare when it engages.
+  virtual void set_tare(const Tare&) noexcept {}
   std::uint32_t flags() const { return flags_; }
   StationMask excluded() const { return excluded_; }  ///< used stations skipped at the last update
   double last_in() const { return last_in_; }
@@ -68,6 +71,7 @@ class RatioEstimator final : public LeEstimator {
   std::string_view name() const override { return name_; }
   double update(const Sample& s) override;
   void reset() override;
+  void set_tare(const Tare& tare) noexcept override;
 
  private:
   MeasureConfig cfg_;

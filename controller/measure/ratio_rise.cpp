@@ -20,6 +20,12 @@ RatioEstimator::RatioEstimator(const MeasureConfig& c, const RatioParams& p, con
     : cfg_(c), p_(p), screen_(c.screen), name_(level_name("ratio", p.pr_des)) {
   validate(c);
   validate(p);
+  set_tare(tare);
+  reset();
+}
+
+void RatioEstimator::set_tare(const Tare& tare) noexcept {
+  no_tare_ = 0;
   for (std::size_t i = 0; i < kStations; ++i) {
     const double t = tare.p_psia[i];
     if (std::isfinite(t) && t > 0) {
@@ -29,7 +35,6 @@ RatioEstimator::RatioEstimator(const MeasureConfig& c, const RatioParams& p, con
       no_tare_ = static_cast<StationMask>(no_tare_ | (1u << i));
     }
   }
-  reset();
 }
 
 void RatioEstimator::reset() {

@@ -28,8 +28,9 @@ void TareEstimator::add(const Sample& s) {
 }
 
 Tare TareEstimator::result(double min_fraction) const {
-  require_param(std::isfinite(min_fraction) && min_fraction > 0 && min_fraction <= 1, "min_fraction", min_fraction,
-                "0 < min_fraction <= 1");
+  // The message is built only on failure: a stack calls result() on its engagement tick, which must not allocate.
+  if (!(std::isfinite(min_fraction) && min_fraction > 0 && min_fraction <= 1))
+    throw_out_of_range("min_fraction", min_fraction, "0 < min_fraction <= 1");
   Tare t;
   for (std::size_t i = 0; i < kStations; ++i) {
     t.samples[i] = good_[i];

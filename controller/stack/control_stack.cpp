@@ -78,6 +78,11 @@ ControlStack::ControlStack(const StackConfig& c, const Tare* tare)
   engage(c.safe_deg);
 }
 
+void ControlStack::set_tare(const Tare& tare) noexcept {
+  estimator_->set_tare(tare);
+  unstart_.set_p1_tare(p1_tare_of(&tare));
+}
+
 void ControlStack::engage(double phi_cmd_deg) noexcept {
   phi_cmd_ = phi_cmd_deg;
   u_i_ = std::clamp(forward_(phi_cmd_deg), u_lo_, u_hi_);
@@ -96,7 +101,8 @@ void ControlStack::engage(double phi_cmd_deg) noexcept {
 StackOutput ControlStack::step(const Sample& s, double x_des_in) noexcept {
   StackOutput out;
   const double x_meas = estimator_->update(s);
-  if (estimator_->flags() != 0) out.flags |= kStackMeasureFlags;
+  out.le_flags = estimator_->flags();
+  if (out.le_flags != 0) out.flags |= kStackMeasureFlags;
   out.x_meas_in = x_meas;
   const double phi_meas = s.phi_meas_deg;
 

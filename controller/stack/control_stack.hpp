@@ -75,7 +75,8 @@ struct StackOutput {
   double u_i = 0, u_db = 0;                   ///< integral and deadbeat parts of u (u_NL units)
   std::array<double, 2> xs_hat{}, xr_hat{};   ///< the observers' states
   double residual_x_in = 0, residual_phi_deg = 0;  ///< measurement − observer output
-  std::uint32_t flags = 0;
+  std::uint32_t flags = 0;     ///< StackFlag bits
+  std::uint32_t le_flags = 0;  ///< the estimator's own LeFlag bits for x_meas_in
 };
 
 class ControlStack {
@@ -89,6 +90,9 @@ class ControlStack {
   void engage(double phi_cmd_deg) noexcept;
   StackOutput step(const Sample& s, double x_des_in) noexcept;
   void reset_unstart() noexcept { unstart_.reset(); }
+  /// The tare from now on: the ratio methods' denominators and the unstart detector's station-1 test. For a
+  /// stack built before its tare was measured (StackController); allocation-free.
+  void set_tare(const Tare& tare) noexcept;
 
   const Eigen::RowVector4d& k_db() const { return k_db_; }
   const Eigen::Vector2d& l_s() const { return l_s_; }

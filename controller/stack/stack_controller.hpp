@@ -1,8 +1,10 @@
 #pragma once
 // The Ch VI control stack behind the loop's Controller seam (controller/control/controller.hpp). Before
 // `start_s` it plays the scenario's open-loop program (tare, deployment) and averages the tare over the last
-// second of the tare phase; at start_s it builds the stack on that tare (its only allocation after
-// construction: the measurement methods copy the tare) and engages it at the current command, bumplessly.
+// second of the tare phase; at start_s it hands that tare to the stack and engages it at the current command,
+// bumplessly. The stack (its designs: for lqg one LQR and one Kalman filter per schedule point and knot, its
+// buffers, the estimator's FFT plans) is built at construction, so a design that fails is an InputError
+// there, and the step, at start_s as at any other tick, only switches state: it never allocates.
 // An unstart latches the stack's safe angle; the run goes on so that the restart is logged. From `open_s` on
 // the loop is open (§6.7's "control off" runs): the command is held at its value then, the stack goes on
 // measuring and observing for the log.
@@ -33,7 +35,8 @@ class StackController final : public Controller {
   std::uint64_t start_tick_, tare_begin_tick_, tare_end_tick_, open_tick_;
   TareEstimator tare_est_;
   Tare tare_{};
-  std::unique_ptr<ControlStack> stack_;
+  std::unique_ptr<ControlStack> stack_;  // built at construction, engaged at start_tick_
+  bool engaged_ = false;
   std::uint64_t k_ = 0;
   double last_cmd_deg_ = 0.0;
   StackOutput last_{};

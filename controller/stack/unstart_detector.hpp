@@ -27,6 +27,8 @@ class UnstartDetector {
   bool update(const Sample& s, double x_meas_in) noexcept;
   bool tripped() const noexcept { return latched_; }
   void reset() noexcept;
+  /// Station 1's tare from now on (≤ 0 or NaN: no pressure test).
+  void set_p1_tare(double p1_tare_psia) noexcept { p1_tare_ = p1_tare_psia; }
 
  private:
   UnstartConfig cfg_;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -23,6 +24,9 @@ class FakeDaq final : public hal::Daq {
   std::atomic<int> emergencies{0};
   double emergency_deg = -1.0;
   std::function<hal::IoStatus(std::uint64_t set)> on_read;  // a status to return (and side effects)
+  std::function<hal::IoStatus(std::uint64_t write)> on_write;  // the status of the write-th write() call
+  hal::IoStatus emergency_status = hal::IoStatus::ok;          // what emergency() returns
+  std::string fault_text;                                      // what fault() says after a failure
   bool started = false, stopped = false;
 
   std::string_view name() const noexcept override { return "fake"; }
@@ -46,12 +50,14 @@ class FakeDaq final : public hal::Daq {
     std::vector<double> w;
     for (const auto& x : c) w.push_back(x.phi_cmd_deg);
     writes.push_back(w);
-    return hal::IoStatus::ok;
+    return on_write ? on_write(writes.size() - 1) : hal::IoStatus::ok;
   }
-  void emergency(const control::Command& c) noexcept override {
+  hal::IoStatus emergency(const control::Command& c) noexcept override {
     emergency_deg = c.phi_cmd_deg;
     ++emergencies;
+    return emergency_status;
   }
+  std::string_view fault() const noexcept override { return fault_text; }
   void stop() noexcept override { stopped = true; }
 };
 

@@ -194,6 +194,114 @@ TEST(RunLoop, DeviceErrorGoesSafe) {
   EXPECT_EQ(daq.emergency_deg, -7.0);
 }
 
+TEST(RunLoop, AReadFailureNamesTheSetAndTheDevicesWords) {
+  FakeDaq daq;
+  EchoController c;
+  VirtualClock clock;
+  Rows log;
+  LoopConfig cfg;
+  cfg.samples = 100;
+  cfg.samples_per_set = 5;
+  daq.fault_text = "fake AI: buffer overflow";
+  daq.on_read = [](std::uint64_t set) { return set == 7 ? IoStatus::device_error : IoStatus::ok; };
+  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  EXPECT_EQ(s.reason, StopReason::device_error);
+  EXPECT_EQ(s.exit_code(), 1);
+  EXPECT_EQ(s.samples, 35u);
+  EXPECT_EQ(log.rows.size(), 35u);  // every set before the failed read
+  EXPECT_EQ(s.message, "read of set 7 (samples 35-39) failed: device error: fake AI: buffer overflow");
+  EXPECT_TRUE(s.safe_confirmed);
+  ASSERT_EQ(daq.writes.size(), 8u);  // 7 sets and the safe set
+  EXPECT_EQ(daq.writes.back(), std::vector<double>(5, -7.0));
+  EXPECT_EQ(daq.emergencies.load(), 1);
+}
+
+TEST(RunLoop, AWriteFailureStopsIntoTheSafeStateWithTheSetLogged) {
+  FakeDaq daq;
+  EchoController c;
+  VirtualClock clock;
+  Rows log;
+  LoopConfig cfg;
+  cfg.samples = 100;
+  cfg.samples_per_set = 10;
+  daq.fault_text = "fake AO: comedi_data_write: cable unplugged";
+  daq.on_write = [](std::uint64_t w) { return w == 3 ? IoStatus::device_error : IoStatus::ok; };
+  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  EXPECT_EQ(s.reason, StopReason::device_error);
+  EXPECT_EQ(s.exit_code(), 1);
+  EXPECT_EQ(s.samples, 40u);  // sets 0-3: the failed set was read and stepped, so it is logged
+  ASSERT_EQ(log.rows.size(), 40u);
+  for (std::size_t k = 0; k < 40; ++k) EXPECT_EQ((log.rows[k].flags & kLoopWriteError) != 0, k >= 30) << k;
+  EXPECT_EQ(log.rows[35].cmd, 35.5);  // what the controller computed (the device did not take it)
+  EXPECT_EQ(s.message, "write of set 3 (samples 30-39) failed: device error: fake AO: comedi_data_write: cable unplugged");
+  ASSERT_EQ(daq.writes.size(), 5u);  // no set after the failure; the safe set
+  EXPECT_EQ(daq.writes.back(), std::vector<double>(10, -7.0));
+  EXPECT_EQ(daq.emergencies.load(), 1);
+  EXPECT_EQ(daq.emergency_deg, -7.0);
+  EXPECT_EQ(c.k, 40u);  // the controller was not stepped after the failure
+  EXPECT_TRUE(daq.stopped);
+}
+
+TEST(RunLoop, ACatchUpWriteFailureStopsTheRunToo) {
+  FakeDaq daq;
+  EchoController c;
+  VirtualClock clock;
+  Rows log;
+  LoopConfig cfg;
+  cfg.samples_per_set = 1;
+  cfg.samples = 20;
+  cfg.overrun_policy = OverrunPolicy::skip;
+  c.hook = [&](std::uint64_t k) {
+    if (k == 5) clock.advance(3'500'000);  // instants 7, 8, 9 ms passed: catch-up from tick 6
+  };
+  daq.on_write = [](std::uint64_t w) { return w == 6 ? IoStatus::device_error : IoStatus::ok; };  // the first catch-up write
+  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  EXPECT_EQ(s.reason, StopReason::device_error);
+  EXPECT_EQ(s.samples, 7u);
+  ASSERT_EQ(log.rows.size(), 7u);
+  EXPECT_EQ(log.rows[6].flags & (kLoopSkipped | kLoopWriteError), kLoopSkipped | kLoopWriteError);
+  EXPECT_EQ(log.rows[5].flags & kLoopWriteError, 0u);
+  EXPECT_EQ(s.message, "catch-up write of set 6 (samples 6-6) failed: device error");  // the fake had no words
+  EXPECT_EQ(daq.read_sizes.size(), 7u);  // no catch-up read after the failure
+  EXPECT_EQ(daq.writes.back(), std::vector<double>(1, -7.0));
+}
+
+TEST(RunLoop, AFailedSafeWriteAfterACompletedRunIsADeviceError) {
+  FakeDaq daq;
+  EchoController c;
+  VirtualClock clock;
+  LoopConfig cfg;
+  cfg.samples = 10;
+  cfg.samples_per_set = 10;
+  daq.on_write = [](std::uint64_t w) { return w == 1 ? IoStatus::device_error : IoStatus::ok; };  // the safe set
+  const RunSummary s = run_loop(daq, c, clock, cfg, nullptr);
+  EXPECT_EQ(s.reason, StopReason::device_error);
+  EXPECT_EQ(s.exit_code(), 1);  // the emergency path confirmed the safe command
+  EXPECT_TRUE(s.safe_confirmed);
+  EXPECT_EQ(s.message, "the safe command's write failed: device error");
+  EXPECT_EQ(daq.emergencies.load(), 1);
+}
+
+TEST(RunLoop, AFailedEmergencyWriteSaysTheSafeStateMayNotBeReached) {
+  FakeDaq daq;
+  EchoController c;
+  VirtualClock clock;
+  LoopConfig cfg;
+  cfg.samples = 100;
+  cfg.samples_per_set = 10;
+  daq.fault_text = "fake AO: gone";
+  daq.on_write = [](std::uint64_t w) { return w >= 2 ? IoStatus::device_error : IoStatus::ok; };
+  daq.emergency_status = IoStatus::device_error;
+  const RunSummary s = run_loop(daq, c, clock, cfg, nullptr);
+  EXPECT_EQ(s.reason, StopReason::device_error);
+  EXPECT_FALSE(s.safe_confirmed);
+  EXPECT_EQ(s.exit_code(), 3);
+  EXPECT_EQ(s.message, "write of set 2 (samples 20-29) failed: device error: fake AO: gone; the safe command's write "
+                       "failed: device error: fake AO: gone; the emergency write of the safe command failed: "
+                       "device error: fake AO: gone; the safe state may not have been reached");
+  EXPECT_EQ(s.samples, 30u);
+}
+
 TEST(RunLoop, WatchdogRetractsTheRampWhenASetHangs) {
   FakeDaq daq;
   EchoController c;
@@ -210,6 +318,25 @@ TEST(RunLoop, WatchdogRetractsTheRampWhenASetHangs) {
   EXPECT_EQ(s.samples, 11u);  // the hung set finishes, then the loop sees the trip
   EXPECT_GE(daq.emergencies.load(), 2);  // the watchdog's and the final one
   EXPECT_EQ(daq.emergency_deg, -7.0);
+}
+
+TEST(RunLoop, AFailedWatchdogEmergencyIsReported) {
+  FakeDaq daq;
+  EchoController c;
+  MonotonicClock clock;
+  LoopConfig cfg;
+  cfg.samples = 200;
+  cfg.watchdog_s = 0.05;
+  daq.emergency_status = IoStatus::device_error;
+  daq.on_read = [&](std::uint64_t set) {
+    if (set == 10) std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    return IoStatus::ok;
+  };
+  const RunSummary s = run_loop(daq, c, clock, cfg, nullptr);
+  EXPECT_EQ(s.reason, StopReason::watchdog);
+  EXPECT_FALSE(s.safe_confirmed);
+  EXPECT_EQ(s.exit_code(), 3);
+  EXPECT_NE(s.message.find("the watchdog's emergency write failed"), std::string::npos) << s.message;
 }
 
 TEST(RunLoop, RealClockPacesTheSets) {

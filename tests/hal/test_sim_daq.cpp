@@ -1,6 +1,7 @@
 // The sim backend's set-boundary glitch (Table 6.6): the first sample of each set holds the previous set's last
 // command dipped by glitch_deg; the rest of the set plays the set's commands. Checked through the actuator's
 // true angle against the same run without the glitch: the two differ first at a set's first sample, downwards.
+// A plant that fails stops the loop as a device error that carries the plant's own message.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <limits>
 #include <vector>
 
+#include "hal/run_loop.hpp"
 #include "hal/sim_daq.hpp"
 #include "scenarios/flow_calibration.hpp"
 
@@ -152,6 +154,45 @@ TEST(SimDaq, ARefusedCommandAheadIsADeviceErrorNotACrash) {
   EXPECT_TRUE(ahead.failed);
   EXPECT_EQ(sync.x_le.size(), 101u);  // the set after the NaN fails
   EXPECT_EQ(ahead.x_le.size(), sync.x_le.size());
+}
+
+/// Holds 17 deg, then commands NaN from tick `nan_from` on (a controller gone wrong; the plant refuses it).
+class NanFrom final : public control::Controller {
+ public:
+  explicit NanFrom(std::uint64_t nan_from) : nan_from_(nan_from) {}
+  std::string_view name() const noexcept override { return "nan"; }
+  void reset() noexcept override { k_ = 0; }
+  control::Command step(const control::Sample&, double) noexcept override {
+    control::Command c;
+    c.phi_cmd_deg = k_++ >= nan_from_ ? std::numeric_limits<double>::quiet_NaN() : 17.0;
+    return c;
+  }
+  control::Command safe_command() const noexcept override { return {}; }
+  const control::Estimates& estimates() const noexcept override { return est_; }
+
+ private:
+  std::uint64_t nan_from_, k_ = 0;
+  control::Estimates est_{};
+};
+
+TEST(SimDaq, APlantFailureStopsTheLoopWithThePlantsMessage) {
+  for (bool ahead : {false, true}) {
+    SimDaqConfig c;
+    c.run_ahead = ahead;
+    SimDaq daq(c);
+    NanFrom ctl(50);
+    VirtualClock clock;
+    LoopConfig lc;
+    lc.samples = 300;
+    lc.initial.phi_cmd_deg = 17.0;
+    const RunSummary s = run_loop(daq, ctl, clock, lc, nullptr);
+    EXPECT_EQ(s.reason, StopReason::device_error) << ahead;
+    EXPECT_EQ(s.samples, 51u) << ahead;  // the command of tick 50 is refused as the next sample is made
+    EXPECT_EQ(s.message.rfind("read of set 51 (samples 51-51) failed: device error: the plant ", 0), 0u) << s.message;
+    EXPECT_GT(s.message.size(), std::string("read of set 51 (samples 51-51) failed: device error: the plant ").size() + 10)
+        << s.message;  // and the plant's own words after it
+    EXPECT_TRUE(s.safe_confirmed);
+  }
 }
 
 }  // namespace
