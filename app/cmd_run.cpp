@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "controller/stack/control_stack.hpp"
 #include "hal/run_log.hpp"
 #include "core/format.hpp"
 #include "app/report.hpp"
@@ -149,6 +150,14 @@ void add_replay(CLI::App& app) {
 
 std::string fmt17(double v) { return format_g(v, 17); }
 
+/// The times the control stack latched an unstart (bit 4 of control/stack_flags rising): what the controller
+/// saw, with or without the plant's truth (a rig log has none).
+std::size_t stack_unstart_trips(const hal::H5Reader& rd) {
+  std::vector<double> latched = rd.read_vector("control/stack_flags");
+  for (double& f : latched) f = (static_cast<std::uint32_t>(f) & control::kStackUnstart) ? 1.0 : 0.0;
+  return hal::rising_edges(latched);
+}
+
 void add_export(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "write a run log as CSV: DIR/samples.csv (one row per sample), "
                                            "DIR/attributes.csv, DIR/scenario.yaml");
@@ -193,13 +202,14 @@ void add_export(CLI::App& app) {
     std::ofstream a((std::filesystem::path(*dir) / "attributes.csv").string());
     a << "name,value\n";
     for (const char* k : {"stc_version", "git_revision", "scenario_name", "family", "backend", "solver", "calibration",
-                          "controller", "measurement", "stop_reason", "clock", "overrun_policy"})
+                          "controller", "measurement", "stop_reason", "stop_message", "clock", "overrun_policy"})
       if (rd.has_attribute(k)) {
         std::string v = rd.attribute_string(k);
         a << k << ",\"" << v << "\"\n";
       }
     for (const char* k : {"seed", "sample_rate_hz", "samples_per_set", "duration_s", "p0_psia", "t0_R", "samples",
-                          "exit_code", "final_command_deg", "overruns", "skipped_sets", "late_wakes", "io_errors"})
+                          "exit_code", "safe_state_confirmed", "final_command_deg", "overruns", "skipped_sets",
+                          "late_wakes", "io_errors"})
       if (rd.has_attribute(k)) a << k << "," << fmt17(rd.attribute_number(k)) << "\n";
     if (rd.has_attribute("scenario")) {
       std::ofstream y((std::filesystem::path(*dir) / "scenario.yaml").string());
@@ -256,6 +266,9 @@ void add_summary(CLI::App& app) {
       if (rd.has_attribute(k)) r.add(k, rd.attribute_number(k));
     if (rd.has_attribute("stop_reason")) r.add("stop_reason", rd.attribute_string("stop_reason"));
     if (rd.has("truth/unstarted")) r.add("unstarts", static_cast<long long>(hal::rising_edges(rd.read_vector("truth/unstarted"))));
+    if (rd.has("control/stack_flags")) r.add("stack_unstart_trips", static_cast<long long>(stack_unstart_trips(rd)));
+    if (rd.has_attribute("stop_message") && rd.attribute_string("stop_message") != " ")
+      r.add("stop_message", rd.attribute_string("stop_message"));
     if (!rows.empty()) r.add_table("step_responses", {"t_s", "from_in", "to_in", "overshoot_pct", "settling_s"}, rows);
     r.print(std::cout, *json);
   });

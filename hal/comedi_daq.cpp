@@ -46,46 +46,63 @@ void ComediDaq::fail(const std::string& what) const {
                            (api_.strerror ? std::string(": ") + api_.strerror(e) : std::string()));
 }
 
-ComediDaq::ComediDaq(const ComediConfig& config, std::size_t samples_per_set, const ComediApi& api)
-    : cfg_(config), n_(samples_per_set), api_(api) {
-  if (n_ < 1) throw std::invalid_argument("samples_per_set must be >= 1");
-  errno = 0;
-  dev_ = api_.open(cfg_.device.c_str());
-  if (!dev_) {
-    const int e = errno;
-    throw std::runtime_error("cannot open the DAQ device '" + cfg_.device + "': " +
-                             (e ? std::strerror(e) : "comedi_open failed") +
-                             " (is the board's comedi driver loaded, e.g. `comedi_config " + cfg_.device +
-                             " ni_pcimio`, and may this user read and write the device file?)");
-  }
-  const int ai = cfg_.ai_subdevice >= 0 ? cfg_.ai_subdevice : api_.find_subdevice_by_type(dev_, COMEDI_SUBD_AI, 0);
-  const int ao = cfg_.ao_subdevice >= 0 ? cfg_.ao_subdevice : api_.find_subdevice_by_type(dev_, COMEDI_SUBD_AO, 0);
-  if (ai < 0) fail("no analog-input subdevice");
-  if (ao < 0) fail("no analog-output subdevice");
-  ai_ = static_cast<unsigned>(ai);
-  ao_ = static_cast<unsigned>(ao);
-  const int nch = api_.get_n_channels(dev_, ai_);
-  const int flags = api_.get_subdevice_flags(dev_, ai_);
-  lsampl_ = flags >= 0 && (flags & SDF_LSAMPL);
+void ComediDaq::describe(const char* call, FaultText& out) const noexcept {
+  const char* words = api_.strerror ? api_.strerror(api_.errno_ ? api_.errno_() : 0) : nullptr;
+  out.set(call, words ? words : "no message");
+}
+
+unsigned ComediDaq::subdevice(int configured, int type, const char* what) const {
+  const int s = configured >= 0 ? configured : api_.find_subdevice_by_type(dev_.get(), type, 0);
+  if (s < 0) fail(std::string("no ") + what + " subdevice");
+  return static_cast<unsigned>(s);
+}
+
+void ComediDaq::check_ai_channels() {
+  const int nch = api_.get_n_channels(dev_.get(), ai_);
+  if (nch < 0) fail("comedi_get_n_channels failed on the analog-input subdevice " + std::to_string(ai_));
+  const int flags = api_.get_subdevice_flags(dev_.get(), ai_);
+  if (flags < 0) fail("comedi_get_subdevice_flags failed on the analog-input subdevice " + std::to_string(ai_));
+  lsampl_ = (flags & SDF_LSAMPL) != 0;
   for (std::size_t c = 0; c < kChannels; ++c) {
-    if (nch < 0 || cfg_.ai_channel[c] >= static_cast<unsigned>(nch))
-      fail("analog input channel " + std::to_string(cfg_.ai_channel[c]) + " (logical " + std::to_string(c) +
+    const unsigned ch = cfg_.ai_channel[c];
+    if (ch >= static_cast<unsigned>(nch))
+      fail("analog input channel " + std::to_string(ch) + " (logical " + std::to_string(c) +
            ") does not exist; the subdevice has " + std::to_string(nch));
-    comedi_range* r = api_.get_range(dev_, ai_, cfg_.ai_channel[c], cfg_.ai_range[c]);
-    if (!r) fail("analog input channel " + std::to_string(cfg_.ai_channel[c]) + " has no range " + std::to_string(cfg_.ai_range[c]));
+    comedi_range* r = api_.get_range(dev_.get(), ai_, ch, cfg_.ai_range[c]);
+    if (!r) fail("analog input channel " + std::to_string(ch) + " has no range " + std::to_string(cfg_.ai_range[c]));
+    const lsampl_t max = api_.get_maxdata(dev_.get(), ai_, ch);
+    if (max == 0) fail("comedi_get_maxdata failed on analog input channel " + std::to_string(ch));
     range_.push_back(r);
-    maxdata_.push_back(api_.get_maxdata(dev_, ai_, cfg_.ai_channel[c]));
-    chanlist_.push_back(CR_PACK(cfg_.ai_channel[c], cfg_.ai_range[c], static_cast<unsigned>(cfg_.aref)));
+    maxdata_.push_back(max);
+    chanlist_.push_back(CR_PACK(ch, cfg_.ai_range[c], static_cast<unsigned>(cfg_.aref)));
   }
-  ao_range_ = api_.get_range(dev_, ao_, cfg_.ao_channel, cfg_.ao_range);
+}
+
+void ComediDaq::check_ao() {
+  const int nch = api_.get_n_channels(dev_.get(), ao_);
+  if (nch < 0) fail("comedi_get_n_channels failed on the analog-output subdevice " + std::to_string(ao_));
+  if (cfg_.ao_channel >= static_cast<unsigned>(nch))
+    fail("analog output channel " + std::to_string(cfg_.ao_channel) + " does not exist; the subdevice has " +
+         std::to_string(nch));
+  ao_range_ = api_.get_range(dev_.get(), ao_, cfg_.ao_channel, cfg_.ao_range);
   if (!ao_range_) fail("analog output channel " + std::to_string(cfg_.ao_channel) + " has no range " + std::to_string(cfg_.ao_range));
-  ao_max_ = api_.get_maxdata(dev_, ao_, cfg_.ao_channel);
+  ao_max_ = api_.get_maxdata(dev_.get(), ao_, cfg_.ao_channel);
+  if (ao_max_ == 0) fail("comedi_get_maxdata failed on analog output channel " + std::to_string(cfg_.ao_channel));
+}
+
+ComediDaq::ComediDaq(const ComediConfig& config, std::size_t samples_per_set, const ComediApi& api)
+    : cfg_(config), n_(samples_per_set), api_(api), dev_(api_.open, api_.close, cfg_.device) {
+  if (n_ < 1) throw std::invalid_argument("samples_per_set must be >= 1");  // dev_ closes itself
+  ai_ = subdevice(cfg_.ai_subdevice, COMEDI_SUBD_AI, "analog-input");
+  ao_ = subdevice(cfg_.ao_subdevice, COMEDI_SUBD_AO, "analog-output");
+  check_ai_channels();
+  check_ao();
   buf_.resize(n_ * kChannels * (lsampl_ ? sizeof(lsampl_t) : sizeof(sampl_t)));
 }
 
 ComediDaq::~ComediDaq() {
   stop();
-  if (dev_) api_.close(dev_);
+  dev_.close();  // a failed close leaves nothing to undo: the handle is released either way
 }
 
 lsampl_t ComediDaq::ao_code(double deg) const noexcept {
@@ -96,11 +113,11 @@ lsampl_t ComediDaq::ao_code(double deg) const noexcept {
 }
 
 void ComediDaq::start(const control::Command& initial) {
-  if (api_.data_write(dev_, ao_, cfg_.ao_channel, cfg_.ao_range, AREF_GROUND, ao_code(initial.phi_cmd_deg)) < 0)
-    fail("cannot write the ramp command");
+  if (api_.data_write(dev_.get(), ao_, cfg_.ao_channel, cfg_.ao_range, AREF_GROUND, ao_code(initial.phi_cmd_deg)) < 0)
+    fail("cannot write the ramp command (comedi_data_write)");
   const unsigned period_ns = static_cast<unsigned>(std::llround(1e9 / cfg_.sample_rate_hz));
   std::memset(&cmd_, 0, sizeof cmd_);
-  if (api_.get_cmd_generic_timed(dev_, ai_, &cmd_, kChannels, period_ns) < 0)
+  if (api_.get_cmd_generic_timed(dev_.get(), ai_, &cmd_, kChannels, period_ns) < 0)
     fail("the analog-input subdevice cannot scan " + std::to_string(kChannels) + " channels hardware-timed");
   cmd_.chanlist = chanlist_.data();
   cmd_.chanlist_len = kChannels;
@@ -109,29 +126,45 @@ void ComediDaq::start(const control::Command& initial) {
   cmd_.stop_arg = 0;
   cmd_.flags |= CMDF_WAKE_EOS;  // wake the reader at every scan
   int rc = 0;
-  for (int i = 0; i < 3 && (rc = api_.command_test(dev_, &cmd_)) > 0; ++i) {
+  for (int i = 0; i < 3 && (rc = api_.command_test(dev_.get(), &cmd_)) > 0; ++i) {
   }
+  if (rc < 0) fail("comedi_command_test failed");
   if (rc != 0) fail("the board refused the scan command (comedi_command_test returned " + std::to_string(rc) + ")");
   if (cmd_.scan_begin_arg != period_ns)
     fail("the board cannot scan at " + std::to_string(cfg_.sample_rate_hz) + " Hz exactly (it offers a " +
          std::to_string(cmd_.scan_begin_arg) + " ns period)");
-  if (api_.command(dev_, &cmd_) < 0) fail("cannot start the scan");
+  if (api_.command(dev_.get(), &cmd_) < 0) fail("cannot start the scan (comedi_command)");
   running_ = true;
   scans_ = 0;
 }
 
 IoStatus ComediDaq::read(std::span<Reading> out, std::span<Truth>) noexcept {
   const std::size_t bytes = out.size() * kChannels * (lsampl_ ? sizeof(lsampl_t) : sizeof(sampl_t));
-  if (bytes > buf_.size()) return IoStatus::device_error;
+  if (bytes > buf_.size()) {
+    fault_.set("read: more samples than the set's buffer holds");
+    return IoStatus::device_error;
+  }
   std::size_t got = 0;
-  const int fd = api_.fileno(dev_);
+  const int fd = api_.fileno(dev_.get());
+  if (fd < 0) {
+    describe("comedi_fileno: ", fault_);
+    return IoStatus::device_error;
+  }
   while (got < bytes) {
+    errno = 0;
     const ssize_t r = api_.read(fd, buf_.data() + got, bytes - got);
     if (r < 0 && errno == EINTR) {
       if (got == 0) return IoStatus::interrupted;
       continue;
     }
-    if (r <= 0) return IoStatus::device_error;  // 0: the command stopped (buffer overflow); < 0: an error
+    if (r == 0) {  // the command stopped: the board's buffer overflowed, or it was cancelled
+      fault_.set("read: the scan stopped (end of the acquisition: a buffer overflow or a cancelled command)");
+      return IoStatus::device_error;
+    }
+    if (r < 0) {
+      fault_.set("read: ", std::strerror(errno));
+      return IoStatus::device_error;
+    }
     got += static_cast<std::size_t>(r);
   }
   IoStatus st = IoStatus::ok;
@@ -158,17 +191,30 @@ IoStatus ComediDaq::read(std::span<Reading> out, std::span<Truth>) noexcept {
 
 IoStatus ComediDaq::write(std::span<const control::Command> commands) noexcept {
   if (commands.empty()) return IoStatus::ok;
-  const int rc = api_.data_write(dev_, ao_, cfg_.ao_channel, cfg_.ao_range, AREF_GROUND,
+  const int rc = api_.data_write(dev_.get(), ao_, cfg_.ao_channel, cfg_.ao_range, AREF_GROUND,
                                  ao_code(commands.back().phi_cmd_deg));
-  return rc < 0 ? IoStatus::device_error : IoStatus::ok;
+  if (rc >= 0) return IoStatus::ok;
+  describe("comedi_data_write: ", fault_);
+  return IoStatus::device_error;
 }
 
-void ComediDaq::emergency(const control::Command& c) noexcept {
-  api_.data_write(dev_, ao_, cfg_.ao_channel, cfg_.ao_range, AREF_GROUND, ao_code(c.phi_cmd_deg));
+IoStatus ComediDaq::emergency(const control::Command& c) noexcept {
+  const int rc = api_.data_write(dev_.get(), ao_, cfg_.ao_channel, cfg_.ao_range, AREF_GROUND, ao_code(c.phi_cmd_deg));
+  if (rc >= 0) return IoStatus::ok;
+  if (!emergency_claimed_.exchange(true, std::memory_order_acq_rel)) {
+    describe("comedi_data_write (emergency): ", emergency_fault_);
+    emergency_ready_.store(true, std::memory_order_release);
+  }
+  return IoStatus::device_error;
+}
+
+std::string_view ComediDaq::emergency_fault() const noexcept {
+  return emergency_ready_.load(std::memory_order_acquire) ? emergency_fault_.view() : std::string_view();
 }
 
 void ComediDaq::stop() noexcept {
-  if (running_ && dev_) api_.cancel(dev_, ai_);
+  // A cancel that fails leaves the scan running until the device is closed (the destructor): nothing more to do.
+  if (running_ && dev_.get()) (void)api_.cancel(dev_.get(), ai_);
   running_ = false;
 }
 

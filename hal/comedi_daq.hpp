@@ -9,15 +9,23 @@
 // computer played all N — a buffered AO command would be the next step).
 //
 // Every comedilib call goes through ComediApi, a table of function pointers: real_comedi_api() is comedilib,
-// tests substitute a fake device. A missing /dev/comedi0 is a std::runtime_error that says what to check.
+// tests substitute a fake device. Every return is checked: at construction and start() a failure is a
+// std::runtime_error naming the call and comedi's own words (a missing /dev/comedi0 says what to check), the
+// device handle (ComediDevice) closed however construction ends; on the loop's path a failed read or write is
+// IoStatus::device_error with the call and comedi's (or the system's) words in fault(), and a failed emergency
+// write is reported the same way (emergency_fault()), so the loop can say that the ramp may not be retracted.
 #include <comedilib.h>
 
 #include <string>
 #include <sys/types.h>
 #include <vector>
 
+#include <atomic>
+
 #include "hal/comedi_config.hpp"
+#include "hal/comedi_device.hpp"
 #include "hal/daq.hpp"
+#include "hal/fault_text.hpp"
 
 namespace stc::hal {
 
@@ -49,6 +57,8 @@ class ComediDaq final : public Daq {
   /// Opens the device and checks the subdevices and channels (std::runtime_error on failure).
   ComediDaq(const ComediConfig& config, std::size_t samples_per_set, const ComediApi& api = real_comedi_api());
   ~ComediDaq() override;
+  ComediDaq(const ComediDaq&) = delete;
+  ComediDaq& operator=(const ComediDaq&) = delete;
   std::string_view name() const noexcept override { return "comedi"; }
   double period_s() const noexcept override { return 1.0 / cfg_.sample_rate_hz; }
   bool paced() const noexcept override { return true; }
@@ -56,8 +66,10 @@ class ComediDaq final : public Daq {
   void start(const control::Command& initial) override;
   IoStatus read(std::span<Reading> out, std::span<Truth> truth) noexcept override;
   IoStatus write(std::span<const control::Command> commands) noexcept override;
-  void emergency(const control::Command& c) noexcept override;
+  IoStatus emergency(const control::Command& c) noexcept override;
   void stop() noexcept override;
+  std::string_view fault() const noexcept override { return fault_.view(); }
+  std::string_view emergency_fault() const noexcept override;
 
   const comedi_cmd& scan_command() const noexcept { return cmd_; }
   const std::vector<unsigned>& chanlist() const noexcept { return chanlist_; }
@@ -65,10 +77,15 @@ class ComediDaq final : public Daq {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
+  unsigned subdevice(int configured, int type, const char* what) const;
+  void check_ai_channels();
+  void check_ao();
+  /// The call that failed and comedi's words for it, into `out` (no allocation: the real-time path).
+  void describe(const char* call, FaultText& out) const noexcept;
   ComediConfig cfg_;
   std::size_t n_;
   ComediApi api_;
-  comedi_t* dev_ = nullptr;
+  ComediDevice dev_;
   unsigned ai_ = 0, ao_ = 0;
   bool lsampl_ = false, running_ = false;
   std::vector<lsampl_t> maxdata_;
@@ -80,6 +97,11 @@ class ComediDaq final : public Daq {
   std::vector<unsigned char> buf_;
   double t_s_ = 0.0;
   std::uint64_t scans_ = 0;
+  FaultText fault_;  // the last failed read or write (the loop's thread)
+  // The first failed emergency write's words: whichever thread (the loop, the watchdog) fails first claims the
+  // buffer and publishes it; later failures keep it.
+  FaultText emergency_fault_;
+  std::atomic<bool> emergency_claimed_{false}, emergency_ready_{false};
 };
 
 }  // namespace stc::hal

@@ -74,6 +74,9 @@ class Daq {
   /// What the last failed read() or write() said (the solver's or the driver's message); empty when the
   /// backend has nothing to add to the status. Valid until the next call on the loop's thread.
   virtual std::string_view fault() const noexcept { return {}; }
+  /// What the first failed emergency() said (from whichever thread called it); empty when none failed or the
+  /// backend has nothing to add.
+  virtual std::string_view emergency_fault() const noexcept { return {}; }
   virtual void stop() noexcept = 0;
   virtual bool has_truth() const noexcept { return false; }
 };

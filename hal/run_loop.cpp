@@ -372,7 +372,7 @@ void catch_up(const RunParts& run, std::size_t n, LoopState& ls, RunSummary& out
 /// What the end of the run wrote and whether the device confirmed it.
 struct SafeEnd {
   IoStatus write = IoStatus::ok, emergency = IoStatus::ok;
-  FaultText write_detail, emergency_detail;
+  FaultText write_detail, emergency_detail, watchdog_detail;
   bool watchdog_failed = false;
 };
 
@@ -383,7 +383,7 @@ void go_safe(Daq& daq, SetBuffers& buf, const control::Command& safe, SafeEnd& e
   end.write = daq.write(buf.commands);
   if (end.write != IoStatus::ok) end.write_detail.set(daq.fault());
   end.emergency = daq.emergency(safe);
-  if (end.emergency != IoStatus::ok) end.emergency_detail.set(daq.fault());
+  if (end.emergency != IoStatus::ok) end.emergency_detail.set(daq.emergency_fault());
 }
 
 /// ": the device's words", or nothing when it had none.
@@ -414,7 +414,9 @@ std::string describe_stop(const RunSummary& out, const LoopState& ls, const Safe
   if (end.emergency != IoStatus::ok)
     add(std::string("the emergency write of the safe command failed: ") + to_string(end.emergency) +
         detail_of(end.emergency_detail) + "; the safe state may not have been reached");
-  if (end.watchdog_failed) add("the watchdog's emergency write failed; the safe state may not have been reached");
+  if (end.watchdog_failed)
+    add("the watchdog's emergency write failed" + detail_of(end.watchdog_detail) +
+        "; the safe state may not have been reached");
   return m;
 }
 
@@ -489,6 +491,7 @@ RunSummary run_loop(Daq& daq, control::Controller& controller, Clock& clock, con
   SafeEnd end;
   go_safe(daq, buf, safe, end);
   end.watchdog_failed = dog && dog->emergency_failed();
+  if (end.watchdog_failed) end.watchdog_detail.set(daq.emergency_fault());
   dog.reset();
   daq.stop();
   if (end.write != IoStatus::ok && out.reason == StopReason::completed) out.reason = StopReason::device_error;

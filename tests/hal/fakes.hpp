@@ -58,6 +58,9 @@ class FakeDaq final : public hal::Daq {
     return emergency_status;
   }
   std::string_view fault() const noexcept override { return fault_text; }
+  std::string_view emergency_fault() const noexcept override {
+    return emergency_status == hal::IoStatus::ok ? std::string_view() : std::string_view(fault_text);
+  }
   void stop() noexcept override { stopped = true; }
 };
 

@@ -1,13 +1,17 @@
 // The comedi backend against a fake device (the function table of hal/comedi_daq.hpp; CI cannot load the
-// comedi_test kernel driver, docs/notes.md): scan setup, channel map, calibration, AO write, a missing device.
+// comedi_test kernel driver, docs/notes.md): scan setup, channel map, calibration, AO write, a missing device,
+// the device handle closed once however construction ends, and a read, a write and the emergency write that
+// fail on a chosen scan or call: the loop ends each time in the safe state and the run log says why.
 #include <gtest/gtest.h>
 
 #include <cerrno>
 #include <cstring>
+#include <functional>
 #include <vector>
 
 #include "hal/comedi_daq.hpp"
 #include "scenarios/rig_file.hpp"
+#include "tests/hal/fault_run.hpp"
 
 namespace stc::hal {
 namespace {
@@ -22,7 +26,13 @@ struct Fake {
   bool started = false, cancelled = false;
   std::vector<sampl_t> stream;  // the codes the board "acquires", scan after scan
   std::size_t pos = 0;
-  std::vector<std::pair<unsigned, lsampl_t>> ao_writes;  // (channel, code)
+  std::vector<std::pair<unsigned, lsampl_t>> ao_writes;  // (channel, code), the writes that succeeded
+  int opens = 0, closes = 0;
+  lsampl_t ai_maxdata = 65535;
+  long read_fails_at_scan = -1;                     // a read that would deliver this scan fails with EIO
+  std::function<bool(std::size_t call)> write_fails;  // comedi_data_write call (0: start's) → fails
+  std::size_t write_calls = 0;
+  int comedi_errno = 0;
 } g;
 
 comedi_t* fake_dev() { return reinterpret_cast<comedi_t*>(&g); }
@@ -35,13 +45,17 @@ ComediApi fake_api() {
       errno = ENOENT;
       return nullptr;
     }
+    ++g.opens;
     return fake_dev();
   };
-  a.close = [](comedi_t*) { return 0; };
+  a.close = [](comedi_t*) {
+    ++g.closes;
+    return 0;
+  };
   a.find_subdevice_by_type = [](comedi_t*, int type, unsigned) { return type == COMEDI_SUBD_AI ? 0 : 1; };
   a.get_subdevice_flags = [](comedi_t*, unsigned) { return 0; };  // 16-bit sampl_t
   a.get_n_channels = [](comedi_t*, unsigned s) { return s == 0 ? 32 : 4; };
-  a.get_maxdata = [](comedi_t*, unsigned, unsigned) -> lsampl_t { return 65535; };
+  a.get_maxdata = [](comedi_t*, unsigned s, unsigned) -> lsampl_t { return s == 0 ? g.ai_maxdata : 65535; };
   a.get_range = [](comedi_t*, unsigned s, unsigned, unsigned r) -> comedi_range* {
     if (r != 0) return nullptr;
     return s == 0 ? &g.ai_range : &g.ao_range;
@@ -72,6 +86,11 @@ ComediApi fake_api() {
   };
   a.fileno = [](comedi_t*) { return 99; };
   a.read = [](int, void* b, size_t n) -> ssize_t {
+    const std::size_t scan_after = (g.pos + n / sizeof(sampl_t) + 16) / 17;  // scans delivered after this read
+    if (g.read_fails_at_scan >= 0 && scan_after > static_cast<std::size_t>(g.read_fails_at_scan)) {
+      errno = EIO;
+      return -1;
+    }
     const std::size_t avail = (g.stream.size() - g.pos) * sizeof(sampl_t);
     const std::size_t m = std::min(n, avail);
     std::memcpy(b, g.stream.data() + g.pos, m);
@@ -79,6 +98,10 @@ ComediApi fake_api() {
     return static_cast<ssize_t>(m);
   };
   a.data_write = [](comedi_t*, unsigned, unsigned ch, unsigned, unsigned, lsampl_t d) {
+    if (g.write_fails && g.write_fails(g.write_calls++)) {
+      g.comedi_errno = 5;
+      return -1;
+    }
     g.ao_writes.emplace_back(ch, d);
     return 1;
   };
@@ -87,8 +110,8 @@ ComediApi fake_api() {
   a.from_phys = [](double v, comedi_range* r, lsampl_t max) {
     return static_cast<lsampl_t>((v - r->min) / (r->max - r->min) * max + 0.5);
   };
-  a.errno_ = [] { return 0; };
-  a.strerror = [](int) { return "fake error"; };
+  a.errno_ = [] { return g.comedi_errno; };
+  a.strerror = [](int e) { return e == 5 ? "fake AO failure" : "fake error"; };
   return a;
 }
 
@@ -187,6 +210,100 @@ TEST(ComediReal, NoDeviceHereIsAClearErrorToo) {
   ComediConfig c;
   c.device = "/dev/comedi_stc_test_missing";
   EXPECT_THROW(ComediDaq(c, 1), std::runtime_error);
+}
+
+TEST_F(ComediFake, TheHandleIsClosedOnceHoweverConstructionEnds) {
+  ComediConfig c;
+  c.ai_channel[4] = 40;  // refused after the open
+  EXPECT_THROW(ComediDaq(c, 1, fake_api()), std::runtime_error);
+  EXPECT_EQ(g.opens, 1);
+  EXPECT_EQ(g.closes, 1);
+  g.ai_maxdata = 0;  // comedi_get_maxdata's failure value
+  try {
+    ComediDaq d(ComediConfig{}, 1, fake_api());
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("comedi_get_maxdata failed on analog input channel 0"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(g.closes, 2);
+  g.ai_maxdata = 65535;
+  {
+    ComediDaq d(ComediConfig{}, 1, fake_api());
+    d.start({});
+  }
+  EXPECT_EQ(g.opens, 3);
+  EXPECT_EQ(g.closes, 3);
+  EXPECT_TRUE(g.cancelled);
+  ComediConfig ao;
+  ao.ao_channel = 4;  // the fake AO subdevice has 4 channels
+  EXPECT_THROW(ComediDaq(ao, 1, fake_api()), std::runtime_error);
+  EXPECT_EQ(g.closes, 4);
+}
+
+/// The fault scenario (100 scans in sets of 10) on the fake board, every scan at 0 V.
+test::LoggedStop run_on_fake(const std::string& tag) {
+  g.stream.assign(100 * 17, 32768);
+  ComediDaq daq(ComediConfig{}, 10, fake_api());
+  return test::run_logged(daq, "comedi_" + tag);
+}
+
+// comedi_data_write calls in the fault scenario: 0 the initial command (start), 1-10 sets 0-9, then the safe
+// set's write and the emergency write.
+constexpr lsampl_t kSafeCode = 0;  // 0 deg → 0 V on the fake's 0-10 V output
+
+TEST_F(ComediFake, AFailedReadEndsTheRunInTheSafeStateAndTheLogSaysWhy) {
+  g.read_fails_at_scan = 35;  // inside set 3 (scans 30-39)
+  const test::LoggedStop r = run_on_fake("read");
+  EXPECT_EQ(r.stop_reason, "device_error");
+  EXPECT_EQ(r.stop_message, "read of set 3 (samples 30-39) failed: device error: read: Input/output error");
+  EXPECT_EQ(r.exit_code, 1.0);
+  EXPECT_EQ(r.safe_state_confirmed, 1.0);
+  EXPECT_EQ(r.loop_flags.size(), 30u);
+  ASSERT_GE(g.ao_writes.size(), 2u);
+  EXPECT_EQ(g.ao_writes.back().second, kSafeCode);
+  EXPECT_EQ(g.ao_writes[g.ao_writes.size() - 2].second, kSafeCode);  // the safe set and the emergency write
+  EXPECT_TRUE(g.cancelled);
+}
+
+TEST_F(ComediFake, AFailedWriteEndsTheRunInTheSafeStateAndTheLogSaysWhy) {
+  g.write_fails = [](std::size_t call) { return call == 4; };  // set 3's commands
+  const test::LoggedStop r = run_on_fake("write");
+  EXPECT_EQ(r.stop_reason, "device_error");
+  EXPECT_EQ(r.stop_message, "write of set 3 (samples 30-39) failed: device error: comedi_data_write: fake AO failure");
+  EXPECT_EQ(r.exit_code, 1.0);
+  EXPECT_EQ(r.safe_state_confirmed, 1.0);
+  ASSERT_EQ(r.loop_flags.size(), 40u);
+  for (std::size_t k = 0; k < 40; ++k)
+    EXPECT_EQ((static_cast<std::uint32_t>(r.loop_flags[k]) & kLoopWriteError) != 0, k >= 30) << k;
+  ASSERT_EQ(g.ao_writes.size(), 6u);  // start, sets 0-2, the safe set, the emergency write
+  EXPECT_EQ(g.ao_writes[4].second, kSafeCode);
+  EXPECT_EQ(g.ao_writes[5].second, kSafeCode);
+}
+
+TEST_F(ComediFake, AFailedEmergencyWriteIsLoggedAndTheExitCodeSaysTheSafeStateMayNotBeReached) {
+  g.write_fails = [](std::size_t call) { return call == 12; };  // a completed run: only the emergency write fails
+  const test::LoggedStop r = run_on_fake("emergency");
+  EXPECT_EQ(r.stop_reason, "completed");
+  EXPECT_EQ(r.stop_message, "the emergency write of the safe command failed: device error: comedi_data_write "
+                            "(emergency): fake AO failure; the safe state may not have been reached");
+  EXPECT_EQ(r.safe_state_confirmed, 0.0);
+  EXPECT_EQ(r.exit_code, 3.0);
+  EXPECT_EQ(r.loop_flags.size(), 100u);
+  EXPECT_EQ(g.ao_writes.back().second, kSafeCode);  // the safe set's write did go through
+}
+
+TEST_F(ComediFake, ADeadOutputFailsEveryWriteAfterTheFault) {
+  g.write_fails = [](std::size_t call) { return call >= 7; };  // from set 6 on, the safe writes included
+  const test::LoggedStop r = run_on_fake("dead");
+  EXPECT_EQ(r.stop_reason, "device_error");
+  EXPECT_EQ(r.exit_code, 3.0);
+  EXPECT_EQ(r.safe_state_confirmed, 0.0);
+  EXPECT_EQ(r.stop_message.rfind("write of set 6 (samples 60-69) failed: device error: comedi_data_write: fake AO "
+                                 "failure; the safe command's write failed: device error: comedi_data_write: fake AO "
+                                 "failure; the emergency write of the safe command failed", 0), 0u)
+      << r.stop_message;
+  EXPECT_EQ(r.loop_flags.size(), 70u);
 }
 
 }  // namespace
