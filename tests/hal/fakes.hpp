@@ -1,6 +1,7 @@
 #pragma once
-// Test doubles for the loop: a Daq whose samples are a known function of the index and that records what
-// was written, and a controller that echoes its input so that delays and sets can be read off the commands.
+// Test doubles for the loop: a Daq whose samples are a known function of the index, that records what was
+// written and fails a chosen read, write or the emergency write (with a message of its own), and a controller
+// that echoes its input so that delays and sets can be read off the commands.
 #include <atomic>
 #include <chrono>
 #include <cmath>
