@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "app/commands.hpp"
+#include "controller/stack/control_stack.hpp"
 #include "hal/run_log.hpp"
 #include "core/atomic_file.hpp"
 #include "core/format.hpp"
@@ -46,6 +47,7 @@ void report_run(const scenario::Scenario& s, const RunResult& res, bool json) {
   r.add("samples", static_cast<long long>(res.summary.samples));
   r.add("duration_s", static_cast<double>(res.summary.samples) / s.sample_rate_hz);
   r.add("stop_reason", std::string(hal::to_string(res.summary.reason)));
+  if (!res.summary.message.empty()) r.add("stop_message", res.summary.message);
   r.add("exit_code", static_cast<long long>(res.summary.exit_code()));
   r.add("final_command_deg", res.summary.final_command.phi_cmd_deg);
   r.add("wall_s", res.summary.wall_s);
@@ -96,10 +98,7 @@ void add_run(CLI::App& app) {
     const RunResult res = run_sim(s, o);
     report_run(s, res, *json);
     if (res.summary.exit_code() != 0) {
-      std::cerr << "stc run: stopped (" << hal::to_string(res.summary.reason)
-                << (res.summary.signal ? std::string(" ") + (res.summary.signal == SIGINT ? "SIGINT" : "SIGTERM") : "")
-                << ") after " << res.summary.samples << " samples; ramp commanded to "
-                << res.summary.final_command.phi_cmd_deg << " deg; log finalised: " << res.log_path << "\n";
+      std::cerr << "stc run: " << stop_line(res) << "\n";
       throw ExitWith{res.summary.exit_code()};
     }
   });
@@ -165,6 +164,14 @@ bool report_closing(const hal::H5Reader& rd, Report& r) {
 
 std::string fmt17(double v) { return format_g(v, 17); }
 
+/// The times the control stack latched an unstart (bit 4 of control/stack_flags rising): what the controller
+/// saw, with or without the plant's truth (a rig log has none).
+std::size_t stack_unstart_trips(const hal::H5Reader& rd) {
+  std::vector<double> latched = rd.read_vector("control/stack_flags");
+  for (double& f : latched) f = (static_cast<std::uint32_t>(f) & control::kStackUnstart) ? 1.0 : 0.0;
+  return hal::rising_edges(latched);
+}
+
 void add_export(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "write a run log as CSV: DIR/samples.csv (one row per sample), "
                                            "DIR/attributes.csv, DIR/scenario.yaml");
@@ -211,13 +218,14 @@ void add_export(CLI::App& app) {
     std::ostream& a = attributes.stream();
     a << "name,value\n";
     for (const char* k : {"stc_version", "git_revision", "scenario_name", "family", "backend", "solver", "calibration",
-                          "controller", "measurement", "stop_reason", "clock", "overrun_policy"})
+                          "controller", "measurement", "stop_reason", "stop_message", "clock", "overrun_policy"})
       if (rd.has_attribute(k)) {
         std::string v = rd.attribute_string(k);
         a << k << ",\"" << v << "\"\n";
       }
     for (const char* k : {"seed", "sample_rate_hz", "samples_per_set", "duration_s", "p0_psia", "t0_R", "samples",
-                          "exit_code", "final_command_deg", "overruns", "skipped_sets", "late_wakes", "io_errors"})
+                          "exit_code", "safe_state_confirmed", "final_command_deg", "overruns", "skipped_sets",
+                          "late_wakes", "io_errors"})
       if (rd.has_attribute(k)) a << k << "," << fmt17(rd.attribute_number(k)) << "\n";
     samples.commit();
     attributes.commit();
@@ -305,6 +313,9 @@ void add_summary(CLI::App& app) {
     if (rd.has_attribute("final_command_deg")) r.add("safe_command_deg", rd.attribute_number("final_command_deg"));
     if (rd.has_attribute("stop_reason")) r.add("stop_reason", rd.attribute_string("stop_reason"));
     if (rd.has("truth/unstarted")) r.add("unstarts", static_cast<long long>(hal::rising_edges(unstarted)));
+    if (rd.has("control/stack_flags")) r.add("stack_unstart_trips", static_cast<long long>(stack_unstart_trips(rd)));
+    if (rd.has_attribute("stop_message") && rd.attribute_string("stop_message") != " ")
+      r.add("stop_message", rd.attribute_string("stop_message"));
     if (!missing.empty()) {
       std::string list;
       for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
