@@ -220,7 +220,8 @@ void add_export(CLI::App& app) {
     for (const char* k : {"stc_version", "git_revision", "scenario_name", "family", "backend", "solver", "calibration",
                           "controller", "measurement", "stop_reason", "stop_message", "clock", "overrun_policy"})
       if (rd.has_attribute(k)) {
-        std::string v = rd.attribute_string(k);
+        std::string v;  // RFC 4180: a quote inside a quoted field is doubled
+        for (const char ch : rd.attribute_string(k)) v += ch == '"' ? std::string("\"\"") : std::string(1, ch);
         a << k << ",\"" << v << "\"\n";
       }
     for (const char* k : {"seed", "sample_rate_hz", "samples_per_set", "duration_s", "p0_psia", "t0_R", "samples",
