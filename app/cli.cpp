@@ -8,9 +8,11 @@
 #include <iostream>
 #include <string>
 
+#include "app/arg_checks.hpp"
 #include "app/commands.hpp"
 #include "scenarios/yaml_input.hpp"
 #include "core/error.hpp"
+#include "core/format.hpp"
 #include "stc_version.hpp"
 
 namespace {
@@ -55,6 +57,7 @@ int run_stc(int argc, char** argv) {
   stc::app::add_regress_commands(app);
   stc::app::add_calibrate_commands(app);
   stc::app::add_schema_commands(app);
+  stc::app::guard_numeric_options(app);
 
   try {
     app.parse(argc, argv);
@@ -64,18 +67,18 @@ int run_stc(int argc, char** argv) {
   } catch (const CLI::Success& e) {  // --help
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << command_path(app) << ": " << e.what() << " (see --help)\n";
+    std::cerr << command_path(app) << ": " << stc::one_line(e.what()) << " (see --help)\n";
     return kExitUsage;
   } catch (const stc::app::ExitWith& e) {  // a run that stopped (signal, fault): its message is printed
     return e.code;
   } catch (const stc::scenario::YamlError& e) {  // "file:line:column: key.path: what" names its own place
-    std::cerr << command_path(app) << ": " << e.message() << "\n";
+    std::cerr << command_path(app) << ": " << stc::one_line(e.message()) << "\n";
     return kExitUsage;
   } catch (const stc::InputError& e) {
-    std::cerr << command_path(app) << ": " << option_name(e.param()) << ": " << e.message() << "\n";
+    std::cerr << command_path(app) << ": " << option_name(e.param()) << ": " << stc::one_line(e.message()) << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {
-    std::cerr << command_path(app) << ": error: " << e.what() << "\n";
+    std::cerr << command_path(app) << ": error: " << stc::one_line(e.what()) << "\n";
     return kExitFailure;
   } catch (...) {  // a library's own exception type (not a std::exception) that no layer translated: a bug, not a crash
     std::cerr << command_path(app) << ": error: an unexpected failure inside a library (please report it)\n";

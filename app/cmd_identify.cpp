@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "app/arg_checks.hpp"
 #include "app/commands.hpp"
 #include "app/report.hpp"
 #include "controller/sysid/aprbs.hpp"
@@ -386,12 +387,15 @@ void add_identify_commands(CLI::App& app) {
   cmd->require_subcommand(0, 1);
   auto a = std::make_shared<IdentifyArgs>();
   cmd->add_option("--data", a->data, "estimation data: RUN.h5 (stc plant run) or FILE.csv (header t_s,...); "
-                                     "repeat to stack records");
+                                     "repeat to stack records")->check(existing_not_directory());
   cmd->add_option("--input", a->input, "input signal: phi_meas | phi | p_bp | p_bp_over_p0 (run logs) or a CSV column");
   cmd->add_option("--output", a->output, "output signal: x_meas (run logs: control/x_meas_in, or truth/x_le_in when the log has no estimate), x_le (the truth) or a CSV column")
       ->capture_default_str();
-  cmd->add_option("--static-order", a->static_order, "order of the static polynomial (default 3 for phi, 2 for p_bp)");
-  cmd->add_option("--inverse-order", a->inverse_order, "order of the inverse polynomial (default 3)");
+  // -1, the default of both, stands for "not given": a given order is checked here, so -1 cannot be given.
+  cmd->add_option("--static-order", a->static_order, "order of the static polynomial (default 3 for phi, 2 for p_bp)")
+      ->check(integer_in(1, 10));
+  cmd->add_option("--inverse-order", a->inverse_order, "order of the inverse polynomial (default 3)")
+      ->check(integer_in(0, 10));
   cmd->add_option("--static-method", a->static_method, "two-stage (from the dynamic data) or regress (y on f(v))")
       ->check(CLI::IsMember({"two-stage", "regress"}))->capture_default_str();
   cmd->add_option("--na", a->na, "ARX output lags")->capture_default_str();
@@ -401,10 +405,11 @@ void add_identify_commands(CLI::App& app) {
   cmd->add_flag("--frols", a->frols, "select the NARX terms from §5.4's 14 candidates by FROLS (BIC)");
   cmd->add_flag("--sweep", a->sweep, "also the 25 ARX orders (Table 5.3), the 54 NARX structures (Table 5.4) and "
                                      "the 3 continuous models (Table 5.2), on the validation data");
-  cmd->add_option("--validate", a->validate, "validation data (repeatable)");
+  cmd->add_option("--validate", a->validate, "validation data (repeatable)")->check(existing_not_directory());
   cmd->add_option("--t-start-s", a->t_start_s, "use samples from this time (skips the start transient)")
-      ->capture_default_str();
-  cmd->add_option("--t-end-s", a->t_end_s, "use samples up to this time (default: the end)");
+      ->check(number_in(0.0, 1e6, "0 <= t_start_s <= 1e6"))->capture_default_str();
+  cmd->add_option("--t-end-s", a->t_end_s, "use samples up to this time (default: the end)")
+      ->check(number_in(0.0, 1e6, "0 < t_end_s <= 1e6", true));
   cmd->add_option("-o,--model", a->out, "MODEL.yaml to write");
   cmd->add_flag("--json", a->json, "print one JSON object");
   add_aprbs(*cmd);

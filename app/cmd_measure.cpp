@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "app/arg_checks.hpp"
 #include "app/commands.hpp"
 #include "app/report.hpp"
 #include "controller/measure/le_estimator.hpp"
@@ -295,7 +296,7 @@ void add_measure_commands(CLI::App& app) {
   auto* cmd = app.add_subcommand("measure", "the leading-edge methods of Ch IV on a recorded run: e_RMS and bias "
                                             "against the truth at 500 frames/s (Table 4.2)");
   auto a = std::make_shared<MeasureArgs>();
-  cmd->add_option("run", a->run, "run log (HDF5) written by `stc plant run`")->required();
+  cmd->add_option("run", a->run, "run log (HDF5) written by `stc plant run`")->required()->check(existing_not_directory());
   std::string names = "all";
   for (const auto& m : control::estimator_names()) names += "|" + m;
   cmd->add_option("--method", a->method, "one method or all: " + names)->capture_default_str();
@@ -306,7 +307,7 @@ void add_measure_commands(CLI::App& app) {
   cmd->add_option("--tare-max-deg", a->tare_max_deg, "the default tare ends when |phi_meas| reaches this")
       ->capture_default_str();
   cmd->add_option("--from-s", a->from_s, "first frame time, s (default: the first formed LE inside the array plus "
-                                          "512 samples)");
+                                          "512 samples)")->check(number_in(0.0, 1e6, "0 <= from_s <= 1e6"));
   cmd->add_option("--frame-rate-hz", a->frame_rate_hz, "truth frames per second (the shadowgraph's 500)")
       ->capture_default_str();
   cmd->add_option("--series", a->series, "also write the frames (t_s, x_true_in, each method's x_in) to this CSV");

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/arg_checks.hpp"
 #include "app/commands.hpp"
 #include "app/report.hpp"
 #include "core/format.hpp"
@@ -27,6 +28,7 @@
 #include "hal/sim_daq.hpp"
 #include "runner/run_scenario.hpp"
 #include "scenarios/scenario.hpp"
+#include "scenarios/yaml_input.hpp"
 #include "stc_version.hpp"
 
 namespace stc::app {
@@ -45,13 +47,14 @@ struct PlantArgs {
 };
 
 void add_common(CLI::App* cmd, PlantArgs& a) {
+  // P0, T0, the cells and rtol are checked by the plant's own validation (sim::validate, the steady solver).
   cmd->add_option("--p0-psia", a.p0_psia, "stagnation (regulator set-point) pressure, psia")->capture_default_str();
   cmd->add_option("--t0-R", a.t0_R, "stagnation temperature, deg R")->capture_default_str();
   cmd->add_option("--cells", a.cells, "finite-volume cells from the nozzle entry to the ramp hinge "
                                       "(default: the calibration's grid)");
   cmd->add_option("--calibration", a.calibration, "plant calibration file")->capture_default_str();
   cmd->add_option("--max-time-s", a.max_time_s, "give up if not steady after this much simulated time")
-      ->capture_default_str();
+      ->check(number_in(0.0, 3600.0, "0 < max_time_s <= 3600", true))->capture_default_str();
   cmd->add_option("--solver", a.solver, "flow solver: fitted (the leading shock fitted, default) or captured "
                                         "(the reference)")->check(CLI::IsMember({"fitted", "captured"}));
   cmd->add_option("--fitted-cells", a.fitted_cells, "fitted solver: cells from the shock to the hinge "
@@ -80,7 +83,8 @@ void check_ramp(const sim::FlowConfig& c, double phi, const char* param) {
   }
 }
 
-/// "A:B:S" → A, A+S, ..., B (inclusive within half a step); a single number is one angle.
+/// "A:B:S" → A, A+S, ..., B (inclusive within half a step); a single number is one angle. Every part finite, the
+/// step positive, at most 1000 points (counted in floating point, before any conversion to an integer).
 std::vector<double> parse_range(const std::string& spec) {
   std::vector<double> parts;
   std::stringstream ss(spec);
@@ -94,12 +98,15 @@ std::vector<double> parse_range(const std::string& spec) {
       throw InputError("ramp_deg", "'" + spec + "' is not a number or a range START:STOP:STEP");
     }
   }
+  for (double p : parts)
+    if (!std::isfinite(p)) throw InputError("ramp_deg", "'" + spec + "' has a part that is not a finite number");
   if (parts.size() == 1) return parts;
   if (parts.size() != 3 || !(parts[2] > 0) || !(parts[1] >= parts[0]))
     throw InputError("ramp_deg", "'" + spec + "' is not a range START:STOP:STEP with STOP >= START and STEP > 0");
   std::vector<double> out;
-  const int n = static_cast<int>(std::floor((parts[1] - parts[0]) / parts[2] + 0.5));
-  if (n > 1000) throw InputError("ramp_deg", "'" + spec + "' has more than 1000 points");
+  const double points = std::floor((parts[1] - parts[0]) / parts[2] + 0.5);
+  if (!(points <= 1000.0)) throw InputError("ramp_deg", "'" + spec + "' has more than 1000 points; expected a larger STEP");
+  const int n = static_cast<int>(points);
   for (int k = 0; k <= n; ++k) out.push_back(parts[0] + k * parts[2]);
   return out;
 }
@@ -202,7 +209,7 @@ void add_static_map(CLI::App& plant) {
                                      "branch) and write it as MODEL.yaml with the ARX of --dynamics");
   cmd->add_option("--dynamics", fit->dynamics, "--fit: the MODEL.yaml whose ARX (shock-train dynamics) to keep");
   cmd->add_option("--x-min-in", fit->x_min_in, "--fit: the branch ends where x_LE falls to this (the unstart side)")
-      ->capture_default_str();
+      ->check(number_in(0.0, 24.0, "a position in the duct, 0 <= x_min_in <= 24"))->capture_default_str();
   add_common(cmd, *a);
   cmd->callback([a, spec, fit] {
     const sim::FlowConfig cfg = flow_config(*a);
@@ -261,6 +268,9 @@ std::vector<std::pair<double, double>> parse_pairs(const std::string& spec, cons
     }
     if (!(std::isfinite(t) && t >= 0) || (!out.empty() && t <= out.back().first) || (from_zero && out.empty() && t != 0.0))
       throw InputError(param, "'" + spec + "': times must " + (from_zero ? "start at 0 and " : "") + "increase");
+    if (t > scenario::kMaxRunTime_s)
+      throw InputError(param, "'" + item + "': " + format_shortest(t) + " s is beyond any run; expected a time <= " +
+                                  format_shortest(scenario::kMaxRunTime_s) + " s");
     out.emplace_back(t, deg);
   }
   if (out.empty()) throw InputError(param, std::string("is empty; expected TIME_S:") + unit + ",...");
@@ -269,7 +279,8 @@ std::vector<std::pair<double, double>> parse_pairs(const std::string& spec, cons
 
 /// --sampling: auto (the default), dense (CVODE's dense output) or stop (a stop time at every sample).
 void add_sampling(CLI::App* cmd, std::string& sampling, double& max_step_ms) {
-  cmd->add_option("--max-step-ms", max_step_ms, "dense output: CVODE's step cap, ms")->capture_default_str();
+  cmd->add_option("--max-step-ms", max_step_ms, "dense output: CVODE's step cap, ms")
+      ->check(number_in(1e-3, 100.0, "0.001 <= max_step_ms <= 100"))->capture_default_str();
   cmd->add_option("--sampling", sampling, "dense: read each sample off CVODE's dense output, steps up to 0.5 ms across "
                                           "samples; stop: a CVODE stop at every sample; auto: dense at 10 kHz, stop "
                                           "at 1 kHz")
@@ -301,23 +312,28 @@ struct PlantRunArgs {
 
 void add_run_options(CLI::App* cmd, PlantArgs& a, PlantRunArgs& r) {
   cmd->add_option("--ramp-program", r.spec, "ramp commands TIME_S:DEG,... from t = 0 (a step list)")->required();
-  cmd->add_option("--duration", r.duration, "seconds to run (default: the last step + 1 s)");
-  cmd->add_option("--seed", r.seed, "seed of every random stream")->capture_default_str();
+  cmd->add_option("--duration", r.duration, "seconds to run (default: the last step + 1 s)")
+      ->check(number_in(0.0, 600.0, "0 < duration <= 600", true));
+  cmd->add_option("--seed", r.seed, "seed of every random stream")->check(seed_range())->capture_default_str();
   cmd->add_option("--noise", r.noise, "the calibration's unsteadiness (throat-area and P0 forcing) on or off")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_option("--rate-hz", r.rate, "sampling rate: 1000 (Ch V-VI) or 10000 (Ch IV)")
       ->check(CLI::IsMember({1000.0, 10000.0}))->capture_default_str();
   cmd->add_option("--p0-profile", r.p0_profile, "disturbance II: P0 set point TIME_S:PSIA,... (smoothsteps between)");
-  cmd->add_option("--hole-open-s", r.hole_open_s, "disturbance I: open the 13.258 in tap at this time");
-  cmd->add_option("--hole-diameter-in", r.hole_d_in, "the tap's diameter")->capture_default_str();
+  cmd->add_option("--hole-open-s", r.hole_open_s, "disturbance I: open the 13.258 in tap at this time")
+      ->check(number_in(0.0, 600.0, "0 <= hole_open_s <= 600"));
+  cmd->add_option("--hole-diameter-in", r.hole_d_in, "the tap's diameter")
+      ->check(number_in(1e-3, 1.0, "0.001 <= hole_diameter_in <= 1"))->capture_default_str();
   cmd->add_option("-o,--output", r.out, "HDF5 file to write")->required();
   add_common(cmd, a);
   cmd->add_option("--sequence", r.sequence, "the run sequence of Sec 3.2.1 first (ambient, vacuum valve, tare flow "
                                             "with the ramp down); the ramp program's times then count from the "
                                             "deployment")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
-  cmd->add_option("--ambient-s", r.ambient_s, "run sequence: ambient readings, s")->capture_default_str();
-  cmd->add_option("--vacuum-s", r.vacuum_s, "run sequence: vacuum valve open before the flow, s")->capture_default_str();
-  cmd->add_option("--tare-s", r.tare_s, "run sequence: tare flow with the ramp down, s")->capture_default_str();
+  const auto phase = number_in(0.0, 10.0, "0 <= seconds <= 10");
+  cmd->add_option("--ambient-s", r.ambient_s, "run sequence: ambient readings, s")->check(phase)->capture_default_str();
+  cmd->add_option("--vacuum-s", r.vacuum_s, "run sequence: vacuum valve open before the flow, s")->check(phase)
+      ->capture_default_str();
+  cmd->add_option("--tare-s", r.tare_s, "run sequence: tare flow with the ramp down, s")->check(phase)->capture_default_str();
   add_sampling(cmd, r.sampling, r.max_step_ms);
 }
 
@@ -375,7 +391,7 @@ void plant_run(const PlantArgs& a, const PlantRunArgs& r) {
   if (!r.p0_profile.empty()) p0_profile = parse_pairs(r.p0_profile, "p0_profile", "PSIA", false);
   for (const auto& [t, deg] : prog) check_ramp(flow, deg, "ramp_program");
   const double t_end = r.duration > 0 ? r.duration : prog.back().first + 1.0;
-  if (!(t_end > 0 && t_end <= 600)) throw InputError("duration", std::to_string(t_end) + " s is out of range; expected 0 < duration <= 600");
+  if (!(t_end <= 600)) throw InputError("duration", format_shortest(t_end) + " s (the last step + 1 s) is out of range; expected 0 < duration <= 600");
   const double t_deploy = r.sequence == "on" ? r.ambient_s + r.vacuum_s + r.tare_s : 0.0;
   const scenario::Scenario s = scenario::parse_scenario(plant_run_scenario(a, r, prog, p0_profile, t_deploy + t_end), "<stc plant run>");
 
@@ -427,15 +443,14 @@ void add_bench(CLI::App& parent) {
   auto max_step_ms = std::make_shared<double>(1e3 * sim::PlantConfig{}.dense_max_step_s);
   cmd->add_option("--noise", *noise, "the calibration's unsteadiness (throat-area and P0 forcing) on or off")
       ->check(CLI::IsMember({"on", "off"}))->capture_default_str();
-  cmd->add_option("--duration", *duration, "timed seconds after the step")->capture_default_str();
-  cmd->add_option("--seed", *seed, "seed of every random stream")->capture_default_str();
+  cmd->add_option("--duration", *duration, "timed seconds after the step")
+      ->check(number_in(0.1, 600.0, "0.1 <= duration <= 600"))->capture_default_str();
+  cmd->add_option("--seed", *seed, "seed of every random stream")->check(seed_range())->capture_default_str();
   cmd->add_option("--rate-hz", *rate, "sampling rate: 1000 (Ch V-VI) or 10000 (Ch IV)")
       ->check(CLI::IsMember({1000.0, 10000.0}))->capture_default_str();
   add_sampling(cmd, *sampling, *max_step_ms);
   add_common(cmd, *a);
   cmd->callback([a, noise, duration, seed, rate, sampling, max_step_ms] {
-    if (!(*duration >= 0.1 && *duration <= 600))
-      throw InputError("duration", std::to_string(*duration) + " s is out of range; expected 0.1 <= duration <= 600");
     sim::PlantConfig cfg;
     cfg.sampling = sampling_of(*sampling);
     cfg.dense_max_step_s = 1e-3 * *max_step_ms;

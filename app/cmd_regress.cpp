@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "app/arg_checks.hpp"
 #include "app/commands.hpp"
 #include "app/report.hpp"
 #include "runner/run_scenario.hpp"
@@ -171,10 +172,9 @@ void add_regress(CLI::App& app) {
   cmd->add_option("campaign", *file, "the campaign (validation/regress/campaign.yaml)")->required();
   cmd->add_option("--baseline", *baseline, "the baseline metrics (JSON)")->required();
   cmd->add_flag("--update", *update, "write the baseline from this run instead of comparing");
-  cmd->add_option("-j,--threads", *threads, "OpenMP threads over runs (1 to 256)");
+  cmd->add_option("-j,--threads", *threads, "OpenMP threads over runs (1 to 256)")->check(integer_in(1, 256));
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->callback([=] {
-    if (*threads < 1 || *threads > 256) throw_out_of_range("threads", *threads, "1 <= threads <= 256");
     const Campaign c = load_campaign(*file);
     SweepOptions so;
     so.campaign = *file;

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "app/arg_checks.hpp"
 #include "app/commands.hpp"
 #include "hal/run_log.hpp"
 #include "core/format.hpp"
@@ -109,7 +110,7 @@ void add_replay(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  cmd->add_option("log", *file, "the recorded run log")->required();
+  cmd->add_option("log", *file, "the recorded run log")->required()->check(existing_not_directory());
   cmd->add_option("-o,--output", *out, "the replay's own run log (default: a temporary file, removed)");
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->callback([=] {
@@ -156,7 +157,7 @@ void add_export(CLI::App& app) {
                                            "DIR/attributes.csv, DIR/scenario.yaml");
   auto file = std::make_shared<std::string>();
   auto dir = std::make_shared<std::string>();
-  cmd->add_option("log", *file, "the run log")->required();
+  cmd->add_option("log", *file, "the run log")->required()->check(existing_not_directory());
   cmd->add_option("--csv", *dir, "the folder to write (created)")->required();
   cmd->callback([=] {
     hal::H5Reader rd(*file);
@@ -220,7 +221,7 @@ void add_summary(CLI::App& app) {
                                             "overshoot, settling, overruns, unstarts");
   auto file = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  cmd->add_option("log", *file, "the run log")->required();
+  cmd->add_option("log", *file, "the run log")->required()->check(existing_not_directory());
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->callback([=] {
     hal::H5Reader rd(*file);

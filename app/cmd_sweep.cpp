@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 
 #include "runner/campaign.hpp"
 #include "runner/campaign_results.hpp"
+#include "app/arg_checks.hpp"
 #include "app/commands.hpp"
 #include "core/format.hpp"
 #include "app/report.hpp"
@@ -92,9 +94,9 @@ void add_sweep_run(CLI::App& cmd) {
   auto quiet = std::make_shared<bool>(false);
   cmd.add_option("campaign", *file, "the campaign file (validation/regress/, scenarios/campaigns/)");
   cmd.add_option("-o,--output", *out, "the results file (HDF5); runs already in it are skipped");
-  cmd.add_option("-j,--threads", *threads, "OpenMP threads over runs (1 to 256)");
+  cmd.add_option("-j,--threads", *threads, "OpenMP threads over runs (1 to 256)")->check(integer_in(1, 256));
   cmd.add_option("--shard", *shard, "i/N: only the runs whose index is i modulo N (job arrays); merge with `stc sweep merge`");
-  cmd.add_option("--run", *only, "run only this index (a replay of one row, bit for bit)");
+  cmd.add_option("--run", *only, "run only this index (a replay of one row, bit for bit)")->check(integer_in(0, LLONG_MAX));
   cmd.add_option("--log", *log, "with --run: also write that run's HDF5 run log");
   cmd.add_flag("--json", *json, "print the summary as one JSON object");
   cmd.add_flag("--quiet", *quiet, "no line per finished run on stderr");
@@ -102,7 +104,6 @@ void add_sweep_run(CLI::App& cmd) {
     if (!cmd.get_subcommands().empty()) return;  // merge / diff / show ran
     if (file->empty()) throw InputError("campaign", "missing; give a campaign file");
     if (out->empty()) throw InputError("output", "missing; give -o RESULTS.h5");
-    if (*threads < 1 || *threads > 256) throw_out_of_range("threads", *threads, "1 <= threads <= 256");
     if (!log->empty() && *only < 0) throw InputError("log", "needs --run K (one run's log)");
     SweepOptions o;
     o.campaign = *file;
@@ -135,7 +136,7 @@ void add_merge(CLI::App& sweep) {
   auto in = std::make_shared<std::vector<std::string>>();
   auto out = std::make_shared<std::string>();
   auto json = std::make_shared<bool>(false);
-  cmd->add_option("results", *in, "the results files")->required();
+  cmd->add_option("results", *in, "the results files")->required()->check(existing_not_directory());
   cmd->add_option("-o,--output", *out, "the merged file")->required();
   cmd->add_flag("--json", *json, "print the summary as one JSON object");
   cmd->callback([=] {
@@ -152,8 +153,8 @@ void add_diff(CLI::App& sweep) {
                                            "of A differs from B's or is missing from B)");
   auto a = std::make_shared<std::string>();
   auto b = std::make_shared<std::string>();
-  cmd->add_option("a", *a, "results A")->required();
-  cmd->add_option("b", *b, "results B")->required();
+  cmd->add_option("a", *a, "results A")->required()->check(existing_not_directory());
+  cmd->add_option("b", *b, "results B")->required()->check(existing_not_directory());
   cmd->callback([=] {
     const ResultTable ta = read_results(*a), tb = read_results(*b);
     if (ta.columns != tb.columns) throw std::runtime_error("the files have different columns");
@@ -169,8 +170,8 @@ void add_show(CLI::App& sweep) {
   auto f = std::make_shared<std::string>();
   auto only = std::make_shared<long long>(-1);
   auto json = std::make_shared<bool>(false);
-  cmd->add_option("results", *f, "the results file")->required();
-  cmd->add_option("--run", *only, "print this run's row");
+  cmd->add_option("results", *f, "the results file")->required()->check(existing_not_directory());
+  cmd->add_option("--run", *only, "print this run's row")->check(integer_in(0, LLONG_MAX));
   cmd->add_flag("--json", *json, "one JSON object");
   cmd->callback([=] {
     const ResultTable t = read_results(*f);

@@ -9,6 +9,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "app/arg_checks.hpp"
 #include "app/report.hpp"
 #include "runner/run_scenario.hpp"
 #include "core/error.hpp"
@@ -43,9 +44,11 @@ int main(int argc, char** argv) {
   app.add_option("--rig", rig_file, "the rig file: comedi device, channel map, calibration (comedi backend)");
   app.add_option("-o,--output", out, "the run log (default: the scenario's output.log)");
   app.add_option("--watchdog-s", watchdog_s, "retract the ramp when a set takes longer (wall time; the scenario's "
-                                             "loop.watchdog_s wins when set)")->capture_default_str();
+                                             "loop.watchdog_s wins when set)")
+      ->check(stc::app::number_in(1e-3, 60.0, "0.001 <= watchdog_s <= 60"))->capture_default_str();
   app.add_flag("--no-rt", no_rt, "ignore the scenario's realtime keys (no SCHED_FIFO, no mlockall)");
   app.add_flag("--json", json, "print one JSON object");
+  stc::app::guard_numeric_options(app);
   try {
     app.parse(argc, argv);
     stc::scenario::Scenario s = stc::scenario::load_scenario(scenario_file);
@@ -95,16 +98,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "stc-rig: " << e.what() << " (see --help)\n";
+    std::cerr << "stc-rig: " << stc::one_line(e.what()) << " (see --help)\n";
     return 2;
   } catch (const stc::scenario::YamlError& e) {
-    std::cerr << "stc-rig: " << e.message() << "\n";
+    std::cerr << "stc-rig: " << stc::one_line(e.message()) << "\n";
     return 2;
   } catch (const stc::InputError& e) {
-    std::cerr << "stc-rig: " << e.what() << "\n";
+    std::cerr << "stc-rig: " << stc::one_line(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "stc-rig: error: " << e.what() << "\n";
+    std::cerr << "stc-rig: error: " << stc::one_line(e.what()) << "\n";
     return 1;
   }
 }

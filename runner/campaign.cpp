@@ -1,6 +1,7 @@
 // Campaign files and their runs (runner/campaign.hpp holds the contract): the file read by its declared schema, a run
 // index decoded into grid values, counter-based draws and overrides, and each run's scenario rebuilt from the base's
 // YAML tree and parsed again, an error placed at the campaign override that caused it.
+#include "core/input_file.hpp"
 #include "runner/campaign.hpp"
 
 #include <cmath>
@@ -173,11 +174,7 @@ void apply(const Campaign& c, YAML::Node& root, const Override& o, std::uint64_t
 }
 
 std::string read_file(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("campaign", "cannot open '" + file + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_input_file(file, "campaign", kYamlMaxBytes);
 }
 
 }  // namespace

@@ -166,7 +166,7 @@ control::StackConfig parse_stack_config(const YamlNode& node) {
 }
 
 control::StackConfig read_controller_file(const std::string& path) {
-  const YamlNode root = YamlNode::load_file(path, &controller_schema());
+  const YamlNode root = YamlNode::load_file(path, &controller_schema(), "controller");
   return parse_stack_config(root.child("controller"));
 }
 

@@ -111,7 +111,7 @@ const Schema& calibration_schema() {
 }
 
 PlantCalibration load_plant_calibration(const std::string& path) {
-  const YamlNode root = YamlNode::load_file(path, &calibration_schema());
+  const YamlNode root = YamlNode::load_file(path, &calibration_schema(), "calibration");
   PlantCalibration cal;
   read_flow(root, cal.flow);
   try {

@@ -113,12 +113,21 @@ void read_terms(const YamlNode& dyn, const std::string& path, std::vector<contro
   }
 }
 
-/// The `dynamic` map: arx (with its orders) or narx, the terms with one coefficient each (and, when given, one
-/// 95 % half-width each), the dominant pole and DC gain (0 when absent).
+/// The `dynamic` map: arx (with its orders, which its terms must be) or narx (no orders), the terms with one
+/// coefficient each (and, when given, one 95 % half-width each), the dominant pole and DC gain (0 when absent).
 void read_dynamic(const YamlNode& dyn, const std::string& path, ModelFile& m) {
   m.dynamic_type = dyn.choice("type");
   if (m.dynamic_type == "arx") m.orders = {dyn.integer("na", 2), dyn.integer("nb", 2), dyn.integer("nk", 1)};
+  for (const char* k : {"na", "nb", "nk"})
+    if (m.dynamic_type != "arx" && dyn.has(k)) dyn.fail(k, "applies to type arx only (a narx model has its terms)");
   read_terms(dyn, path, m.terms);
+  if (m.dynamic_type == "arx") {
+    const std::string want = control::format_terms(control::arx_terms(m.orders));
+    if (control::format_terms(m.terms) != want)
+      dyn.fail("terms", "'" + control::format_terms(m.terms) + "' are not the terms of ARX(" +
+                            std::to_string(m.orders.na) + ", " + std::to_string(m.orders.nb) + ", " +
+                            std::to_string(m.orders.nk) + "); expected " + want);
+  }
   m.coefficients = dyn.numbers("coefficients");
   if (m.coefficients.size() != m.terms.size() || m.terms.empty())
     dyn.fail("coefficients", std::to_string(m.coefficients.size()) + " coefficients for " +
@@ -280,7 +289,7 @@ void write_model_file(const std::string& path, const ModelFile& m) {
 }
 
 ModelFile read_model_file(const std::string& path) {
-  const YamlNode root = YamlNode::load_file(path, &model_schema());
+  const YamlNode root = YamlNode::load_file(path, &model_schema(), "model");
   if (root.text("format", "") != kFormat) root.fail("format", std::string("expected '") + kFormat + "'");
   ModelFile m;
   m.sample_time_s = root.number("sample_time_s");

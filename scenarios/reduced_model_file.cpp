@@ -50,7 +50,7 @@ const Schema& reduced_model_schema() {
 }
 
 std::shared_ptr<const sim::ReducedModel> read_reduced_model(const std::string& path) {
-  const YamlNode root = YamlNode::load_file(path, &reduced_model_schema());
+  const YamlNode root = YamlNode::load_file(path, &reduced_model_schema(), "reduced_model");
   auto m = std::make_shared<sim::ReducedModel>();
   m->p0_ref_psia = root.number("p0_ref_psia");
   m->p0_low_psia = root.number("p0_low_psia");

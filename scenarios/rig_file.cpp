@@ -1,5 +1,6 @@
 // The rig file read by its declared schema (scenarios/rig_file.hpp): every key defaults to hal::ComediConfig's value,
 // the input channels are read only as a full list of 17, and a zero volts_per_deg is refused.
+#include "core/input_file.hpp"
 #include "scenarios/rig_file.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -85,11 +86,7 @@ hal::ComediConfig parse_rig_file(const std::string& text, const std::string& fil
 }
 
 hal::ComediConfig load_rig_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("rig", "cannot open '" + file + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_rig_file(ss.str(), file);
+  return parse_rig_file(read_input_file(file, "rig", kYamlMaxBytes), file);
 }
 
 }  // namespace stc::scenario

@@ -1,6 +1,7 @@
 // The scenario's declared schema and its loader (scenarios/scenario.hpp holds the contract): the keys section by
 // section, one loader per section filling the sim/, controller/ and hal/ configs (the plant from its calibration file,
 // then the scenario's overrides), and the checks that span keys, each a located YamlError.
+#include "core/input_file.hpp"
 #include "scenarios/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -113,7 +114,7 @@ std::vector<Field> control_fields() {
       {"controller.ki_deg_per_in_s", "number", "1.5", "integral: dphi/dt = ki (x_Meas - x_Des)", 0.0, 100.0, "0 <= ki_deg_per_in_s <= 100"},
       angle("controller.phi_min_deg", "9", "integral: lowest command"),
       angle("controller.phi_max_deg", "21", "integral: highest command (above phi_min_deg)"),
-      {"controller.start_s", "number", "the end of the tare", "integral, stack: when the loop closes (before: ramp_program)", -inf, inf, "0 <= start_s <= duration_s"},
+      {"controller.start_s", "number", "the end of the tare", "integral, stack: when the loop closes (before: ramp_program); stack: not inside the tare", -inf, inf, "0 (stack: the end of the tare) <= start_s <= duration_s"},
       angle("controller.safe_angle_deg", "0", "the safe state's ramp angle (0: retracted)"),
       {"measurement", "map", "", "the leading-edge estimate the controller runs (logged as control/x_meas_in)"},
       {"measurement.method", "rise_25 | rise_50 | rise_75 | sigma | psd_25 | psd_50 | psd_75 | p_sum | p_bp | none", "rise_50", "the Ch IV method (none: no estimator)"},
@@ -459,7 +460,12 @@ void load_controller(const YamlNode& root, Scenario& s, double tare_s) {
   s.integral.phi_max_deg = c.number("phi_max_deg");
   if (!(s.integral.phi_min_deg < s.integral.phi_max_deg))
     c.fail("phi_max_deg", "must exceed phi_min_deg (" + fmt(s.integral.phi_min_deg) + ")");
-  s.integral.start_s = c.number("start_s", tare_s, 0.0, s.duration_s, declared("controller.start_s").range);
+  // The stack measures the tare first (its estimator is tared on it), so it cannot close the loop inside it.
+  const double start_lo = s.controller == ControllerMode::stack ? tare_s : 0.0;
+  s.integral.start_s = c.number("start_s", tare_s, start_lo, s.duration_s,
+                                s.controller == ControllerMode::stack
+                                    ? "the end of the tare (" + fmt(tare_s) + " s) <= start_s <= duration_s"
+                                    : declared("controller.start_s").range);
   s.open_s = c.number("open_s", s.open_s, s.integral.start_s, s.duration_s, declared("controller.open_s").range);
   s.safe_angle_deg = c.number("safe_angle_deg");
 }
@@ -554,11 +560,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
 }
 
 Scenario load_scenario(const std::string& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("scenario", "cannot open '" + file + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_scenario(ss.str(), file);
+  return parse_scenario(read_input_file(file, "scenario", kYamlMaxBytes), file);
 }
 
 }  // namespace stc::scenario

@@ -6,12 +6,12 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/format.hpp"
+#include "core/input_file.hpp"
 #include "scenarios/schema.hpp"
 
 namespace stc::scenario {
@@ -31,8 +31,53 @@ std::string join(const std::vector<std::string>& v) {
   return out;
 }
 
+/// A plain scalar (no quotes, no tag): a number, an integer or a boolean is written plain, so that '"4.0"' or
+/// `!!str 4.0` (a string by YAML's rules) is not read as a number.
+bool plain(const YAML::Node& v) { return v.IsScalar() && v.Tag() == "?"; }
+
 bool decode_number(const YAML::Node& v, double& x) {
-  return v.IsScalar() && YAML::convert<double>::decode(v, x) && std::isfinite(x);
+  return plain(v) && YAML::convert<double>::decode(v, x) && std::isfinite(x);
+}
+
+/// yaml-cpp 0.7 ends a quoted scalar that runs to the end of the file without an error when a newline comes last
+/// (docs/notes.md); without the final newlines its scanner reports "illegal EOF in scalar" at the scalar. So a text
+/// with a quote is scanned once more without them, and only that error is taken from the second parse.
+void refuse_open_quote(const std::string& text) {
+  if (text.empty() || text.back() != '\n' || text.find_first_of("\"'") == std::string::npos) return;
+  const std::size_t end = text.find_last_not_of("\r\n");
+  try {
+    (void)YAML::LoadAll(text.substr(0, end == std::string::npos ? 0 : end + 1));
+  } catch (const YAML::Exception& e) {
+    if (e.msg == YAML::ErrorMsg::EOF_IN_SCALAR) throw;
+  }
+}
+
+/// The most nodes a document may hold, aliases counted each time they are reached: a 1 MiB file holds fewer
+/// than this, and an alias bomb (an anchor repeated inside anchors) is refused instead of walked for ever.
+constexpr std::size_t kMaxNodes = 1'000'000;
+
+/// Refuses explicit tags (`!!str`, `!foo`): every value of stc's formats has its type from its key, and a tag
+/// would silently change it. Walks the tree with its own stack (no recursion: a deep nesting cannot overflow).
+void check_tags(const YAML::Node& root, const std::string& file) {
+  std::vector<YAML::Node> todo{root};
+  std::size_t seen = 0;
+  while (!todo.empty()) {
+    const YAML::Node n = todo.back();
+    todo.pop_back();
+    if (++seen > kMaxNodes)
+      throw YamlError(file, n.Mark(), "", "more than " + std::to_string(kMaxNodes) + " nodes (aliases counted)");
+    const std::string& tag = n.Tag();
+    if (!tag.empty() && tag != "?" && tag != "!")
+      throw YamlError(file, n.Mark(), "", "the tag '" + tag + "' is not accepted; expected a plain value");
+    if (n.IsMap()) {
+      for (const auto& kv : n) {
+        todo.push_back(kv.first);
+        todo.push_back(kv.second);
+      }
+    } else if (n.IsSequence()) {
+      for (const auto& e : n) todo.push_back(e);
+    }
+  }
 }
 
 }  // namespace
@@ -42,12 +87,19 @@ YamlError::YamlError(const std::string& file, const YAML::Mark& mark, const std:
     : InputError(key_path, where(file, mark) + ": " + (key_path.empty() ? "" : key_path + ": ") + what) {}
 
 YamlNode YamlNode::parse(const std::string& text, const std::string& file, const Schema* schema) {
+  if (text.size() > kYamlMaxBytes)
+    throw YamlError(file, YAML::Mark(), "", std::to_string(text.size()) + " bytes; the limit is " +
+                                                std::to_string(kYamlMaxBytes) + " bytes");
   YAML::Node doc;
   try {
-    doc = YAML::Load(text);
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) throw YamlError(file, docs[1].Mark(), "", "a second YAML document; expected one");
+    if (!docs.empty()) doc = docs.front();
+    refuse_open_quote(text);
   } catch (const YAML::Exception& e) {
     throw YamlError(file, e.mark, "", e.msg);
   }
+  check_tags(doc, file);
   YamlNode root(file, doc, "", schema);
   if (schema) {
     if (!doc.IsMap()) {
@@ -63,12 +115,8 @@ YamlNode YamlNode::parse(const std::string& text, const std::string& file, const
   return root;
 }
 
-YamlNode YamlNode::load_file(const std::string& file, const Schema* schema) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError("file", "cannot open '" + file + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse(ss.str(), file, schema);
+YamlNode YamlNode::load_file(const std::string& file, const Schema* schema, const std::string& param) {
+  return parse(read_input_file(file, param, kYamlMaxBytes), file, schema);
 }
 
 std::string YamlNode::describe(const YAML::Node& v) {
@@ -185,7 +233,7 @@ long long YamlNode::integer(const std::string& key, long long fallback) const {
   if (!has(key)) return fallback;
   const YAML::Node v = node_[key];
   long long x = 0;
-  if (!v.IsScalar() || !YAML::convert<long long>::decode(v, x))
+  if (!plain(v) || !YAML::convert<long long>::decode(v, x))
     fail_at(v, sub(key), "expected an integer, got " + describe(v));
   double lo = INT_MIN, hi = INT_MAX;
   std::string range = std::to_string(INT_MIN) + " <= " + key + " <= " + std::to_string(INT_MAX);
@@ -213,7 +261,7 @@ bool YamlNode::boolean(const std::string& key, bool fallback) const {
   if (!has(key)) return fallback;
   const YAML::Node v = node_[key];
   bool b = false;
-  if (!v.IsScalar() || !YAML::convert<bool>::decode(v, b)) fail_at(v, sub(key), "expected true or false, got " + describe(v));
+  if (!plain(v) || !YAML::convert<bool>::decode(v, b)) fail_at(v, sub(key), "expected true or false, got " + describe(v));
   return b;
 }
 
@@ -294,6 +342,8 @@ std::vector<std::pair<double, double>> YamlNode::pairs(const std::string& key, b
     if (i == 0 && from_zero && t != 0.0) fail_at(e[0], p, "the first time must be 0, got " + fmt(t));
     if (t < 0.0 || (i > 0 && !(t > out.back().first)))
       fail_at(e[0], p, "times must increase; " + fmt(t) + " follows " + (i ? fmt(out.back().first) : std::string("0")));
+    if (t > kMaxRunTime_s)
+      fail_at(e[0], p, fmt(t) + " s is beyond any run; expected a time <= " + fmt(kMaxRunTime_s) + " s (duration_s's limit)");
     if (!(x >= lo && x <= hi)) fail_at(e[1], p, fmt(x) + " is out of range; expected " + range);
     out.emplace_back(t, x);
   }

@@ -21,6 +21,9 @@ namespace stc::scenario {
 class Schema;
 struct Field;
 
+/// The longest run (the scenario's duration_s limit): the latest time a program, schedule or profile may name.
+inline constexpr double kMaxRunTime_s = 600.0;
+
 /// An input-file error: InputError whose param() is the key path.
 class YamlError : public InputError {
  public:
@@ -46,11 +49,13 @@ class YamlNode {
     return *this;
   }
 
-  /// Parses text (a syntax error becomes a YamlError at its position); `file` names it in errors. With a schema
-  /// the top level must be a map of its keys.
+  /// Parses text (a syntax error becomes a YamlError at yaml-cpp's own position); `file` names it in errors. One
+  /// document of at most kYamlMaxBytes, no explicit tags (`!!str 4.0` is not a number). With a schema the top
+  /// level must be a map of its keys.
   static YamlNode parse(const std::string& text, const std::string& file, const Schema* schema = nullptr);
-  /// Reads and parses a file (a file that cannot be read is an InputError naming it).
-  static YamlNode load_file(const std::string& file, const Schema* schema = nullptr);
+  /// Reads and parses a file: one that is absent, a directory or over the size limit (core/input_file.hpp) is an
+  /// InputError naming `param` (the argument that gave the path) and the file, before anything is parsed.
+  static YamlNode load_file(const std::string& file, const Schema* schema = nullptr, const std::string& param = "file");
 
   bool has(const std::string& key) const;
   /// A required map (with a schema: its keys checked).
@@ -85,7 +90,8 @@ class YamlNode {
   /// A list of finite numbers; each bad entry is located (`key[i]`).
   std::vector<double> numbers(const std::string& key) const;
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback) const;
-  /// A non-empty list of [t_s, value] pairs: times increase (from 0 when `from_zero`), values in [lo, hi].
+  /// A non-empty list of [t_s, value] pairs: times increase (from 0 when `from_zero`) and are at most kMaxRunTime_s
+  /// (a time no run reaches is a mistake, not a step that never happens), values in [lo, hi].
   std::vector<std::pair<double, double>> pairs(const std::string& key, bool from_zero, double lo, double hi,
                                                const std::string& range) const;
 

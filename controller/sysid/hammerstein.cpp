@@ -104,6 +104,7 @@ std::vector<double> two_stage_static(std::span<const IoRecord> data, const ArxOr
 
 HammersteinFit fit_hammerstein(std::span<const IoRecord> data, const HammersteinOptions& options) {
   if (data.empty()) throw InputError("data", "no records; expected at least one");
+  validate(options.orders);  // before the two-stage regressors are sized by them
   require_param(options.inverse_order >= 0 && options.inverse_order <= 10, "inverse_order", options.inverse_order,
                 "0 <= inverse_order <= 10");
   double rank1 = 1.0;

@@ -1,5 +1,6 @@
 // The CSV signal table of controller/sysid/signal_table.hpp: a strict parser (every field a finite number, one per
 // header column, unique column names; errors give file:line and the column) and the uniform-sampling check of t_s.
+#include "core/input_file.hpp"
 #include "controller/sysid/signal_table.hpp"
 
 #include <algorithm>
@@ -104,11 +105,7 @@ SignalTable parse_csv(std::string_view text, const std::string& file) {
 }
 
 SignalTable read_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("data", "cannot open '" + path + "'; expected a readable CSV or HDF5 file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_csv(ss.str(), path);
+  return parse_csv(read_input_file(path, "data", kCsvMaxBytes), path);
 }
 
 }  // namespace stc::control

@@ -166,10 +166,14 @@ std::string format_terms(const std::vector<Term>& terms) {
   return s;
 }
 
-std::vector<Term> arx_terms(const ArxOrders& o) {
+void validate(const ArxOrders& o) {
   require_param(o.na >= 0 && o.na <= 100, "na", o.na, "0 <= na <= 100");
   require_param(o.nb >= 1 && o.nb <= 100, "nb", o.nb, "1 <= nb <= 100");
   require_param(o.nk >= 0 && o.nk <= 1000, "nk", o.nk, "0 <= nk <= 1000");
+}
+
+std::vector<Term> arx_terms(const ArxOrders& o) {
+  validate(o);
   std::vector<Term> t;
   for (int i = 1; i <= o.na; ++i) t.emplace_back(std::vector<Factor>{fy(i)});
   for (int j = 0; j < o.nb; ++j) t.emplace_back(std::vector<Factor>{fu(o.nk + j)});

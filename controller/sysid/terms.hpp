@@ -58,6 +58,9 @@ struct ArxOrders {
   int nb = 2;  ///< input lags u(k−nk) … u(k−nk−nb+1)
   int nk = 1;  ///< input delay in samples (≥ 0)
 };
+/// Refuses orders outside 0 <= na <= 100, 1 <= nb <= 100, 0 <= nk <= 1000 (InputError naming na, nb or nk): every
+/// reader of ArxOrders calls this before it sizes anything by them.
+void validate(const ArxOrders& orders);
 /// ARX(na, nb, nk) as terms: y(k−1) … y(k−na), u(k−nk) … u(k−nk−nb+1). na may be 0 (FIR); nb ≥ 1.
 std::vector<Term> arx_terms(const ArxOrders& orders);
 

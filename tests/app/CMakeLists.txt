@@ -22,7 +22,7 @@ stc_cli_test(reynolds_ps 0 "" "\"mach\": 1\\.7[0-9]*" gas reynolds --p0-psia 24.
 # Bad input: exit 2, one line, naming the argument and what was expected.
 stc_cli_test(bad_mach_zero 2 "--mach: 0 is out of range; expected 0 < mach <= 100" "^$" gas isentropic --mach 0)
 stc_cli_test(bad_mach_negative 2 "--mach: -1 is out of range" "^$" gas fanno --mach -1)
-stc_cli_test(bad_mach_nan 2 "--mach: nan is out of range" "^$" gas isentropic --mach nan)
+stc_cli_test(bad_mach_nan 2 "--mach: 'nan' is not a finite number" "^$" gas isentropic --mach nan)
 stc_cli_test(bad_mach_subsonic_shock 2 "--mach: 0.5 is out of range; expected a supersonic" "^$" gas normal-shock --mach 0.5)
 stc_cli_test(bad_gamma 2 "--gamma: 1 is out of range; expected 1 < gamma <= 1.7" "^$" gas isentropic --mach 1.8 --gamma 1)
 stc_cli_test(bad_gamma_low 2 "--gamma: 0.8 is out of range" "^$" gas normal-shock --mach 2 --gamma 0.8)
@@ -51,7 +51,7 @@ stc_cli_test(plant_calibration_unknown_key 2 "calibration_unknown_key.yaml:4:3: 
   plant steady --ramp-deg 17 --calibration ${PROJECT_SOURCE_DIR}/tests/vectors/bad/calibration_unknown_key.yaml)
 stc_cli_test(plant_calibration_syntax 2 "calibration_syntax.yaml:2:1: " "^$"
   plant steady --ramp-deg 17 --calibration ${PROJECT_SOURCE_DIR}/tests/vectors/bad/calibration_syntax.yaml)
-stc_cli_test(plant_calibration_missing 2 "--file: cannot open" "^$"
+stc_cli_test(plant_calibration_missing 2 "--calibration: cannot open" "^$"
   plant steady --ramp-deg 17 --calibration /nonexistent.yaml)
 # A tare steady state is quick: check the JSON keys of the issue.
 stc_cli_test(plant_steady_tare 0 ""
@@ -123,6 +123,14 @@ stc_cli_test(design_bad_variant 2 "--variant: bogus not in" "^$" design --model 
 
 # Campaigns (issue 10): expansion, seeds, located errors, the results table.
 stc_gtest(test_campaign SOURCES test_campaign.cpp LIBS stc_app_commands)
+# The command line's validators: finite numbers in range, whole integers, no negative unsigned, files.
+stc_gtest(test_arg_checks SOURCES test_arg_checks.cpp LIBS stc_app_commands)
+
+# The input mutation campaign (tests/reliability/): hundreds of mutated inputs and argument lists through stc.
+add_test(NAME reliability.mutation_campaign
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/reliability/mutation_campaign.py --stc $<TARGET_FILE:stc>
+                 --source ${PROJECT_SOURCE_DIR} --work ${CMAKE_CURRENT_BINARY_DIR}/mutation_campaign --seed 1 --jobs 2)
+set_tests_properties(reliability.mutation_campaign PROPERTIES LABELS "reliability;cli" TIMEOUT 300)
 target_compile_definitions(test_campaign PRIVATE STC_TEST_APP_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # `stc sweep` (issue 10): threads, shards merged, MPI ranks and one run alone give the same rows bit for bit.

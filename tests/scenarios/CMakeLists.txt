@@ -1,6 +1,8 @@
 # Scenarios (issue 7): the schema and loader, the library, a closed-loop run replayed bit for bit; on the
 # command line: every malformed scenario refused with exit 2, SIGINT mid-run, determinism and replay.
 stc_gtest(test_scenarios SOURCES test_scenario.cpp LIBS stc_app_commands stc_scenarios stc_hal)
+# The reader's checks of a whole input: documents, tags, quotes, size and node limits, directories, times.
+stc_gtest(test_input_limits SOURCES test_input_limits.cpp LIBS stc_scenarios)
 
 add_test(NAME cli.bad_scenarios COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenarios.sh $<TARGET_FILE:stc>
          ${PROJECT_SOURCE_DIR}/tests/data/bad_scenarios)

@@ -68,5 +68,20 @@ TEST(Hammerstein, ConstantInputIsAnError) {
   stc::testing::expect_input_error([&] { fit_hammerstein(std::vector<IoRecord>{{u, y}}, {}); }, "data");
 }
 
+TEST(Hammerstein, OrdersOutOfRangeAreRefusedBeforeTheRegressorsAreSized) {
+  // The two-stage estimate sizes its regressor matrix by the orders: na -1 or nb 0 wrote outside it.
+  const System sys;
+  const auto phi = testdata::ramp_like_input(600);
+  const std::vector<IoRecord> d = {{phi, sys.output(phi)}};
+  for (const auto& [orders, param] : {std::pair<ArxOrders, const char*>{{-1, 2, 1}, "na"},
+                                      {{2, 0, 1}, "nb"}, {{2, -3, 1}, "nb"}, {{2, 2, -1}, "nk"}, {{2, 2, 5000}, "nk"}}) {
+    HammersteinOptions o;
+    o.orders = orders;
+    stc::testing::expect_input_error([&] { fit_hammerstein(d, o); }, param);
+    o.method = StaticMethod::regress;
+    stc::testing::expect_input_error([&] { fit_hammerstein(d, o); }, param);
+  }
+}
+
 }  // namespace
 }  // namespace stc::control

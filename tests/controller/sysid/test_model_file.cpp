@@ -51,5 +51,39 @@ TEST(ModelFile, RoundTripAndLocatedErrors) {
   std::remove((path + ".bad").c_str());
 }
 
+/// The message read_model_file gives for a model whose dynamic map is `dynamic` ("" when it reads).
+std::string dynamic_refusal(const std::string& dynamic) {
+  const std::string path = ::testing::TempDir() + "model_orders.yaml";
+  std::ofstream(path) << "format: stc-model-1\nsample_time_s: 0.001\ninput: {name: phi_meas}\noutput: {name: x_meas}\n"
+                         "static: {coefficients: [0, 1], input_range: [9, 21]}\ninverse: {coefficients: [0, 1]}\n"
+                      << dynamic;
+  std::string what;
+  try {
+    (void)read_model_file(path);
+  } catch (const InputError& e) {
+    what = e.what();
+  }
+  std::remove(path.c_str());
+  return what;
+}
+
+TEST(ModelFile, TheOrdersAreRangedAndAreTheTerms) {
+  const std::string terms = "  terms: [y(k-1), y(k-2), u(k-1), u(k-2)]\n  coefficients: [1.5, -0.6, 0.1, 0.05]\n";
+  EXPECT_EQ(dynamic_refusal("dynamic:\n  type: arx\n  na: 2\n  nb: 2\n  nk: 1\n" + terms), "");
+  EXPECT_NE(dynamic_refusal("dynamic:\n  type: arx\n  na: -1\n" + terms).find(":9:7: dynamic.na: -1 is out of range"),
+            std::string::npos);
+  EXPECT_NE(dynamic_refusal("dynamic:\n  type: arx\n  nk: 100000\n" + terms).find("dynamic.nk: 100000 is out of range"),
+            std::string::npos);
+  EXPECT_NE(dynamic_refusal("dynamic:\n  type: arx\n  na: 2\n  na: 2\n" + terms).find(":10:3: dynamic.na: duplicate key"),
+            std::string::npos);
+  // Orders that are not the terms: ARX(1, 2, 1) has no y(k-2).
+  EXPECT_NE(dynamic_refusal("dynamic:\n  type: arx\n  na: 1\n" + terms)
+                .find("are not the terms of ARX(1, 2, 1); expected y(k-1),u(k-1),u(k-2)"),
+            std::string::npos);
+  EXPECT_NE(dynamic_refusal("dynamic:\n  type: narx\n  nk: 3\n" + terms).find("dynamic.nk: applies to type arx only"),
+            std::string::npos);
+  EXPECT_EQ(dynamic_refusal("dynamic:\n  type: narx\n" + terms), "");
+}
+
 }  // namespace
 }  // namespace stc::scenario
