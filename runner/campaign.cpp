@@ -173,6 +173,18 @@ void apply(const Campaign& c, YAML::Node& root, const Override& o, std::uint64_t
   }
 }
 
+/// The most runs a campaign may hold (monte_carlo.runs' own limit): the grid's product is counted in floating
+/// point, so that lists whose product overflows a size_t are refused instead of wrapping.
+constexpr double kMaxRuns = 1e7;
+
+void check_size(const YamlNode& root, const Campaign& c) {
+  double n = c.mc_runs ? static_cast<double>(c.mc_runs) : 1.0;
+  for (const auto& d : c.grid) n *= static_cast<double>(d.values.size());
+  if (n > kMaxRuns)
+    root.fail(c.grid.empty() ? "monte_carlo" : "grid", format_g(n, 6) + " runs (the grid's product times the draws); "
+                                                       "expected at most 1e7");
+}
+
 std::string read_file(const std::string& file) {
   return read_input_file(file, "campaign", kYamlMaxBytes);
 }
@@ -275,6 +287,7 @@ Campaign parse_campaign(const std::string& text, const std::string& file) {
       if (m.has("dispersions")) c.mc = read_dispersions(m.child("dispersions"));
     }
     if (c.grid.empty() && c.mc_runs == 0) root.fail("grid", "missing; expected grid, monte_carlo or runs");
+    check_size(root, c);
   }
   c.per_run_seed = root.boolean("per_run_seed", c.per_run_seed);
   for (const auto* dims : {&c.grid, &c.mc})

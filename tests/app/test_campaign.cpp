@@ -114,6 +114,23 @@ TEST(Campaign, UnknownKeysAndMissingBaseAreErrors) {
   std::filesystem::remove(f);
 }
 
+TEST(Campaign, MoreThanTenMillionRunsAreRefusedBeforeAnyIsBuilt) {
+  // 3000^3 = 2.7e10 runs: counted in floating point (a size_t product would not overflow here, but 10 such lists
+  // would), refused at the grid before the first of them is validated.
+  std::string list = "[";
+  for (int i = 0; i < 3000; ++i) list += (i ? ", " : "") + std::to_string(1.0 + 1e-4 * i);
+  list += "]";
+  const std::string f = write_campaign("huge_grid.yaml", "name: t\nbase: short_base.yaml\ngrid:\n  controller.ki: " +
+                                                             list + "\n  seed: " + list + "\n  duration_s: " + list + "\n");
+  try {
+    (void)load_campaign(f);
+    FAIL() << "no error";
+  } catch (const scenario::YamlError& e) {
+    EXPECT_NE(e.message().find("stc_huge_grid.yaml:4:3: grid: 2.7e+10 runs"), std::string::npos) << e.message();
+  }
+  std::filesystem::remove(f);
+}
+
 TEST(Campaign, ARunsEntryCarriesItsOverridesAndLabel) {
   // One scenario file twice, told apart by labels; an entry's overrides apply to it alone.
   const std::string base = kData + "/short_base.yaml";

@@ -337,6 +337,11 @@ class Campaign:
             write(p, text)
             o = out(".h5")
             self.add("known", ["run", p, "-o", o], o, True, name)
+        big = "[" + ", ".join(str(1 + 1e-3 * i) for i in range(2000)) + "]"
+        p = self.path("campaign", "grid.yaml")
+        write(p, f"name: g\nbase: closed_loop_base.yaml\ngrid:\n  seed: {big}\n  duration_s: {big}\n  controller.ki_deg_per_in_s: {big}\n")
+        o = out(".h5")
+        self.add("known", ["sweep", p, "--run", "5", "-o", o], o, True, "a grid of 8e9 runs")
         d = self.path("known", "dir.h5")
         os.makedirs(d, exist_ok=True)
         for argv in (["summary", d], ["measure", d], ["export", d, "--csv", d + "-csv"], ["sweep", "show", d]):
