@@ -10,9 +10,9 @@
 
 #include "app/arg_checks.hpp"
 #include "app/commands.hpp"
+#include "app/one_line.hpp"
 #include "scenarios/yaml_input.hpp"
 #include "core/error.hpp"
-#include "core/format.hpp"
 #include "stc_version.hpp"
 
 namespace {
@@ -67,18 +67,18 @@ int run_stc(int argc, char** argv) {
   } catch (const CLI::Success& e) {  // --help
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << command_path(app) << ": " << stc::one_line(e.what()) << " (see --help)\n";
+    std::cerr << command_path(app) << ": " << stc::app::one_line(e.what()) << " (see --help)\n";
     return kExitUsage;
   } catch (const stc::app::ExitWith& e) {  // a run that stopped (signal, fault): its message is printed
     return e.code;
   } catch (const stc::scenario::YamlError& e) {  // "file:line:column: key.path: what" names its own place
-    std::cerr << command_path(app) << ": " << stc::one_line(e.message()) << "\n";
+    std::cerr << command_path(app) << ": " << stc::app::one_line(e.message()) << "\n";
     return kExitUsage;
   } catch (const stc::InputError& e) {
-    std::cerr << command_path(app) << ": " << option_name(e.param()) << ": " << stc::one_line(e.message()) << "\n";
+    std::cerr << command_path(app) << ": " << option_name(e.param()) << ": " << stc::app::one_line(e.message()) << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {
-    std::cerr << command_path(app) << ": error: " << stc::one_line(e.what()) << "\n";
+    std::cerr << command_path(app) << ": error: " << stc::app::one_line(e.what()) << "\n";
     return kExitFailure;
   } catch (...) {  // a library's own exception type (not a std::exception) that no layer translated: a bug, not a crash
     std::cerr << command_path(app) << ": error: an unexpected failure inside a library (please report it)\n";

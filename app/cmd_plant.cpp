@@ -268,6 +268,7 @@ std::vector<std::pair<double, double>> parse_pairs(const std::string& spec, cons
     }
     if (!(std::isfinite(t) && t >= 0) || (!out.empty() && t <= out.back().first) || (from_zero && out.empty() && t != 0.0))
       throw InputError(param, "'" + spec + "': times must " + (from_zero ? "start at 0 and " : "") + "increase");
+    if (!std::isfinite(deg)) throw InputError(param, "'" + item + "': the value is not a finite number");
     if (t > scenario::kMaxRunTime_s)
       throw InputError(param, "'" + item + "': " + format_shortest(t) + " s is beyond any run; expected a time <= " +
                                   format_shortest(scenario::kMaxRunTime_s) + " s");

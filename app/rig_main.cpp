@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "app/arg_checks.hpp"
+#include "app/one_line.hpp"
 #include "app/report.hpp"
 #include "runner/run_scenario.hpp"
 #include "core/error.hpp"
@@ -98,16 +99,16 @@ int main(int argc, char** argv) {
   } catch (const CLI::Success& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "stc-rig: " << stc::one_line(e.what()) << " (see --help)\n";
+    std::cerr << "stc-rig: " << stc::app::one_line(e.what()) << " (see --help)\n";
     return 2;
   } catch (const stc::scenario::YamlError& e) {
-    std::cerr << "stc-rig: " << stc::one_line(e.message()) << "\n";
+    std::cerr << "stc-rig: " << stc::app::one_line(e.message()) << "\n";
     return 2;
   } catch (const stc::InputError& e) {
-    std::cerr << "stc-rig: " << stc::one_line(e.what()) << "\n";
+    std::cerr << "stc-rig: " << stc::app::one_line(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "stc-rig: error: " << stc::one_line(e.what()) << "\n";
+    std::cerr << "stc-rig: error: " << stc::app::one_line(e.what()) << "\n";
     return 1;
   }
 }

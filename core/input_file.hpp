@@ -26,14 +26,14 @@ inline std::size_t check_input_file(const std::string& path, const std::string& 
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (path.empty()) throw InputError(param, "an empty path; expected a file");
-  if (ec || !fs::exists(st)) throw InputError(param, "cannot open '" + path + "': no such file");
+  if (ec || !fs::exists(st)) throw InputError(param, "cannot open '" + path + "': no such file; expected an existing file");
   if (fs::is_directory(st)) throw InputError(param, "'" + path + "' is a directory; expected a file");
   if (!fs::is_regular_file(st)) throw InputError(param, "'" + path + "' is not a regular file; expected a file");
   const std::uintmax_t size = fs::file_size(path, ec);
   if (ec) throw InputError(param, "cannot read the size of '" + path + "': " + ec.message());
   if (size > max_bytes)
-    throw InputError(param, "'" + path + "' is " + std::to_string(size) + " bytes; the limit of this format is " +
-                                std::to_string(max_bytes) + " bytes");
+    throw InputError(param, "'" + path + "' is " + std::to_string(size) + " bytes; expected at most " +
+                                std::to_string(max_bytes) + " bytes (the format's limit)");
   return static_cast<std::size_t>(size);
 }
 
@@ -47,7 +47,7 @@ inline std::string read_input_file(const std::string& path, const std::string& p
   text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   if (in.bad()) throw InputError(param, "cannot read '" + path + "'");
   if (text.size() > max_bytes)  // a file that grew while it was read
-    throw InputError(param, "'" + path + "' is over the limit of " + std::to_string(max_bytes) + " bytes");
+    throw InputError(param, "'" + path + "' grew while read; expected at most " + std::to_string(max_bytes) + " bytes");
   return text;
 }
 

@@ -1,7 +1,6 @@
 // Campaign files and their runs (runner/campaign.hpp holds the contract): the file read by its declared schema, a run
 // index decoded into grid values, counter-based draws and overrides, and each run's scenario rebuilt from the base's
 // YAML tree and parsed again, an error placed at the campaign override that caused it.
-#include "core/input_file.hpp"
 #include "runner/campaign.hpp"
 
 #include <cmath>
@@ -14,6 +13,7 @@
 #include <sstream>
 
 #include "core/format.hpp"
+#include "core/input_file.hpp"
 #include "scenarios/schema.hpp"
 #include "scenarios/yaml_input.hpp"
 #include "sim/forcing/seed.hpp"

@@ -1,6 +1,5 @@
 // The rig file read by its declared schema (scenarios/rig_file.hpp): every key defaults to hal::ComediConfig's value,
 // the input channels are read only as a full list of 17, and a zero volts_per_deg is refused.
-#include "core/input_file.hpp"
 #include "scenarios/rig_file.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -10,6 +9,7 @@
 #include <sstream>
 
 #include "core/format.hpp"
+#include "core/input_file.hpp"
 #include "scenarios/schema.hpp"
 #include "scenarios/yaml_input.hpp"
 

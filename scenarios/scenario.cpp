@@ -1,7 +1,6 @@
 // The scenario's declared schema and its loader (scenarios/scenario.hpp holds the contract): the keys section by
 // section, one loader per section filling the sim/, controller/ and hal/ configs (the plant from its calibration file,
 // then the scenario's overrides), and the checks that span keys, each a located YamlError.
-#include "core/input_file.hpp"
 #include "scenarios/scenario.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -14,6 +13,7 @@
 #include <sstream>
 
 #include "core/format.hpp"
+#include "core/input_file.hpp"
 #include "controller/measure/le_estimator.hpp"
 #include "controller/sysid/aprbs.hpp"
 #include "scenarios/controller_file.hpp"

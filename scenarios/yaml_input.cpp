@@ -88,7 +88,7 @@ YamlError::YamlError(const std::string& file, const YAML::Mark& mark, const std:
 
 YamlNode YamlNode::parse(const std::string& text, const std::string& file, const Schema* schema) {
   if (text.size() > kYamlMaxBytes)
-    throw YamlError(file, YAML::Mark(), "", std::to_string(text.size()) + " bytes; the limit is " +
+    throw YamlError(file, YAML::Mark(), "", std::to_string(text.size()) + " bytes; expected at most " +
                                                 std::to_string(kYamlMaxBytes) + " bytes");
   YAML::Node doc;
   try {

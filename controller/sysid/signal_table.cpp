@@ -1,6 +1,5 @@
 // The CSV signal table of controller/sysid/signal_table.hpp: a strict parser (every field a finite number, one per
 // header column, unique column names; errors give file:line and the column) and the uniform-sampling check of t_s.
-#include "core/input_file.hpp"
 #include "controller/sysid/signal_table.hpp"
 
 #include <algorithm>
@@ -10,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace stc::control {
 namespace {

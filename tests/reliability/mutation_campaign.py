@@ -309,6 +309,9 @@ class Campaign:
         o = out(".h5")
         self.add("known", ["plant", "run", "--ramp-program", "0:17", "--seed", "-1", "-o", o], o, True, "--seed -1")
         o = out(".h5")
+        self.add("known", ["plant", "run", "--ramp-program", "0:17", "--p0-profile", "0:nan", "-o", o], o, True,
+                 "--p0-profile 0:nan")
+        o = out(".h5")
         self.add("known", ["plant", "run", "--ramp-program", "0:17,1e17:19", "-o", o], o, True, "step at 1e17 s")
         o = out(".yaml")
         self.add("known", ["design", "--model", model, "--phi-max-deg", "nan", "-o", o], o, True, "--phi-max-deg nan")

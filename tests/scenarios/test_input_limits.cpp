@@ -55,7 +55,7 @@ TEST(InputLimits, AnOpenQuoteIsASyntaxErrorAtTheScalar) {
 TEST(InputLimits, TextOverTheSizeLimitIsRefusedAtOnce) {
   const std::string big = kHead + std::string(kYamlMaxBytes, '#');
   const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_NE(refusal(big).find("bytes; the limit is 1048576 bytes"), std::string::npos);
+  EXPECT_NE(refusal(big).find("bytes; expected at most 1048576 bytes"), std::string::npos);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0);
 }
 
@@ -101,7 +101,7 @@ TEST(InputLimits, AFileOverTheLimitIsRefusedBeforeItIsRead) {
     ADD_FAILURE() << "a 1 MiB + file was read";
   } catch (const InputError& e) {
     EXPECT_EQ(e.param(), "scenario");
-    EXPECT_NE(e.message().find(std::to_string(kHead.size() + kYamlMaxBytes) + " bytes; the limit"),
+    EXPECT_NE(e.message().find(std::to_string(kHead.size() + kYamlMaxBytes) + " bytes; expected at most 1048576"),
               std::string::npos) << e.what();
   }
   std::filesystem::remove(p);
