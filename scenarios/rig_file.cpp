@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/format.hpp"
+#include "core/input_file.hpp"
 #include "scenarios/schema.hpp"
 #include "scenarios/yaml_input.hpp"
 
@@ -85,11 +86,7 @@ hal::ComediConfig parse_rig_file(const std::string& text, const std::string& fil
 }
 
 hal::ComediConfig load_rig_file(const std::string& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError("rig", "cannot open '" + file + "'");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_rig_file(ss.str(), file);
+  return parse_rig_file(read_input_file(file, "rig", kYamlMaxBytes), file);
 }
 
 }  // namespace stc::scenario

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace stc::control {
 namespace {
@@ -104,11 +105,7 @@ SignalTable parse_csv(std::string_view text, const std::string& file) {
 }
 
 SignalTable read_csv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("data", "cannot open '" + path + "'; expected a readable CSV or HDF5 file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_csv(ss.str(), path);
+  return parse_csv(read_input_file(path, "data", kCsvMaxBytes), path);
 }
 
 }  // namespace stc::control
