@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include "app/commands.hpp"
+#include "hal/h5_failure.hpp"
 #include "runner/sweep_mpi.hpp"
 
 int main(int argc, char** argv) {
@@ -18,5 +19,5 @@ int main(int argc, char** argv) {
   const int rc = stc::app::run_stc(argc, argv);
   if (rc != 0 && size > 1) MPI_Abort(MPI_COMM_WORLD, rc);
   MPI_Finalize();
-  return rc;
+  return stc::hal::exit_code_after_hdf5(rc);
 }

@@ -15,6 +15,7 @@
 #include "app/report.hpp"
 #include "runner/run_scenario.hpp"
 #include "core/error.hpp"
+#include "hal/h5_failure.hpp"
 #include "hal/clock.hpp"
 #include "hal/realtime.hpp"
 #include "scenarios/rig_file.hpp"
@@ -35,7 +36,8 @@ constexpr const char* kBackend = "sim";
 #endif
 }  // namespace
 
-int main(int argc, char** argv) {
+/// The command line; main() only adds the exit that a failed HDF5 write needs (hal/h5_failure.hpp).
+static int run_rig(int argc, char** argv) {
   CLI::App app{std::string("stc-rig: the fixed-rate control loop on the ") + kBackend + " backend", "stc-rig"};
   app.set_version_flag("--version", std::string("stc-rig ") + stc::kVersion + " (git " + stc::kGitRevision +
                                         ", backend " + kBackend + ")");
@@ -116,3 +118,5 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+
+int main(int argc, char** argv) { return stc::hal::exit_code_after_hdf5(run_rig(argc, argv)); }
