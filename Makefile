@@ -7,7 +7,7 @@ CTEST_ARGS ?=
 PYTHON ?= $(shell test -x /usr/bin/python3 && echo /usr/bin/python3 || echo python3)
 RUN_DIR := build/default/runs
 
-.PHONY: run test rig-test asan-test validate reference deps configure build clean
+.PHONY: run test rig-test asan-test fuzz fuzz-smoke fuzz-build validate reference deps configure build clean
 
 # The default scenario: its run log and its plot, then their paths.
 run: build
@@ -17,7 +17,7 @@ run: build
 	@echo "run log: $(RUN_DIR)/default.h5"
 	@echo "plot:    $(RUN_DIR)/default.png"
 
-test: build rig-test
+test: build rig-test fuzz-smoke
 	ctest --preset default -j $(JOBS) $(CTEST_ARGS)
 
 # The rig build (STC_DAQ=comedi, preset rig-comedi): stc-rig and the comedi backend's tests against the fake
@@ -44,6 +44,23 @@ validate: build
 reference: build
 	@for f in scenario controller model campaign calibration reduced-model rig run-log; do $(STC) schema $$f > docs/reference/$$f.md; done
 	@echo "docs/reference/ regenerated"
+
+# The libFuzzer targets of the input readers (preset fuzz, clang; docs/fuzzing.md): each run for FUZZ_SECONDS
+# from its seeds in fuzz/corpus/, one at a time, printing executions per second, coverage and any finding
+# (saved under build/fuzz/findings/); FUZZ_FORK=1 goes on after a finding. `make fuzz-smoke` runs each for
+# about 10 s (part of `make test`).
+FUZZ_SECONDS ?= 600
+FUZZ_TARGETS := fuzz_scenario fuzz_controller fuzz_model fuzz_campaign fuzz_run_log
+fuzz-build: deps
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz -j $(JOBS) --target $(FUZZ_TARGETS)
+
+fuzz: fuzz-build
+	fuzz/run.sh $(FUZZ_SECONDS)
+
+fuzz-smoke: fuzz-build
+	@rm -rf build/fuzz/smoke-corpus
+	FUZZ_CORPUS=build/fuzz/smoke-corpus fuzz/run.sh 10
 
 asan-test: deps
 	cmake --preset asan >/dev/null
