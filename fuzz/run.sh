@@ -19,6 +19,7 @@ build=${FUZZ_BUILD:-$root/build/fuzz}
 timeout_s=${FUZZ_TIMEOUT_S:-10}
 rss_mb=${FUZZ_RSS_MB:-2048}
 work=${FUZZ_CORPUS:-$build/corpus}
+export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 
 status=0
 for t in "${targets[@]}"; do

@@ -251,6 +251,19 @@ std::map<std::string, Tolerance> read_tolerances(const YamlNode& t) {
   return out;
 }
 
+/// The runs are the grid's points times the draws per point: at most monte_carlo.runs' own limit in all, checked
+/// factor by factor so that the product is refused before it can wrap (16 keys of 16 values are 2^64 runs, which
+/// a 64-bit count makes 0: a campaign that would validate and run nothing).
+void check_run_count(const YamlNode& root, const Campaign& c) {
+  constexpr double kMaxRuns = 1e7;
+  double runs = c.mc_runs ? static_cast<double>(c.mc_runs) : 1.0;
+  for (const auto& d : c.grid) {
+    runs *= static_cast<double>(d.values.size());
+    if (runs > kMaxRuns)
+      root.fail("grid", "more than 1e7 runs (its points x monte_carlo.runs); expected at most 1e7 in all");
+  }
+}
+
 }  // namespace
 
 Campaign parse_campaign(const std::string& text, const std::string& file) {
@@ -278,6 +291,7 @@ Campaign parse_campaign(const std::string& text, const std::string& file) {
       if (m.has("dispersions")) c.mc = read_dispersions(m.child("dispersions"));
     }
     if (c.grid.empty() && c.mc_runs == 0) root.fail("grid", "missing; expected grid, monte_carlo or runs");
+    check_run_count(root, c);
   }
   c.per_run_seed = root.boolean("per_run_seed", c.per_run_seed);
   for (const auto* dims : {&c.grid, &c.mc})

@@ -125,6 +125,9 @@ stc_cli_test(design_bad_variant 2 "--variant: bogus not in" "^$" design --model 
 stc_gtest(test_campaign SOURCES test_campaign.cpp LIBS stc_app_commands)
 target_compile_definitions(test_campaign PRIVATE STC_TEST_APP_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# The fuzzers' findings replayed through their feeds (fuzz/feed.hpp) in this build, and their seeds all valid.
+stc_gtest(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp LIBS stc_fuzz_feed)
+
 # `stc sweep` (issue 10): threads, shards merged, MPI ranks and one run alone give the same rows bit for bit.
 add_test(NAME cli.sweep_equivalence COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_equivalence.sh $<TARGET_FILE:stc>
          "$<$<BOOL:${STC_MPI}>:$<TARGET_FILE:stc-mpi>>" ${CMAKE_CURRENT_SOURCE_DIR}/data/small_mc.yaml)

@@ -1,10 +1,10 @@
-# mc100.yaml on the reduced-order plant (plant.model: reduced): the same dispersions and seeds, for screening.
-name: mc100-reduced
+# scenarios/campaigns/mc100_reduced.yaml cut to 3 runs (the campaign fuzzer's seed).
+name: mc3-reduced
 base: closed_loop_base.yaml
 seed: 2026
 overrides: {plant.model: reduced}
 monte_carlo:
-  runs: 100
+  runs: 3
   dispersions:
     operating_point.p0_psia: {uniform: [22.0, 25.0]}
     operating_point.t0_R: {normal: [520, 5]}
