@@ -75,12 +75,19 @@ void read_values(const YamlNode& parent, const YAML::Node& list, const std::stri
     for (std::size_t i = 0; i < d.numbers.size(); ++i) d.numbers[i] = static_cast<double>(i);
 }
 
+/// A map's key as text. YAML allows a map or a list as a key; that is a located error, not yaml-cpp's bad
+/// conversion escaping without the file's name.
+std::string plain_key(const YamlNode& m, const YAML::Node& key, const std::string& path) {
+  if (!key.IsScalar()) m.fail_at(key, path, "expected a plain key");
+  return key.Scalar();
+}
+
 /// `overrides:` — a map of dotted scenario paths to scalars.
 std::vector<Override> read_overrides(const YamlNode& m) {
   std::vector<Override> out;
   for (const auto& kv : m.node()) {
     Override o;
-    o.path = kv.first.as<std::string>();
+    o.path = plain_key(m, kv.first, m.path());
     o.text = scalar(m, kv.second, m.sub(o.path));
     if (!parse_number(o.text, o.number)) o.number = 0.0;
     o.mark = kv.second.Mark();
@@ -93,7 +100,7 @@ std::vector<Dimension> read_grid(const YamlNode& m) {
   std::vector<Dimension> out;
   for (const auto& kv : m.node()) {
     Dimension d;
-    d.path = kv.first.as<std::string>();
+    d.path = plain_key(m, kv.first, m.path());
     d.mark = kv.second.Mark();
     const std::string p = m.sub(d.path);
     if (!kv.second.IsSequence() || kv.second.size() == 0) m.fail_at(kv.second, p, "expected a non-empty list of values");
@@ -110,7 +117,7 @@ Dimension read_distribution(const YamlNode& m, const std::string& key, const YAM
   const std::string p = m.sub(key);
   if (!spec.IsMap() || spec.size() != 1)
     m.fail_at(spec, p, "expected one distribution: {uniform: [lo, hi]}, {normal: [mean, sigma]}, {integer: [lo, hi]} or {choice: [...]}");
-  const std::string kind = spec.begin()->first.as<std::string>();
+  const std::string kind = plain_key(m, spec.begin()->first, p);
   const YAML::Node args = spec.begin()->second;
   const std::string pk = p + "." + kind;
   if (kind == "choice") {
@@ -134,7 +141,7 @@ Dimension read_distribution(const YamlNode& m, const std::string& key, const YAM
 
 std::vector<Dimension> read_dispersions(const YamlNode& m) {
   std::vector<Dimension> out;
-  for (const auto& kv : m.node()) out.push_back(read_distribution(m, kv.first.as<std::string>(), kv.second));
+  for (const auto& kv : m.node()) out.push_back(read_distribution(m, plain_key(m, kv.first, m.path()), kv.second));
   return out;
 }
 
@@ -238,7 +245,7 @@ std::vector<CampaignRun> read_runs(const YamlNode& root, const Campaign& c) {
 std::map<std::string, Tolerance> read_tolerances(const YamlNode& t) {
   std::map<std::string, Tolerance> out;
   for (const auto& kv : t.node()) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = plain_key(t, kv.first, t.path());
     if (!kv.second.IsMap()) t.fail_at(kv.second, t.sub(k), "expected {abs: A, rel: R}");
     const YamlNode e = t.child(k);
     e.only_keys({"abs", "rel"});

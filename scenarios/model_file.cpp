@@ -151,7 +151,8 @@ void read_metrics(const YamlNode& pv, ModelFile& m) {
   if (!pv.has("metrics")) return;
   const YamlNode mt = pv.child("metrics");
   for (const auto& kv : mt.node()) {
-    const std::string name = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) mt.fail_at(kv.first, mt.path(), "expected a plain key");
+    const std::string name = kv.first.Scalar();
     const YamlNode e = mt.child(name);
     e.only_keys({"horizon", "samples", "e_rms", "bias", "fit_percent"});
     ModelMetrics mm;
