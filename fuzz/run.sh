@@ -37,15 +37,17 @@ for t in "${targets[@]}"; do
   "$bin" "${args[@]}" "$work/$t" "$seeds" > "$logf" 2>&1
   rc=$?
   after=$(find "$build/findings/$t" -type f | wc -l)
-  # The last status line: "#N DONE cov: C ft: F corp: K/S ... exec/s: E" (fork mode: "#N: cov: ... exec/s: E").
+  # The last status line: "#N DONE cov: C ft: F corp: K/S ... exec/s: E" (fork mode: "#N: cov: ... exec/s E",
+  # the last job's rate); the mean rate is N over the seconds.
   stats=$(grep -E '^#[0-9]+' "$logf" | tail -1)
   cov=$(sed -nE 's/.*cov: ([0-9]+).*/\1/p' <<<"$stats")
   ft=$(sed -nE 's/.* ft: ([0-9]+).*/\1/p' <<<"$stats")
   corp=$(sed -nE 's/.* corp: ([0-9]+).*/\1/p' <<<"$stats")
   execs=$(sed -nE 's/^#([0-9]+).*/\1/p' <<<"$stats")
-  eps=$(sed -nE 's/.*exec\/s: ([0-9]+).*/\1/p' <<<"$stats")
-  printf 'fuzz %-10s %4ss  execs %-9s exec/s %-6s cov %-6s ft %-6s corpus %-5s findings %d  (log %s)\n' \
-    "$t" "$seconds" "${execs:-?}" "${eps:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" $((after - before)) "$logf"
+  eps=$(sed -nE 's/.*exec\/s:? ([0-9]+).*/\1/p' <<<"$stats")
+  printf 'fuzz %-10s %4ss  execs %-9s exec/s %-6s (last %-6s) cov %-6s ft %-6s corpus %-5s findings %d  (log %s)\n' \
+    "$t" "$seconds" "${execs:-?}" $(( ${execs:-0} / seconds )) "${eps:-?}" "${cov:-?}" "${ft:-?}" "${corp:-?}" \
+    $((after - before)) "$logf"
   if [ "$rc" -ne 0 ] || [ "$after" -gt "$before" ]; then
     status=1
     grep -E '^(==[0-9]+==ERROR|SUMMARY|fuzz: |.*runtime error:)' "$logf" | sort | uniq -c | head -20
