@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -73,6 +74,13 @@ void read_values(const YamlNode& parent, const YAML::Node& list, const std::stri
   }
   if (!all_numbers)
     for (std::size_t i = 0; i < d.numbers.size(); ++i) d.numbers[i] = static_cast<double>(i);
+}
+
+/// Whether a named file exists, by the non-throwing test: a name past the system's limit (ENAMETOOLONG) is no
+/// such file, not a filesystem_error escaping as exit 1.
+bool file_exists(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec);
 }
 
 /// A map's key as text. YAML allows a map or a list as a key; that is a located error, not yaml-cpp's bad
@@ -232,7 +240,7 @@ std::vector<CampaignRun> read_runs(const YamlNode& root, const Campaign& c) {
       if (entry.has("overrides")) r.set = read_overrides(entry.child("overrides"));
     }
     r.file = beside(c.file, scalar(root, fnode, p)).string();
-    if (!std::filesystem::exists(r.file)) root.fail_at(fnode, p, "no such file '" + r.file + "'");
+    if (!file_exists(r.file)) root.fail_at(fnode, p, "no such file '" + r.file + "'");
     r.label = std::filesystem::path(r.file).stem().string();
     if (rl[i].IsMap()) r.label = entry.text("label", r.label);  // one file, two runs
     for (const CampaignRun& o : out)
@@ -282,7 +290,7 @@ Campaign parse_campaign(const std::string& text, const std::string& file) {
   c.seed = static_cast<std::uint64_t>(root.integer("seed"));
   if (root.has("base")) {
     c.base = beside(file, root.text("base")).string();
-    if (!std::filesystem::exists(c.base)) root.fail("base", "no such file '" + c.base + "'");
+    if (!file_exists(c.base)) root.fail("base", "no such file '" + c.base + "'");
   }
   if (root.has("overrides")) c.overrides = read_overrides(root.child("overrides"));
   if (root.has("runs")) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -180,7 +181,8 @@ namespace {
 std::string existing_beside(const YamlNode& n, const std::string& key, const std::string& expected) {
   std::filesystem::path p = n.text(key);
   if (p.is_relative() && !n.file().empty()) p = std::filesystem::path(n.file()).parent_path() / p;
-  if (!std::filesystem::exists(p)) n.fail(key, "no such file '" + p.string() + "'" + expected);
+  std::error_code ec;  // the non-throwing test: a name past the system's limit is no such file, not an escape
+  if (!std::filesystem::exists(p, ec)) n.fail(key, "no such file '" + p.string() + "'" + expected);
   return p.string();
 }
 
