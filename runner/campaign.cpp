@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <system_error>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -76,12 +77,26 @@ void read_values(const YamlNode& parent, const YAML::Node& list, const std::stri
     for (std::size_t i = 0; i < d.numbers.size(); ++i) d.numbers[i] = static_cast<double>(i);
 }
 
+/// Whether a named file exists, by the non-throwing test: a name past the system's limit (ENAMETOOLONG) is no
+/// such file, not a filesystem_error escaping as exit 1.
+bool file_exists(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec);
+}
+
+/// A map's key as text. YAML allows a map or a list as a key; that is a located error, not yaml-cpp's bad
+/// conversion escaping without the file's name.
+std::string plain_key(const YamlNode& m, const YAML::Node& key, const std::string& path) {
+  if (!key.IsScalar()) m.fail_at(key, path, "expected a plain key");
+  return key.Scalar();
+}
+
 /// `overrides:` — a map of dotted scenario paths to scalars.
 std::vector<Override> read_overrides(const YamlNode& m) {
   std::vector<Override> out;
   for (const auto& kv : m.node()) {
     Override o;
-    o.path = kv.first.as<std::string>();
+    o.path = plain_key(m, kv.first, m.path());
     o.text = scalar(m, kv.second, m.sub(o.path));
     if (!parse_number(o.text, o.number)) o.number = 0.0;
     o.mark = kv.second.Mark();
@@ -94,7 +109,7 @@ std::vector<Dimension> read_grid(const YamlNode& m) {
   std::vector<Dimension> out;
   for (const auto& kv : m.node()) {
     Dimension d;
-    d.path = kv.first.as<std::string>();
+    d.path = plain_key(m, kv.first, m.path());
     d.mark = kv.second.Mark();
     const std::string p = m.sub(d.path);
     if (!kv.second.IsSequence() || kv.second.size() == 0) m.fail_at(kv.second, p, "expected a non-empty list of values");
@@ -111,7 +126,7 @@ Dimension read_distribution(const YamlNode& m, const std::string& key, const YAM
   const std::string p = m.sub(key);
   if (!spec.IsMap() || spec.size() != 1)
     m.fail_at(spec, p, "expected one distribution: {uniform: [lo, hi]}, {normal: [mean, sigma]}, {integer: [lo, hi]} or {choice: [...]}");
-  const std::string kind = spec.begin()->first.as<std::string>();
+  const std::string kind = plain_key(m, spec.begin()->first, p);
   const YAML::Node args = spec.begin()->second;
   const std::string pk = p + "." + kind;
   if (kind == "choice") {
@@ -135,7 +150,7 @@ Dimension read_distribution(const YamlNode& m, const std::string& key, const YAM
 
 std::vector<Dimension> read_dispersions(const YamlNode& m) {
   std::vector<Dimension> out;
-  for (const auto& kv : m.node()) out.push_back(read_distribution(m, kv.first.as<std::string>(), kv.second));
+  for (const auto& kv : m.node()) out.push_back(read_distribution(m, plain_key(m, kv.first, m.path()), kv.second));
   return out;
 }
 
@@ -234,7 +249,7 @@ std::vector<CampaignRun> read_runs(const YamlNode& root, const Campaign& c) {
       if (entry.has("overrides")) r.set = read_overrides(entry.child("overrides"));
     }
     r.file = beside(c.file, scalar(root, fnode, p)).string();
-    if (!std::filesystem::exists(r.file)) root.fail_at(fnode, p, "no such file '" + r.file + "'");
+    if (!file_exists(r.file)) root.fail_at(fnode, p, "no such file '" + r.file + "'");
     r.label = std::filesystem::path(r.file).stem().string();
     if (rl[i].IsMap()) r.label = entry.text("label", r.label);  // one file, two runs
     for (const CampaignRun& o : out)
@@ -247,7 +262,7 @@ std::vector<CampaignRun> read_runs(const YamlNode& root, const Campaign& c) {
 std::map<std::string, Tolerance> read_tolerances(const YamlNode& t) {
   std::map<std::string, Tolerance> out;
   for (const auto& kv : t.node()) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = plain_key(t, kv.first, t.path());
     if (!kv.second.IsMap()) t.fail_at(kv.second, t.sub(k), "expected {abs: A, rel: R}");
     const YamlNode e = t.child(k);
     e.only_keys({"abs", "rel"});
@@ -271,7 +286,7 @@ Campaign parse_campaign(const std::string& text, const std::string& file) {
   c.seed = static_cast<std::uint64_t>(root.integer("seed"));
   if (root.has("base")) {
     c.base = beside(file, root.text("base")).string();
-    if (!std::filesystem::exists(c.base)) root.fail("base", "no such file '" + c.base + "'");
+    if (!file_exists(c.base)) root.fail("base", "no such file '" + c.base + "'");
   }
   if (root.has("overrides")) c.overrides = read_overrides(root.child("overrides"));
   if (root.has("runs")) {
