@@ -3,6 +3,8 @@
 // handed on without the schema); duplicate and unknown keys refused.
 #include "scenarios/yaml_input.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <climits>
 #include <cmath>
 #include <cstdio>
@@ -39,6 +41,38 @@ bool decode_number(const YAML::Node& v, double& x) {
   return plain(v) && YAML::convert<double>::decode(v, x) && std::isfinite(x);
 }
 
+/// Where each document of a YAML stream starts, and nothing else.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+/// Refuses a stream of more than one document. Not through YAML::LoadAll: yaml-cpp 0.7's LoadAll loops for ever,
+/// taking memory, on a stray ',' where a document's first value belongs (its parser returns the same empty document
+/// again and again without consuming the token); two documents at most are parsed here, and a second that starts
+/// where the first did is that case.
+void refuse_second_document(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts docs;
+  while (docs.starts.size() < 2 && parser.HandleNextDocument(docs)) {
+  }
+  if (docs.starts.size() < 2) return;
+  const YAML::Mark& second = docs.starts[1];
+  if (second.pos == docs.starts[0].pos)
+    throw YamlError(file, second, "", "a token no YAML value starts with; expected a map of keys");
+  throw YamlError(file, second, "", "a second YAML document; expected one");
+}
+
 /// yaml-cpp 0.7 ends a quoted scalar that runs to the end of the file without an error when a newline comes last
 /// (docs/notes.md); without the final newlines its scanner reports "illegal EOF in scalar" at the scalar. So a text
 /// with a quote is scanned once more without them, and only that error is taken from the second parse.
@@ -46,7 +80,7 @@ void refuse_open_quote(const std::string& text) {
   if (text.empty() || text.back() != '\n' || text.find_first_of("\"'") == std::string::npos) return;
   const std::size_t end = text.find_last_not_of("\r\n");
   try {
-    (void)YAML::LoadAll(text.substr(0, end == std::string::npos ? 0 : end + 1));
+    (void)YAML::Load(text.substr(0, end == std::string::npos ? 0 : end + 1));
   } catch (const YAML::Exception& e) {
     if (e.msg == YAML::ErrorMsg::EOF_IN_SCALAR) throw;
   }
@@ -92,9 +126,8 @@ YamlNode YamlNode::parse(const std::string& text, const std::string& file, const
                                                 std::to_string(kYamlMaxBytes) + " bytes");
   YAML::Node doc;
   try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1) throw YamlError(file, docs[1].Mark(), "", "a second YAML document; expected one");
-    if (!docs.empty()) doc = docs.front();
+    refuse_second_document(text, file);
+    doc = YAML::Load(text);
     refuse_open_quote(text);
   } catch (const YAML::Exception& e) {
     throw YamlError(file, e.mark, "", e.msg);

@@ -29,7 +29,8 @@ std::string refusal(const std::string& text) {
 const std::string kHead = "name: t\nduration_s: 2\n";
 
 TEST(InputLimits, ASecondDocumentIsRefusedAtItsLine) {
-  EXPECT_NE(refusal(kHead + "---\nname: u\n").find("s.yaml:4:1: a second YAML document"), std::string::npos);
+  // At its "---" marker.
+  EXPECT_NE(refusal(kHead + "---\nname: u\n").find("s.yaml:3:1: a second YAML document"), std::string::npos);
 }
 
 TEST(InputLimits, TagsAreRefusedAndNumbersArePlain) {
