@@ -64,9 +64,7 @@ fuzz-smoke: fuzz-build
 	@rm -rf build/fuzz/smoke-corpus
 	FUZZ_CORPUS=build/fuzz/smoke-corpus FUZZ_SEED=1 FUZZ_TIMEOUT_S=120 fuzz/run.sh 10 $(FUZZ_SMOKE_TARGETS)
 
-# run_log is left out of the smoke run until its open finding (a damaged log that one reader does not finish
-# within 120 s; docs/fuzzing.md) is fixed; `make fuzz` runs it.
-FUZZ_SMOKE_TARGETS ?= scenario controller model campaign
+FUZZ_SMOKE_TARGETS ?= scenario controller model campaign run_log
 
 asan-test: deps
 	cmake --preset asan >/dev/null

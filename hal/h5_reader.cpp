@@ -26,7 +26,12 @@ struct H5Reader::Impl {
       return;
     } catch (const H5::Exception&) {
     }
-    file.openFile(path, H5F_ACC_RDONLY | H5F_ACC_SWMR_READ);
+    // A SWMR reader retries a metadata read whose checksum fails, sleeping longer each time, because a live
+    // writer may be half-way through that block; HDF5's default of 100 tries makes a damaged file (a dead
+    // writer) take hours. One try: a bad checksum here is damage, and it is an error at once.
+    H5::FileAccPropList access;
+    H5Pset_metadata_read_attempts(access.getId(), 1);
+    file.openFile(path, H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, access);
     writer_open = true;
     row_limit = shortest_dataset_rows();
   }

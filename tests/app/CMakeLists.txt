@@ -134,7 +134,8 @@ set_tests_properties(reliability.mutation_campaign PROPERTIES LABELS "reliabilit
 target_compile_definitions(test_campaign PRIVATE STC_TEST_APP_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # The fuzzers' findings replayed through their feeds (fuzz/feed.hpp) in this build, and their seeds all valid.
-stc_gtest(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp LIBS stc_fuzz_feed)
+# A finding may be a hang (a damaged log HDF5 kept retrying): each input takes well under a second when fixed.
+stc_gtest(test_fuzz_regressions SOURCES test_fuzz_regressions.cpp LIBS stc_fuzz_feed TIMEOUT 60)
 
 # `stc sweep` (issue 10): threads, shards merged, MPI ranks and one run alone give the same rows bit for bit.
 add_test(NAME cli.sweep_equivalence COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_equivalence.sh $<TARGET_FILE:stc>
