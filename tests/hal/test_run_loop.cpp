@@ -15,15 +15,25 @@ using test::EchoController;
 using test::FakeDaq;
 using test::Rows;
 
-TEST(RunLoop, ReadsStepsAndWritesInSetsOfN) {
+/// What every case starts from: a fake device, a controller that echoes the tick, a virtual clock, a log and the
+/// loop's default configuration; each case changes only what it tests.
+class RunLoop : public ::testing::Test {
+ protected:
   FakeDaq daq;
   EchoController c;
   VirtualClock clock;
+  MonotonicClock wall;  // for the cases that need real time (the watchdog, the pacing)
   Rows log;
   LoopConfig cfg;
+
+  RunSummary run() { return run_loop(daq, c, clock, cfg, &log); }
+  RunSummary run_on_wall_clock() { return run_loop(daq, c, wall, cfg, &log); }
+};
+
+TEST_F(RunLoop, ReadsStepsAndWritesInSetsOfN) {
   cfg.samples_per_set = 20;
   cfg.samples = 110;  // 5 full sets and one of 10
-  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::completed);
   EXPECT_EQ(s.exit_code(), 0);
   EXPECT_EQ(s.samples, 110u);
@@ -46,24 +56,15 @@ TEST(RunLoop, ReadsStepsAndWritesInSetsOfN) {
   EXPECT_TRUE(daq.started && daq.stopped);
 }
 
-TEST(RunLoop, XDesScheduleByTick) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  LoopConfig cfg;
+TEST_F(RunLoop, XDesScheduleByTick) {
   cfg.samples = 10;
   cfg.x_des = {{0.0, 5.0}, {0.003, 15.0}, {0.0071, 12.0}};  // ticks 0, 3, ceil(7.1) = 8
-  run_loop(daq, c, clock, cfg, nullptr);
+  run();
   const std::vector<double> want = {5, 5, 5, 15, 15, 15, 15, 15, 12, 12};
   EXPECT_EQ(c.x_des_seen, want);
 }
 
-TEST(RunLoop, OverrunWarnCountsAndFlagsTheSet) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  Rows log;
-  LoopConfig cfg;
+TEST_F(RunLoop, OverrunWarnCountsAndFlagsTheSet) {
   cfg.samples_per_set = 4;
   cfg.samples = 40;  // 10 sets of 4 ms
   // Execution time: 5 ms in set 2 (ticks 8-11), 3.9 ms in set 5 (within its 4 ms budget), 4.5 ms in set 7.
@@ -72,7 +73,7 @@ TEST(RunLoop, OverrunWarnCountsAndFlagsTheSet) {
     if (k == 20) clock.advance(3'900'000);
     if (k == 28) clock.advance(4'500'000);
   };
-  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::completed);
   EXPECT_EQ(s.stats.overruns, 2u);
   for (const auto& r : log.rows) EXPECT_EQ((r.flags & kLoopOverrun) != 0, r.k / 4 == 2 || r.k / 4 == 7) << r.k;
@@ -83,11 +84,7 @@ TEST(RunLoop, OverrunWarnCountsAndFlagsTheSet) {
   EXPECT_EQ(s.stats.late_wakes, 1u);
 }
 
-TEST(RunLoop, OverrunSafeEndsTheRunAtTheKthOverrun) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  LoopConfig cfg;
+TEST_F(RunLoop, OverrunSafeEndsTheRunAtTheKthOverrun) {
   cfg.samples_per_set = 2;
   cfg.samples = 100;
   cfg.overrun_policy = OverrunPolicy::safe;
@@ -95,7 +92,7 @@ TEST(RunLoop, OverrunSafeEndsTheRunAtTheKthOverrun) {
   c.hook = [&](std::uint64_t k) {
     if (k % 10 == 0) clock.advance(2'500'000);  // sets 0, 5, 10, ... overrun their 2 ms
   };
-  const RunSummary s = run_loop(daq, c, clock, cfg, nullptr);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::overruns);
   EXPECT_EQ(s.exit_code(), 1);
   EXPECT_EQ(s.stats.overruns, 3u);
@@ -104,19 +101,14 @@ TEST(RunLoop, OverrunSafeEndsTheRunAtTheKthOverrun) {
   EXPECT_EQ(daq.emergency_deg, -7.0);
 }
 
-TEST(RunLoop, OverrunSkipLogsTheMissedSetsAndKeepsTheGrid) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  Rows log;
-  LoopConfig cfg;
+TEST_F(RunLoop, OverrunSkipLogsTheMissedSetsAndKeepsTheGrid) {
   cfg.samples_per_set = 1;
   cfg.samples = 20;
   cfg.overrun_policy = OverrunPolicy::skip;
   c.hook = [&](std::uint64_t k) {
     if (k == 5) clock.advance(3'500'000);  // tick 5 wakes at 6 ms, ends at 9.5 ms: instants 7, 8, 9 ms passed
   };
-  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::completed);
   EXPECT_EQ(s.stats.overruns, 1u);
   EXPECT_EQ(s.stats.skipped_sets, 3u);
@@ -127,34 +119,24 @@ TEST(RunLoop, OverrunSkipLogsTheMissedSetsAndKeepsTheGrid) {
   EXPECT_EQ(log.rows[9].cmd, 9.5);
 }
 
-TEST(RunLoop, LateWakesAreFlagged) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  Rows log;
-  LoopConfig cfg;
+TEST_F(RunLoop, LateWakesAreFlagged) {
   cfg.samples = 10;
   clock.lateness = [](std::int64_t t) -> std::int64_t { return t == 4'000'000 ? 700'000 : 100'000; };
-  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  const RunSummary s = run();
   EXPECT_EQ(s.stats.late_wakes, 1u);  // 0.7 ms > half a period; 0.1 ms is not
   EXPECT_NEAR(s.stats.wake_latency_s.max, 7e-4, 1e-15);
   for (const auto& r : log.rows) EXPECT_EQ((r.flags & kLoopLateWake) != 0, r.k == 3) << r.k;
 }
 
-TEST(RunLoop, StopSignalEndsAfterTheSetWithTheSafeCommand) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  Rows log;
+TEST_F(RunLoop, StopSignalEndsAfterTheSetWithTheSafeCommand) {
   std::atomic<int> flag{0};
-  LoopConfig cfg;
   cfg.samples_per_set = 5;
   cfg.samples = 1000;
   cfg.stop_signal = &flag;
   c.hook = [&](std::uint64_t k) {
     if (k == 42) flag.store(2);
   };
-  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::signal);
   EXPECT_EQ(s.signal, 2);
   EXPECT_EQ(s.exit_code(), 130);
@@ -163,16 +145,11 @@ TEST(RunLoop, StopSignalEndsAfterTheSetWithTheSafeCommand) {
   EXPECT_EQ(daq.writes.back(), std::vector<double>(5, -7.0));
 }
 
-TEST(RunLoop, ControllerRequestsTheSafeState) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  Rows log;
-  LoopConfig cfg;
+TEST_F(RunLoop, ControllerRequestsTheSafeState) {
   cfg.samples_per_set = 4;
   cfg.samples = 100;
   c.request_safe_tick = 9;
-  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::controller);
   EXPECT_EQ(s.samples, 12u);
   EXPECT_EQ(log.rows[8].cmd, 8.5);
@@ -180,31 +157,22 @@ TEST(RunLoop, ControllerRequestsTheSafeState) {
   EXPECT_EQ(log.rows[11].cmd, -7.0);
 }
 
-TEST(RunLoop, DeviceErrorGoesSafe) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  LoopConfig cfg;
+TEST_F(RunLoop, DeviceErrorGoesSafe) {
   cfg.samples = 100;
   daq.on_read = [](std::uint64_t set) { return set == 7 ? IoStatus::device_error : IoStatus::ok; };
-  const RunSummary s = run_loop(daq, c, clock, cfg, nullptr);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::device_error);
   EXPECT_EQ(s.exit_code(), 1);
   EXPECT_EQ(s.samples, 7u);
   EXPECT_EQ(daq.emergency_deg, -7.0);
 }
 
-TEST(RunLoop, AReadFailureNamesTheSetAndTheDevicesWords) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  Rows log;
-  LoopConfig cfg;
+TEST_F(RunLoop, AReadFailureNamesTheSetAndTheDevicesWords) {
   cfg.samples = 100;
   cfg.samples_per_set = 5;
   daq.fault_text = "fake AI: buffer overflow";
   daq.on_read = [](std::uint64_t set) { return set == 7 ? IoStatus::device_error : IoStatus::ok; };
-  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::device_error);
   EXPECT_EQ(s.exit_code(), 1);
   EXPECT_EQ(s.samples, 35u);
@@ -216,17 +184,12 @@ TEST(RunLoop, AReadFailureNamesTheSetAndTheDevicesWords) {
   EXPECT_EQ(daq.emergencies.load(), 1);
 }
 
-TEST(RunLoop, AWriteFailureStopsIntoTheSafeStateWithTheSetLogged) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  Rows log;
-  LoopConfig cfg;
+TEST_F(RunLoop, AWriteFailureStopsIntoTheSafeStateWithTheSetLogged) {
   cfg.samples = 100;
   cfg.samples_per_set = 10;
   daq.fault_text = "fake AO: comedi_data_write: cable unplugged";
   daq.on_write = [](std::uint64_t w) { return w == 3 ? IoStatus::device_error : IoStatus::ok; };
-  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::device_error);
   EXPECT_EQ(s.exit_code(), 1);
   EXPECT_EQ(s.samples, 40u);  // sets 0-3: the failed set was read and stepped, so it is logged
@@ -242,12 +205,7 @@ TEST(RunLoop, AWriteFailureStopsIntoTheSafeStateWithTheSetLogged) {
   EXPECT_TRUE(daq.stopped);
 }
 
-TEST(RunLoop, ACatchUpWriteFailureStopsTheRunToo) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  Rows log;
-  LoopConfig cfg;
+TEST_F(RunLoop, ACatchUpWriteFailureStopsTheRunToo) {
   cfg.samples_per_set = 1;
   cfg.samples = 20;
   cfg.overrun_policy = OverrunPolicy::skip;
@@ -255,7 +213,7 @@ TEST(RunLoop, ACatchUpWriteFailureStopsTheRunToo) {
     if (k == 5) clock.advance(3'500'000);  // instants 7, 8, 9 ms passed: catch-up from tick 6
   };
   daq.on_write = [](std::uint64_t w) { return w == 6 ? IoStatus::device_error : IoStatus::ok; };  // the first catch-up write
-  const RunSummary s = run_loop(daq, c, clock, cfg, &log);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::device_error);
   EXPECT_EQ(s.samples, 7u);
   ASSERT_EQ(log.rows.size(), 7u);
@@ -266,15 +224,11 @@ TEST(RunLoop, ACatchUpWriteFailureStopsTheRunToo) {
   EXPECT_EQ(daq.writes.back(), std::vector<double>(1, -7.0));
 }
 
-TEST(RunLoop, AFailedSafeWriteAfterACompletedRunIsADeviceError) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  LoopConfig cfg;
+TEST_F(RunLoop, AFailedSafeWriteAfterACompletedRunIsADeviceError) {
   cfg.samples = 10;
   cfg.samples_per_set = 10;
   daq.on_write = [](std::uint64_t w) { return w == 1 ? IoStatus::device_error : IoStatus::ok; };  // the safe set
-  const RunSummary s = run_loop(daq, c, clock, cfg, nullptr);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::device_error);
   EXPECT_EQ(s.exit_code(), 1);  // the emergency path confirmed the safe command
   EXPECT_TRUE(s.safe_confirmed);
@@ -282,17 +236,13 @@ TEST(RunLoop, AFailedSafeWriteAfterACompletedRunIsADeviceError) {
   EXPECT_EQ(daq.emergencies.load(), 1);
 }
 
-TEST(RunLoop, AFailedEmergencyWriteSaysTheSafeStateMayNotBeReached) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  LoopConfig cfg;
+TEST_F(RunLoop, AFailedEmergencyWriteSaysTheSafeStateMayNotBeReached) {
   cfg.samples = 100;
   cfg.samples_per_set = 10;
   daq.fault_text = "fake AO: gone";
   daq.on_write = [](std::uint64_t w) { return w >= 2 ? IoStatus::device_error : IoStatus::ok; };
   daq.emergency_status = IoStatus::device_error;
-  const RunSummary s = run_loop(daq, c, clock, cfg, nullptr);
+  const RunSummary s = run();
   EXPECT_EQ(s.reason, StopReason::device_error);
   EXPECT_FALSE(s.safe_confirmed);
   EXPECT_EQ(s.exit_code(), 3);
@@ -302,29 +252,21 @@ TEST(RunLoop, AFailedEmergencyWriteSaysTheSafeStateMayNotBeReached) {
   EXPECT_EQ(s.samples, 30u);
 }
 
-TEST(RunLoop, WatchdogRetractsTheRampWhenASetHangs) {
-  FakeDaq daq;
-  EchoController c;
-  MonotonicClock clock;
-  LoopConfig cfg;
+TEST_F(RunLoop, WatchdogRetractsTheRampWhenASetHangs) {
   cfg.samples = 200;
   cfg.watchdog_s = 0.05;
   daq.on_read = [&](std::uint64_t set) {
     if (set == 10) std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a hung device
     return IoStatus::ok;
   };
-  const RunSummary s = run_loop(daq, c, clock, cfg, nullptr);
+  const RunSummary s = run_on_wall_clock();
   EXPECT_EQ(s.reason, StopReason::watchdog);
   EXPECT_EQ(s.samples, 11u);  // the hung set finishes, then the loop sees the trip
   EXPECT_GE(daq.emergencies.load(), 2);  // the watchdog's and the final one
   EXPECT_EQ(daq.emergency_deg, -7.0);
 }
 
-TEST(RunLoop, AFailedWatchdogEmergencyIsReported) {
-  FakeDaq daq;
-  EchoController c;
-  MonotonicClock clock;
-  LoopConfig cfg;
+TEST_F(RunLoop, AFailedWatchdogEmergencyIsReported) {
   cfg.samples = 200;
   cfg.watchdog_s = 0.05;
   daq.emergency_status = IoStatus::device_error;
@@ -332,35 +274,27 @@ TEST(RunLoop, AFailedWatchdogEmergencyIsReported) {
     if (set == 10) std::this_thread::sleep_for(std::chrono::milliseconds(300));
     return IoStatus::ok;
   };
-  const RunSummary s = run_loop(daq, c, clock, cfg, nullptr);
+  const RunSummary s = run_on_wall_clock();
   EXPECT_EQ(s.reason, StopReason::watchdog);
   EXPECT_FALSE(s.safe_confirmed);
   EXPECT_EQ(s.exit_code(), 3);
   EXPECT_NE(s.message.find("the watchdog's emergency write failed"), std::string::npos) << s.message;
 }
 
-TEST(RunLoop, RealClockPacesTheSets) {
-  FakeDaq daq;
-  EchoController c;
-  MonotonicClock clock;
-  LoopConfig cfg;
+TEST_F(RunLoop, RealClockPacesTheSets) {
   cfg.samples_per_set = 10;
   cfg.samples = 50;  // 5 sets of 10 ms
-  const auto t0 = clock.now_ns();
-  const RunSummary s = run_loop(daq, c, clock, cfg, nullptr);
-  const double wall = static_cast<double>(clock.now_ns() - t0) * 1e-9;
+  const auto t0 = wall.now_ns();
+  const RunSummary s = run_on_wall_clock();
+  const double elapsed_s = static_cast<double>(wall.now_ns() - t0) * 1e-9;
   EXPECT_EQ(s.samples, 50u);
-  EXPECT_GE(wall, 0.050);  // absolute sleeps: never early
+  EXPECT_GE(elapsed_s, 0.050);  // absolute sleeps: never early
   EXPECT_GE(s.stats.wake_latency_s.min, 0.0);
 }
 
-TEST(RunLoop, RejectsABadConfigBeforeStarting) {
-  FakeDaq daq;
-  EchoController c;
-  VirtualClock clock;
-  LoopConfig cfg;
+TEST_F(RunLoop, RejectsABadConfigBeforeStarting) {
   cfg.samples_per_set = 0;
-  EXPECT_THROW(run_loop(daq, c, clock, cfg, nullptr), InputError);
+  EXPECT_THROW(run(), InputError);
   EXPECT_FALSE(daq.started);
 }
 
