@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # SIGINT in the middle of a run: the log is readable while it is being written (SWMR), stc exits within
 # 100 ms of the signal with 130, the log then holds every sample up to the stop (contiguous, no gap) and
-# records the ramp commanded to its safe angle (0 deg).
+# records the ramp commanded to its safe angle (0 deg). The budget is STC_SIGINT_BUDGET_MS (default 100): the
+# sanitizer build's test preset gives more, since LeakSanitizer scans the heap at exit (≈ 40 ms measured) and
+# ASan slows the stop path itself about twice.
 set -uo pipefail
+budget_ms=${STC_SIGINT_BUDGET_MS:-100}
 stc=$1; scenario=$2
 py=/usr/bin/python3; [ -x "$py" ] || py=python3
 tmp=$(mktemp -d); trap 'kill $pid 2>/dev/null; rm -rf "$tmp"' EXIT
@@ -28,7 +31,7 @@ t1=$(date +%s%N)
 ms=$(( (t1 - t0) / 1000000 ))
 echo "rows seen while running: $seen; exit $rc after $ms ms"
 [ $rc -eq 130 ] || { echo "FAIL: exit $rc, expected 130"; cat "$tmp/err"; exit 1; }
-[ $ms -le 100 ] || { echo "FAIL: $ms ms from SIGINT to exit, expected <= 100"; exit 1; }
+[ $ms -le "$budget_ms" ] || { echo "FAIL: $ms ms from SIGINT to exit, expected <= $budget_ms"; exit 1; }
 grep -q "stopped (signal SIGINT)" "$tmp/err" || { echo "FAIL: no stop message"; cat "$tmp/err"; exit 1; }
 "$py" - "$tmp/run.h5" "$seen" <<'PY'
 import sys, h5py, numpy as np
