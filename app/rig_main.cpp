@@ -34,6 +34,26 @@ constexpr const char* kBackend = "comedi";
 #else
 constexpr const char* kBackend = "sim";
 #endif
+
+/// The run's outcome on stdout: the stop, the final command and the loop's timing (one JSON object with --json).
+void print_report(const stc::runner::RunResult& res, bool json) {
+  stc::app::Report r;
+  r.add("backend", std::string(kBackend));
+  r.add("log", res.log_path);
+  r.add("samples", static_cast<long long>(res.summary.samples));
+  r.add("stop_reason", std::string(stc::hal::to_string(res.summary.reason)));
+  if (!res.summary.message.empty()) r.add("stop_message", res.summary.message);
+  r.add("exit_code", static_cast<long long>(res.summary.exit_code()));
+  r.add("final_command_deg", res.summary.final_command.phi_cmd_deg);
+  r.add("overruns", static_cast<long long>(res.summary.stats.overruns));
+  if (res.summary.stats.sets) {
+    r.add("wake_latency_max_us", res.summary.stats.wake_latency_s.max * 1e6);
+    r.add("exec_max_us", res.summary.stats.exec_s.max * 1e6);
+    r.add("exec_cpu_max_us", res.summary.stats.exec_cpu_s.max * 1e6);
+    r.add("exec_cpu_mean_us", res.summary.stats.exec_cpu_s.mean() * 1e6);
+  }
+  r.print(std::cout, json);
+}
 }  // namespace
 
 /// The command line; main() only adds the exit that a failed HDF5 write needs (hal/h5_failure.hpp).
@@ -81,22 +101,7 @@ static int run_rig(int argc, char** argv) {
     stc::hal::SimDaq daq(sim);
 #endif
     const auto res = stc::runner::run_with(s, daq, clock, o);
-    stc::app::Report r;
-    r.add("backend", std::string(kBackend));
-    r.add("log", res.log_path);
-    r.add("samples", static_cast<long long>(res.summary.samples));
-    r.add("stop_reason", std::string(stc::hal::to_string(res.summary.reason)));
-    if (!res.summary.message.empty()) r.add("stop_message", res.summary.message);
-    r.add("exit_code", static_cast<long long>(res.summary.exit_code()));
-    r.add("final_command_deg", res.summary.final_command.phi_cmd_deg);
-    r.add("overruns", static_cast<long long>(res.summary.stats.overruns));
-    if (res.summary.stats.sets) {
-      r.add("wake_latency_max_us", res.summary.stats.wake_latency_s.max * 1e6);
-      r.add("exec_max_us", res.summary.stats.exec_s.max * 1e6);
-      r.add("exec_cpu_max_us", res.summary.stats.exec_cpu_s.max * 1e6);
-      r.add("exec_cpu_mean_us", res.summary.stats.exec_cpu_s.mean() * 1e6);
-    }
-    r.print(std::cout, json);
+    print_report(res, json);
     if (res.summary.exit_code() != 0) std::cerr << "stc-rig: " << stc::runner::stop_line(res) << "\n";
     return res.summary.exit_code();
   } catch (const CLI::CallForVersion&) {

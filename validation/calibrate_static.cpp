@@ -120,53 +120,58 @@ std::vector<double> fit_angles(const RampMap& m) {
   return phis;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Fit the plant's static parameters to Eq 5.15-5.18 and write the calibration file"};
+/// What the command line holds fixed during the fit, with the grid.
+struct Held {
   int cells = GridConfig{}.cells;
-  std::string out = "data/plant_calibration.yaml";
   double cf_ref = FlowConfig{}.friction.cf_ref, nu0 = FlowConfig{}.dispersion.nu0_m2_s;
-  app.add_option("--cells", cells, "grid cells")->capture_default_str();
-  app.add_option("--cf-ref", cf_ref, "Fanning C_f at Re 7.24e6/ft (held)")->capture_default_str();
-  app.add_option("--nu0", nu0, "dispersion nu0, m^2/s (held)")->capture_default_str();
   double sub = FlowConfig{}.friction.subsonic_factor;
   double width = FlowConfig{}.dispersion.mach_width;
   double mach_switch = FlowConfig{}.dispersion.mach_switch;
-  app.add_option("--mach-switch", mach_switch, "Mach number of the dispersion's switch (held)")->capture_default_str();
-  app.add_option("--mach-width", width, "width of the dispersion's Mach switch (held)")->capture_default_str();
-  app.add_option("--subsonic-friction", sub, "C_f multiplier behind the LE (held)")->capture_default_str();
-  app.add_option("-o,--out", out, "calibration file to write")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
-  const auto wall0 = std::chrono::steady_clock::now();
+  std::string out = "data/plant_calibration.yaml";
 
-  FlowConfig base;
-  base.grid.cells = cells;
-  base.friction.cf_ref = cf_ref;
-  base.dispersion.nu0_m2_s = nu0;
-  base.friction.subsonic_factor = sub;
-  base.dispersion.mach_width = width;
-  base.dispersion.mach_switch = mach_switch;
-  validate(base);
+  FlowConfig flow() const {
+    FlowConfig base;
+    base.grid.cells = cells;
+    base.friction.cf_ref = cf_ref;
+    base.dispersion.nu0_m2_s = nu0;
+    base.friction.subsonic_factor = sub;
+    base.dispersion.mach_width = width;
+    base.dispersion.mach_switch = mach_switch;
+    validate(base);
+    return base;
+  }
+};
 
-  // 1. Sweeps of the effective throat at the three operating points.
-  const int n_maps = 3;
-  std::vector<std::vector<SweepPoint>> sweeps(n_maps);
+constexpr int kMaps = 3;
+
+/// 1. Sweeps of the effective throat at the three operating points (empty when one found too few points).
+std::vector<std::vector<SweepPoint>> sweep_all(const FlowConfig& base) {
+  std::vector<std::vector<SweepPoint>> sweeps(kMaps);
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int k = 0; k < n_maps; ++k) sweeps[static_cast<std::size_t>(k)] = sweep_throat(base, validation::kRampMaps[k]);
-  for (int k = 0; k < n_maps; ++k) {
+  for (int k = 0; k < kMaps; ++k) sweeps[static_cast<std::size_t>(k)] = sweep_throat(base, validation::kRampMaps[k]);
+  for (int k = 0; k < kMaps; ++k) {
     if (sweeps[k].size() < 4) {
       std::fprintf(stderr, "calibrate_static: the sweep at Eq %s found too few steady points\n", validation::kRampMaps[k].equation);
-      return 1;
+      return {};
     }
     std::fprintf(stderr, "sweep Eq %s: %zu points, a %.4f..%.4f, x_LE %.2f..%.2f in\n", validation::kRampMaps[k].equation,
                  sweeps[k].size(), sweeps[k].front().a, sweeps[k].back().a, sweeps[k].front().x_le_in, sweeps[k].back().x_le_in);
   }
+  return sweeps;
+}
 
-  // 2. The ramp law through the sweeps.
-  double th[5] = {base.ramp.cd, base.ramp.chord_in, base.ramp.k2_per_deg2, 0.0, 0.0};
+/// The ramp law's fitted parameters {cd, chord_in, k2, cd_re_exponent, chord_re_exponent} and Ceres' summary.
+struct RampFit {
+  double th[5];
+  ceres::Solver::Summary summary;
+};
+
+/// 2. The ramp law through the sweeps, within the bounds the physics allows each parameter.
+RampFit fit_ramp_law(const FlowConfig& base, const std::vector<std::vector<SweepPoint>>& sweeps) {
+  RampFit fit{{base.ramp.cd, base.ramp.chord_in, base.ramp.k2_per_deg2, 0.0, 0.0}, {}};
+  double* th = fit.th;
   ceres::Problem problem;
-  for (int k = 0; k < n_maps; ++k) {
+  for (int k = 0; k < kMaps; ++k) {
     const RampMap& m = validation::kRampMaps[k];
     for (double phi : fit_angles(m)) {
       auto* cost = new ceres::NumericDiffCostFunction<MapResidual, ceres::CENTRAL, 1, 5>(
@@ -175,70 +180,73 @@ int main(int argc, char** argv) {
       problem.AddResidualBlock(cost, nullptr, th);
     }
   }
-  problem.SetParameterLowerBound(th, 0, 0.8);
-  problem.SetParameterUpperBound(th, 0, 1.1);
-  problem.SetParameterLowerBound(th, 1, 0.0);
-  problem.SetParameterUpperBound(th, 1, 2.0);
-  problem.SetParameterLowerBound(th, 2, 0.0);
-  problem.SetParameterUpperBound(th, 2, 2e-3);
-  problem.SetParameterLowerBound(th, 3, -0.1);
-  problem.SetParameterUpperBound(th, 3, 0.1);
-  problem.SetParameterLowerBound(th, 4, -3.0);
-  problem.SetParameterUpperBound(th, 4, 3.0);
+  const double bounds[5][2] = {{0.8, 1.1}, {0.0, 2.0}, {0.0, 2e-3}, {-0.1, 0.1}, {-3.0, 3.0}};
+  for (int i = 0; i < 5; ++i) {
+    problem.SetParameterLowerBound(th, i, bounds[i][0]);
+    problem.SetParameterUpperBound(th, i, bounds[i][1]);
+  }
   ceres::Solver::Options opts;
   opts.linear_solver_type = ceres::DENSE_QR;
   opts.max_num_iterations = 200;
-  ceres::Solver::Summary summary;
-  ceres::Solve(opts, &problem, &summary);
+  ceres::Solve(opts, &problem, &fit.summary);
   std::fprintf(stderr, "fit: %s; cd %.5f chord %.4f in k2 %.3e /deg^2 m %.4f n %.4f; cost %.4f\n",
-               summary.BriefReport().c_str(), th[0], th[1], th[2], th[3], th[4], summary.final_cost);
+               fit.summary.BriefReport().c_str(), th[0], th[1], th[2], th[3], th[4], fit.summary.final_cost);
+  return fit;
+}
 
-  // 3. Verification on the real static maps (φ-driven, with the formation switch).
+FlowConfig calibrated(const FlowConfig& base, const RampFit& fit) {
   FlowConfig cal = base;
-  cal.ramp.cd = th[0];
-  cal.ramp.chord_in = th[1];
-  cal.ramp.k2_per_deg2 = th[2];
-  cal.ramp.cd_re_exponent = th[3];
-  cal.ramp.chord_re_exponent = th[4];
-  std::vector<double> phis;
-  for (double phi = 9.0; phi <= 20.0 + 1e-9; phi += 0.5) phis.push_back(phi);
-  std::vector<std::vector<SteadyResult>> maps(n_maps);
+  cal.ramp.cd = fit.th[0];
+  cal.ramp.chord_in = fit.th[1];
+  cal.ramp.k2_per_deg2 = fit.th[2];
+  cal.ramp.cd_re_exponent = fit.th[3];
+  cal.ramp.chord_re_exponent = fit.th[4];
+  return cal;
+}
+
+/// 3. The real static maps (φ-driven, with the formation switch) with the fitted values, at every half degree.
+std::vector<std::vector<SteadyResult>> verify_maps(const FlowConfig& cal, const std::vector<double>& phis) {
+  std::vector<std::vector<SteadyResult>> maps(kMaps);
 #pragma omp parallel for schedule(dynamic, 1)
-  for (int k = 0; k < n_maps; ++k) {
+  for (int k = 0; k < kMaps; ++k) {
     const RampMap& m = validation::kRampMaps[k];
     CapturedFlow flow(cal);
     ConstantInputs in(0.0, m.p0_psia);
     maps[static_cast<std::size_t>(k)] = static_map(flow, in, {m.p0_psia, m.t0_R}, phis);
   }
+  return maps;
+}
 
-  // 4. The calibration file: values, then the residual tables beside them.
-  std::ofstream f(out);
-  if (!f) {
-    std::fprintf(stderr, "calibrate_static: cannot write %s\n", out.c_str());
-    return 1;
-  }
+/// 4a. The calibration file's header and values.
+void write_values(std::ostream& f, const Held& h, const FlowConfig& cal, const RampFit& fit) {
+  const double* th = fit.th;
   f << "# Plant static calibration, written by validation/calibrate_static (rerun it; do not edit by hand).\n"
-    << "# build/default/validation/calibrate_static --cells " << cells << " --cf-ref " << cf_ref << " --nu0 " << nu0 << " --subsonic-friction " << sub << " --mach-width " << width << " --mach-switch " << mach_switch
-    << " -o " << out << "\n"
+    << "# build/default/validation/calibrate_static --cells " << h.cells << " --cf-ref " << h.cf_ref << " --nu0 " << h.nu0 << " --subsonic-friction " << h.sub << " --mach-width " << h.width << " --mach-switch " << h.mach_switch
+    << " -o " << h.out << "\n"
     << "# Revision " << stc::kGitRevision << ". Fitted: ramp.cd, ramp.chord_in, ramp.k2_per_deg2 (Ceres, "
-    << summary.iterations.size() << " iterations), ramp.cd_re_exponent, ramp.chord_re_exponent;\n# held: friction.cf_ref, dispersion.nu0_m2_s, "
+    << fit.summary.iterations.size() << " iterations), ramp.cd_re_exponent, ramp.chord_re_exponent;\n# held: friction.cf_ref, dispersion.nu0_m2_s, "
        "ramp.phi_form_deg, geometry.x_hinge_in, volumes.\n"
-    << "grid:\n  cells: " << cells << "\n  nozzle_refinement: " << base.grid.nozzle_refinement << "\n"
+    << "grid:\n  cells: " << h.cells << "\n  nozzle_refinement: " << cal.grid.nozzle_refinement << "\n"
     << "geometry:\n  x_hinge_in: " << cal.geometry.x_hinge_in << "\n"
-    << "friction:\n  cf_ref: " << cf_ref << "\n  re_ref_per_ft: " << cal.friction.re_ref_per_ft
-    << "\n  re_exponent: " << cal.friction.re_exponent << "\n  subsonic_factor: " << sub << "\n"
+    << "friction:\n  cf_ref: " << h.cf_ref << "\n  re_ref_per_ft: " << cal.friction.re_ref_per_ft
+    << "\n  re_exponent: " << cal.friction.re_exponent << "\n  subsonic_factor: " << h.sub << "\n"
     << "ramp:\n  cd: " << th[0] << "\n  cd_re_exponent: " << th[3] << "\n  chord_in: " << th[1]
     << "\n  chord_re_exponent: " << th[4]
     << "\n  k2_per_deg2: " << th[2]
     << "\n  phi_form_deg: " << cal.ramp.phi_form_deg << "\n"
-    << "dispersion:\n  nu0_m2_s: " << nu0 << "\n  mach_width: " << width << "\n  mach_switch: " << mach_switch << "\n";
+    << "dispersion:\n  nu0_m2_s: " << h.nu0 << "\n  mach_width: " << h.width << "\n  mach_switch: " << h.mach_switch << "\n";
+}
+
+/// 4b. The verification maps' residual tables and their summary (returned, for stdout too).
+std::string write_residuals(std::ostream& f, const std::vector<double>& phis,
+                            const std::vector<std::vector<SteadyResult>>& maps, double wall_s) {
   f << "# Residuals of the verification maps (the ramp raised 9 -> 20 deg in half degrees from the tare).\n"
     << "# x_eq: Eq 5.16/5.17/5.18 at the run's Re; p_eq: Eq 5.15 at the model's x_LE (descending branch).\n"
     << "residuals:\n";
   double sx = 0, mx = 0, sp = 0, mp = 0;
   int nx = 0, np = 0, nx_bad = 0, np_bad = 0;
   char line[256];
-  for (int k = 0; k < n_maps; ++k) {
+  for (int k = 0; k < kMaps; ++k) {
     const RampMap& m = validation::kRampMaps[k];
     f << "  - equation: \"" << m.equation << "\"\n    re_per_ft: " << m.re_per_ft << "\n    p0_psia: " << m.p0_psia
       << "\n    t0_R: " << m.t0_R << "\n    #   phi_deg  x_eq_in  x_model_in  dx_in  p_bp_over_p0  p_eq  dp  formed\n    rows:\n";
@@ -262,12 +270,46 @@ int main(int argc, char** argv) {
       }
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::snprintf(line, sizeof line,
                 "summary:\n  x_points: %d\n  x_rms_in: %.3f\n  x_max_in: %.3f\n  x_beyond_1in: %d\n  p_points: %d\n"
                 "  p_rms: %.4f\n  p_max: %.4f\n  p_beyond_0p02: %d\n  wall_s: %.0f\n",
-                nx, std::sqrt(sx / std::max(nx, 1)), mx, nx_bad, np, std::sqrt(sp / std::max(np, 1)), mp, np_bad, wall);
+                nx, std::sqrt(sx / std::max(nx, 1)), mx, nx_bad, np, std::sqrt(sp / std::max(np, 1)), mp, np_bad, wall_s);
   f << line;
-  std::cout << "wrote " << out << "\n" << line;
+  return line;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Fit the plant's static parameters to Eq 5.15-5.18 and write the calibration file"};
+  Held h;
+  app.add_option("--cells", h.cells, "grid cells")->capture_default_str();
+  app.add_option("--cf-ref", h.cf_ref, "Fanning C_f at Re 7.24e6/ft (held)")->capture_default_str();
+  app.add_option("--nu0", h.nu0, "dispersion nu0, m^2/s (held)")->capture_default_str();
+  app.add_option("--mach-switch", h.mach_switch, "Mach number of the dispersion's switch (held)")->capture_default_str();
+  app.add_option("--mach-width", h.width, "width of the dispersion's Mach switch (held)")->capture_default_str();
+  app.add_option("--subsonic-friction", h.sub, "C_f multiplier behind the LE (held)")->capture_default_str();
+  app.add_option("-o,--out", h.out, "calibration file to write")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  const auto wall0 = std::chrono::steady_clock::now();
+
+  const FlowConfig base = h.flow();
+  const auto sweeps = sweep_all(base);
+  if (sweeps.empty()) return 1;
+  const RampFit fit = fit_ramp_law(base, sweeps);
+  const FlowConfig cal = calibrated(base, fit);
+  std::vector<double> phis;
+  for (double phi = 9.0; phi <= 20.0 + 1e-9; phi += 0.5) phis.push_back(phi);
+  const auto maps = verify_maps(cal, phis);
+
+  std::ofstream f(h.out);
+  if (!f) {
+    std::fprintf(stderr, "calibrate_static: cannot write %s\n", h.out.c_str());
+    return 1;
+  }
+  write_values(f, h, cal, fit);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const std::string summary = write_residuals(f, phis, maps, wall);
+  std::cout << "wrote " << h.out << "\n" << summary;
   return 0;
 }
