@@ -4,10 +4,10 @@
 // `tolerances:`). NaN (a step that never settles, no set point) equals only NaN. Exit 1 on any moved metric or
 // a run missing from either side, with the table of what moved; --update writes the baseline instead.
 #include <CLI/CLI.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -53,25 +53,21 @@ struct BaselineRun {
   std::map<std::string, double> metrics;
 };
 
+/// The committed baseline (JSON, read as YAML by the one located reader): each run's index, label and the compared
+/// metrics, `null` for a metric that was not finite. A bad value is a located error, never yaml-cpp's own.
 std::map<std::uint64_t, BaselineRun> read_baseline(const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);  // JSON is YAML
-  } catch (const YAML::BadFile&) {
-    throw InputError("baseline", "cannot open '" + file + "' (write it with --update)");
-  } catch (const YAML::Exception& e) {
-    throw scenario::YamlError(file, e.mark, "", e.msg);
-  }
-  if (!root["runs"] || !root["runs"].IsSequence()) throw scenario::YamlError(file, root.Mark(), "runs", "expected a list of runs");
+  if (std::error_code ec; !std::filesystem::exists(file, ec))
+    throw InputError("baseline", "no such file '" + file + "' (write it with --update)");
+  const scenario::YamlNode root = scenario::YamlNode::load_file(file, nullptr, "baseline");
   std::map<std::uint64_t, BaselineRun> out;
-  for (const auto& r : root["runs"]) {
+  for (const scenario::YamlNode& r : root.maps("runs", "maps, one per run")) {
     BaselineRun b;
-    b.label = r["label"] ? r["label"].as<std::string>() : "";
-    for (const auto& [name, tol] : compared()) {
-      const YAML::Node v = r[name];
-      b.metrics[name] = !v || v.IsNull() ? std::numeric_limits<double>::quiet_NaN() : v.as<double>();
-    }
-    out[r["index"].as<std::uint64_t>()] = b;
+    b.label = r.text("label", "");
+    for (const auto& [name, tol] : compared())
+      b.metrics[name] = r.has(name) ? r.number(name) : std::numeric_limits<double>::quiet_NaN();
+    const long long index = r.integer("index");
+    if (index < 0) r.fail("index", "expected a run index >= 0");
+    if (!out.emplace(static_cast<std::uint64_t>(index), b).second) r.fail("index", "run " + std::to_string(index) + " appears twice");
   }
   return out;
 }
@@ -178,6 +174,8 @@ void add_regress(CLI::App& app) {
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->callback([=] {
     const Campaign c = load_campaign(*file);
+    // The baseline is read before any run: a bad one is refused with nothing run.
+    const std::map<std::uint64_t, BaselineRun> base = *update ? std::map<std::uint64_t, BaselineRun>{} : read_baseline(*baseline);
     SweepOptions so;
     so.campaign = *file;
     so.quiet = true;
@@ -188,7 +186,7 @@ void add_regress(CLI::App& app) {
       std::printf("baseline written: %s (%zu runs)\n", baseline->c_str(), r.table.rows.size());
       return;
     }
-    const std::vector<Line> lines = compare(c, r, read_baseline(*baseline));
+    const std::vector<Line> lines = compare(c, r, base);
     std::size_t failures = 0;
     for (const auto& l : lines) failures += l.pass ? 0 : 1;
     if (*json)

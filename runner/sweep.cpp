@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <system_error>
 #include <limits>
 
 #include "runner/run_metrics_sink.hpp"
@@ -57,7 +58,7 @@ SweepResult sweep(const SweepOptions& o, SweepExecutor& ex) {
     throw InputError("run", std::to_string(o.only) + " is out of range; the campaign has " + std::to_string(c.size()) + " runs");
   std::vector<std::uint64_t> pending;
   if (ex.coordinator()) {
-    if (o.only < 0 && !o.output.empty() && std::filesystem::exists(o.output)) {
+    if (std::error_code ec; o.only < 0 && !o.output.empty() && std::filesystem::exists(o.output, ec)) {
       ResultTable prev = read_results(o.output);
       if (prev.campaign_text != t.campaign_text || prev.columns != t.columns)
         throw InputError("output", "'" + o.output + "' holds the results of another campaign (or another version of this one); "

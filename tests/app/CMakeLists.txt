@@ -153,6 +153,9 @@ stc_cli_test(sweep_bad_run 2 "--run: 8 is out of range; the campaign has 8 runs"
 set(regress_dir ${PROJECT_SOURCE_DIR}/validation/regress)
 stc_cli_test(regress_baseline 0 "" "PASS: 0 of [0-9]+ comparisons moved"
   regress ${regress_dir}/campaign.yaml --baseline ${regress_dir}/baseline.json -j 2)
+# A bad baseline is a located error before any run (the campaign's runs would take seconds each).
+stc_cli_test(regress_bad_baseline 2 "bad_baseline.json:3:78: runs\\[0\\]\\.overruns: expected a finite number, got 'zero'" "^$"
+  regress ${regress_dir}/campaign.yaml --baseline ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_baseline.json)
 add_test(NAME cli.regress_gain_change COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regress_gain_change.sh $<TARGET_FILE:stc> ${regress_dir})
 set_tests_properties(cli.regress_gain_change PROPERTIES LABELS cli)
 # `stc calibrate` checks its files before it hands over to validation/calibrate/calibrate.py, and the script
