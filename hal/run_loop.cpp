@@ -355,6 +355,7 @@ void catch_up(const RunParts& run, std::size_t n, LoopState& ls, RunSummary& out
       r.loop_flags = kLoopSkipped | (j == 0 ? kLoopSetStart : 0u);
       r.wake_latency_s = 0.0;
       r.exec_s = 0.0;
+      r.exec_cpu_s = 0.0;  // nothing computed for it (the buffer's row still holds the overrun set's time)
     }
     const IoStatus w = run.daq.write(std::span<const control::Command>(run.buf.commands.data(), n));
     if (w != IoStatus::ok) record_fault(run.daq, "catch-up write", w, ls.k, m, ls, out);

@@ -103,10 +103,11 @@ class Rows final : public hal::TickSink {
     std::uint64_t k;
     double cmd, x_des, phi_meas;
     std::uint32_t flags;
+    double exec_cpu_s;
   };
   std::vector<Row> rows;
   void append(const hal::TickRecord& r) noexcept override {
-    rows.push_back({r.k, r.command.phi_cmd_deg, r.x_des_in, r.reading->sample.phi_meas_deg, r.loop_flags});
+    rows.push_back({r.k, r.command.phi_cmd_deg, r.x_des_in, r.reading->sample.phi_meas_deg, r.loop_flags, r.exec_cpu_s});
   }
 };
 

@@ -4,6 +4,8 @@
 // hand for each case.
 #include <gtest/gtest.h>
 
+#include <ctime>
+
 #include "fakes.hpp"
 #include "core/error.hpp"
 #include "hal/run_loop.hpp"
@@ -117,6 +119,27 @@ TEST_F(RunLoop, OverrunSkipLogsTheMissedSetsAndKeepsTheGrid) {
   for (std::uint64_t k = 6; k <= 8; ++k) EXPECT_EQ(log.rows[k].cmd, 5.5);  // the last command held
   EXPECT_EQ(c.k, 17u);  // the controller saw 20 − 3 samples
   EXPECT_EQ(log.rows[9].cmd, 9.5);
+}
+
+TEST_F(RunLoop, CaughtUpSetsLogNoComputeTime) {
+  cfg.samples_per_set = 1;
+  cfg.samples = 20;
+  cfg.overrun_policy = OverrunPolicy::skip;
+  c.hook = [&](std::uint64_t k) {
+    if (k != 5) return;
+    // 4 ms of this thread's CPU (a busy wait, not a sleep): the set overruns and its row carries the time.
+    const auto cpu0 = std::clock();
+    while (static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC < 4e-3) {
+    }
+  };
+  const RunSummary s = run_on_wall_clock();
+  EXPECT_EQ(s.reason, StopReason::completed);
+  ASSERT_GE(s.stats.skipped_sets, 1u);
+  ASSERT_EQ(log.rows.size(), 20u);
+  EXPECT_GE(log.rows[5].exec_cpu_s, 3e-3);
+  for (const auto& r : log.rows) {
+    if (r.flags & kLoopSkipped) EXPECT_EQ(r.exec_cpu_s, 0.0) << r.k;  // was the overrun set's 4 ms
+  }
 }
 
 TEST_F(RunLoop, LateWakesAreFlagged) {
