@@ -138,7 +138,9 @@ TEST_F(RunLoop, CaughtUpSetsLogNoComputeTime) {
   ASSERT_EQ(log.rows.size(), 20u);
   EXPECT_GE(log.rows[5].exec_cpu_s, 3e-3);
   for (const auto& r : log.rows) {
-    if (r.flags & kLoopSkipped) EXPECT_EQ(r.exec_cpu_s, 0.0) << r.k;  // was the overrun set's 4 ms
+    if (r.flags & kLoopSkipped) {
+      EXPECT_EQ(r.exec_cpu_s, 0.0) << r.k;  // was the overrun set's 4 ms
+    }
   }
 }
 
