@@ -125,8 +125,10 @@ TEST_F(RunLoop, CaughtUpSetsLogNoComputeTime) {
   cfg.samples_per_set = 1;
   cfg.samples = 20;
   cfg.overrun_policy = OverrunPolicy::skip;
+  std::uint64_t busy_k = 0;  // the first stepped tick from 5 on (a loaded machine may skip tick 5 itself)
   c.hook = [&](std::uint64_t k) {
-    if (k != 5) return;
+    if (k < 5 || busy_k) return;
+    busy_k = k;
     // 4 ms of this thread's CPU (a busy wait, not a sleep): the set overruns and its row carries the time.
     const auto cpu0 = std::clock();
     while (static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC < 4e-3) {
@@ -136,7 +138,8 @@ TEST_F(RunLoop, CaughtUpSetsLogNoComputeTime) {
   EXPECT_EQ(s.reason, StopReason::completed);
   ASSERT_GE(s.stats.skipped_sets, 1u);
   ASSERT_EQ(log.rows.size(), 20u);
-  EXPECT_GE(log.rows[5].exec_cpu_s, 3e-3);
+  ASSERT_GE(busy_k, 5u);
+  EXPECT_GE(log.rows[busy_k].exec_cpu_s, 3e-3);
   for (const auto& r : log.rows) {
     if (r.flags & kLoopSkipped) {
       EXPECT_EQ(r.exec_cpu_s, 0.0) << r.k;  // was the overrun set's 4 ms
