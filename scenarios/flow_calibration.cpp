@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/format.hpp"
+#include "scenarios/parsed_file_cache.hpp"
 #include "scenarios/yaml_input.hpp"
 
 namespace stc::scenario {
@@ -110,7 +111,9 @@ const Schema& calibration_schema() {
   return schema;
 }
 
-PlantCalibration load_plant_calibration(const std::string& path) {
+namespace {
+
+PlantCalibration parse_plant_calibration(const std::string& path) {
   const YamlNode root = YamlNode::load_file(path, &calibration_schema(), "calibration");
   PlantCalibration cal;
   read_flow(root, cal.flow);
@@ -129,6 +132,13 @@ PlantCalibration load_plant_calibration(const std::string& path) {
   if (root.has("transducers"))
     cal.wall_interaction_length_in = root.child("transducers").number("wall_interaction_length_in");
   return cal;
+}
+
+}  // namespace
+
+PlantCalibration load_plant_calibration(const std::string& path) {
+  static ParsedFileCache<PlantCalibration> cache;
+  return cache.get(path, "calibration", parse_plant_calibration);
 }
 
 sim::ForcingConfig calibrated_forcing(const std::string& path) { return load_plant_calibration(path).forcing; }

@@ -8,6 +8,7 @@
 
 #include "core/format.hpp"
 #include "scenarios/model_file.hpp"
+#include "scenarios/parsed_file_cache.hpp"
 #include "scenarios/schema.hpp"
 #include "scenarios/yaml_input.hpp"
 
@@ -49,7 +50,9 @@ const Schema& reduced_model_schema() {
   return schema;
 }
 
-std::shared_ptr<const sim::ReducedModel> read_reduced_model(const std::string& path) {
+namespace {
+
+std::shared_ptr<const sim::ReducedModel> parse_reduced_model(const std::string& path) {
   const YamlNode root = YamlNode::load_file(path, &reduced_model_schema(), "reduced_model");
   auto m = std::make_shared<sim::ReducedModel>();
   m->p0_ref_psia = root.number("p0_ref_psia");
@@ -103,6 +106,13 @@ std::shared_ptr<const sim::ReducedModel> read_reduced_model(const std::string& p
     throw YamlError(path, root.node().Mark(), "", e.message());
   }
   return m;
+}
+
+}  // namespace
+
+std::shared_ptr<const sim::ReducedModel> read_reduced_model(const std::string& path) {
+  static ParsedFileCache<std::shared_ptr<const sim::ReducedModel>> cache;
+  return cache.get(path, "reduced_model", parse_reduced_model);
 }
 
 }  // namespace stc::scenario

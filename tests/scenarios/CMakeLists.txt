@@ -3,6 +3,7 @@
 stc_gtest(test_scenarios SOURCES test_scenario.cpp LIBS stc_app_commands stc_scenarios stc_hal)
 # The reader's checks of a whole input: documents, tags, quotes, size and node limits, directories, times.
 stc_gtest(test_input_limits SOURCES test_input_limits.cpp LIBS stc_scenarios)
+stc_gtest(test_parsed_file_cache SOURCES test_parsed_file_cache.cpp LIBS stc_scenarios)
 
 add_test(NAME cli.bad_scenarios COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_scenarios.sh $<TARGET_FILE:stc>
          ${PROJECT_SOURCE_DIR}/tests/data/bad_scenarios)
