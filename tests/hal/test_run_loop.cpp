@@ -129,9 +129,15 @@ TEST_F(RunLoop, CaughtUpSetsLogNoComputeTime) {
   c.hook = [&](std::uint64_t k) {
     if (k < 5 || busy_k) return;
     busy_k = k;
-    // 4 ms of this thread's CPU (a busy wait, not a sleep): the set overruns and its row carries the time.
-    const auto cpu0 = std::clock();
-    while (static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC < 4e-3) {
+    // 4 ms of this thread's CPU (a busy wait, not a sleep; the thread's clock, as the loop measures it): the
+    // set overruns and its row carries the time.
+    auto thread_cpu_s = [] {
+      timespec ts{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+      return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    };
+    const double cpu0 = thread_cpu_s();
+    while (thread_cpu_s() - cpu0 < 4e-3) {
     }
   };
   const RunSummary s = run_on_wall_clock();
