@@ -12,7 +12,9 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <chrono>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "app/arg_checks.hpp"
@@ -22,6 +24,10 @@
 #include "core/atomic_file.hpp"
 #include "core/format.hpp"
 #include "app/report.hpp"
+#include "app/live/live_run.hpp"
+#include "app/live/live_server.hpp"
+#include "hal/live_feed.hpp"
+#include "hal/signals.hpp"
 #include "runner/run_metrics_sink.hpp"
 #include "runner/run_scenario.hpp"
 #include "core/error.hpp"
@@ -40,7 +46,8 @@ void add_if_finite(Report& r, const std::string& k, double v) {
   if (std::isfinite(v)) r.add(k, v);
 }
 
-void report_run(const scenario::Scenario& s, const RunResult& res, bool json) {
+/// What the run's report says, as a Report (stdout and the live view's end event).
+Report run_report(const scenario::Scenario& s, const RunResult& res) {
   const auto& st = res.summary.stats;
   Report r;
   r.add("scenario", s.name);
@@ -60,7 +67,11 @@ void report_run(const scenario::Scenario& s, const RunResult& res, bool json) {
     r.add("wake_latency_max_us", st.wake_latency_s.max * 1e6);
     r.add("exec_cpu_max_us_per_set", st.exec_cpu_s.max * 1e6);
   }
-  r.print(std::cout, json);
+  return r;
+}
+
+void report_run(const scenario::Scenario& s, const RunResult& res, bool json) {
+  run_report(s, res).print(std::cout, json);
 }
 
 void add_run(CLI::App& app) {
@@ -77,6 +88,13 @@ void add_run(CLI::App& app) {
   cmd->add_flag("--schema", *schema, "print every scenario key (Markdown, as `stc schema scenario`) and exit");
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->add_flag("--no-progress", *no_progress, "no progress bar (it is shown only on a terminal anyway)");
+  auto live = std::make_shared<std::string>();
+  auto hold = std::make_shared<double>(1.0);
+  auto* live_opt = cmd->add_option("--live", *live, "serve the live view (docs/cli/live.md) on ADDR:PORT while the run "
+                                                   "goes (default 127.0.0.1:8765; port 0: any free one)")
+                       ->expected(0, 1);
+  cmd->add_option("--live-hold-s", *hold, "with --live: keep serving this long after the run ends")
+      ->check(number_in(0.0, 86400.0, "0 <= live_hold_s <= 86400"))->capture_default_str();
   cmd->callback([=] {
     if (*schema) {
       std::cout << schema_page("scenario");
@@ -96,7 +114,10 @@ void add_run(CLI::App& app) {
     RunOptions o;
     o.log_path = *out;
     o.progress = !*no_progress && isatty(STDERR_FILENO);
-    const RunResult res = run_sim(s, o);
+    const std::string address = live->empty() ? std::string("127.0.0.1:8765") : *live;
+    const RunResult res = run_with_live(s, o, live_opt->count() ? &address : nullptr, *hold,
+                                        [&s](const RunOptions& ro) { return run_sim(s, ro); },
+                                        [&s](const RunResult& rr) { return run_report(s, rr); });
     report_run(s, res, *json);
     if (res.summary.exit_code() != 0) {
       std::cerr << "stc run: " << stop_line(res) << "\n";
@@ -281,6 +302,46 @@ void add_score(Report& r, const hal::RunScore& m, double rate) {
   if (!rows.empty()) r.add_table("step_responses", {"t_s", "from_in", "to_in", "overshoot_pct", "settling_s"}, rows);
 }
 
+/// `stc summary`'s report of a run log (also the end event of `stc view`).
+Report summary_report(const std::string& file) {
+  hal::H5Reader rd(file);
+  const auto t = rd.read_vector("time_s");
+  const double rate = rd.has_attribute("sample_rate_hz") ? rd.attribute_number("sample_rate_hz") : 1000.0;
+  // A run log lacks a dataset only when damaged, or (the truth) when a rig wrote it: never silently.
+  const bool simulated = rd.has_attribute("backend") && rd.attribute_string("backend").rfind("sim", 0) == 0;
+  std::vector<std::string> missing;
+  auto opt = [&](const char* n) {
+    if (rd.has(n)) return rd.read_vector(n);
+    if (std::string(n).rfind("truth/", 0) != 0 || simulated) missing.emplace_back(n);
+    return std::vector<double>(t.size(), NAN);
+  };
+  const auto xdes = opt("control/x_des_in"), xmeas = opt("control/x_meas_in"), xtrue = opt("truth/x_le_in");
+  const auto unstarted = opt("truth/unstarted"), phi_cmd = opt("actuator/phi_cmd_deg");
+  Report r;
+  r.add("log", file);
+  if (rd.has_attribute("scenario_name")) r.add("scenario", rd.attribute_string("scenario_name"));
+  report_closing(rd, r);
+  r.add("samples", static_cast<long long>(t.size()));
+  r.add("duration_s", static_cast<double>(t.size()) / rate);
+  add_score(r, hal::score_run({xdes, xmeas, xtrue, unstarted, phi_cmd}, scored_from_k(rd, rate), 1.0 / rate), rate);
+  for (const char* k : {"overruns", "skipped_sets", "late_wakes", "io_errors", "exit_code"})
+    if (rd.has_attribute(k)) r.add(k, rd.attribute_number(k));
+  // The command written when the run ended (the ramp retracted), apart from the controller's last one.
+  if (rd.has_attribute("final_command_deg")) r.add("safe_command_deg", rd.attribute_number("final_command_deg"));
+  if (rd.has_attribute("stop_reason")) r.add("stop_reason", rd.attribute_string("stop_reason"));
+  if (rd.has("truth/unstarted")) r.add("unstarts", static_cast<long long>(hal::rising_edges(unstarted)));
+  if (rd.has("control/stack_flags")) r.add("stack_unstart_trips", static_cast<long long>(stack_unstart_trips(rd)));
+  if (rd.has_attribute("stop_message") && rd.attribute_string("stop_message") != " ")
+    r.add("stop_message", rd.attribute_string("stop_message"));
+  if (!missing.empty()) {
+    std::string list;
+    for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
+    r.add("missing_datasets", list);
+    std::cerr << "stc: warning: '" << file << "' has no " << list << ": the metrics that need it are left out\n";
+  }
+  return r;
+}
+
 void add_summary(CLI::App& app) {
   auto* cmd = app.add_subcommand("summary", "metrics of a run log: e_RMS against x_Des and against the truth, "
                                             "overshoot, settling, overruns, unstarts");
@@ -288,43 +349,78 @@ void add_summary(CLI::App& app) {
   auto json = std::make_shared<bool>(false);
   cmd->add_option("log", *file, "the run log")->required()->check(existing_not_directory());
   cmd->add_flag("--json", *json, "print one JSON object");
+  cmd->callback([=] { summary_report(*file).print(std::cout, *json); });
+}
+
+/// A finished log's rows as the live view's samples (the datasets stc run writes; NaN where the log has none).
+std::vector<hal::LiveSample> log_samples(const hal::H5Reader& rd) {
+  const auto t = rd.read_vector("time_s");
+  const std::size_t n = t.size();
+  auto col = [&](const char* name) { return rd.has(name) ? rd.read_vector(name) : std::vector<double>(n, NAN); };
+  const auto x = col("control/x_meas_in"), xd = col("control/x_des_in"), xt = col("truth/x_le_in");
+  const auto pc = col("actuator/phi_cmd_deg"), pm = col("actuator/phi_meas_deg"), un = col("truth/unstarted");
+  const auto lf = col("loop/flags"), cf = col("control/flags"), sf = col("control/stack_flags");
+  const hal::H5Table p = rd.has("sample/p_psia") ? rd.read("sample/p_psia") : hal::H5Table{};
+  auto bits = [](double v) { return std::isfinite(v) ? static_cast<std::uint32_t>(v) : 0u; };
+  std::vector<hal::LiveSample> out(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    hal::LiveSample& s = out[k];
+    s.k = k;
+    s.t_s = t[k];
+    s.x_meas_in = x[k], s.x_des_in = xd[k], s.x_truth_in = xt[k], s.phi_cmd_deg = pc[k], s.phi_meas_deg = pm[k];
+    s.unstarted = std::isfinite(un[k]) && un[k] != 0.0;
+    s.loop_flags = bits(lf[k]), s.cmd_flags = bits(cf[k]), s.stack_flags = bits(sf[k]);
+    for (std::size_t i = 0; i < s.p_psia.size(); ++i)
+      s.p_psia[i] = k < p.rows && i < p.columns ? static_cast<float>(p.at(k, i)) : NAN;
+  }
+  return out;
+}
+
+void add_view(CLI::App& app) {
+  auto* cmd = app.add_subcommand("view", "serve a finished run log in the live view's page (docs/cli/live.md), "
+                                         "with a time slider, until Ctrl-C");
+  auto file = std::make_shared<std::string>();
+  auto live = std::make_shared<std::string>("127.0.0.1:8765");
+  auto hold = std::make_shared<double>(0.0);
+  cmd->add_option("log", *file, "the run log")->required()->check(existing_not_directory());
+  cmd->add_option("--live", *live, "where to serve: ADDR:PORT (port 0: any free one)")->capture_default_str();
+  cmd->add_option("--hold-s", *hold, "stop serving after this long (0: until SIGINT or SIGTERM)")
+      ->check(number_in(0.0, 86400.0, "0 <= hold_s <= 86400"))->capture_default_str();
   cmd->callback([=] {
-    hal::H5Reader rd(*file);
-    const auto t = rd.read_vector("time_s");
+    const hal::H5Reader rd(*file);
+    const std::vector<hal::LiveSample> samples = log_samples(rd);
     const double rate = rd.has_attribute("sample_rate_hz") ? rd.attribute_number("sample_rate_hz") : 1000.0;
-    // A run log lacks a dataset only when damaged, or (the truth) when a rig wrote it: never silently.
-    const bool simulated = rd.has_attribute("backend") && rd.attribute_string("backend").rfind("sim", 0) == 0;
-    std::vector<std::string> missing;
-    auto opt = [&](const char* n) {
-      if (rd.has(n)) return rd.read_vector(n);
-      if (std::string(n).rfind("truth/", 0) != 0 || simulated) missing.emplace_back(n);
-      return std::vector<double>(t.size(), NAN);
-    };
-    const auto xdes = opt("control/x_des_in"), xmeas = opt("control/x_meas_in"), xtrue = opt("truth/x_le_in");
-    const auto unstarted = opt("truth/unstarted"), phi_cmd = opt("actuator/phi_cmd_deg");
-    Report r;
-    r.add("log", *file);
-    if (rd.has_attribute("scenario_name")) r.add("scenario", rd.attribute_string("scenario_name"));
-    report_closing(rd, r);
-    r.add("samples", static_cast<long long>(t.size()));
-    r.add("duration_s", static_cast<double>(t.size()) / rate);
-    add_score(r, hal::score_run({xdes, xmeas, xtrue, unstarted, phi_cmd}, scored_from_k(rd, rate), 1.0 / rate), rate);
-    for (const char* k : {"overruns", "skipped_sets", "late_wakes", "io_errors", "exit_code"})
-      if (rd.has_attribute(k)) r.add(k, rd.attribute_number(k));
-    // The command written when the run ended (the ramp retracted), apart from the controller's last one.
-    if (rd.has_attribute("final_command_deg")) r.add("safe_command_deg", rd.attribute_number("final_command_deg"));
-    if (rd.has_attribute("stop_reason")) r.add("stop_reason", rd.attribute_string("stop_reason"));
-    if (rd.has("truth/unstarted")) r.add("unstarts", static_cast<long long>(hal::rising_edges(unstarted)));
-    if (rd.has("control/stack_flags")) r.add("stack_unstart_trips", static_cast<long long>(stack_unstart_trips(rd)));
-    if (rd.has_attribute("stop_message") && rd.attribute_string("stop_message") != " ")
-      r.add("stop_message", rd.attribute_string("stop_message"));
-    if (!missing.empty()) {
-      std::string list;
-      for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
-      r.add("missing_datasets", list);
-      std::cerr << "stc: warning: '" << *file << "' has no " << list << ": the metrics that need it are left out\n";
-    }
-    r.print(std::cout, *json);
+    auto attr = [&rd](const char* k, const std::string& def) { return rd.has_attribute(k) ? rd.attribute_string(k) : def; };
+    auto num = [&rd](const char* k, double def) { return rd.has_attribute(k) ? rd.attribute_number(k) : def; };
+    Report info;
+    info.add("name", attr("scenario_name", *file));
+    info.add("family", attr("family", ""));
+    info.add("sample_rate_hz", rate);
+    info.add("duration_s", static_cast<double>(samples.size()) / rate);
+    info.add("controller", attr("controller", "open_loop"));
+    info.add("loop_closes_s", num("loop_closes_s", 0.0));
+    info.add("safe_angle_deg", num("safe_angle_deg", 0.0));
+    info.add_numbers("stations_in", std::vector<double>(control::kRigStationX_in.begin(), control::kRigStationX_in.end()));
+    info.add("view", true);
+    hal::LiveFeed feed(rate);
+    LiveServer server(parse_live_address(*live), feed, info, LiveServer::Keep::all);
+    hal::StopSignals signals;
+    std::cerr << "live view of " << *file << ": " << server.url() << " (Ctrl-C ends)" << std::endl;
+    for (const hal::LiveSample& s : samples)
+      while (!feed.push(s)) std::this_thread::sleep_for(std::chrono::milliseconds(1));  // the pump drains it
+    Report stopped;
+    stopped.add("stop_reason", attr("stop_reason", "completed"));
+    const std::string message = attr("stop_message", "");
+    if (!message.empty() && message != " ") stopped.add("stop_message", message);
+    stopped.add("final_command_deg", num("final_command_deg", 0.0));
+    stopped.add("safe_state_confirmed", num("safe_state_confirmed", 1.0) != 0.0);
+    stopped.add("exit_code", static_cast<long long>(num("exit_code", 0.0)));
+    server.stopped(std::move(stopped));
+    server.finish(summary_report(*file));
+    const auto t0 = std::chrono::steady_clock::now();
+    while (signals.flag().load() == 0 &&
+           (*hold == 0.0 || std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < *hold))
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
   });
 }
 
@@ -335,6 +431,7 @@ void add_run_commands(CLI::App& app) {
   add_replay(app);
   add_export(app);
   add_summary(app);
+  add_view(app);
 }
 
 }  // namespace stc::app

@@ -25,7 +25,7 @@ void add_plant_commands(CLI::App& app);
 void add_measure_commands(CLI::App& app);
 void add_identify_commands(CLI::App& app);
 void add_design_commands(CLI::App& app);
-void add_run_commands(CLI::App& app);  ///< run, replay, export, summary
+void add_run_commands(CLI::App& app);  ///< run, replay, export, summary, view
 void add_sweep_commands(CLI::App& app);    ///< sweep (merge, diff, show)
 void add_regress_commands(CLI::App& app);  ///< regress
 void add_calibrate_commands(CLI::App& app);  ///< calibrate (validation/calibrate/calibrate.py)

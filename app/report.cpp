@@ -54,6 +54,10 @@ void Report::add_number_or_null(std::string key, double value) {
   }
 }
 
+void Report::add_numbers(std::string key, std::vector<double> values) {
+  items_.emplace_back(std::move(key), std::make_shared<const std::vector<double>>(std::move(values)));
+}
+
 void Report::add_object(std::string key, Report object) {
   items_.emplace_back(std::move(key), std::make_shared<const Report>(std::move(object)));
 }
@@ -84,6 +88,14 @@ std::string scalar_text(const Value& v, bool json) {
   if (auto i = std::get_if<long long>(&v)) return std::to_string(*i);
   if (auto b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (auto s = std::get_if<std::string>(&v)) return json ? json_quote(*s) : *s;
+  if (auto l = std::get_if<std::shared_ptr<const std::vector<double>>>(&v)) {
+    std::string out = json ? "[" : "";
+    for (std::size_t i = 0; i < (*l)->size(); ++i) {
+      const double x = (**l)[i];
+      out += (i ? (json ? ", " : ",") : "") + (std::isfinite(x) ? format_double(x) : std::string(json ? "null" : "-"));
+    }
+    return json ? out + "]" : out;
+  }
   return json ? "null" : "-";
 }
 

@@ -2,8 +2,8 @@
 // What a subcommand prints: an ordered list of named results, written as aligned text for people or as one
 // JSON object (--json) for scripts — the one JSON writer of the command line. Keys are the quantities' names
 // (`p_p0`, `x_le_in`, ...). A non-finite number is a bug, never output: adding one throws; a quantity that may
-// have no value is added with add_number_or_null (JSON null, text "-"). Objects nest (add_object) and lists of
-// objects are arrays (add_list).
+// have no value is added with add_number_or_null (JSON null, text "-"). Objects nest (add_object), lists of
+// objects are arrays (add_list), and so are lists of numbers (add_numbers).
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -20,6 +20,8 @@ class Report {
   void add(std::string key, std::string value);
   /// A number that may be missing (NaN, infinite): JSON null, text "-".
   void add_number_or_null(std::string key, double value);
+  /// A list of numbers: JSON an array (null where not finite), text comma-separated.
+  void add_numbers(std::string key, std::vector<double> values);
   /// A nested object.
   void add_object(std::string key, Report object);
   /// An array of objects (JSON); text, one line per object.
@@ -33,8 +35,9 @@ class Report {
 
  private:
   struct Null {};
+  using Numbers = std::shared_ptr<const std::vector<double>>;
   using Value = std::variant<double, long long, bool, std::string, Null, std::shared_ptr<const Report>,
-                             std::shared_ptr<const std::vector<Report>>>;
+                             std::shared_ptr<const std::vector<Report>>, Numbers>;
   void print_json(std::ostream& os) const;
   void print_text(std::ostream& os, const std::string& indent) const;
   struct Table {

@@ -13,6 +13,7 @@
 #include "app/arg_checks.hpp"
 #include "app/one_line.hpp"
 #include "app/report.hpp"
+#include "app/live/live_run.hpp"
 #include "runner/run_scenario.hpp"
 #include "core/error.hpp"
 #include "hal/h5_failure.hpp"
@@ -35,8 +36,8 @@ constexpr const char* kBackend = "comedi";
 constexpr const char* kBackend = "sim";
 #endif
 
-/// The run's outcome on stdout: the stop, the final command and the loop's timing (one JSON object with --json).
-void print_report(const stc::runner::RunResult& res, bool json) {
+/// The run's outcome: the stop, the final command and the loop's timing (stdout, and the live view's end event).
+stc::app::Report rig_report(const stc::runner::RunResult& res) {
   stc::app::Report r;
   r.add("backend", std::string(kBackend));
   r.add("log", res.log_path);
@@ -52,7 +53,7 @@ void print_report(const stc::runner::RunResult& res, bool json) {
     r.add("exec_cpu_max_us", res.summary.stats.exec_cpu_s.max * 1e6);
     r.add("exec_cpu_mean_us", res.summary.stats.exec_cpu_s.mean() * 1e6);
   }
-  r.print(std::cout, json);
+  return r;
 }
 }  // namespace
 
@@ -72,6 +73,13 @@ static int run_rig(int argc, char** argv) {
       ->check(stc::app::number_in(1e-3, 60.0, "0.001 <= watchdog_s <= 60"))->capture_default_str();
   app.add_flag("--no-rt", no_rt, "ignore the scenario's realtime keys (no SCHED_FIFO, no mlockall)");
   app.add_flag("--json", json, "print one JSON object");
+  std::string live;
+  double live_hold_s = 1.0;
+  auto* live_opt = app.add_option("--live", live, "serve the live view (docs/cli/live.md) on ADDR:PORT while the loop "
+                                                  "runs (default 127.0.0.1:8765; port 0: any free one)")
+                       ->expected(0, 1);
+  app.add_option("--live-hold-s", live_hold_s, "with --live: keep serving this long after the run ends")
+      ->check(stc::app::number_in(0.0, 86400.0, "0 <= live_hold_s <= 86400"))->capture_default_str();
   stc::app::guard_numeric_options(app);
   try {
     app.parse(argc, argv);
@@ -100,8 +108,11 @@ static int run_rig(int argc, char** argv) {
     sim.run_ahead = true;  // stc-rig is always paced by the clock: the plant computes ahead on its own thread
     stc::hal::SimDaq daq(sim);
 #endif
-    const auto res = stc::runner::run_with(s, daq, clock, o);
-    print_report(res, json);
+    const std::string address = live.empty() ? std::string("127.0.0.1:8765") : live;
+    const auto res = stc::app::run_with_live(
+        s, o, live_opt->count() ? &address : nullptr, live_hold_s,
+        [&](const stc::runner::RunOptions& ro) { return stc::runner::run_with(s, daq, clock, ro); }, rig_report);
+    rig_report(res).print(std::cout, json);
     if (res.summary.exit_code() != 0) std::cerr << "stc-rig: " << stc::runner::stop_line(res) << "\n";
     return res.summary.exit_code();
   } catch (const CLI::CallForVersion&) {

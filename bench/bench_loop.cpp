@@ -2,13 +2,20 @@
 // the set bookkeeping, schedule, statistics, the volts → Sample conversion of the channel map, the Daq calls
 // and the run log's row copy (its HDF5 writing runs on the writer thread, which this measures only through
 // the rare waits for a free chunk). The Daq hands out fixed volts; the controller returns a constant.
+// With the live view (arg 2), each row also goes into hal::LiveFeed's ring, drained by a second thread (the
+// live server's pump; what the server and its browsers then do runs on other threads). The bench's loop runs
+// ~10^4 times faster than real time, so that thread spins instead of waking every 20 ms: the ring is never full
+// and every push pays the cross-core traffic of a real one.
 //   build/.../bench/stc_bench_loop --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <atomic>
 #include <filesystem>
+#include <thread>
 
 #include "hal/channel_map.hpp"
 #include "hal/clock.hpp"
+#include "hal/live_feed.hpp"
 #include "hal/realtime.hpp"
 #include "hal/run_log.hpp"
 #include "hal/run_loop.hpp"
@@ -58,10 +65,26 @@ class ConstController final : public control::Controller {
   control::Estimates e_{};
 };
 
-/// Arg 0: samples per set; arg 1: 1 = with the run log (truth included), 0 = without.
+/// The run log and the live feed, as `stc run --live` hands the rows to both.
+class Both final : public hal::TickSink {
+ public:
+  Both(hal::TickSink* log, hal::TickSink* live) : log_(log), live_(live) {}
+  void append(const hal::TickRecord& r) noexcept override {
+    if (log_) log_->append(r);
+    if (live_) live_->append(r);
+  }
+
+ private:
+  hal::TickSink* log_;
+  hal::TickSink* live_;
+};
+
+/// Arg 0: samples per set; arg 1: 1 = with the run log (truth included), 0 = without; arg 2: 1 = with the live
+/// feed (and a thread draining it).
 void BM_LoopOverheadPerTick(benchmark::State& state) {
   const auto n_set = static_cast<std::size_t>(state.range(0));
   const bool with_log = state.range(1) != 0;
+  const bool with_live = state.range(2) != 0;
   constexpr std::uint64_t kTicks = 20000;
   const std::string path = (std::filesystem::temp_directory_path() / "stc_bench_loop.h5").string();
   hal::keep_freed_memory();  // as the run commands do
@@ -83,10 +106,25 @@ void BM_LoopOverheadPerTick(benchmark::State& state) {
       rc.buffers = kTicks / rc.chunk_rows + 2;
       log = std::make_unique<hal::RunLog>(rc);
     }
+    hal::LiveFeed feed(1000.0);
+    std::atomic<bool> done{false};
+    std::thread pump;
+    if (with_live)
+      pump = std::thread([&feed, &done] {
+        hal::LiveSample x;
+        while (!done.load(std::memory_order_relaxed)) {
+          while (feed.pop(x)) benchmark::DoNotOptimize(x.t_s);
+          std::this_thread::yield();  // faster than the live pump: the ring is never full here
+        }
+      });
+    Both sinks(log.get(), with_live ? &feed : nullptr);
     state.ResumeTiming();
-    const auto s = hal::run_loop(daq, ctl, clock, cfg, log.get());
+    const auto s = hal::run_loop(daq, ctl, clock, cfg, &sinks);
     benchmark::DoNotOptimize(s.samples);
     state.PauseTiming();
+    done = true;
+    if (pump.joinable()) pump.join();
+    state.counters["live_dropped"] = static_cast<double>(feed.dropped());
     log.reset();  // the final flush and close are not per-tick work
     state.ResumeTiming();
   }
@@ -95,7 +133,9 @@ void BM_LoopOverheadPerTick(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   std::filesystem::remove(path);
 }
-BENCHMARK(BM_LoopOverheadPerTick)->Args({1, 0})->Args({1, 1})->Args({20, 1})->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoopOverheadPerTick)
+    ->Args({1, 0, 0})->Args({1, 1, 0})->Args({20, 1, 0})->Args({1, 1, 1})->Args({20, 1, 1})
+    ->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -3,7 +3,7 @@
 # compiled only in that build (comedilib headers), its fake-device tests with it.
 add_library(stc_hal h5_failure.cpp h5_writer.cpp h5_reader.cpp
   channel_map.cpp sim_daq.cpp replay_daq.cpp clock.cpp run_loop.cpp run_log.cpp run_metrics.cpp signals.cpp
-  realtime.cpp)
+  realtime.cpp live_feed.cpp)
 target_link_libraries(stc_hal PUBLIC stc_core stc_controller stc_control stc_sim PRIVATE stc::hdf5 stc_warnings)
 target_compile_definitions(stc_hal PUBLIC STC_DAQ_$<UPPER_CASE:${STC_DAQ}>=1)
 find_package(Threads REQUIRED)

@@ -157,6 +157,7 @@ RunResult run_with(const scenario::Scenario& s, hal::Daq& daq, hal::Clock& clock
     lc.stop_signal = &sig->flag();
   }
   res.summary = hal::run_loop(daq, *controller, clock, lc, &tee);
+  if (o.on_stop) o.on_stop(res.summary);
   sig.reset();
   const auto& st = res.summary.stats;
   hal::Attributes fin;

@@ -2,6 +2,7 @@
 // The one run pipeline, what `stc run`, `stc replay`, `stc sweep` and `stc-rig` share: a validated Scenario turned into a
 // controller, a loop configuration and a run log, run through some Daq on some clock.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -26,6 +27,8 @@ struct RunOptions {
   bool signals = true;           ///< SIGINT/SIGTERM stop the run (safe state, log finalised)
   hal::Attributes extra;         ///< more creation attributes
   hal::TickSink* observer = nullptr;  ///< also sees every row (a campaign's metrics)
+  /// Called the moment the loop has stopped (the safe state written), before the log is finished.
+  std::function<void(const hal::RunSummary&)> on_stop;
 };
 
 struct RunResult {

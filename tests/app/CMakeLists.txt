@@ -125,6 +125,12 @@ stc_cli_test(design_bad_variant 2 "--variant: bogus not in" "^$" design --model 
 stc_gtest(test_campaign SOURCES test_campaign.cpp LIBS stc_app_commands)
 # The command line's validators: finite numbers in range, whole integers, no negative unsigned, files.
 stc_gtest(test_arg_checks SOURCES test_arg_checks.cpp LIBS stc_app_commands)
+# The live view: its server read by an HTTP client, and the page driven in headless Chromium beside a paced
+# stc-rig run (the screenshot's pixels, the stream's updates, the safe state within 200 ms).
+stc_gtest(test_live_server SOURCES test_live_server.cpp LIBS stc_app_commands PkgConfig::HTTPLIB)
+add_test(NAME cli.live_view COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/live_view.py $<TARGET_FILE:stc-rig>
+         ${PROJECT_SOURCE_DIR}/scenarios/library/default.yaml $<TARGET_FILE:stc> WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.live_view PROPERTIES LABELS "cli;live" TIMEOUT 120)
 
 # The input mutation campaign (tests/reliability/): hundreds of mutated inputs and argument lists through stc.
 add_test(NAME reliability.mutation_campaign

@@ -1,4 +1,5 @@
 stc_gtest(test_hal_h5 SOURCES test_h5_reader.cpp LIBS stc_hal)
+stc_gtest(test_hal_live_feed SOURCES test_live_feed.cpp LIBS stc_hal)
 # The HAL and the loop: loop logic on a virtual clock, the run log, metrics and the channel map, the
 # controller seam. The comedi backend's tests run against a fake device, in the comedi build only.
 stc_gtest(test_hal_loop SOURCES test_run_loop.cpp test_control.cpp test_sim_daq.cpp LIBS stc_hal stc_control stc_scenarios)
