@@ -370,6 +370,7 @@ std::vector<hal::LiveSample> log_samples(const hal::H5Reader& rd) {
     s.x_meas_in = x[k], s.x_des_in = xd[k], s.x_truth_in = xt[k], s.phi_cmd_deg = pc[k], s.phi_meas_deg = pm[k];
     s.unstarted = std::isfinite(un[k]) && un[k] != 0.0;
     s.loop_flags = bits(lf[k]), s.cmd_flags = bits(cf[k]), s.stack_flags = bits(sf[k]);
+    s.overruns = (s.loop_flags & hal::kLoopOverrun) && (s.loop_flags & hal::kLoopSetStart) ? 1u : 0u;
     for (std::size_t i = 0; i < s.p_psia.size(); ++i)
       s.p_psia[i] = k < p.rows && i < p.columns ? static_cast<float>(p.at(k, i)) : NAN;
   }

@@ -4,8 +4,8 @@
 // the rare waits for a free chunk). The Daq hands out fixed volts; the controller returns a constant.
 // With the live view (arg 2), each row also goes into hal::LiveFeed's ring, drained by a second thread (the
 // live server's pump; what the server and its browsers then do runs on other threads). The bench's loop runs
-// ~10^4 times faster than real time, so that thread spins instead of waking every 20 ms: the ring is never full
-// and every push pays the cross-core traffic of a real one.
+// ~10^4 times faster than real time, so that thread drains every 1 ms instead of every 20 ms: the ring (8192)
+// then never fills (live_dropped 0), and the drains take the ring's lines in bulk, as the real pump does.
 //   build/.../bench/stc_bench_loop --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
@@ -114,7 +114,7 @@ void BM_LoopOverheadPerTick(benchmark::State& state) {
         hal::LiveSample x;
         while (!done.load(std::memory_order_relaxed)) {
           while (feed.pop(x)) benchmark::DoNotOptimize(x.t_s);
-          std::this_thread::yield();  // faster than the live pump: the ring is never full here
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
         }
       });
     Both sinks(log.get(), with_live ? &feed : nullptr);

@@ -53,8 +53,9 @@ runner::RunResult run_with_live(const scenario::Scenario& s, runner::RunOptions 
   LiveServer server(parse_live_address(*address), obs.feed, live_info(s));
   std::cerr << "live view: " << server.url() << std::endl;
   o.observer = &obs;
-  o.on_stop = [&server, outer = o.on_stop](const hal::RunSummary& sum) {
+  o.on_stop = [&server, &obs, outer = o.on_stop](const hal::RunSummary& sum) {
     if (outer) outer(sum);
+    obs.feed.flush();  // the loop's thread, the loop done: the last partial 20 ms
     Report r;
     r.add("stop_reason", std::string(hal::to_string(sum.reason)));
     if (!sum.message.empty()) r.add("stop_message", sum.message);

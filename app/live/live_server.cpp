@@ -134,9 +134,7 @@ struct LiveServer::Impl {
       cf |= s.cmd_flags;
       sf |= s.stack_flags;
       unstarted = unstarted || s.unstarted;
-      // An overrun flags every sample of its set: counted once, at the set's first sample.
-      const std::uint32_t set_overrun = hal::kLoopOverrun | hal::kLoopSetStart;
-      if ((s.loop_flags & set_overrun) == set_overrun) ++overruns;
+      overruns += s.overruns;
       have = true;
     }
     if (flush) emit_bin(made);
