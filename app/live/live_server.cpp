@@ -31,7 +31,7 @@ LiveAddress parse_live_address(const std::string& text) {
     used = 0;
   }
   if (port.empty() || used != port.size() || p < 0 || p > 65535)
-    throw InputError("--live", "'" + text + "': expected ADDR:PORT, :PORT or PORT with a port 0-65535 (0: any free one)");
+    throw InputError("live", "'" + text + "': expected ADDR:PORT, :PORT or PORT with a port 0-65535 (0: any free one)");
   a.port = static_cast<int>(p);
   return a;
 }
@@ -230,7 +230,7 @@ LiveServer::LiveServer(const LiveAddress& at, hal::LiveFeed& feed, Report run_in
   d.http.Get("/stream", [&d](const httplib::Request&, httplib::Response& res) { d.serve_stream(res); });
   d.port = at.port == 0 ? d.http.bind_to_any_port(at.host) : (d.http.bind_to_port(at.host, at.port) ? at.port : -1);
   if (d.port <= 0)
-    throw InputError("--live", "cannot listen on " + at.host + ":" + std::to_string(at.port) +
+    throw InputError("live", "cannot listen on " + at.host + ":" + std::to_string(at.port) +
                                    " (in use, or not an address of this machine)");
   d.http_thread = std::thread([&d] { d.http.listen_after_bind(); });
   d.pump_thread = std::thread([&d] { d.pump(); });

@@ -24,7 +24,7 @@ struct LiveAddress {
   std::string host = "127.0.0.1";
   int port = 8765;
 };
-/// Parses the --live value; an InputError naming `--live` when it is not an address and a port 0-65535.
+/// Parses the --live value; an InputError naming `live` (printed `--live`) when it is not an address and a port 0-65535.
 LiveAddress parse_live_address(const std::string& text);
 
 class LiveServer {
@@ -33,7 +33,7 @@ class LiveServer {
   /// log's every frame, all sent to each client (`stc view`, whose page has a time slider).
   enum class Keep { recent, all };
   /// Binds and starts serving; `run_info` (the scenario's name, rate, station positions, where the loop
-  /// closes) is the stream's first event. An InputError naming --live when the address cannot be bound.
+  /// closes) is the stream's first event. An InputError naming `live` when the address cannot be bound.
   LiveServer(const LiveAddress& at, hal::LiveFeed& feed, Report run_info, Keep keep = Keep::recent);
   ~LiveServer();
   LiveServer(const LiveServer&) = delete;

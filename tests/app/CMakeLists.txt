@@ -131,6 +131,8 @@ stc_gtest(test_live_server SOURCES test_live_server.cpp LIBS stc_app_commands Pk
 add_test(NAME cli.live_view COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/live_view.py $<TARGET_FILE:stc-rig>
          ${PROJECT_SOURCE_DIR}/scenarios/library/default.yaml $<TARGET_FILE:stc> WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.live_view PROPERTIES LABELS "cli;live" TIMEOUT 120)
+stc_cli_test(run_live_bad_address 2 "stc run: --live: 'bogus': expected ADDR:PORT, :PORT or PORT" "^$"
+  run ${PROJECT_SOURCE_DIR}/scenarios/library/default.yaml --live bogus -o ${CMAKE_CURRENT_BINARY_DIR}/never_written.h5)
 
 # The input mutation campaign (tests/reliability/): hundreds of mutated inputs and argument lists through stc.
 add_test(NAME reliability.mutation_campaign

@@ -25,7 +25,7 @@ TEST(LiveAddress, ParsesHostAndPortAndRefusesTheRest) {
       parse_live_address(bad);
       ADD_FAILURE() << bad << " accepted";
     } catch (const InputError& e) {
-      EXPECT_EQ(e.param(), "--live") << bad;
+      EXPECT_EQ(e.param(), "live") << bad;
     }
   }
 }
