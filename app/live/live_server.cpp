@@ -143,6 +143,9 @@ struct LiveServer::Impl {
     if (flush) {
       for (auto& e : pending) frames.push_back(std::move(e));
       pending.clear();
+      // Decided here, under the lock that post() holds: `end` is among the entries just moved exactly when
+      // finishing is set (deciding it before the drain missed an `end` posted during it, and never ended).
+      if (finishing) ended = true;
     }
     while (frames.size() > history_frames) {
       frames.pop_front();
@@ -156,11 +159,9 @@ struct LiveServer::Impl {
       // A run's event (stopped, end) wakes the pump at once: the page must show the safe state within 200 ms.
       cv.wait_for(lock, kPumpPeriod, [this] { return stopping || !pending.empty(); });
       const bool flush = !pending.empty();
-      const bool fin = finishing && flush;
       lock.unlock();
       drain(flush);
       lock.lock();
-      if (fin) ended = true;
       cv.notify_all();
     }
   }

@@ -5,6 +5,7 @@
 
 #include <httplib.h>
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,19 @@ TEST(LiveServer, ServesThePageAndTheEventsInOrder) {
   const std::string bin2 = frames.substr(second, frames.find('}', second) - second);
   EXPECT_NE(bin2.find("\"lf\": 17"), std::string::npos) << bin2;
   EXPECT_NE(bin2.find("\"ov\": 1"), std::string::npos) << bin2;
+}
+
+TEST(LiveServer, EndsPromptlyWhenTheEndFollowsTheStopAtOnce) {
+  // stopped() then finish() at once, as a run that ends right after its loop does: the end must never be
+  // missed (a race once left the stream open and finish() waiting its full 2 s).
+  for (int i = 0; i < 40; ++i) {
+    hal::LiveFeed feed(1000.0);
+    LiveServer server(parse_live_address("127.0.0.1:0"), feed, Report{});
+    server.stopped(Report{});
+    const auto t0 = std::chrono::steady_clock::now();
+    server.finish(Report{});
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0) << "run " << i;
+  }
 }
 
 }  // namespace
