@@ -234,6 +234,9 @@ LiveServer::LiveServer(const LiveAddress& at, hal::LiveFeed& feed, Report run_in
     throw InputError("live", "cannot listen on " + at.host + ":" + std::to_string(at.port) +
                                    " (in use, or not an address of this machine)");
   d.http_thread = std::thread([&d] { d.http.listen_after_bind(); });
+  // httplib's stop() does nothing until the listening loop runs, so a server stopped right after it was made
+  // (a run that ends at once) would listen for ever and its thread never join: wait for the loop (a few ms).
+  for (int i = 0; i < 5000 && !d.http.is_running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   d.pump_thread = std::thread([&d] { d.pump(); });
 }
 
