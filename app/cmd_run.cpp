@@ -107,7 +107,7 @@ void add_run(CLI::App& app) {
       r.add("scenario", s.name);
       r.add("valid", true);
       r.add("samples", static_cast<long long>(s.samples()));
-      r.add("controller", std::string(s.controller == scenario::ControllerMode::integral ? "integral" : "open_loop"));
+      r.add("controller", std::string(scenario::to_string(s.controller)));
       r.print(std::cout, *json);
       return;
     }
@@ -393,30 +393,25 @@ void add_view(CLI::App& app) {
     const double rate = rd.has_attribute("sample_rate_hz") ? rd.attribute_number("sample_rate_hz") : 1000.0;
     auto attr = [&rd](const char* k, const std::string& def) { return rd.has_attribute(k) ? rd.attribute_string(k) : def; };
     auto num = [&rd](const char* k, double def) { return rd.has_attribute(k) ? rd.attribute_number(k) : def; };
-    Report info;
-    info.add("name", attr("scenario_name", *file));
-    info.add("family", attr("family", ""));
-    info.add("sample_rate_hz", rate);
-    info.add("duration_s", static_cast<double>(samples.size()) / rate);
-    info.add("controller", attr("controller", "open_loop"));
-    info.add("loop_closes_s", num("loop_closes_s", 0.0));
-    info.add("safe_angle_deg", num("safe_angle_deg", 0.0));
-    info.add_numbers("stations_in", std::vector<double>(control::kRigStationX_in.begin(), control::kRigStationX_in.end()));
-    info.add("view", true);
+    LiveRunInfo info;
+    info.name = attr("scenario_name", *file);
+    info.family = attr("family", "");
+    info.controller = attr("controller", "open_loop");
+    info.sample_rate_hz = rate;
+    info.duration_s = static_cast<double>(samples.size()) / rate;
+    info.loop_closes_s = num("loop_closes_s", 0.0);
+    info.safe_angle_deg = num("safe_angle_deg", 0.0);
+    info.view = true;
     hal::LiveFeed feed(rate);
-    LiveServer server(parse_live_address(*live), feed, info, LiveServer::Keep::all);
+    LiveServer server(parse_live_address(*live), feed, live_info(info), LiveServer::Keep::all);
     hal::StopSignals signals;
     std::cerr << "live view of " << *file << ": " << server.url() << " (Ctrl-C ends)" << std::endl;
     for (const hal::LiveSample& s : samples)
       while (!feed.push(s)) std::this_thread::sleep_for(std::chrono::milliseconds(1));  // the pump drains it
-    Report stopped;
-    stopped.add("stop_reason", attr("stop_reason", "completed"));
     const std::string message = attr("stop_message", "");
-    if (!message.empty() && message != " ") stopped.add("stop_message", message);
-    stopped.add("final_command_deg", num("final_command_deg", 0.0));
-    stopped.add("safe_state_confirmed", num("safe_state_confirmed", 1.0) != 0.0);
-    stopped.add("exit_code", static_cast<long long>(num("exit_code", 0.0)));
-    server.stopped(std::move(stopped));
+    server.stopped(live_stopped({attr("stop_reason", "completed"), message == " " ? "" : message,
+                                 num("final_command_deg", 0.0), num("safe_state_confirmed", 1.0) != 0.0,
+                                 static_cast<long long>(num("exit_code", 0.0))}));
     server.finish(summary_report(*file));
     const auto t0 = std::chrono::steady_clock::now();
     while (signals.flag().load() == 0 &&

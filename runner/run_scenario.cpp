@@ -79,9 +79,7 @@ hal::Attributes log_attributes(const scenario::Scenario& s, const std::string& b
   a.add("plant_model", s.plant_model);
   a.add("calibration", s.calibration);
   a.add("backend", backend);
-  a.add("controller", std::string(s.controller == scenario::ControllerMode::integral ? "integral"
-                                  : s.controller == scenario::ControllerMode::stack  ? "stack"
-                                                                                     : "open_loop"));
+  a.add("controller", std::string(scenario::to_string(s.controller)));
   a.add("measurement", s.measurement);
   a.add("safe_angle_deg", s.safe_angle_deg);
   // Where the loop closes: the first sample `stc summary` scores, as a campaign does.

@@ -26,6 +26,15 @@
 
 namespace stc::scenario {
 
+const char* to_string(ControllerMode m) noexcept {
+  switch (m) {
+    case ControllerMode::integral: return "integral";
+    case ControllerMode::stack: return "stack";
+    case ControllerMode::open_loop: break;
+  }
+  return "open_loop";
+}
+
 namespace {
 
 std::string fmt(double v) { return format_g(v, 10); }

@@ -24,6 +24,8 @@
 namespace stc::scenario {
 
 enum class ControllerMode { open_loop, integral, stack };
+/// The mode as `controller.mode` spells it ("open_loop", "integral", "stack").
+const char* to_string(ControllerMode m) noexcept;
 enum class ClockMode { virtual_clock, realtime };
 
 struct Scenario {
