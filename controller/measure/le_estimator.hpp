@@ -38,6 +38,13 @@ class LeEstimator {
   /// it, allocation-free: a stack built before its tare phase takes the tare when it engages.
   virtual void set_tare(const Tare&) noexcept {}
   std::uint32_t flags() const { return flags_; }
+  /// The state of the last update. The threshold methods can only say what their edge rules say: no crossing
+  /// is `beyond` (they cannot tell it from no train), the first station already crossed is `upstream`.
+  virtual LeState state() const {
+    if (flags_ & kLeNoCrossing) return LeState::beyond;
+    if (flags_ & kLeFirstStation) return LeState::upstream;
+    return LeState::in_array;
+  }
   StationMask excluded() const { return excluded_; }  ///< used stations skipped at the last update
   double last_in() const { return last_in_; }
 

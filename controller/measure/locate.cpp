@@ -7,6 +7,16 @@
 
 namespace stc::control {
 
+const char* to_string(LeState s) noexcept {
+  switch (s) {
+    case LeState::upstream: return "upstream";
+    case LeState::beyond: return "beyond";
+    case LeState::no_train: return "no_train";
+    case LeState::in_array: break;
+  }
+  return "in_array";
+}
+
 Located first_crossing(const std::array<double, kStations>& v, const std::array<double, kStations>& x_in,
                        const std::array<std::size_t, kStations>& active, std::size_t n, double level,
                        const EdgeRule& edges) {

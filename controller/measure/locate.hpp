@@ -24,7 +24,15 @@ enum LeFlag : std::uint32_t {
   kLeTooFewStations = 1u << 6,   ///< fewer than 2 active stations (1 input for the polynomials): value held
   kLeProjected = 1u << 7,        ///< σ: the projection of Eq 4.10–4.12 was used
   kLeCapped = 1u << 8,           ///< σ: the projection was capped at x2 (App H.3's min)
+  kLeOutsideArray = 1u << 9,     ///< template: the fitted LE lies outside the used stations (upstream of the first)
+  kLeNoTrain = 1u << 10,         ///< template: the ramp is below the template's formation angle, no train formed
 };
+
+/// Where the LE is, as a state rather than a number: inside the used stations' span, upstream of the first
+/// used station (towards the nozzle, the unstart side), downstream of the last (no station sees it), or no
+/// shock train at all (the tare, a ramp below formation).
+enum class LeState : std::uint8_t { in_array, upstream, beyond, no_train };
+const char* to_string(LeState s) noexcept;
 
 struct Located {
   double x_in;
