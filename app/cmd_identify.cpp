@@ -413,6 +413,7 @@ void add_identify_commands(CLI::App& app) {
   cmd->add_option("-o,--model", a->out, "MODEL.yaml to write");
   cmd->add_flag("--json", a->json, "print one JSON object");
   add_aprbs(*cmd);
+  add_identify_template(*cmd);
   cmd->callback([cmd, a] {
     if (!cmd->get_subcommands().empty()) return;
     identify(*a);

@@ -24,6 +24,8 @@ void add_gas_commands(CLI::App& app);
 void add_plant_commands(CLI::App& app);
 void add_measure_commands(CLI::App& app);
 void add_identify_commands(CLI::App& app);
+/// `stc identify template` under `identify` (app/cmd_identify_template.cpp).
+void add_identify_template(CLI::App& identify);
 void add_design_commands(CLI::App& app);
 void add_run_commands(CLI::App& app);  ///< run, replay, export, summary, view
 void add_sweep_commands(CLI::App& app);    ///< sweep (merge, diff, show)

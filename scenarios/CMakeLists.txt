@@ -4,7 +4,8 @@
 # and hal/; it runs nothing.
 add_library(stc_scenarios
   yaml_input.cpp schema.cpp
-  scenario.cpp flow_calibration.cpp model_file.cpp controller_file.cpp rig_file.cpp reduced_model_file.cpp)
+  scenario.cpp flow_calibration.cpp model_file.cpp controller_file.cpp rig_file.cpp reduced_model_file.cpp
+  le_template_file.cpp)
 target_link_libraries(stc_scenarios PUBLIC stc_core stc_sim stc_controller stc_control stc_hal yaml-cpp::yaml-cpp
                       PRIVATE stc_version stc_warnings)
 target_include_directories(stc_scenarios PUBLIC ${PROJECT_SOURCE_DIR})

@@ -20,6 +20,7 @@
 #include "scenarios/controller_file.hpp"
 #include "scenarios/reduced_model_file.hpp"
 #include "scenarios/flow_calibration.hpp"
+#include "scenarios/le_template_file.hpp"
 #include "scenarios/schema.hpp"
 #include "scenarios/yaml_input.hpp"
 #include "sim/gas/reynolds.hpp"
@@ -127,7 +128,8 @@ std::vector<Field> control_fields() {
       {"controller.start_s", "number", "the end of the tare", "integral, stack: when the loop closes (before: ramp_program); stack: not inside the tare", -inf, inf, "0 (stack: the end of the tare) <= start_s <= duration_s"},
       angle("controller.safe_angle_deg", "0", "the safe state's ramp angle (0: retracted)"),
       {"measurement", "map", "", "the leading-edge estimate the controller runs (logged as control/x_meas_in)"},
-      {"measurement.method", "rise_25 | rise_50 | rise_75 | sigma | psd_25 | psd_50 | psd_75 | p_sum | p_bp | none", "rise_50", "the Ch IV method (none: no estimator)"},
+      {"measurement.method", "rise_25 | rise_50 | rise_75 | sigma | psd_25 | psd_50 | psd_75 | p_sum | p_bp | template | none", "rise_50", "the Ch IV method, or template (the model-based estimator; needs measurement.template); none: no estimator"},
+      {"measurement.template", "path", "", "an LE template (stc measure --identify-template) for the template method, relative to the scenario's folder; also the control stack's when its estimator is template"},
       {"measurement.no_crossing_in", "number", "0", "App H's edge rule: no station reaches the level (0 there; a closed loop holding the LE near the P_BP port wants a position just downstream of it, e.g. 19)", -10.0, 40.0, "-10 <= no_crossing_in <= 40 in"},
       {"measurement.at_first_station_in", "number", "24", "App H's edge rule: the first station already reaches the level", -10.0, 40.0, "-10 <= at_first_station_in <= 40 in"},
       {"measurement.min_rise_ratio", "number", "0", "rise methods: P_max / P_1 below this means no shock in view (-> no_crossing_in); 0 off (App H), 1.6 for closed loops", 0.0, 10.0, "0 (off) or a ratio up to 10"},
@@ -488,6 +490,9 @@ void load_measurement(const YamlNode& root, Scenario& s) {
     s.measure.edges.no_crossing_in = m.number("no_crossing_in");
     s.measure.edges.at_first_station_in = m.number("at_first_station_in");
     s.measure.edges.min_rise_ratio = m.number("min_rise_ratio");
+    if (m.has("template")) s.measure.le_template = read_le_template(existing_beside(m, "template", "; expected an LE template file"));
+    if (s.measurement == "template" && !s.measure.le_template)
+      m.fail("method", "the template method needs measurement.template (an LE template file)");
   }
   s.measure.sample_rate_hz = s.sample_rate_hz;
   if (s.controller == ControllerMode::stack) {

@@ -1,5 +1,6 @@
 // The method names and their defaults.
 #include "controller/measure/le_estimator.hpp"
+#include "controller/measure/template_estimator.hpp"
 #include "core/error.hpp"
 
 namespace stc::control {
@@ -38,8 +39,9 @@ std::unique_ptr<LeEstimator> make_estimator(std::string_view name, const Measure
   if (name == "p_bp")
     return std::make_unique<PolynomialEstimator>("p_bp", c, kBackPressureEq417,
                                                  PolynomialEstimator::Input::back_pressure);
-  std::string list;
-  for (const auto& n : estimator_names()) list += (list.empty() ? "" : ", ") + n;
+  if (name == "template") return std::make_unique<TemplateEstimator>(c, c.le_template, tare);
+  std::string list = "template";
+  for (const auto& n : estimator_names()) list += ", " + n;
   throw InputError("method", "'" + std::string(name) + "' is unknown; expected all or one of " + list);
 }
 

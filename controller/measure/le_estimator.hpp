@@ -184,10 +184,11 @@ class PolynomialEstimator final : public LeEstimator {
   double u_ = 0.0;
 };
 
-/// Every method name make_estimator knows, in Table 4.2's order of families.
+/// The Ch IV methods make_estimator knows, in Table 4.2's order of families. make_estimator also knows
+/// "template" (template_estimator.hpp), which needs an identified template in MeasureConfig::le_template.
 const std::vector<std::string>& estimator_names();
 /// The methods' defaults, by name (see the list above). The ratio methods need a tare (InputError "tare"
-/// otherwise); an unknown name is InputError("method", ...).
+/// otherwise), the template method a template (InputError "template"); an unknown name is InputError("method", ...).
 std::unique_ptr<LeEstimator> make_estimator(std::string_view name, const MeasureConfig& c, const Tare* tare);
 
 }  // namespace stc::control

@@ -4,6 +4,7 @@
 // default is the dissertation's; validate() throws stc::InputError naming the parameter.
 #include <array>
 #include <cstddef>
+#include <memory>
 
 #include "controller/measure/sample.hpp"
 
@@ -48,11 +49,15 @@ struct EdgeRule {
   double subsonic_p1_over_p0 = 0.35;
 };
 
+struct LeTemplate;
+
 struct MeasureConfig {
   StationConfig stations;
   ScreenConfig screen;
   EdgeRule edges;
-  double sample_rate_hz = 1000.0;  ///< only the PSD (a density in psia²/Hz) depends on it
+  double sample_rate_hz = 1000.0;  ///< the PSD (a density in psia²/Hz) and the template method's filter use it
+  /// The template method's identified wall-pressure template (le_template.hpp); null for the other methods.
+  std::shared_ptr<const LeTemplate> le_template;
 };
 
 /// Pressure ratio against the tare (Eq 4.3–4.4): the first crossing of PR_des.

@@ -1,4 +1,4 @@
-// update() allocates nothing (it runs on the loop's real-time path): every method, 2000 samples with noise, a
+// update() allocates nothing (it runs on the loop's real-time path): every method (the template one too), 2000 samples with noise, a
 // failed station and a NaN, counted by a replaced global operator new that counts only while a test switches
 // counting on.
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controller/measure/le_estimator.hpp"
+#include "template_fixture.hpp"
 #include "tests/common/counting_new.hpp"
 #include "synthetic.hpp"
 
@@ -19,6 +20,9 @@ TEST(MeasureRealTime, UpdateDoesNotAllocate) {
   tare.p_psia.fill(4.0);
   std::vector<std::unique_ptr<LeEstimator>> all;
   for (const auto& n : estimator_names()) all.push_back(make_estimator(n, MeasureConfig{}, &tare));
+  MeasureConfig with_template;
+  with_template.le_template = std::make_shared<const LeTemplate>(test::synthetic_template());
+  all.push_back(make_estimator("template", with_template, &tare));
   test::Lcg rng{1};
   std::vector<Sample> samples;
   for (int k = 0; k < 2000; ++k) {

@@ -1,0 +1,289 @@
+// The LE template of controller/measure/le_template.hpp: its checks, the blend between operating points, and its
+// identification from runs with a known LE (bin means of p/p_tare against ξ, the residual, the formation angle,
+// the LE's dynamics by least squares, and the filter's two noise levels by a grid search).
+#include "controller/measure/le_template.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "controller/measure/station_screen.hpp"
+#include "controller/measure/template_estimator.hpp"
+#include "core/error.hpp"
+
+namespace stc::control {
+
+double LeTemplate::xi_max_in() const {
+  const std::size_t n = profiles.empty() ? 1 : profiles.front().ratio.size();
+  return xi_min_in + xi_step_in * static_cast<double>(n - 1);
+}
+
+LeTemplate::Blend LeTemplate::blend(double p0_psia) const {
+  const LeTemplateProfile& first = profiles.front();
+  if (profiles.size() == 1 || !(p0_psia > first.p0_psia)) return {first.ratio.data(), first.ratio.data(), 0.0};
+  for (std::size_t k = 1; k < profiles.size(); ++k) {
+    const LeTemplateProfile& a = profiles[k - 1];
+    const LeTemplateProfile& b = profiles[k];
+    if (p0_psia <= b.p0_psia) return {a.ratio.data(), b.ratio.data(), (p0_psia - a.p0_psia) / (b.p0_psia - a.p0_psia)};
+  }
+  return {profiles.back().ratio.data(), profiles.back().ratio.data(), 0.0};
+}
+
+void validate(const LeTemplate& t) {
+  auto finite_pos = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!std::isfinite(t.xi_min_in)) throw InputError("xi_min_in", "expected a finite number, in");
+  if (!finite_pos(t.xi_step_in)) throw InputError("xi_step_in", "expected a positive step, in");
+  if (t.profiles.empty()) throw InputError("profiles", "expected at least one profile");
+  const std::size_t n = t.profiles.front().ratio.size();
+  if (n < 2) throw InputError("profiles", "expected profiles of at least 2 points");
+  for (std::size_t k = 0; k < t.profiles.size(); ++k) {
+    const LeTemplateProfile& p = t.profiles[k];
+    const std::string where = "profiles[" + std::to_string(k) + "]";
+    if (!finite_pos(p.p0_psia)) throw InputError(where + ".p0_psia", "expected a positive pressure, psia");
+    if (k > 0 && !(p.p0_psia > t.profiles[k - 1].p0_psia))
+      throw InputError(where + ".p0_psia", "expected the profiles at increasing P0");
+    if (p.ratio.size() != n) throw InputError(where + ".ratio", "expected " + std::to_string(n) + " points, as profiles[0]");
+    for (double v : p.ratio)
+      if (!finite_pos(v)) throw InputError(where + ".ratio", "expected positive finite pressure ratios");
+  }
+  for (double v : t.tare_p_over_p0)
+    if (!finite_pos(v)) throw InputError("tare_p_over_p0", "expected 14 positive ratios");
+  if (!finite_pos(t.residual_sigma)) throw InputError("residual_sigma", "expected a positive ratio");
+  if (!std::isfinite(t.no_train_below_deg)) throw InputError("no_train_below_deg", "expected an angle, deg");
+  const LeFilterParams& f = t.filter;
+  if (!finite_pos(f.q_in_per_sqrt_s)) throw InputError("filter.q_in_per_sqrt_s", "expected a positive rate, in/sqrt(s)");
+  if (!finite_pos(f.r_scale)) throw InputError("filter.r_scale", "expected a positive scale");
+  if (!(std::isfinite(f.r_floor_in) && f.r_floor_in >= 0.0)) throw InputError("filter.r_floor_in", "expected >= 0 in");
+  if (!(std::isfinite(f.tau_s) && f.tau_s >= 0.0)) throw InputError("filter.tau_s", "expected >= 0 s (0: no dynamics)");
+  for (double c : f.map)
+    if (!std::isfinite(c)) throw InputError("filter.map", "expected 4 finite coefficients");
+}
+
+namespace {
+
+/// Mean P0 over a run's formed samples.
+double formed_p0(const TemplateRun& r) {
+  double s = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < r.samples.size(); ++k)
+    if (r.formed[k] && std::isfinite(r.samples[k].p0_psia)) s += r.samples[k].p0_psia, ++n;
+  return n ? s / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// Calls f(xi, ratio) for every good station of every formed sample of `r`.
+template <class F>
+void for_each_point(const TemplateRun& r, const MeasureConfig& c, F&& f) {
+  StationScreen screen(c.screen);
+  for (std::size_t k = 0; k < r.samples.size(); ++k) {
+    const Sample& s = r.samples[k];
+    const StationMask failed = screen.update(s.p_psia);
+    if (!r.formed[k] || !std::isfinite(r.x_true_in[k])) continue;
+    for (std::size_t i = 0; i < kStations; ++i) {
+      const double den = r.tare.p_psia[i];
+      if (!has_station(c.stations.used, i) || has_station(failed, i) || !(std::isfinite(den) && den > 0.0)) continue;
+      f(c.stations.x_in[i] - r.x_true_in[k], s.p_psia[i] / den);
+    }
+  }
+}
+
+/// The bin means of one P0 group; empty bins filled linearly from their neighbours, flat beyond the ends.
+std::vector<double> bin_profile(const std::vector<const TemplateRun*>& group, const TemplateIdentifyOptions& o,
+                                std::size_t n) {
+  std::vector<double> sum(n, 0.0);
+  std::vector<std::size_t> count(n, 0);
+  for (const TemplateRun* r : group)
+    for_each_point(*r, o.measure, [&](double xi, double ratio) {
+      const double u = std::floor((xi - o.xi_min_in) / o.xi_step_in + 0.5);
+      if (u < 0.0 || u >= static_cast<double>(n)) return;
+      const auto j = static_cast<std::size_t>(u);
+      sum[j] += ratio;
+      ++count[j];
+    });
+  std::vector<double> g(n, NAN);
+  for (std::size_t j = 0; j < n; ++j)
+    if (count[j] >= o.min_bin_samples) g[j] = sum[j] / static_cast<double>(count[j]);
+  std::vector<std::size_t> known;
+  for (std::size_t j = 0; j < n; ++j)
+    if (std::isfinite(g[j])) known.push_back(j);
+  if (known.size() < 2) throw InputError("runs", "too few formed samples to identify a template; expected runs with a shock train in the array");
+  for (std::size_t j = 0; j < n; ++j) {
+    if (std::isfinite(g[j])) continue;
+    const auto hi = std::lower_bound(known.begin(), known.end(), j);
+    if (hi == known.begin()) g[j] = g[known.front()];
+    else if (hi == known.end()) g[j] = g[known.back()];
+    else {
+      const std::size_t a = *(hi - 1), b = *hi;
+      g[j] = g[a] + (g[b] - g[a]) * static_cast<double>(j - a) / static_cast<double>(b - a);
+    }
+  }
+  return g;
+}
+
+/// The profiles, one per group of runs whose formed-sample P0 agree within o.p0_group_psia.
+void identify_profiles(const std::vector<TemplateRun>& runs, const TemplateIdentifyOptions& o, LeTemplate& t) {
+  std::vector<std::pair<double, const TemplateRun*>> by_p0;
+  for (const TemplateRun& r : runs) {
+    const double p0 = formed_p0(r);
+    if (std::isfinite(p0)) by_p0.emplace_back(p0, &r);
+  }
+  if (by_p0.empty()) throw InputError("runs", "no run has a formed shock train with P0 read; expected runs with a train");
+  std::sort(by_p0.begin(), by_p0.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  const auto n = static_cast<std::size_t>(std::floor((o.xi_max_in - o.xi_min_in) / o.xi_step_in + 0.5)) + 1;
+  for (std::size_t i = 0; i < by_p0.size();) {
+    std::vector<const TemplateRun*> group;
+    double p0_sum = 0.0;
+    std::size_t j = i;
+    for (; j < by_p0.size() && by_p0[j].first - by_p0[i].first <= o.p0_group_psia; ++j) {
+      group.push_back(by_p0[j].second);
+      p0_sum += by_p0[j].first;
+    }
+    t.profiles.push_back({p0_sum / static_cast<double>(j - i), bin_profile(group, o, n)});
+    i = j;
+  }
+}
+
+/// The stations' tare as p/P0 (mean over the runs), the residual σ and the lowest angle with a train.
+void identify_levels(const std::vector<TemplateRun>& runs, const TemplateIdentifyOptions& o, LeTemplate& t) {
+  std::array<double, kStations> tare_sum{};
+  std::array<std::size_t, kStations> tare_n{};
+  double sq = 0.0, phi_min = INFINITY;
+  std::size_t n = 0;
+  for (const TemplateRun& r : runs) {
+    const double p0 = formed_p0(r);
+    const LeTemplate::Blend b = t.blend(std::isfinite(p0) ? p0 : t.profiles.front().p0_psia);
+    const std::size_t len = t.profiles.front().ratio.size();
+    for_each_point(r, o.measure, [&](double xi, double ratio) {
+      const double d = ratio - template_ratio(t, b, len, xi);
+      sq += d * d;
+      ++n;
+    });
+    for (std::size_t k = 0; k < r.samples.size(); ++k)
+      if (r.formed[k] && std::isfinite(r.samples[k].phi_meas_deg)) phi_min = std::min(phi_min, r.samples[k].phi_meas_deg);
+    if (!(r.tare_p0_psia > 0.0)) continue;
+    for (std::size_t i = 0; i < kStations; ++i)
+      if (std::isfinite(r.tare.p_psia[i])) tare_sum[i] += r.tare.p_psia[i] / r.tare_p0_psia, ++tare_n[i];
+  }
+  for (std::size_t i = 0; i < kStations; ++i) {
+    if (tare_n[i] == 0)
+      throw InputError("runs", "station " + std::to_string(i + 1) + " has no tare in any run; expected runs that start with a tare");
+    t.tare_p_over_p0[i] = tare_sum[i] / static_cast<double>(tare_n[i]);
+  }
+  t.residual_sigma = n ? std::max(1e-3, std::sqrt(sq / static_cast<double>(n))) : 0.05;
+  // Half a degree below the lowest angle seen with a train: the angle sensor's noise never calls a train gone.
+  t.no_train_below_deg = std::isfinite(phi_min) ? phi_min - 0.5 : 0.0;
+}
+
+/// dx/dt = (x_s(φ) − x)/τ by least squares on consecutive formed samples inside the array: Δx = c·[1 u u² u³] − b x,
+/// u = φ/20 (scaled for conditioning). τ = dt/b; left at 0 (no dynamics) when the fit is not a stable lag.
+void identify_dynamics(const std::vector<TemplateRun>& runs, const TemplateIdentifyOptions& o, LeTemplate& t) {
+  constexpr double kU = 20.0;
+  const double x_lo = o.measure.stations.x_in.front(), x_hi = o.measure.stations.x_in.back();
+  std::size_t rows = 0;
+  for (const TemplateRun& r : runs) rows += r.samples.size();
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(rows), 5);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(rows));
+  Eigen::Index m = 0;
+  double dt = 0.0;
+  for (const TemplateRun& r : runs) {
+    dt = 1.0 / r.sample_rate_hz;
+    for (std::size_t k = 0; k + 1 < r.samples.size(); ++k) {
+      const double x = r.x_true_in[k], ph = r.samples[k].phi_meas_deg;
+      if (!r.formed[k] || !r.formed[k + 1] || !std::isfinite(ph) || !(x >= x_lo && x <= x_hi)) continue;
+      const double u = ph / kU;
+      a.row(m) << 1.0, u, u * u, u * u * u, -x;
+      y(m++) = r.x_true_in[k + 1] - x;
+    }
+  }
+  if (m < 100) return;
+  const Eigen::VectorXd c = a.topRows(m).colPivHouseholderQr().solve(y.head(m));
+  const double b = c(4);
+  if (!(b > 0.0 && b < 1.0) || !std::isfinite(b)) return;
+  t.filter.tau_s = dt / b;
+  for (int k = 0; k < 4; ++k) t.filter.map[static_cast<std::size_t>(k)] = c(k) / (b * std::pow(kU, k));
+}
+
+/// The runs' fits, computed once: the filter's grid search replays them.
+struct Replay {
+  std::vector<TemplateFit> fits;
+  std::vector<double> phi, truth;
+  std::vector<std::uint8_t> scored;
+  double rate = 1000.0;
+};
+
+double replay_rms(const std::vector<Replay>& replays, const LeFilterParams& p, double first_station_in) {
+  double sq = 0.0;
+  std::size_t n = 0;
+  for (const Replay& rp : replays) {
+    TemplateFilter f(p, rp.rate);
+    for (std::size_t k = 0; k < rp.fits.size(); ++k) {
+      f.step(rp.fits[k], rp.phi[k], first_station_in);
+      if (!rp.scored[k] || !f.tracking()) continue;
+      const double e = f.x_in() - rp.truth[k];
+      sq += e * e;
+      ++n;
+    }
+  }
+  return n ? std::sqrt(sq / static_cast<double>(n)) : std::numeric_limits<double>::infinity();
+}
+
+/// q and r_scale (and whether the dynamics help) by the e_RMS over the runs' formed, in-array samples.
+void tune_filter(const std::vector<TemplateRun>& runs, const TemplateIdentifyOptions& o, LeTemplate& t) {
+  auto shared = std::make_shared<const LeTemplate>(t);
+  const double x_lo = o.measure.stations.x_in.front(), x_hi = o.measure.stations.x_in.back();
+  std::vector<Replay> replays;
+  for (const TemplateRun& r : runs) {
+    MeasureConfig c = o.measure;
+    c.sample_rate_hz = r.sample_rate_hz;
+    TemplateEstimator est(c, shared, &r.tare);
+    Replay rp;
+    rp.rate = r.sample_rate_hz;
+    for (std::size_t k = 0; k < r.samples.size(); ++k) {
+      rp.fits.push_back(est.fit(r.samples[k]));
+      rp.phi.push_back(r.samples[k].phi_meas_deg);
+      rp.truth.push_back(r.x_true_in[k]);
+      rp.scored.push_back(r.formed[k] && r.x_true_in[k] >= x_lo && r.x_true_in[k] <= x_hi ? 1 : 0);
+    }
+    replays.push_back(std::move(rp));
+  }
+  LeFilterParams best = t.filter;
+  double best_rms = INFINITY;
+  for (bool dyn : {false, true}) {
+    if (dyn && !(t.filter.tau_s > 0.0)) continue;
+    for (double q : {0.5, 1.0, 2.0, 4.0, 8.0, 16.0})
+      for (double rs : {1.0, 3.0, 10.0, 30.0}) {
+        LeFilterParams p = t.filter;
+        p.q_in_per_sqrt_s = q;
+        p.r_scale = rs;
+        if (!dyn) p.tau_s = 0.0;
+        const double e = replay_rms(replays, p, x_lo);
+        if (e < best_rms) best_rms = e, best = p;
+      }
+  }
+  t.filter = best;
+}
+
+}  // namespace
+
+LeTemplate identify_le_template(const std::vector<TemplateRun>& runs, const TemplateIdentifyOptions& o) {
+  if (runs.empty()) throw InputError("runs", "expected at least one run");
+  for (const TemplateRun& r : runs)
+    if (r.x_true_in.size() != r.samples.size() || r.formed.size() != r.samples.size())
+      throw InputError("runs", "each run needs the LE and the formed flag at every sample");
+  if (!(o.xi_step_in > 0.0 && o.xi_max_in > o.xi_min_in + o.xi_step_in))
+    throw InputError("xi_step_in", "expected 0 < step and xi_min_in + step < xi_max_in");
+  LeTemplate t;
+  t.xi_min_in = o.xi_min_in;
+  t.xi_step_in = o.xi_step_in;
+  t.identified_rate_hz = runs.front().sample_rate_hz;
+  identify_profiles(runs, o, t);
+  identify_levels(runs, o, t);
+  identify_dynamics(runs, o, t);
+  if (o.tune_filter) tune_filter(runs, o, t);
+  validate(t);
+  return t;
+}
+
+}  // namespace stc::control

@@ -1,0 +1,106 @@
+#pragma once
+// The wall-pressure template of the model-based leading-edge estimator (TemplateEstimator): how the stations'
+// pressure, as a ratio to their tare, depends on a station's distance from the LE, ξ = x_station − x_LE, with the
+// statistics that fuse the samples over time. It is identified from runs whose LE is known (the plant's truth, a
+// rig's shadowgraph track) by identify_le_template(); scenarios/le_template_file.hpp reads and writes it.
+//
+// Why a ratio to the tare: upstream of the LE the core is supersonic and each station reads its own tare
+// (Fanno) pressure, so the ratio is 1 whatever P0 is; behind the LE the jump and the recovery scale with the
+// station's own pressure too, so one template serves a range of Reynolds numbers. Where it does not (the
+// recovery's length changes with Re), profiles identified at several P0 are interpolated.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "controller/measure/measure_config.hpp"
+#include "controller/measure/sample.hpp"
+#include "controller/measure/tare.hpp"
+
+namespace stc::control {
+
+/// One profile: the mean of p / p_tare at ξ_k = xi_min_in + k · xi_step_in, at one operating point.
+struct LeTemplateProfile {
+  double p0_psia = 0.0;
+  std::vector<double> ratio;
+};
+
+/// How the per-sample fits are fused (a scalar Kalman filter on x_LE).
+struct LeFilterParams {
+  double q_in_per_sqrt_s = 3.0;  ///< the LE's random walk, in/√s (process noise)
+  double r_scale = 3.0;          ///< measurement variance = r_scale × the fit's own variance
+  double r_floor_in = 0.02;      ///< the fit's standard deviation is never taken below this, in
+  /// The LE's identified dynamics: dx/dt = (x_s(φ_meas) − x)/τ, x_s = Σ map[k] φ^k (in, deg). τ = 0: a pure
+  /// random walk (no model of the ramp's effect).
+  double tau_s = 0.0;
+  std::array<double, 4> map{};
+};
+
+struct LeTemplate {
+  double xi_min_in = -12.0;
+  double xi_step_in = 0.1;
+  std::vector<LeTemplateProfile> profiles;  ///< at increasing p0_psia, each of the same length (≥ 2 points)
+  /// Each station's tare as p/P0: the denominators when no tare was measured (set_tare not called).
+  std::array<double, kStations> tare_p_over_p0 = Sample::filled(Sample::kMissing);
+  double residual_sigma = 0.05;    ///< rms of a station's ratio about the template (the fit's noise)
+  double no_train_below_deg = 0.0;  ///< below this measured ramp angle no train was ever seen formed
+  LeFilterParams filter;
+  double identified_rate_hz = 0.0;  ///< the sample rate of the runs it was identified from (for the record)
+
+  double xi_max_in() const;
+  /// The two profiles around p0 and the weight of the second (clamped at the ends).
+  struct Blend {
+    const double* a;
+    const double* b;
+    double w;
+  };
+  Blend blend(double p0_psia) const;
+};
+
+/// InputError naming the offending field for anything a TemplateEstimator could not use.
+void validate(const LeTemplate& t);
+
+/// The template's ratio at ξ: linear between its points, flat beyond its ends (upstream of the LE's influence:
+/// the tare; far behind it: the recovery's last value).
+inline double template_ratio(const LeTemplate& t, const LeTemplate::Blend& b, std::size_t n, double xi_in) {
+  const double u = (xi_in - t.xi_min_in) / t.xi_step_in;
+  std::size_t k = 0;
+  double f = 0.0;
+  if (u >= static_cast<double>(n - 1)) {
+    k = n - 2;
+    f = 1.0;
+  } else if (u > 0.0) {
+    k = static_cast<std::size_t>(u);
+    f = u - static_cast<double>(k);
+  }
+  const double ra = b.a[k] + f * (b.a[k + 1] - b.a[k]);
+  if (b.w == 0.0) return ra;
+  const double rb = b.b[k] + f * (b.b[k + 1] - b.b[k]);
+  return ra + b.w * (rb - ra);
+}
+
+/// One run with its LE known, for identification.
+struct TemplateRun {
+  std::vector<Sample> samples;
+  std::vector<double> x_true_in;      ///< the LE at each sample (plant truth, optical track)
+  std::vector<std::uint8_t> formed;   ///< 1 where a started shock train is formed
+  Tare tare;                          ///< the run's measured tare
+  double tare_p0_psia = 0.0;          ///< P0 over the tare's samples (the template's tare ratios)
+  double sample_rate_hz = 1000.0;
+};
+
+struct TemplateIdentifyOptions {
+  double xi_min_in = -12.0, xi_max_in = 20.0, xi_step_in = 0.1;
+  double p0_group_psia = 1.0;         ///< runs whose mean P0 agree within this share one profile
+  std::size_t min_bin_samples = 20;   ///< a bin with fewer is filled from its neighbours
+  MeasureConfig measure;              ///< stations, screen, edge values (the tuning runs the estimator with it)
+  bool tune_filter = true;            ///< choose q and r_scale by the e_RMS on the identification runs
+};
+
+/// The template of `runs`: per P0 group, the mean ratio in each ξ bin over every formed sample and good station;
+/// the tare ratios; the residual σ; the lowest angle with a train; the LE's first-order dynamics and static map
+/// by least squares on the truth; q and r_scale by a grid search on the runs' e_RMS. InputError when the runs
+/// cannot inform it (no formed sample, no tare).
+LeTemplate identify_le_template(const std::vector<TemplateRun>& runs, const TemplateIdentifyOptions& o);
+
+}  // namespace stc::control

@@ -1,0 +1,166 @@
+// The template method of controller/measure/template_estimator.hpp: the screened stations as ratios to their
+// tare, the least-squares LE over a coarse then a fine scan with a parabola through the minimum, and the scalar
+// Kalman filter that fuses the fits with the LE's first-order dynamics.
+#include "controller/measure/template_estimator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "core/error.hpp"
+
+namespace stc::control {
+
+namespace {
+
+constexpr double kCoarseStep_in = 0.4;  // under half the stations' 1.19 in spacing: the basin is never stepped over
+constexpr double kFineStep_in = 0.04;
+constexpr int kFineHalf = 10;  // the fine scan spans ± one coarse step
+// The scan reaches this far outside the active stations: upstream, the LE may sit in the duct's first 2.5 in
+// ahead of station 1 (further and it has left the duct); downstream, far enough that "no station sees the LE"
+// is a minimum of its own.
+constexpr double kUpstreamReach_in = 3.0;
+constexpr double kDownstreamReach_in = 2.0;
+
+double sum_of_squares(const LeTemplate& t, const LeTemplate::Blend& b, std::size_t n, const double* xs,
+                      const double* r, std::size_t m, double x_in) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const double d = r[i] - template_ratio(t, b, n, xs[i] - x_in);
+    s += d * d;
+  }
+  return s;
+}
+
+double first_used_x(const MeasureConfig& c) {
+  for (std::size_t i = 0; i < kStations; ++i)
+    if (has_station(c.stations.used, i)) return c.stations.x_in[i];
+  return c.stations.x_in.front();
+}
+
+double last_used_x(const MeasureConfig& c) {
+  for (std::size_t i = kStations; i-- > 0;)
+    if (has_station(c.stations.used, i)) return c.stations.x_in[i];
+  return c.stations.x_in.back();
+}
+
+}  // namespace
+
+TemplateFilter::TemplateFilter(const LeFilterParams& p, double sample_rate_hz) : p_(p), dt_s_(1.0 / sample_rate_hz) {}
+
+void TemplateFilter::step(const TemplateFit& fit, double phi_meas_deg, double first_station_in) {
+  if (!fit.valid) return;
+  if (fit.state == LeState::no_train || fit.state == LeState::beyond) {
+    tracking_ = false;  // nothing to track: the next fit in view starts the track afresh
+    state_ = fit.state;
+    return;
+  }
+  const double r = std::max(p_.r_scale * fit.var_in2, p_.r_floor_in * p_.r_floor_in);
+  if (!tracking_) {
+    x_ = fit.x_in;
+    var_ = r;
+    tracking_ = true;
+  } else {
+    if (p_.tau_s > 0.0 && std::isfinite(phi_meas_deg)) {
+      const double a = std::min(1.0, dt_s_ / p_.tau_s);
+      const double ph = phi_meas_deg;
+      const double xs = p_.map[0] + ph * (p_.map[1] + ph * (p_.map[2] + ph * p_.map[3]));
+      x_ += a * (xs - x_);
+      var_ *= (1.0 - a) * (1.0 - a);
+    }
+    var_ += p_.q_in_per_sqrt_s * p_.q_in_per_sqrt_s * dt_s_;
+    const double k = var_ / (var_ + r);
+    x_ += k * (fit.x_in - x_);
+    var_ *= 1.0 - k;
+  }
+  state_ = x_ < first_station_in ? LeState::upstream : LeState::in_array;
+}
+
+TemplateEstimator::TemplateEstimator(const MeasureConfig& c, std::shared_ptr<const LeTemplate> t, const Tare* tare)
+    : cfg_(c), t_(std::move(t)), screen_(c.screen), filter_(LeFilterParams{}, c.sample_rate_hz) {
+  validate(cfg_);
+  if (!t_) throw InputError("template", "the template method needs an LE template file; expected measurement.template");
+  validate(*t_);
+  filter_ = TemplateFilter(t_->filter, cfg_.sample_rate_hz);
+  if (tare) set_tare(*tare);
+  reset();
+}
+
+void TemplateEstimator::set_tare(const Tare& tare) noexcept { tare_psia_ = tare.p_psia; }
+
+void TemplateEstimator::reset() {
+  screen_.reset();
+  filter_.reset();
+  fit_ = TemplateFit{};
+  reset_output(cfg_.edges.no_crossing_in);
+}
+
+TemplateFit TemplateEstimator::fit(const Sample& s) {
+  TemplateFit f;
+  const StationMask failed = screen_.update(s.p_psia);
+  if (std::isfinite(s.phi_meas_deg) && s.phi_meas_deg < t_->no_train_below_deg) {
+    f.valid = true;
+    f.state = LeState::no_train;
+    return f;
+  }
+  std::array<double, kStations> xs{}, r{};
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < kStations; ++i) {
+    if (!has_station(cfg_.stations.used, i)) continue;
+    double den = tare_psia_[i];
+    if (!std::isfinite(den)) den = t_->tare_p_over_p0[i] * s.p0_psia;
+    if (has_station(failed, i) || !(std::isfinite(den) && den > 0.0)) {
+      f.excluded = static_cast<StationMask>(f.excluded | (1u << i));
+      continue;
+    }
+    xs[m] = cfg_.stations.x_in[i];
+    r[m] = s.p_psia[i] / den;
+    ++m;
+  }
+  if (m < 2) return f;
+  const LeTemplate& t = *t_;
+  const LeTemplate::Blend b = t.blend(std::isfinite(s.p0_psia) ? s.p0_psia : t.profiles.front().p0_psia);
+  const std::size_t n = t.profiles.front().ratio.size();
+  const double lo = xs[0] - kUpstreamReach_in, hi = xs[m - 1] + kDownstreamReach_in;
+  const auto coarse = static_cast<int>((hi - lo) / kCoarseStep_in);
+  double best = INFINITY, center = lo;
+  for (int j = 0; j <= coarse; ++j) {
+    const double x = lo + kCoarseStep_in * j;
+    const double v = sum_of_squares(t, b, n, xs.data(), r.data(), m, x);
+    if (v < best) best = v, center = x;
+  }
+  std::array<double, 2 * kFineHalf + 1> fine{};
+  int kb = kFineHalf;
+  for (int k = -kFineHalf; k <= kFineHalf; ++k) {
+    fine[k + kFineHalf] = sum_of_squares(t, b, n, xs.data(), r.data(), m, center + kFineStep_in * k);
+    if (fine[k + kFineHalf] < fine[kb]) kb = k + kFineHalf;
+  }
+  double x = center + kFineStep_in * (kb - kFineHalf), curv = 0.0;
+  if (kb > 0 && kb < 2 * kFineHalf) {
+    const double sm = fine[kb - 1], s0 = fine[kb], sp = fine[kb + 1];
+    curv = (sp - 2.0 * s0 + sm) / (kFineStep_in * kFineStep_in);
+    if (curv > 0.0) x += 0.5 * kFineStep_in * (sm - sp) / (sp - 2.0 * s0 + sm);
+  }
+  f.valid = true;
+  f.x_in = x;
+  // A flat minimum (no station near the LE) is no measurement: its variance is the duct's length squared.
+  f.var_in2 = curv > 0.0 ? 2.0 * t.residual_sigma * t.residual_sigma / curv : 576.0;
+  f.state = x > last_used_x(cfg_) ? LeState::beyond : (x < first_used_x(cfg_) ? LeState::upstream : LeState::in_array);
+  return f;
+}
+
+double TemplateEstimator::update(const Sample& s) {
+  fit_ = fit(s);
+  const std::uint32_t excl = fit_.excluded ? kLeStationExcluded : kLeOk;
+  if (!fit_.valid) return hold(excl | kLeTooFewStations, fit_.excluded);
+  filter_.step(fit_, s.phi_meas_deg, first_used_x(cfg_));
+  switch (filter_.state()) {
+    case LeState::no_train: return finish(cfg_.edges.no_crossing_in, excl | kLeNoCrossing | kLeNoTrain, fit_.excluded);
+    case LeState::beyond: return finish(cfg_.edges.no_crossing_in, excl | kLeNoCrossing, fit_.excluded);
+    case LeState::upstream: return finish(filter_.x_in(), excl | kLeOutsideArray, fit_.excluded);
+    case LeState::in_array: break;
+  }
+  return finish(filter_.x_in(), excl, fit_.excluded);
+}
+
+}  // namespace stc::control

@@ -1,0 +1,76 @@
+#pragma once
+// The model-based leading-edge estimator, method `template`: each sample's stations (as ratios to their tare)
+// are fitted to the identified wall-pressure template p/p_tare = g(x_i − x_LE) by least squares over x_LE, which
+// places the LE between the stations from the shape of the jump and the recovery behind it rather than from one
+// threshold; the fits are then fused over time by a scalar Kalman filter with the LE's identified dynamics and
+// the measured ramp angle. It reports a state (in the array, upstream of the first station, beyond the last, no
+// train) and a per-sample variance.
+//
+// Cost: one coarse scan of the duct (0.4 in) and one fine scan (0.04 in) around its best point, then a
+// parabola through the fine minimum; about a thousand template evaluations per sample. update() never
+// allocates, throws nor locks.
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <string_view>
+
+#include "controller/measure/le_estimator.hpp"
+#include "controller/measure/le_template.hpp"
+
+namespace stc::control {
+
+/// One sample's fit before the filter.
+struct TemplateFit {
+  bool valid = false;   ///< enough stations and denominators to fit
+  LeState state = LeState::in_array;
+  double x_in = 0.0;    ///< the least-squares LE (meaningless when state is beyond or no_train)
+  double var_in2 = 0.0; ///< its variance, from the sum of squares' curvature and the template's residual σ
+  StationMask excluded = 0;
+};
+
+/// The scalar Kalman filter on x_LE; one step per sample.
+class TemplateFilter {
+ public:
+  TemplateFilter(const LeFilterParams& p, double sample_rate_hz);
+  /// The fit of this sample (its state decides: no_train and beyond drop the track, the rest update it).
+  void step(const TemplateFit& fit, double phi_meas_deg, double first_station_in);
+  void reset() { tracking_ = false; }
+  bool tracking() const { return tracking_; }
+  double x_in() const { return x_; }
+  double var_in2() const { return var_; }
+  LeState state() const { return state_; }
+
+ private:
+  LeFilterParams p_;
+  double dt_s_;
+  bool tracking_ = false;
+  double x_ = 0.0, var_ = 0.0;
+  LeState state_ = LeState::no_train;
+};
+
+class TemplateEstimator final : public LeEstimator {
+ public:
+  /// `tare` may be null: the template's own tare ratios times P0 are the denominators until set_tare().
+  TemplateEstimator(const MeasureConfig& c, std::shared_ptr<const LeTemplate> t, const Tare* tare);
+  std::string_view name() const override { return "template"; }
+  double update(const Sample& s) override;
+  void reset() override;
+  void set_tare(const Tare& tare) noexcept override;
+  LeState state() const override { return filter_.state(); }
+  /// The filtered estimate's variance, in² (0 when no track is held).
+  double variance_in2() const { return filter_.tracking() ? filter_.var_in2() : 0.0; }
+  /// The last sample's fit, before the filter.
+  const TemplateFit& last_fit() const { return fit_; }
+  /// The fit alone (no filter, no output state): what identification tunes the filter on.
+  TemplateFit fit(const Sample& s);
+
+ private:
+  MeasureConfig cfg_;
+  std::shared_ptr<const LeTemplate> t_;
+  StationScreen screen_;
+  TemplateFilter filter_;
+  std::array<double, kStations> tare_psia_ = Sample::filled(Sample::kMissing);
+  TemplateFit fit_;
+};
+
+}  // namespace stc::control

@@ -1,0 +1,128 @@
+// LE_TEMPLATE.yaml read by its declared schema and written with yaml-cpp's emitter
+// (scenarios/le_template_file.hpp). Every number is written in its shortest exact form, so a file read back
+// gives the same template bit for bit.
+#include "scenarios/le_template_file.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/atomic_file.hpp"
+#include "core/format.hpp"
+#include "scenarios/parsed_file_cache.hpp"
+#include "scenarios/yaml_input.hpp"
+#include "stc_version.hpp"
+
+namespace stc::scenario {
+
+namespace {
+
+std::vector<Field> le_template_fields() {
+  return {
+      {"le_template", "map", "", "required: the template"},
+      {"le_template.xi_min_in", "number", "", "required: xi of the first point, in (xi = x_station - x_LE)"},
+      {"le_template.xi_step_in", "number", "", "required: the points' spacing in xi, in", 1e-3, 10.0, "0.001 <= xi_step_in <= 10"},
+      {"le_template.profiles", "list of maps", "", "required: the profiles, at increasing P0"},
+      {"le_template.profiles[].p0_psia", "number", "", "required: the operating point the profile was identified at, psia", 1.0, 100.0, "1 <= p0_psia <= 100"},
+      {"le_template.profiles[].ratio", "list of numbers", "", "required: the mean p / p_tare at each xi"},
+      {"le_template.tare_p_over_p0", "list of 14 numbers", "", "required: each station's tare p/P0 (the denominators before a tare is measured)"},
+      {"le_template.residual_sigma", "number", "", "required: rms of a station's ratio about the template", 1e-6, 10.0, "0 < residual_sigma <= 10"},
+      {"le_template.no_train_below_deg", "number", "", "required: below this measured ramp angle no train was ever seen formed, deg", -90.0, 90.0, "-90..90 deg"},
+      {"le_template.identified_rate_hz", "number", "0", "for the record: the sample rate of the identification runs, Hz"},
+      {"le_template.filter", "map", "", "required: the Kalman filter that fuses the samples' fits"},
+      {"le_template.filter.q_in_per_sqrt_s", "number", "", "required: the LE's random walk, in/sqrt(s)", 1e-6, 1e4, "0 < q <= 1e4"},
+      {"le_template.filter.r_scale", "number", "", "required: measurement variance / the fit's own variance", 1e-6, 1e6, "0 < r_scale <= 1e6"},
+      {"le_template.filter.r_floor_in", "number", "0.02", "the fit's standard deviation is never taken below this, in", 0.0, 10.0, "0 <= r_floor_in <= 10"},
+      {"le_template.filter.tau_s", "number", "0", "the LE's time constant towards the static map (0: a random walk, no model)", 0.0, 100.0, "0 <= tau_s <= 100"},
+      {"le_template.filter.map", "list of 4 numbers", "[0, 0, 0, 0]", "the static map x_s = sum map[k] phi^k, in (phi in deg)"},
+      {"provenance", "map", "", "for the record: what wrote the file; not read", -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), "", true},
+  };
+}
+
+std::shared_ptr<const control::LeTemplate> parse_le_template(const std::string& path) {
+  const YamlNode root = YamlNode::load_file(path, &le_template_schema(), "template");
+  const YamlNode n = root.child("le_template");
+  auto t = std::make_shared<control::LeTemplate>();
+  t->xi_min_in = n.number("xi_min_in");
+  t->xi_step_in = n.number("xi_step_in");
+  for (const YamlNode& p : n.maps("profiles", "a list of {p0_psia, ratio} maps"))
+    t->profiles.push_back({p.number("p0_psia"), p.numbers("ratio")});
+  const std::vector<double> tare = n.numbers("tare_p_over_p0");
+  if (tare.size() != control::kStations) n.fail("tare_p_over_p0", "expected 14 values (stations 1-14)");
+  std::copy(tare.begin(), tare.end(), t->tare_p_over_p0.begin());
+  t->residual_sigma = n.number("residual_sigma");
+  t->no_train_below_deg = n.number("no_train_below_deg");
+  t->identified_rate_hz = n.number("identified_rate_hz");
+  const YamlNode f = n.child("filter");
+  t->filter.q_in_per_sqrt_s = f.number("q_in_per_sqrt_s");
+  t->filter.r_scale = f.number("r_scale");
+  t->filter.r_floor_in = f.number("r_floor_in");
+  t->filter.tau_s = f.number("tau_s");
+  const std::vector<double> map = f.numbers("map", {0.0, 0.0, 0.0, 0.0});
+  if (map.size() != 4) f.fail("map", "expected 4 coefficients (phi^0 .. phi^3)");
+  std::copy(map.begin(), map.end(), t->filter.map.begin());
+  try {
+    control::validate(*t);
+  } catch (const InputError& e) {
+    throw YamlError(path, n.node().Mark(), "le_template." + e.param(), e.message());
+  }
+  return t;
+}
+
+template <class C>
+void emit_numbers(YAML::Emitter& e, const C& v) {
+  e << YAML::Flow << YAML::BeginSeq;
+  for (double x : v) e << format_shortest(x);
+  e << YAML::EndSeq;
+}
+
+}  // namespace
+
+const Schema& le_template_schema() {
+  static const Schema schema("LE template", le_template_fields());
+  return schema;
+}
+
+std::shared_ptr<const control::LeTemplate> read_le_template(const std::string& path) {
+  static ParsedFileCache<std::shared_ptr<const control::LeTemplate>> cache;
+  return cache.get(path, "template", parse_le_template);
+}
+
+void write_le_template(const std::string& path, const control::LeTemplate& t, const std::string& provenance) {
+  control::validate(t);
+  YAML::Emitter e;
+  e << YAML::BeginMap << YAML::Key << "le_template" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "xi_min_in" << YAML::Value << format_shortest(t.xi_min_in);
+  e << YAML::Key << "xi_step_in" << YAML::Value << format_shortest(t.xi_step_in);
+  e << YAML::Key << "residual_sigma" << YAML::Value << format_shortest(t.residual_sigma);
+  e << YAML::Key << "no_train_below_deg" << YAML::Value << format_shortest(t.no_train_below_deg);
+  e << YAML::Key << "identified_rate_hz" << YAML::Value << format_shortest(t.identified_rate_hz);
+  e << YAML::Key << "tare_p_over_p0" << YAML::Value;
+  emit_numbers(e, t.tare_p_over_p0);
+  e << YAML::Key << "filter" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "q_in_per_sqrt_s" << YAML::Value << format_shortest(t.filter.q_in_per_sqrt_s);
+  e << YAML::Key << "r_scale" << YAML::Value << format_shortest(t.filter.r_scale);
+  e << YAML::Key << "r_floor_in" << YAML::Value << format_shortest(t.filter.r_floor_in);
+  e << YAML::Key << "tau_s" << YAML::Value << format_shortest(t.filter.tau_s);
+  e << YAML::Key << "map" << YAML::Value;
+  emit_numbers(e, t.filter.map);
+  e << YAML::EndMap;
+  e << YAML::Key << "profiles" << YAML::Value << YAML::BeginSeq;
+  for (const control::LeTemplateProfile& p : t.profiles) {
+    e << YAML::BeginMap << YAML::Key << "p0_psia" << YAML::Value << format_shortest(p.p0_psia);
+    e << YAML::Key << "ratio" << YAML::Value;
+    emit_numbers(e, p.ratio);
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq << YAML::EndMap;
+  e << YAML::Key << "provenance" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "written_by" << YAML::Value << provenance;
+  e << YAML::Key << "stc_version" << YAML::Value << std::string(kVersion);
+  e << YAML::Key << "git_revision" << YAML::Value << std::string(kGitRevision);
+  e << YAML::EndMap << YAML::EndMap;
+  AtomicFile f(path);
+  f.stream() << "# Leading-edge template of the template method (controller/measure/le_template.hpp):\n"
+             << "# p / p_tare against xi = x_station - x_LE, identified from runs with a known LE.\n"
+             << e.c_str() << "\n";
+  f.commit();
+}
+
+}  // namespace stc::scenario

@@ -1,0 +1,150 @@
+// The template method (controller/measure/template_estimator.hpp) on samples made from a known template: it
+// returns the LE they were made with, says where the LE is when it is outside the array, survives a dead station
+// and a missing tare, and its filter beats the single-sample fit on noisy samples. Identification recovers the
+// template, the formation angle and the LE's time constant from runs generated with them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "controller/measure/le_estimator.hpp"
+#include "core/error.hpp"
+#include "controller/measure/template_estimator.hpp"
+#include "template_fixture.hpp"
+
+namespace stc::control {
+namespace {
+
+MeasureConfig config_with(const LeTemplate& t, double rate_hz = 1000.0) {
+  MeasureConfig c;
+  c.sample_rate_hz = rate_hz;
+  c.le_template = std::make_shared<const LeTemplate>(t);
+  return c;
+}
+
+TEST(TemplateEstimator, FitReturnsTheLeTheSamplesWereMadeWith) {
+  const MeasureConfig c = config_with(test::synthetic_template());
+  const Tare tare = test::synthetic_tare();
+  TemplateEstimator est(c, c.le_template, &tare);
+  // Between stations, on a station and just past one: the least-squares LE of noise-free samples is the LE
+  // itself to within the parabola's error on the fine scan (a fraction of its 0.04 in step).
+  for (double x : {3.3, 5.3, 8.0, 9.87, 12.5, 14.2, 16.9}) {
+    const TemplateFit f = est.fit(test::template_sample(x));
+    ASSERT_TRUE(f.valid);
+    EXPECT_NEAR(f.x_in, x, 0.02) << x;
+    EXPECT_EQ(f.state, LeState::in_array) << x;
+  }
+}
+
+TEST(TemplateEstimator, MakeEstimatorNeedsATemplate) {
+  EXPECT_THROW(make_estimator("template", MeasureConfig{}, nullptr), stc::InputError);
+  const MeasureConfig c = config_with(test::synthetic_template());
+  EXPECT_EQ(make_estimator("template", c, nullptr)->name(), "template");
+}
+
+TEST(TemplateEstimator, EdgeStates) {
+  const MeasureConfig c = config_with(test::synthetic_template());
+  const Tare tare = test::synthetic_tare();
+  TemplateEstimator est(c, c.le_template, &tare);
+  // Upstream of station 1 (2.566 in): every station is behind the jump; the recovery's slope still places it.
+  est.update(test::template_sample(1.5));
+  EXPECT_EQ(est.state(), LeState::upstream);
+  EXPECT_NEAR(est.last_in(), 1.5, 0.05);
+  EXPECT_TRUE(est.flags() & kLeOutsideArray);
+  // Beyond the last station (18.01 in): no station sees it.
+  est.update(test::template_sample(20.5));
+  EXPECT_EQ(est.state(), LeState::beyond);
+  EXPECT_EQ(est.last_in(), c.edges.no_crossing_in);
+  EXPECT_TRUE(est.flags() & kLeNoCrossing);
+  // The ramp below the template's formation angle: no train, whatever the stations read.
+  est.update(test::template_sample(10.0, 0.0));
+  EXPECT_EQ(est.state(), LeState::no_train);
+  EXPECT_TRUE(est.flags() & kLeNoTrain);
+  // And back in view: the track starts afresh at the fit.
+  est.update(test::template_sample(10.0));
+  EXPECT_EQ(est.state(), LeState::in_array);
+  EXPECT_NEAR(est.last_in(), 10.0, 0.02);
+}
+
+TEST(TemplateEstimator, DeadStationAndNoTare) {
+  const MeasureConfig c = config_with(test::synthetic_template());
+  // No measured tare: the template's tare ratios times P0 are the denominators (here the same numbers).
+  TemplateEstimator est(c, c.le_template, nullptr);
+  Sample s = test::template_sample(9.87);
+  est.update(s);
+  EXPECT_NEAR(est.last_in(), 9.87, 0.02);
+  // Station 7 (9.69 in), just behind the LE, dead: the neighbours and the recovery still place it.
+  s.p_psia[6] = std::numeric_limits<double>::quiet_NaN();
+  est.reset();
+  est.update(s);
+  EXPECT_NEAR(est.last_in(), 9.87, 0.2);
+  EXPECT_TRUE(est.flags() & kLeStationExcluded);
+  // Without P0 and without a tare there are no denominators: held, flagged.
+  s.p0_psia = std::numeric_limits<double>::quiet_NaN();
+  est.update(s);
+  EXPECT_TRUE(est.flags() & kLeHeld);
+}
+
+TEST(TemplateEstimator, FilterBeatsTheSingleSampleFit) {
+  const MeasureConfig c = config_with(test::synthetic_template());
+  const Tare tare = test::synthetic_tare();
+  TemplateEstimator est(c, c.le_template, &tare);
+  std::uint64_t rng = 7;
+  double raw2 = 0.0, filt2 = 0.0;
+  const int n = 3000;
+  for (int k = 0; k < n; ++k) {
+    const double x = 9.0 + 2.0 * std::sin(2.0 * M_PI * 0.5 * k * 1e-3);  // 0.5 Hz, 2 in: a slow wander
+    est.update(test::template_sample(x, 17.0, 0.1, &rng));
+    if (k < 200) continue;
+    raw2 += std::pow(est.last_fit().x_in - x, 2);
+    filt2 += std::pow(est.last_in() - x, 2);
+  }
+  const double raw = std::sqrt(raw2 / (n - 200)), filt = std::sqrt(filt2 / (n - 200));
+  EXPECT_GT(raw, 0.05);          // the noise matters
+  EXPECT_LT(filt, 0.6 * raw);    // and the filter removes most of it
+  EXPECT_GT(est.variance_in2(), 0.0);
+}
+
+TEST(TemplateIdentify, RecoversTheTemplateAndTheDynamics) {
+  // A run made with the synthetic template: the LE follows dx/dt = (x_s(φ) − x)/τ, τ = 50 ms, x_s = 60 − 3 φ,
+  // under a ramp stepping between 14 and 18 deg every 0.3 s, after a 1 s tare at 0 deg.
+  const double rate = 1000.0, tau = 0.05;
+  TemplateRun r;
+  r.sample_rate_hz = rate;
+  r.tare = test::synthetic_tare();
+  r.tare_p0_psia = test::kP0;
+  double x = 12.0;
+  std::uint64_t rng = 3;
+  for (int k = 0; k < 7000; ++k) {
+    const bool tare = k < 1000;
+    const double phi = tare ? 0.0 : 14.0 + 1.0 * ((k / 300) % 5);
+    Sample s = test::template_sample(tare ? 30.0 : x, phi, 0.01, &rng);
+    if (tare) for (double& p : s.p_psia) p = test::kTareOverP0 * test::kP0;
+    r.samples.push_back(s);
+    r.x_true_in.push_back(tare ? std::numeric_limits<double>::quiet_NaN() : x);
+    r.formed.push_back(tare ? 0 : 1);
+    if (!tare) x += (60.0 - 3.0 * phi - x) / (tau * rate);
+  }
+  TemplateIdentifyOptions o;
+  o.measure.sample_rate_hz = rate;
+  const LeTemplate t = identify_le_template({r}, o);
+  ASSERT_EQ(t.profiles.size(), 1u);
+  EXPECT_NEAR(t.profiles[0].p0_psia, test::kP0, 1e-9);
+  // Away from the jump, where a 0.1 in bin is a straight piece of the shape, the bin mean is the shape.
+  for (double xi : {-5.0, -1.0, 1.0, 4.0, 8.0}) {
+    const auto k = static_cast<std::size_t>(std::lround((xi - t.xi_min_in) / t.xi_step_in));
+    EXPECT_NEAR(t.profiles[0].ratio[k], test::shape(xi), 0.01) << xi;
+  }
+  EXPECT_NEAR(t.tare_p_over_p0[0], test::kTareOverP0, 1e-12);
+  EXPECT_DOUBLE_EQ(t.no_train_below_deg, 14.0 - 0.5);
+  EXPECT_NEAR(t.filter.tau_s, tau, 0.05 * tau);
+  // The map where the run was (14–18 deg): within 0.1 in of 60 − 3 φ.
+  for (double phi : {14.0, 16.0, 18.0}) {
+    const double xs = t.filter.map[0] + phi * (t.filter.map[1] + phi * (t.filter.map[2] + phi * t.filter.map[3]));
+    EXPECT_NEAR(xs, 60.0 - 3.0 * phi, 0.1) << phi;
+  }
+}
+
+}  // namespace
+}  // namespace stc::control
