@@ -1,5 +1,6 @@
 # The `stc` command: thin, parses arguments and calls the libraries.
-add_library(stc_app_commands STATIC report.cpp arg_checks.cpp cmd_gas.cpp cmd_plant.cpp cmd_identify.cpp cmd_measure.cpp cmd_design.cpp)
+add_library(stc_app_commands STATIC report.cpp arg_checks.cpp cmd_gas.cpp cmd_plant.cpp cmd_identify.cpp cmd_measure.cpp
+            measure_scoring.cpp station_faults.cpp cmd_design.cpp)
 target_link_libraries(stc_app_commands PUBLIC stc_sim stc_scenarios stc_hal stc_controller CLI11::CLI11 PRIVATE stc_version stc_warnings)
 # `stc run|replay|export|summary`, on the run pipeline of runner/.
 target_sources(stc_app_commands PRIVATE cmd_run.cpp)

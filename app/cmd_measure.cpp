@@ -10,12 +10,19 @@
 // formed, started shock train. The default --from-s adds the longest window (the PSD's 512 samples) to the
 // formation time: at 1 kHz the σ and PSD windows span 0.25 and 0.51 s, and before they fill they still hold tare
 // data, which would score the formation transient rather than the methods.
+//
+// Positions (e_RMS, bias, max) are scored on those frames whose truth LE lies inside the used stations' span.
+// A frame whose truth is upstream of the first used station, beyond the last or has no train at all (the tare
+// included: these edge frames are taken over the whole run, from the first sample) is scored as a state
+// instead: the share of them for which each method's state() names the truth's (app/measure_scoring.hpp).
+// --dead-station, --stuck-station and --gain-station break stations as a rig does (app/station_faults.hpp).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -23,7 +30,9 @@
 
 #include "app/arg_checks.hpp"
 #include "app/commands.hpp"
+#include "app/measure_scoring.hpp"
 #include "app/report.hpp"
+#include "app/station_faults.hpp"
 #include "controller/measure/le_estimator.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -48,14 +57,18 @@ struct MeasureArgs {
   double tare_max_deg = 1.0;
   double from_s = -1.0;
   double frame_rate_hz = 500.0;
-  std::string series;  // CSV of the frames: t_s, x_true_in, one column per method
+  std::string series;  // CSV of the frames: t_s, x_true_in, one column per method, then the states
   bool json = false;
+  double edge_margin_in = 0.25;
+  std::vector<std::string> dead_stations, stuck_stations, gain_stations;  // 1-based numbers; N:G
+  double stuck_from_s = -1.0;  // < 0: the first frame time
 };
 
-/// What one method did over the frames.
+/// What one method did over the frames: its positions on the in-array frames, its states on all.
 struct Score {
   std::string name;
   double e_rms_in = 0, bias_in = 0, max_abs_in = 0, edge_frac = 0, excluded_frac = 0;
+  StateTally states;
 };
 
 /// Table 4.2's e_RMS (in) for the methods it lists, run 4.9 / 4.10 (NaN: not in the table).
@@ -141,6 +154,25 @@ control::Sample sample_at(const RunData& d, std::size_t k) {
   return s;
 }
 
+/// Sample k as the estimators and the tare see it: the broken stations applied.
+control::Sample faulted_sample(const RunData& d, std::size_t k, const StationFaults& f) {
+  control::Sample s = sample_at(d, k);
+  f.apply(s, k);
+  return s;
+}
+
+/// --stuck-station: the stuck stations freeze at the first sample at or after --stuck-from-s (default: the
+/// first frame time).
+void freeze_stuck(const MeasureArgs& a, const RunData& d, double from_s, StationFaults& f) {
+  if (f.stuck == 0) return;
+  const double t = a.stuck_from_s < 0 ? from_s : a.stuck_from_s;
+  std::size_t k = 0;
+  while (k < d.n && d.t_s[k] < t - 1e-12) ++k;
+  if (k == d.n)
+    throw InputError("stuck_from_s", format_double(t) + " s is after the run's last sample; expected an earlier time");
+  f.freeze(k, faulted_sample(d, k, f));
+}
+
 /// The tare window [begin, end): --tare-s, or the samples before the measured angle moves (at most the last 2 s).
 std::pair<std::size_t, std::size_t> tare_window(const MeasureArgs& a, const RunData& d) {
   std::size_t tare_begin = 0, tare_end = 0;
@@ -173,97 +205,157 @@ double first_frame_s(const MeasureArgs& a, const RunData& d) {
   return d.t_s[k] + static_cast<double>(control::PsdParams{}.window) / d.rate;
 }
 
+/// What sample k is to the scoring: not a frame (off the frame step, unstarted, or in the array before
+/// --from-s), an edge frame (scored as a state only) or an in-array frame from --from-s (a position and a state).
+struct Frame {
+  bool counted = false, position = false, clear = false;
+  bool train_from = false;  // a formed, started train from --from-s: the frames truth_min/max_in are taken over
+  control::LeState truth = control::LeState::in_array;
+};
+
+Frame frame_at(const RunData& d, std::size_t k, std::size_t step, double from_s, const UsedSpan& span,
+               double margin_in) {
+  Frame f;
+  if (k % step != 0) return f;
+  const auto st = truth_state(d.x_true[k], d.formed[k] > 0.5, !(d.unstarted[k] < 0.5), span);
+  if (!st) return f;
+  const bool from = d.t_s[k] >= from_s - 1e-12;
+  f.truth = *st;
+  f.position = from && *st == control::LeState::in_array;
+  f.counted = f.position || *st != control::LeState::in_array;
+  f.clear = clear_of_span(*st, d.x_true[k], span, margin_in);
+  f.train_from = from && *st != control::LeState::no_train;
+  return f;
+}
+
+/// The --series CSV, whole or not at all: t_s, x_true_in, each method's x_in, state_true, each method's state.
+class SeriesCsv {
+ public:
+  SeriesCsv(const std::string& path, const std::vector<std::string>& names) : file_(path) {
+    file_.stream() << "t_s,x_true_in";
+    for (const auto& nm : names) file_.stream() << "," << nm;
+    file_.stream() << ",state_true";
+    for (const auto& nm : names) file_.stream() << "," << nm << "_state";
+    file_.stream() << "\n";
+  }
+  void row(double t_s, double x_true_in, control::LeState truth,
+           const std::vector<std::unique_ptr<control::LeEstimator>>& est) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.6f,%.9g", t_s, x_true_in);
+    file_.stream() << buf;
+    for (const auto& e : est) {
+      std::snprintf(buf, sizeof buf, ",%.9g", e->last_in());
+      file_.stream() << buf;
+    }
+    file_.stream() << "," << control::to_string(truth);
+    for (const auto& e : est) file_.stream() << "," << control::to_string(e->state());
+    file_.stream() << "\n";
+  }
+  void commit() { file_.commit(); }
+
+ private:
+  AtomicFile file_;
+};
+
 /// Every method over every sample, scored on the frames (Eq 4.1–4.2); the frames also go to --series.
 struct Scoring {
   std::vector<Score> scores;
-  std::size_t frames = 0;
+  std::size_t frames = 0;  // in-array frames from --from-s, the positions' frames
+  StateTally truth;        // the truth's own states, each frame tallied against itself: the run's frame counts
   double truth_min_in = INFINITY, truth_max_in = -INFINITY;
 };
 
-Scoring score(const MeasureArgs& a, const RunData& d, const std::vector<std::string>& names,
-              std::vector<std::unique_ptr<control::LeEstimator>>& est, std::size_t step, double from_s) {
-  const std::size_t m = est.size();
-  std::vector<double> sum2(m, 0), sum(m, 0), maxabs(m, 0), edges(m, 0), excl(m, 0);
-  Scoring out;
-  std::unique_ptr<AtomicFile> csv;  // whole or not at all
-  if (!a.series.empty()) {
-    csv = std::make_unique<AtomicFile>(a.series);
-    csv->stream() << "t_s,x_true_in";
-    for (const auto& nm : names) csv->stream() << "," << nm;
-    csv->stream() << "\n";
+/// One method's running sums of the position error over the in-array frames.
+struct PositionSums {
+  double sum2 = 0, sum = 0, maxabs = 0, edges = 0, excl = 0;
+  void add(const control::LeEstimator& est, double x_true_in) {
+    constexpr std::uint32_t kEdge = control::kLeNoCrossing | control::kLeFirstStation | control::kLeLastStation;
+    const double e = est.last_in() - x_true_in;  // Eq 4.1
+    sum2 += e * e;
+    sum += e;
+    maxabs = std::max(maxabs, std::abs(e));
+    if (est.flags() & kEdge) edges += 1;
+    if (est.flags() & control::kLeStationExcluded) excl += 1;
   }
-  constexpr std::uint32_t kEdge = control::kLeNoCrossing | control::kLeFirstStation | control::kLeLastStation;
+};
+
+Scoring score(const MeasureArgs& a, const RunData& d, const std::vector<std::string>& names,
+              std::vector<std::unique_ptr<control::LeEstimator>>& est, std::size_t step, double from_s,
+              const UsedSpan& span, const StationFaults& faults) {
+  const std::size_t m = est.size();
+  std::vector<PositionSums> pos(m);
+  Scoring out;
+  out.scores.resize(m);
+  std::unique_ptr<SeriesCsv> csv;
+  if (!a.series.empty()) csv = std::make_unique<SeriesCsv>(a.series, names);
   for (std::size_t k = 0; k < d.n; ++k) {
-    const control::Sample s = sample_at(d, k);
+    const control::Sample s = faulted_sample(d, k, faults);
     for (auto& e : est) e->update(s);
-    const bool frame = k % step == 0 && d.t_s[k] >= from_s - 1e-12 && d.formed[k] > 0.5 && d.unstarted[k] < 0.5;
-    if (!frame) continue;
-    ++out.frames;
-    if (csv) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.6f,%.9g", d.t_s[k], d.x_true[k]);
-      csv->stream() << buf;
-      for (const auto& e : est) {
-        std::snprintf(buf, sizeof buf, ",%.9g", e->last_in());
-        csv->stream() << buf;
-      }
-      csv->stream() << "\n";
+    const Frame f = frame_at(d, k, step, from_s, span, a.edge_margin_in);
+    if (f.train_from) {
+      out.truth_min_in = std::min(out.truth_min_in, d.x_true[k]);
+      out.truth_max_in = std::max(out.truth_max_in, d.x_true[k]);
     }
-    out.truth_min_in = std::min(out.truth_min_in, d.x_true[k]);
-    out.truth_max_in = std::max(out.truth_max_in, d.x_true[k]);
+    if (!f.counted) continue;
+    if (csv) csv->row(d.t_s[k], d.x_true[k], f.truth, est);
+    out.frames += f.position ? 1 : 0;
+    out.truth.add(f.truth, f.truth, f.clear);
     for (std::size_t j = 0; j < m; ++j) {
-      const double e = est[j]->last_in() - d.x_true[k];  // Eq 4.1
-      sum2[j] += e * e;
-      sum[j] += e;
-      maxabs[j] = std::max(maxabs[j], std::abs(e));
-      if (est[j]->flags() & kEdge) edges[j] += 1;
-      if (est[j]->flags() & control::kLeStationExcluded) excl[j] += 1;
+      if (f.position) pos[j].add(*est[j], d.x_true[k]);
+      out.scores[j].states.add(f.truth, est[j]->state(), f.clear);
     }
   }
   if (csv) csv->commit();
-  if (out.frames == 0) throw InputError("from_s", "no frame with a formed, started shock train from " +
-                                                      format_double(from_s) + " s; expected an earlier time");
+  if (out.frames == 0)
+    throw InputError("from_s", "no frame with a formed, started shock train inside the used stations from " +
+                                   format_double(from_s) + " s; expected an earlier time");
   const double nf = static_cast<double>(out.frames);
-  for (std::size_t j = 0; j < m; ++j)
-    out.scores.push_back({names[j], std::sqrt(sum2[j] / nf), sum[j] / nf, maxabs[j], edges[j] / nf, excl[j] / nf});
+  for (std::size_t j = 0; j < m; ++j) {
+    Score& sc = out.scores[j];
+    sc.name = names[j];
+    sc.e_rms_in = std::sqrt(pos[j].sum2 / nf);
+    sc.bias_in = pos[j].sum / nf;
+    sc.max_abs_in = pos[j].maxabs;
+    sc.edge_frac = pos[j].edges / nf;
+    sc.excluded_frac = pos[j].excl / nf;
+  }
   return out;
 }
 
-/// A table like Table 4.2, with the published e_RMS beside.
-void print_table(const std::vector<Score>& scores) {
-  auto num = [](double v, int prec) {
-    if (!std::isfinite(v)) return std::string("-");
-    char b[32];
-    std::snprintf(b, sizeof b, "%.*f", prec, v);
-    return std::string(b);
-  };
+std::string num(double v, int prec) {
+  if (!std::isfinite(v)) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", prec, v);
+  return b;
+}
+
+/// A table like Table 4.2, with the published e_RMS beside; then the states over the edge frames.
+void print_tables(const Scoring& sc) {
   std::printf("\n%-10s %9s %7s %8s %10s %6s %6s %11s %12s\n", "method", "e_rms_in", "%_of_D", "bias_in",
               "max_abs_in", "edge", "excl", "T4.2_r4.9", "T4.2_r4.10");
-  for (const auto& sc : scores) {
-    const auto [r49, r410] = table_4_2(sc.name);
-    std::printf("%-10s %9s %7s %8s %10s %6s %6s %11s %12s\n", sc.name.c_str(), num(sc.e_rms_in, 3).c_str(),
-                num(100.0 * sc.e_rms_in / sim::kDuctHeight_in, 1).c_str(), num(sc.bias_in, 3).c_str(),
-                num(sc.max_abs_in, 2).c_str(), num(sc.edge_frac, 3).c_str(), num(sc.excluded_frac, 3).c_str(),
+  for (const auto& s : sc.scores) {
+    const auto [r49, r410] = table_4_2(s.name);
+    std::printf("%-10s %9s %7s %8s %10s %6s %6s %11s %12s\n", s.name.c_str(), num(s.e_rms_in, 3).c_str(),
+                num(100.0 * s.e_rms_in / sim::kDuctHeight_in, 1).c_str(), num(s.bias_in, 3).c_str(),
+                num(s.max_abs_in, 2).c_str(), num(s.edge_frac, 3).c_str(), num(s.excluded_frac, 3).c_str(),
                 num(r49, 2).c_str(), num(r410, 2).c_str());
+  }
+  using control::LeState;
+  std::printf("\n%-10s %11s %8s %8s %9s %8s %8s %9s\n", "method", "edge_frames", "edge_acc", "margin",
+              "upstream", "beyond", "no_train", "in_array");
+  for (const auto& s : sc.scores) {
+    const StateTally& t = s.states;
+    std::printf("%-10s %11zu %8s %8s %9s %8s %8s %9s\n", s.name.c_str(), t.edge_frames(),
+                num(t.edge_accuracy(), 3).c_str(), num(t.margin_accuracy(), 3).c_str(),
+                num(t.accuracy(LeState::upstream), 3).c_str(), num(t.accuracy(LeState::beyond), 3).c_str(),
+                num(t.accuracy(LeState::no_train), 3).c_str(), num(t.accuracy(LeState::in_array), 3).c_str());
   }
   std::fflush(stdout);
 }
 
-void run_measure(const MeasureArgs& a) {
-  const RunData d = read_run(a);
-  const control::MeasureConfig cfg = measure_config(a, d.rate);
-  const auto [tare_begin, tare_end] = tare_window(a, d);
-  control::TareEstimator tare_est(cfg.screen);
-  for (std::size_t k = tare_begin; k < tare_end; ++k) tare_est.add(sample_at(d, k));
-  const control::Tare tare = tare_est.result();
-
-  const std::vector<std::string> names = a.method == "all" ? control::estimator_names() : std::vector<std::string>{a.method};
-  std::vector<std::unique_ptr<control::LeEstimator>> est;
-  for (const auto& m : names) est.push_back(control::make_estimator(m, cfg, &tare));
-  const double from_s = first_frame_s(a, d);
-  const auto step = static_cast<std::size_t>(std::max(1.0, std::round(d.rate / a.frame_rate_hz)));
-  const Scoring sc = score(a, d, names, est, step, from_s);
-
+/// The run-level results: the run, the tare, the frames, the broken stations.
+Report header(const MeasureArgs& a, const RunData& d, const control::Tare& tare, std::size_t tare_begin,
+              std::size_t tare_end, double from_s, std::size_t step, const Scoring& sc, const StationFaults& f) {
   Report r;
   r.add("run", a.run);
   r.add("samples", static_cast<long long>(d.n));
@@ -279,12 +371,35 @@ void run_measure(const MeasureArgs& a) {
   r.add("frame_rate_hz", d.rate / static_cast<double>(step));
   r.add("truth_min_in", sc.truth_min_in);
   r.add("truth_max_in", sc.truth_max_in);
-  if (!a.json) {
-    r.print(std::cout, false);
-    print_table(sc.scores);
-    return;
+  using control::LeState;
+  auto count = [](std::size_t n) { return static_cast<long long>(n); };
+  r.add("edge_frames", count(sc.truth.edge_frames()));
+  r.add("edge_frames_upstream", count(sc.truth.frames(LeState::upstream)));
+  r.add("edge_frames_beyond", count(sc.truth.frames(LeState::beyond)));
+  r.add("edge_frames_no_train", count(sc.truth.frames(LeState::no_train)));
+  r.add("edge_frames_margin", count(sc.truth.margin_frames()));
+  r.add("edge_margin_in", a.edge_margin_in);
+  r.add("dead_stations", stations_text(f.dead));
+  r.add("stuck_stations", stations_text(f.stuck));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.add_number_or_null("stuck_from_s", f.stuck != 0 ? d.t_s[f.stuck_from_k] : nan);
+  r.add("gain_stations", gains_text(f));
+  return r;
+}
+
+/// Each method's results as JSON keys: its states over the edge frames, then its positions (Table 4.2's).
+void add_method_keys(Report& r, const std::vector<Score>& scores) {
+  using control::LeState;
+  for (const auto& s : scores) {
+    const StateTally& t = s.states;
+    r.add_number_or_null(s.name + "_edge_accuracy", t.edge_accuracy());
+    r.add_number_or_null(s.name + "_edge_accuracy_margin", t.margin_accuracy());
+    r.add_number_or_null(s.name + "_edge_accuracy_upstream", t.accuracy(LeState::upstream));
+    r.add_number_or_null(s.name + "_edge_accuracy_beyond", t.accuracy(LeState::beyond));
+    r.add_number_or_null(s.name + "_edge_accuracy_no_train", t.accuracy(LeState::no_train));
+    r.add_number_or_null(s.name + "_in_array_state_accuracy", t.accuracy(LeState::in_array));
   }
-  for (const auto& s : sc.scores) {
+  for (const auto& s : scores) {
     r.add(s.name + "_e_rms_in", s.e_rms_in);
     r.add(s.name + "_e_rms_pct_d", 100.0 * s.e_rms_in / sim::kDuctHeight_in);
     r.add(s.name + "_bias_in", s.bias_in);
@@ -292,7 +407,47 @@ void run_measure(const MeasureArgs& a) {
     r.add(s.name + "_edge_frac", s.edge_frac);
     r.add(s.name + "_excluded_frac", s.excluded_frac);
   }
+}
+
+void run_measure(const MeasureArgs& a, StationFaults faults) {
+  const RunData d = read_run(a);
+  const control::MeasureConfig cfg = measure_config(a, d.rate);
+  const auto [tare_begin, tare_end] = tare_window(a, d);
+  const double from_s = first_frame_s(a, d);
+  freeze_stuck(a, d, from_s, faults);
+  control::TareEstimator tare_est(cfg.screen);
+  for (std::size_t k = tare_begin; k < tare_end; ++k) tare_est.add(faulted_sample(d, k, faults));
+  const control::Tare tare = tare_est.result();
+
+  const std::vector<std::string> names = a.method == "all" ? control::estimator_names() : std::vector<std::string>{a.method};
+  std::vector<std::unique_ptr<control::LeEstimator>> est;
+  for (const auto& m : names) est.push_back(control::make_estimator(m, cfg, &tare));
+  const auto step = static_cast<std::size_t>(std::max(1.0, std::round(d.rate / a.frame_rate_hz)));
+  const Scoring sc = score(a, d, names, est, step, from_s, used_span(cfg.stations), faults);
+
+  Report r = header(a, d, tare, tare_begin, tare_end, from_s, step, sc, faults);
+  if (!a.json) {
+    r.print(std::cout, false);
+    print_tables(sc);
+    return;
+  }
+  add_method_keys(r, sc.scores);
   r.print(std::cout, true);
+}
+
+/// The options of the broken stations and of the edge scoring.
+void add_fault_options(CLI::App* cmd, MeasureArgs& a) {
+  cmd->add_option("--dead-station", a.dead_stations, "station N (1-14) is a dead channel: no reading in any "
+                                                     "sample (repeatable, or a comma list)")->delimiter(',');
+  cmd->add_option("--stuck-station", a.stuck_stations, "station N (1-14) frozen at its reading at --stuck-from-s "
+                                                       "(repeatable, or a comma list)")->delimiter(',');
+  cmd->add_option("--stuck-from-s", a.stuck_from_s, "when the stuck stations freeze, s (default: the first frame "
+                                                    "time)")->check(number_in(0.0, 1e6, "0 <= stuck_from_s <= 1e6"));
+  cmd->add_option("--gain-station", a.gain_stations, "N:G: station N's pressure times G > 0, a gain drift "
+                                                     "(repeatable, or a comma list)")->delimiter(',');
+  cmd->add_option("--edge-margin-in", a.edge_margin_in, "edge_accuracy_margin counts the edge frames at least this "
+                                                        "far outside the used stations (and every no-train frame)")
+      ->check(number_in(0.0, 100.0, "0 <= edge_margin_in <= 100"))->capture_default_str();
 }
 
 }  // namespace
@@ -315,8 +470,10 @@ void add_measure_commands(CLI::App& app) {
                                           "512 samples)")->check(number_in(0.0, 1e6, "0 <= from_s <= 1e6"));
   cmd->add_option("--frame-rate-hz", a->frame_rate_hz, "truth frames per second (the shadowgraph's 500)")
       ->capture_default_str();
-  cmd->add_option("--series", a->series, "also write the frames (t_s, x_true_in, each method's x_in) to this CSV");
+  cmd->add_option("--series", a->series, "also write the frames (t_s, x_true_in, each method's x_in, state_true, "
+                                         "each method's state) to this CSV");
   cmd->add_flag("--json", a->json, "print one JSON object");
+  add_fault_options(cmd, *a);
   cmd->callback([a] {
     const auto& known = control::estimator_names();
     if (a->method != "all" && std::find(known.begin(), known.end(), a->method) == known.end()) {
@@ -324,7 +481,7 @@ void add_measure_commands(CLI::App& app) {
       for (const auto& m : known) list += ", " + m;
       throw InputError("method", "'" + a->method + "' is unknown; expected all" + list);
     }
-    run_measure(*a);
+    run_measure(*a, parse_station_faults(a->dead_stations, a->stuck_stations, a->gain_stations));
   });
 }
 

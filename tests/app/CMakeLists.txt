@@ -112,6 +112,35 @@ stc_cli_test(measure_bad_tare 2 "--tare-s: the run has 5 tare samples" "^$" meas
 stc_cli_test(measure_bad_from 2 "--from-s: no frame" "^$" measure ${measure_run} --from-s 100)
 set_tests_properties(cli.measure_json cli.measure_one_method cli.measure_bad_tare cli.measure_bad_from
                      PROPERTIES FIXTURES_REQUIRED measure_run)
+# The edge frames (the tare's no-train frames among them) scored as states: the run-level counts and each
+# method's accuracies; a threshold method cannot say no_train, so ratio_150 gets none of those right.
+stc_cli_test(measure_edge_keys 0 ""
+  "\"edge_frames\": [1-9][0-9]*, \"edge_frames_upstream\": [0-9]+, \"edge_frames_beyond\": [0-9]+, \"edge_frames_no_train\": [1-9][0-9]*, \"edge_frames_margin\": [1-9][0-9]*, \"edge_margin_in\": 0\\.25, \"dead_stations\": \"none\", \"stuck_stations\": \"none\", \"stuck_from_s\": null, \"gain_stations\": \"none\", \"ratio_150_edge_accuracy\": [0-9.]+, \"ratio_150_edge_accuracy_margin\": [0-9.]+, \"ratio_150_edge_accuracy_upstream\": (null|[0-9.]+), \"ratio_150_edge_accuracy_beyond\": (null|[0-9.]+), \"ratio_150_edge_accuracy_no_train\": 0, \"ratio_150_in_array_state_accuracy\": [0-9.]+, \"ratio_150_e_rms_in\": 0\\.[0-9]+"
+  measure ${measure_run} --method ratio_150 --json)
+stc_cli_test(measure_edge_table 0 "" "edge_frames edge_acc +margin +upstream +beyond +no_train +in_array"
+  measure ${measure_run} --method rise_50)
+# Broken stations: a dead one is excluded at every frame (and from the tare), a stuck one once the screen has
+# seen it unchanged for 50 samples; a gain list is reported as given; a bad station names its option.
+stc_cli_test(measure_dead_station 0 ""
+  "\"tare_stations\": 13, .*\"dead_stations\": \"9\", .*\"rise_50_excluded_frac\": (1|0\\.[0-9]*[1-9][0-9]*)\\}$"
+  measure ${measure_run} --method rise_50 --dead-station 9 --json)
+stc_cli_test(measure_stuck_station 0 ""
+  "\"stuck_stations\": \"8,9\", .*\"rise_50_excluded_frac\": 0\\.[0-9]*[1-9][0-9]*\\}$"
+  measure ${measure_run} --method rise_50 --stuck-station 8 --stuck-station 9 --json)
+stc_cli_test(measure_gain_station 0 "" "\"gain_stations\": \"1:1\\.3,2:0\\.9\""
+  measure ${measure_run} --method rise_50 --gain-station 1:1.3,2:0.9 --json)
+stc_cli_test(measure_bad_dead_station 2 "--dead-station: '15' is not a station number; expected 1 to 14" "^$"
+  measure /nonexistent.h5 --dead-station 15)
+stc_cli_test(measure_bad_gain_station 2 "--gain-station: '3:0' is not N:G" "^$"
+  measure /nonexistent.h5 --gain-station 3:0)
+# --series: the position columns first, then the states; the tare's frames are there as no_train rows.
+add_test(NAME cli.measure_series_states COMMAND bash -c "$<TARGET_FILE:stc> measure ${measure_run} --method rise_50 \
+  --series measure_states.csv > /dev/null && head -1 measure_states.csv | grep -qx 't_s,x_true_in,rise_50,state_true,rise_50_state' \
+  && grep -q ',no_train,' measure_states.csv && grep -q ',in_array,in_array$' measure_states.csv"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.measure_series_states PROPERTIES LABELS cli)
+set_tests_properties(cli.measure_edge_keys cli.measure_edge_table cli.measure_dead_station cli.measure_stuck_station
+                     cli.measure_gain_station cli.measure_series_states PROPERTIES FIXTURES_REQUIRED measure_run)
 
 # `stc design` (Ch VI): the dissertation's model (Eq 5.19, 5.23, 5.26) gives K_DB of Eq 6.30 and L of Eq 6.32.
 set(design_model ${PROJECT_SOURCE_DIR}/data/models/hutzler_eq5_26.yaml)
@@ -125,6 +154,8 @@ stc_cli_test(design_bad_variant 2 "--variant: bogus not in" "^$" design --model 
 stc_gtest(test_campaign SOURCES test_campaign.cpp LIBS stc_app_commands)
 # The command line's validators: finite numbers in range, whole integers, no negative unsigned, files.
 stc_gtest(test_arg_checks SOURCES test_arg_checks.cpp LIBS stc_app_commands)
+# `stc measure`'s edge scoring (the truth's state, the margin, the tally) and broken stations, on hand-made frames.
+stc_gtest(test_measure_scoring SOURCES test_measure_scoring.cpp LIBS stc_app_commands)
 # The live view: its server read by an HTTP client, and the page driven in headless Chromium beside a paced
 # stc-rig run (the screenshot's pixels, the stream's updates, the safe state within 200 ms).
 stc_gtest(test_live_server SOURCES test_live_server.cpp LIBS stc_app_commands PkgConfig::HTTPLIB)

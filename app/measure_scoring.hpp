@@ -1,0 +1,50 @@
+#pragma once
+// `stc measure`'s scoring of the leading edge's state beside its position: every truth frame is put in one
+// LeState (inside the used stations' span, upstream of the first used station, beyond the last, or no shock
+// train at all), and each method is scored by how often its own state() agrees with the truth's. Pure
+// functions on numbers, so the rules are checked with hand-made frames (tests/app/test_measure_scoring.cpp).
+#include <array>
+#include <cstddef>
+#include <optional>
+
+#include "controller/measure/locate.hpp"
+#include "controller/measure/measure_config.hpp"
+
+namespace stc::app {
+
+/// The positions of the first and the last used station, in.
+struct UsedSpan {
+  double first_in = 0.0;
+  double last_in = 0.0;
+};
+/// The span of `stations.used` (InputError "stations" when none is used).
+UsedSpan used_span(const control::StationConfig& stations);
+
+/// The truth's state at one frame: nullopt when the run is unstarted (such a frame is never scored); no_train
+/// when no train is formed; else upstream below the span's first station, beyond past its last, else in_array.
+std::optional<control::LeState> truth_state(double x_true_in, bool formed, bool unstarted, const UsedSpan& span);
+
+/// Whether an edge frame is clear of the span: no_train always; upstream or beyond by at least `margin_in`
+/// outside the span; an in_array frame never.
+bool clear_of_span(control::LeState truth, double x_true_in, const UsedSpan& span, double margin_in);
+
+/// One method's states against the truth's: how many frames of each truth state, how many it called right, and
+/// the same over the edge frames clear of the span. An accuracy is NaN when there is no frame to take it over.
+class StateTally {
+ public:
+  void add(control::LeState truth, control::LeState said, bool clear);
+  std::size_t frames(control::LeState truth) const;
+  double accuracy(control::LeState truth) const;
+  /// The frames whose truth is upstream, beyond or no_train, and the fraction of them called right.
+  std::size_t edge_frames() const;
+  double edge_accuracy() const;
+  /// The same over the edge frames clear of the span.
+  std::size_t margin_frames() const { return margin_n_; }
+  double margin_accuracy() const;
+
+ private:
+  std::array<std::size_t, 4> n_{}, right_{};
+  std::size_t margin_n_ = 0, margin_right_ = 0;
+};
+
+}  // namespace stc::app
