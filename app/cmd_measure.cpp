@@ -37,6 +37,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "hal/h5_reader.hpp"
+#include "scenarios/le_template_file.hpp"
 #include "sim/transducers/adc.hpp"
 #include "sim/transducers/calibration.hpp"
 #include "sim/transducers/stations.hpp"
@@ -58,6 +59,7 @@ struct MeasureArgs {
   double from_s = -1.0;
   double frame_rate_hz = 500.0;
   std::string series;  // CSV of the frames: t_s, x_true_in, one column per method, then the states
+  std::string le_template;  // LE_TEMPLATE.yaml: adds the template method
   bool json = false;
   double edge_margin_in = 0.25;
   std::vector<std::string> dead_stations, stuck_stations, gain_stations;  // 1-based numbers; N:G
@@ -138,6 +140,7 @@ control::MeasureConfig measure_config(const MeasureArgs& a, double rate) {
     cfg.screen.p_min_psia[i] = std::max(0.0, sim::psia_from_volts(cal, adc.volts(adc.min_counts())));
   }
   cfg.sample_rate_hz = rate;
+  if (!a.le_template.empty()) cfg.le_template = scenario::read_le_template(a.le_template);
   control::validate(cfg);
   return cfg;
 }
@@ -419,7 +422,8 @@ void run_measure(const MeasureArgs& a, StationFaults faults) {
   for (std::size_t k = tare_begin; k < tare_end; ++k) tare_est.add(faulted_sample(d, k, faults));
   const control::Tare tare = tare_est.result();
 
-  const std::vector<std::string> names = a.method == "all" ? control::estimator_names() : std::vector<std::string>{a.method};
+  std::vector<std::string> names = a.method == "all" ? control::estimator_names() : std::vector<std::string>{a.method};
+  if (a.method == "all" && cfg.le_template) names.push_back("template");
   std::vector<std::unique_ptr<control::LeEstimator>> est;
   for (const auto& m : names) est.push_back(control::make_estimator(m, cfg, &tare));
   const auto step = static_cast<std::size_t>(std::max(1.0, std::round(d.rate / a.frame_rate_hz)));
@@ -459,6 +463,7 @@ void add_measure_commands(CLI::App& app) {
   cmd->add_option("run", a->run, "run log (HDF5) written by `stc plant run`")->required()->check(existing_not_directory());
   std::string names = "all";
   for (const auto& m : control::estimator_names()) names += "|" + m;
+  names += "|template (with --template)";
   cmd->add_option("--method", a->method, "one method or all: " + names)->capture_default_str();
   cmd->add_option("--stations", a->stations, "stations the array methods use: all, or odd (1, 3, ..., 13: §4.2's "
                                              "half array)")
@@ -472,10 +477,13 @@ void add_measure_commands(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--series", a->series, "also write the frames (t_s, x_true_in, each method's x_in, state_true, "
                                          "each method's state) to this CSV");
+  cmd->add_option("--template", a->le_template, "an LE template (stc identify template): adds the template method")
+      ->check(existing_not_directory());
   cmd->add_flag("--json", a->json, "print one JSON object");
   add_fault_options(cmd, *a);
   cmd->callback([a] {
-    const auto& known = control::estimator_names();
+    auto known = control::estimator_names();
+    known.push_back("template");
     if (a->method != "all" && std::find(known.begin(), known.end(), a->method) == known.end()) {
       std::string list;
       for (const auto& m : known) list += ", " + m;

@@ -23,6 +23,7 @@ std::vector<Field> le_template_fields() {
       {"le_template.profiles", "list of maps", "", "required: the profiles, at increasing P0"},
       {"le_template.profiles[].p0_psia", "number", "", "required: the operating point the profile was identified at, psia", 1.0, 100.0, "1 <= p0_psia <= 100"},
       {"le_template.profiles[].ratio", "list of numbers", "", "required: the mean p / p_tare at each xi"},
+      {"le_template.profiles[].map", "list of 4 numbers", "[0, 0, 0, 0]", "the LE's static map at this P0, x_s = sum map[k] phi^k, in (phi in deg): where the filter's dynamics pull the LE"},
       {"le_template.tare_p_over_p0", "list of 14 numbers", "", "required: each station's tare p/P0 (the denominators before a tare is measured)"},
       {"le_template.residual_sigma", "number", "", "required: rms of a station's ratio about the template", 1e-6, 10.0, "0 < residual_sigma <= 10"},
       {"le_template.no_train_below_deg", "number", "", "required: below this measured ramp angle no train was ever seen formed, deg", -90.0, 90.0, "-90..90 deg"},
@@ -32,7 +33,6 @@ std::vector<Field> le_template_fields() {
       {"le_template.filter.r_scale", "number", "", "required: measurement variance / the fit's own variance", 1e-6, 1e6, "0 < r_scale <= 1e6"},
       {"le_template.filter.r_floor_in", "number", "0.02", "the fit's standard deviation is never taken below this, in", 0.0, 10.0, "0 <= r_floor_in <= 10"},
       {"le_template.filter.tau_s", "number", "0", "the LE's time constant towards the static map (0: a random walk, no model)", 0.0, 100.0, "0 <= tau_s <= 100"},
-      {"le_template.filter.map", "list of 4 numbers", "[0, 0, 0, 0]", "the static map x_s = sum map[k] phi^k, in (phi in deg)"},
       {"provenance", "map", "", "for the record: what wrote the file; not read", -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), "", true},
   };
 }
@@ -43,8 +43,13 @@ std::shared_ptr<const control::LeTemplate> parse_le_template(const std::string& 
   auto t = std::make_shared<control::LeTemplate>();
   t->xi_min_in = n.number("xi_min_in");
   t->xi_step_in = n.number("xi_step_in");
-  for (const YamlNode& p : n.maps("profiles", "a list of {p0_psia, ratio} maps"))
-    t->profiles.push_back({p.number("p0_psia"), p.numbers("ratio")});
+  for (const YamlNode& p : n.maps("profiles", "a list of {p0_psia, ratio, map} maps")) {
+    control::LeTemplateProfile prof{p.number("p0_psia"), p.numbers("ratio"), {}};
+    const std::vector<double> map = p.numbers("map", {0.0, 0.0, 0.0, 0.0});
+    if (map.size() != 4) p.fail("map", "expected 4 coefficients (phi^0 .. phi^3)");
+    std::copy(map.begin(), map.end(), prof.map.begin());
+    t->profiles.push_back(std::move(prof));
+  }
   const std::vector<double> tare = n.numbers("tare_p_over_p0");
   if (tare.size() != control::kStations) n.fail("tare_p_over_p0", "expected 14 values (stations 1-14)");
   std::copy(tare.begin(), tare.end(), t->tare_p_over_p0.begin());
@@ -56,9 +61,6 @@ std::shared_ptr<const control::LeTemplate> parse_le_template(const std::string& 
   t->filter.r_scale = f.number("r_scale");
   t->filter.r_floor_in = f.number("r_floor_in");
   t->filter.tau_s = f.number("tau_s");
-  const std::vector<double> map = f.numbers("map", {0.0, 0.0, 0.0, 0.0});
-  if (map.size() != 4) f.fail("map", "expected 4 coefficients (phi^0 .. phi^3)");
-  std::copy(map.begin(), map.end(), t->filter.map.begin());
   try {
     control::validate(*t);
   } catch (const InputError& e) {
@@ -102,12 +104,12 @@ void write_le_template(const std::string& path, const control::LeTemplate& t, co
   e << YAML::Key << "r_scale" << YAML::Value << format_shortest(t.filter.r_scale);
   e << YAML::Key << "r_floor_in" << YAML::Value << format_shortest(t.filter.r_floor_in);
   e << YAML::Key << "tau_s" << YAML::Value << format_shortest(t.filter.tau_s);
-  e << YAML::Key << "map" << YAML::Value;
-  emit_numbers(e, t.filter.map);
   e << YAML::EndMap;
   e << YAML::Key << "profiles" << YAML::Value << YAML::BeginSeq;
   for (const control::LeTemplateProfile& p : t.profiles) {
     e << YAML::BeginMap << YAML::Key << "p0_psia" << YAML::Value << format_shortest(p.p0_psia);
+    e << YAML::Key << "map" << YAML::Value;
+    emit_numbers(e, p.map);
     e << YAML::Key << "ratio" << YAML::Value;
     emit_numbers(e, p.ratio);
     e << YAML::EndMap;

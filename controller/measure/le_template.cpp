@@ -32,6 +32,27 @@ LeTemplate::Blend LeTemplate::blend(double p0_psia) const {
   return {profiles.back().ratio.data(), profiles.back().ratio.data(), 0.0};
 }
 
+double LeTemplate::static_x_in(double phi_deg, double p0_psia) const {
+  auto at = [phi_deg](const std::array<double, 4>& m) {
+    return m[0] + phi_deg * (m[1] + phi_deg * (m[2] + phi_deg * m[3]));
+  };
+  const LeTemplateProfile* a = &profiles.front();
+  const LeTemplateProfile* b = a;
+  double w = 0.0;
+  if (profiles.size() > 1 && p0_psia > a->p0_psia) {
+    a = b = &profiles.back();
+    for (std::size_t k = 1; k < profiles.size(); ++k)
+      if (p0_psia <= profiles[k].p0_psia) {
+        a = &profiles[k - 1];
+        b = &profiles[k];
+        w = (p0_psia - a->p0_psia) / (b->p0_psia - a->p0_psia);
+        break;
+      }
+  }
+  const double xa = at(a->map);
+  return w == 0.0 ? xa : xa + w * (at(b->map) - xa);
+}
+
 void validate(const LeTemplate& t) {
   auto finite_pos = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (!std::isfinite(t.xi_min_in)) throw InputError("xi_min_in", "expected a finite number, in");
@@ -48,6 +69,8 @@ void validate(const LeTemplate& t) {
     if (p.ratio.size() != n) throw InputError(where + ".ratio", "expected " + std::to_string(n) + " points, as profiles[0]");
     for (double v : p.ratio)
       if (!finite_pos(v)) throw InputError(where + ".ratio", "expected positive finite pressure ratios");
+    for (double c : p.map)
+      if (!std::isfinite(c)) throw InputError(where + ".map", "expected 4 finite coefficients");
   }
   for (double v : t.tare_p_over_p0)
     if (!finite_pos(v)) throw InputError("tare_p_over_p0", "expected 14 positive ratios");
@@ -58,8 +81,6 @@ void validate(const LeTemplate& t) {
   if (!finite_pos(f.r_scale)) throw InputError("filter.r_scale", "expected a positive scale");
   if (!(std::isfinite(f.r_floor_in) && f.r_floor_in >= 0.0)) throw InputError("filter.r_floor_in", "expected >= 0 in");
   if (!(std::isfinite(f.tau_s) && f.tau_s >= 0.0)) throw InputError("filter.tau_s", "expected >= 0 s (0: no dynamics)");
-  for (double c : f.map)
-    if (!std::isfinite(c)) throw InputError("filter.map", "expected 4 finite coefficients");
 }
 
 namespace {
@@ -177,32 +198,66 @@ void identify_levels(const std::vector<TemplateRun>& runs, const TemplateIdentif
 }
 
 /// dx/dt = (x_s(φ) − x)/τ by least squares on consecutive formed samples inside the array: Δx = c·[1 u u² u³] − b x,
-/// u = φ/20 (scaled for conditioning). τ = dt/b; left at 0 (no dynamics) when the fit is not a stable lag.
-void identify_dynamics(const std::vector<TemplateRun>& runs, const TemplateIdentifyOptions& o, LeTemplate& t) {
+/// u = φ/20 (scaled for conditioning). One fit per profile's runs (those whose P0 is nearest the profile's): its
+/// map c/b; τ = dt/b, the median over the profiles. Left at 0 (no dynamics) when no fit is a stable lag.
+struct LagFit {
+  double b = 0.0;
+  std::array<double, 4> map{};
+};
+
+bool fit_lag(const std::vector<const TemplateRun*>& runs, const TemplateIdentifyOptions& o, LagFit& out) {
   constexpr double kU = 20.0;
   const double x_lo = o.measure.stations.x_in.front(), x_hi = o.measure.stations.x_in.back();
   std::size_t rows = 0;
-  for (const TemplateRun& r : runs) rows += r.samples.size();
+  for (const TemplateRun* r : runs) rows += r->samples.size();
   Eigen::MatrixXd a(static_cast<Eigen::Index>(rows), 5);
   Eigen::VectorXd y(static_cast<Eigen::Index>(rows));
   Eigen::Index m = 0;
-  double dt = 0.0;
-  for (const TemplateRun& r : runs) {
-    dt = 1.0 / r.sample_rate_hz;
-    for (std::size_t k = 0; k + 1 < r.samples.size(); ++k) {
-      const double x = r.x_true_in[k], ph = r.samples[k].phi_meas_deg;
-      if (!r.formed[k] || !r.formed[k + 1] || !std::isfinite(ph) || !(x >= x_lo && x <= x_hi)) continue;
+  for (const TemplateRun* r : runs)
+    for (std::size_t k = 0; k + 1 < r->samples.size(); ++k) {
+      const double x = r->x_true_in[k], ph = r->samples[k].phi_meas_deg;
+      if (!r->formed[k] || !r->formed[k + 1] || !std::isfinite(ph) || !(x >= x_lo && x <= x_hi)) continue;
       const double u = ph / kU;
       a.row(m) << 1.0, u, u * u, u * u * u, -x;
-      y(m++) = r.x_true_in[k + 1] - x;
+      y(m++) = r->x_true_in[k + 1] - x;
     }
-  }
-  if (m < 100) return;
+  if (m < 100) return false;
   const Eigen::VectorXd c = a.topRows(m).colPivHouseholderQr().solve(y.head(m));
-  const double b = c(4);
-  if (!(b > 0.0 && b < 1.0) || !std::isfinite(b)) return;
-  t.filter.tau_s = dt / b;
-  for (int k = 0; k < 4; ++k) t.filter.map[static_cast<std::size_t>(k)] = c(k) / (b * std::pow(kU, k));
+  out.b = c(4);
+  if (!(out.b > 0.0 && out.b < 1.0) || !std::isfinite(out.b)) return false;
+  for (int k = 0; k < 4; ++k) out.map[static_cast<std::size_t>(k)] = c(k) / (out.b * std::pow(kU, k));
+  return true;
+}
+
+void identify_dynamics(const std::vector<TemplateRun>& runs, const TemplateIdentifyOptions& o, LeTemplate& t) {
+  std::vector<std::vector<const TemplateRun*>> groups(t.profiles.size());
+  for (const TemplateRun& r : runs) {
+    const double p0 = formed_p0(r);
+    if (!std::isfinite(p0)) continue;
+    std::size_t best = 0;
+    for (std::size_t g = 1; g < t.profiles.size(); ++g)
+      if (std::abs(t.profiles[g].p0_psia - p0) < std::abs(t.profiles[best].p0_psia - p0)) best = g;
+    groups[best].push_back(&r);
+  }
+  std::vector<double> taus;
+  std::vector<LagFit> fits(t.profiles.size());
+  std::vector<bool> ok(t.profiles.size(), false);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    ok[g] = fit_lag(groups[g], o, fits[g]);
+    if (ok[g]) taus.push_back(1.0 / (groups[g].front()->sample_rate_hz * fits[g].b));
+  }
+  if (taus.empty()) return;
+  std::sort(taus.begin(), taus.end());
+  t.filter.tau_s = taus[taus.size() / 2];
+  // A profile whose runs gave no usable lag takes its nearest neighbour's map.
+  for (std::size_t g = 0; g < t.profiles.size(); ++g) {
+    std::size_t src = g;
+    for (std::size_t d = 0; !ok[src] && d < t.profiles.size(); ++d) {
+      if (g >= d && ok[g - d]) src = g - d;
+      else if (g + d < t.profiles.size() && ok[g + d]) src = g + d;
+    }
+    t.profiles[g].map = fits[src].map;
+  }
 }
 
 /// The runs' fits, computed once: the filter's grid search replays them.
@@ -219,7 +274,7 @@ double replay_rms(const std::vector<Replay>& replays, const LeFilterParams& p, d
   for (const Replay& rp : replays) {
     TemplateFilter f(p, rp.rate);
     for (std::size_t k = 0; k < rp.fits.size(); ++k) {
-      f.step(rp.fits[k], rp.phi[k], first_station_in);
+      f.step(rp.fits[k], first_station_in);
       if (!rp.scored[k] || !f.tracking()) continue;
       const double e = f.x_in() - rp.truth[k];
       sq += e * e;
@@ -252,8 +307,8 @@ void tune_filter(const std::vector<TemplateRun>& runs, const TemplateIdentifyOpt
   double best_rms = INFINITY;
   for (bool dyn : {false, true}) {
     if (dyn && !(t.filter.tau_s > 0.0)) continue;
-    for (double q : {0.5, 1.0, 2.0, 4.0, 8.0, 16.0})
-      for (double rs : {1.0, 3.0, 10.0, 30.0}) {
+    for (double q : {0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0})
+      for (double rs : {0.1, 0.3, 1.0, 3.0, 10.0, 30.0}) {
         LeFilterParams p = t.filter;
         p.q_in_per_sqrt_s = q;
         p.r_scale = rs;

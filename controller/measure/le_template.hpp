@@ -23,6 +23,8 @@ namespace stc::control {
 struct LeTemplateProfile {
   double p0_psia = 0.0;
   std::vector<double> ratio;
+  /// The LE's static map at this P0, x_s = Σ map[k] φ^k (in, deg): where the filter's dynamics pull the LE.
+  std::array<double, 4> map{};
 };
 
 /// How the per-sample fits are fused (a scalar Kalman filter on x_LE).
@@ -30,10 +32,9 @@ struct LeFilterParams {
   double q_in_per_sqrt_s = 3.0;  ///< the LE's random walk, in/√s (process noise)
   double r_scale = 3.0;          ///< measurement variance = r_scale × the fit's own variance
   double r_floor_in = 0.02;      ///< the fit's standard deviation is never taken below this, in
-  /// The LE's identified dynamics: dx/dt = (x_s(φ_meas) − x)/τ, x_s = Σ map[k] φ^k (in, deg). τ = 0: a pure
-  /// random walk (no model of the ramp's effect).
+  /// The LE's identified dynamics: dx/dt = (x_s(φ_meas, P0) − x)/τ, x_s the profiles' static maps blended at
+  /// P0 as their ratios are. τ = 0: a pure random walk (no model of the ramp's effect).
   double tau_s = 0.0;
-  std::array<double, 4> map{};
 };
 
 struct LeTemplate {
@@ -55,6 +56,8 @@ struct LeTemplate {
     double w;
   };
   Blend blend(double p0_psia) const;
+  /// The static map's LE at φ and P0 (the profiles' maps, blended as blend() blends their ratios).
+  double static_x_in(double phi_deg, double p0_psia) const;
 };
 
 /// InputError naming the offending field for anything a TemplateEstimator could not use.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "core/error.hpp"
@@ -48,7 +49,7 @@ double last_used_x(const MeasureConfig& c) {
 
 TemplateFilter::TemplateFilter(const LeFilterParams& p, double sample_rate_hz) : p_(p), dt_s_(1.0 / sample_rate_hz) {}
 
-void TemplateFilter::step(const TemplateFit& fit, double phi_meas_deg, double first_station_in) {
+void TemplateFilter::step(const TemplateFit& fit, double first_station_in) {
   if (!fit.valid) return;
   if (fit.state == LeState::no_train || fit.state == LeState::beyond) {
     tracking_ = false;  // nothing to track: the next fit in view starts the track afresh
@@ -61,11 +62,9 @@ void TemplateFilter::step(const TemplateFit& fit, double phi_meas_deg, double fi
     var_ = r;
     tracking_ = true;
   } else {
-    if (p_.tau_s > 0.0 && std::isfinite(phi_meas_deg)) {
+    if (p_.tau_s > 0.0 && std::isfinite(fit.x_static_in)) {
       const double a = std::min(1.0, dt_s_ / p_.tau_s);
-      const double ph = phi_meas_deg;
-      const double xs = p_.map[0] + ph * (p_.map[1] + ph * (p_.map[2] + ph * p_.map[3]));
-      x_ += a * (xs - x_);
+      x_ += a * (fit.x_static_in - x_);
       var_ *= (1.0 - a) * (1.0 - a);
     }
     var_ += p_.q_in_per_sqrt_s * p_.q_in_per_sqrt_s * dt_s_;
@@ -143,6 +142,9 @@ TemplateFit TemplateEstimator::fit(const Sample& s) {
   }
   f.valid = true;
   f.x_in = x;
+  f.x_static_in = t.filter.tau_s > 0.0 && std::isfinite(s.phi_meas_deg)
+                      ? t.static_x_in(s.phi_meas_deg, std::isfinite(s.p0_psia) ? s.p0_psia : t.profiles.front().p0_psia)
+                      : std::numeric_limits<double>::quiet_NaN();
   // A flat minimum (no station near the LE) is no measurement: its variance is the duct's length squared.
   f.var_in2 = curv > 0.0 ? 2.0 * t.residual_sigma * t.residual_sigma / curv : 576.0;
   f.state = x > last_used_x(cfg_) ? LeState::beyond : (x < first_used_x(cfg_) ? LeState::upstream : LeState::in_array);
@@ -153,10 +155,12 @@ double TemplateEstimator::update(const Sample& s) {
   fit_ = fit(s);
   const std::uint32_t excl = fit_.excluded ? kLeStationExcluded : kLeOk;
   if (!fit_.valid) return hold(excl | kLeTooFewStations, fit_.excluded);
-  filter_.step(fit_, s.phi_meas_deg, first_used_x(cfg_));
+  filter_.step(fit_, first_used_x(cfg_));
   switch (filter_.state()) {
     case LeState::no_train: return finish(cfg_.edges.no_crossing_in, excl | kLeNoCrossing | kLeNoTrain, fit_.excluded);
-    case LeState::beyond: return finish(cfg_.edges.no_crossing_in, excl | kLeNoCrossing, fit_.excluded);
+    // No station sees it: the LE is at least as far as the last used station, the nearest place the readings allow
+    // (an LE just past it, called beyond, then errs by inches, not by the whole array as no_crossing_in would).
+    case LeState::beyond: return finish(last_used_x(cfg_), excl | kLeNoCrossing, fit_.excluded);
     case LeState::upstream: return finish(filter_.x_in(), excl | kLeOutsideArray, fit_.excluded);
     case LeState::in_array: break;
   }

@@ -25,6 +25,7 @@ struct TemplateFit {
   LeState state = LeState::in_array;
   double x_in = 0.0;    ///< the least-squares LE (meaningless when state is beyond or no_train)
   double var_in2 = 0.0; ///< its variance, from the sum of squares' curvature and the template's residual σ
+  double x_static_in = 0.0;  ///< the static map's LE at this sample's φ and P0 (NaN: no dynamics to apply)
   StationMask excluded = 0;
 };
 
@@ -33,7 +34,7 @@ class TemplateFilter {
  public:
   TemplateFilter(const LeFilterParams& p, double sample_rate_hz);
   /// The fit of this sample (its state decides: no_train and beyond drop the track, the rest update it).
-  void step(const TemplateFit& fit, double phi_meas_deg, double first_station_in);
+  void step(const TemplateFit& fit, double first_station_in);
   void reset() { tracking_ = false; }
   bool tracking() const { return tracking_; }
   double x_in() const { return x_; }

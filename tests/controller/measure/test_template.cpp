@@ -55,7 +55,7 @@ TEST(TemplateEstimator, EdgeStates) {
   // Beyond the last station (18.01 in): no station sees it.
   est.update(test::template_sample(20.5));
   EXPECT_EQ(est.state(), LeState::beyond);
-  EXPECT_EQ(est.last_in(), c.edges.no_crossing_in);
+  EXPECT_EQ(est.last_in(), kRigStationX_in.back());  // the nearest place the readings allow
   EXPECT_TRUE(est.flags() & kLeNoCrossing);
   // The ramp below the template's formation angle: no train, whatever the stations read.
   est.update(test::template_sample(10.0, 0.0));
@@ -141,7 +141,7 @@ TEST(TemplateIdentify, RecoversTheTemplateAndTheDynamics) {
   EXPECT_NEAR(t.filter.tau_s, tau, 0.05 * tau);
   // The map where the run was (14–18 deg): within 0.1 in of 60 − 3 φ.
   for (double phi : {14.0, 16.0, 18.0}) {
-    const double xs = t.filter.map[0] + phi * (t.filter.map[1] + phi * (t.filter.map[2] + phi * t.filter.map[3]));
+    const double xs = t.static_x_in(phi, test::kP0);
     EXPECT_NEAR(xs, 60.0 - 3.0 * phi, 0.1) << phi;
   }
 }
