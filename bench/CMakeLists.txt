@@ -19,7 +19,8 @@ target_link_libraries(stc_bench_sysid PRIVATE stc_sysid benchmark::benchmark_mai
 
 # The leading-edge methods of Ch IV (controller/measure): ns per 1 kHz sample, 14 stations, each method.
 add_executable(stc_bench_measure bench_measure.cpp)
-target_link_libraries(stc_bench_measure PRIVATE stc_measure benchmark::benchmark_main stc_warnings)
+target_link_libraries(stc_bench_measure PRIVATE stc_measure stc_scenarios benchmark::benchmark_main stc_warnings)
+target_compile_definitions(stc_bench_measure PRIVATE STC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The control stack's per-sample step (controller/stack): the target is <= 1 us.
 add_executable(stc_bench_stack bench_stack.cpp)

@@ -1,4 +1,5 @@
-// Per-sample cost of each leading-edge method (the target: the PSD method for 14 stations ≤ 50 µs per sample),
+// Per-sample cost of each leading-edge method (the targets: the PSD method for 14 stations ≤ 50 µs per sample, the
+// template method with the shipped 10 kHz template, three profiles blended, ≤ 5 µs),
 // fed a precomputed stream of 4096 noisy shock-train samples (the LE moving 7–11 in) so that windows hold
 // realistic, changing data. Steady state: the windows are full before timing starts.
 #include <benchmark/benchmark.h>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "controller/measure/le_estimator.hpp"
+#include "scenarios/le_template_file.hpp"
 
 namespace {
 
@@ -25,6 +27,8 @@ std::vector<Sample> stream() {
       const double noise = (static_cast<double>(s >> 11) * 0x1.0p-53 - 0.5) * 0.1;
       out[k].p_psia[i] = 4.3 + 5.0 * (1.0 + std::tanh((kRigStationX_in[i] - x_le) / 0.8)) + noise;
     }
+    out[k].p0_psia = 22.0;  // between two of the shipped template's profiles: the blended (dearer) path
+    out[k].phi_meas_deg = 17.0;
     out[k].t_s = 1e-3 * static_cast<double>(k);
   }
   return out;
@@ -36,6 +40,7 @@ void BM_Method(benchmark::State& state, const std::string& name) {
   tare.p_psia.fill(4.3);
   MeasureConfig c;
   c.sample_rate_hz = 1000.0;
+  if (name == "template") c.le_template = stc::scenario::read_le_template(STC_SOURCE_DIR "/data/le_template.yaml");
   auto est = make_estimator(name, c, &tare);
   std::size_t k = 0;
   for (; k < 1024; ++k) est->update(samples[k]);  // fill the windows
@@ -49,6 +54,7 @@ void BM_Method(benchmark::State& state, const std::string& name) {
 const int kRegistered = [] {
   for (const auto& n : estimator_names())
     benchmark::RegisterBenchmark(("BM_Measure/" + n).c_str(), BM_Method, n);
+  benchmark::RegisterBenchmark("BM_Measure/template", BM_Method, std::string("template"));
   return 0;
 }();
 

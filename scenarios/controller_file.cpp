@@ -159,7 +159,11 @@ control::StackConfig parse_stack_config(const YamlNode& node) {
   // The stack checks every range (and that the models give controllable, observable designs); report its
   // refusal at the map that holds the keys.
   try {
-    const control::ControlStack check(c, nullptr);
+    // The template method's template is the scenario's (measurement.template), checked where the scenario is
+    // read; the file's own check stands in the plain rise method for it.
+    control::StackConfig checked = c;
+    if (checked.estimator == "template" && !checked.measure.le_template) checked.estimator = "rise_50";
+    const control::ControlStack check(checked, nullptr);
   } catch (const InputError& e) {
     throw YamlError(n.file(), n.node().Mark(), n.path().empty() ? e.param() : n.path() + "." + e.param(), e.message());
   }

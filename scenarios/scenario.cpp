@@ -497,6 +497,8 @@ void load_measurement(const YamlNode& root, Scenario& s) {
   s.measure.sample_rate_hz = s.sample_rate_hz;
   if (s.controller == ControllerMode::stack) {
     s.stack.measure = s.measure;  // a CONTROLLER.yaml names the method, the scenario configures it
+    if (s.stack.estimator == "template" && !s.measure.le_template)
+      root.fail_at(root.get("controller"), "measurement.template", "missing; the controller's estimator is the template method, which needs an LE template file");
     if (s.x_des.empty()) root.fail_at(root.get("controller"), "x_des", "missing; the control stack needs an x_des schedule");
   }
   if (s.controller == ControllerMode::integral) {

@@ -1,0 +1,113 @@
+#!/usr/bin/env python3
+"""The template method against the Ch IV methods: writes docs/results/le-estimator.md.
+
+Runs (cached in WORK) the library's Ch IV runs 4.9 and 4.10 and the three test runs of
+validation/le_estimator/scenarios (other seeds, levels and Reynolds numbers), scores them with `stc measure
+--template data/le_template.yaml` on all 14 and on the odd stations, breaks each station in turn (dead, stuck) on
+4.10 and test-wide, and closes the loop on the Table 6.2 and 6.3 runs (6.4-6.12) with the rig variant and lqg,
+each with the rise method and with the template method (data/le_template_1khz.yaml).
+Usage: validation/le_estimator/le_tables.py [--stc build/default/app/stc] [--work /tmp/stc-le] [--out FILE]"""
+import argparse, json, os, re, subprocess, sys
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+LIB = os.path.join(ROOT, "scenarios", "library")
+THRESHOLD = ["p_sum", "rise_25", "rise_50", "rise_75", "ratio_125", "ratio_150", "ratio_175", "psd_25", "psd_50",
+             "psd_75", "sigma"]
+
+
+def sh(args):
+    return subprocess.run(args, check=True, capture_output=True, text=True).stdout
+
+
+def run(stc, scenario, log):
+    if not os.path.exists(log):
+        sh([stc, "run", scenario, "-o", log, "--no-progress"])
+    return log
+
+
+def measure(stc, log, template, *extra):
+    return json.loads(sh([stc, "measure", log, "--template", template, "--json", *extra]))
+
+
+def ch4(stc, work, out):
+    runs = {"4.9": os.path.join(LIB, "4.9.yaml"), "4.10": os.path.join(LIB, "4.10.yaml")}
+    for t in ["test-low-re", "test-high-re", "test-wide"]:
+        runs[t] = os.path.join(ROOT, "validation", "le_estimator", "scenarios", t + ".yaml")
+    logs = {k: run(stc, v, os.path.join(work, k + ".h5")) for k, v in runs.items()}
+    tpl = os.path.join(ROOT, "data", "le_template.yaml")
+    out.append("## Ch IV runs and three test runs, 10 kHz (in-array frames at 500 frames/s)\n")
+    out.append("| run | stations | best Ch IV method | its e_RMS | template e_RMS | ratio | template bias | "
+               "edge frames | edge accuracy | with 0.25 in margin |")
+    out.append("|---|---|---|---|---|---|---|---|---|---|")
+    for k, log in logs.items():
+        for st in ["all", "odd"]:
+            d = measure(stc, log, tpl, "--stations", st)
+            best = min(THRESHOLD, key=lambda m: d[m + "_e_rms_in"])
+            out.append(f"| {k} | {st} | {best} | {d[best + '_e_rms_in']:.3f} | {d['template_e_rms_in']:.3f} | "
+                       f"{d['template_e_rms_in'] / d[best + '_e_rms_in']:.2f} | {d['template_bias_in']:+.3f} | "
+                       f"{d['edge_frames']} | {d['template_edge_accuracy']:.4f} | "
+                       f"{d['template_edge_accuracy_margin']:.4f} |")
+    out.append("\n## One station dead or stuck (template method, all other stations; e_RMS in, and / all-station)\n")
+    out.append("| run | all stations | " + " | ".join(f"{i}" for i in range(1, 15)) + " |")
+    out.append("|---|---|" + "---|" * 14)
+    for k in ["4.10", "test-wide"]:
+        base = measure(stc, logs[k], tpl, "--method", "template")["template_e_rms_in"]
+        for fault in ["dead", "stuck"]:
+            cells = []
+            for i in range(1, 15):
+                e = measure(stc, logs[k], tpl, "--method", "template", f"--{fault}-station", str(i))["template_e_rms_in"]
+                cells.append(f"{e:.3f} ({e / base:.2f})")
+            out.append(f"| {k} {fault} | {base:.3f} | " + " | ".join(cells) + " |")
+
+
+def closed_loop(stc, work, out):
+    tpl = os.path.join(ROOT, "data", "le_template_1khz.yaml")
+    out.append("\n## Closed loop, 1 kHz: the rise method against the template method as the stack's estimator\n")
+    out.append("Schedule e_RMS is the truth against x_Des (runs 6.10-6.12); x_Meas - x_LE is the estimator's error in "
+               "the loop (Table 6.2's x_Meas - x_Optic, runs 6.4-6.9).\n")
+    out.append("| run | variant | rise_50: x_LE - x_Des | template | rise_50: x_Meas - x_LE | template | unstarts (rise / template) |")
+    out.append("|---|---|---|---|---|---|---|")
+    cdir = os.path.join(work, "controllers")
+    os.makedirs(cdir, exist_ok=True)
+    for f in os.listdir(os.path.join(LIB, "controllers")):
+        text = open(os.path.join(LIB, "controllers", f)).read()
+        open(os.path.join(cdir, f), "w").write(text.replace("estimator: rise_50", "estimator: template"))
+    for fam in ["6.4", "6.5", "6.6", "6.7", "6.8", "6.9", "6.10", "6.11", "6.12"]:
+        base = open(os.path.join(LIB, fam + ".yaml")).read()
+        for variant in ["rig", "lqg"]:
+            res = {}
+            for est in ["rise_50", "template"]:
+                text = base
+                if variant == "lqg":
+                    text = re.sub(r"file: controllers/\S+?\.yaml", "file: controllers/beyond_lqg.yaml", text)
+                folder = cdir if est == "template" else os.path.join(LIB, "controllers")
+                text = text.replace("file: controllers/", "file: " + folder + "/")
+                text = text.replace("measurement: {", "measurement: {template: " + tpl + ", ")
+                path = os.path.join(work, f"cl-{fam}-{variant}-{est}.yaml")
+                open(path, "w").write(text)
+                log = run(stc, path, path[:-5] + ".h5")
+                res[est] = json.loads(sh([stc, "summary", log, "--json"]))
+            r, t = res["rise_50"], res["template"]
+            out.append(f"| {fam} | {variant} | {r['e_rms_truth_vs_des_in']:.3f} | {t['e_rms_truth_vs_des_in']:.3f} | "
+                       f"{r['e_rms_meas_vs_truth_in']:.3f} | {t['e_rms_meas_vs_truth_in']:.3f} | "
+                       f"{r['unstarts']} / {t['unstarts']} |")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--stc", default=os.path.join(ROOT, "build", "default", "app", "stc"))
+    ap.add_argument("--work", default="/tmp/stc-le")
+    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "results", "le-estimator-tables.md"))
+    a = ap.parse_args()
+    os.makedirs(a.work, exist_ok=True)
+    out = ["<!-- Written by validation/le_estimator/le_tables.py; rerun it rather than edit. -->",
+           "# The template method against the Ch IV methods — tables\n"]
+    ch4(a.stc, a.work, out)
+    closed_loop(a.stc, a.work, out)
+    with open(a.out, "w") as f:
+        f.write("\n".join(out) + "\n")
+    print(a.out)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
