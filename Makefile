@@ -42,7 +42,7 @@ validate: build
 # The generated reference pages of the file formats (docs/reference/), from the readers' declarations; a test
 # (cli.reference_docs_current) fails when they are stale.
 reference: build
-	@for f in scenario controller model campaign calibration reduced-model rig run-log; do $(STC) schema $$f > docs/reference/$$f.md; done
+	@for f in scenario controller model campaign calibration reduced-model le-template rig run-log; do $(STC) schema $$f > docs/reference/$$f.md; done
 	@echo "docs/reference/ regenerated"
 
 # The libFuzzer targets of the input readers (preset fuzz, clang; docs/fuzzing.md): each run for FUZZ_SECONDS

@@ -13,6 +13,7 @@
 #include "hal/run_log.hpp"
 #include "scenarios/controller_file.hpp"
 #include "scenarios/flow_calibration.hpp"
+#include "scenarios/le_template_file.hpp"
 #include "scenarios/model_file.hpp"
 #include "scenarios/reduced_model_file.hpp"
 #include "scenarios/rig_file.hpp"
@@ -74,6 +75,10 @@ const Format kFormats[] = {
      "The reduced-order plant of `plant.model: reduced` (data/reduced_plant.yaml, written by "
      "validation/reduced/make_reduced_model.py; docs/formats/reduced-model.md).",
      &keys_table<&scenario::reduced_model_schema>},
+    {"le-template", "LE_TEMPLATE.yaml",
+     "The template method's identified wall-pressure template, as `stc identify template` writes it and "
+     "`measurement.template` names it (data/le_template.yaml, data/le_template_1khz.yaml; docs/le-estimator.md).",
+     &keys_table<&scenario::le_template_schema>},
     {"rig", "The rig file",
      "The comedi board of `stc-rig` on the rig: the device, the 17 analog inputs' channels and scalings, the "
      "ramp command's analog output (docs/formats/rig-file.md).",

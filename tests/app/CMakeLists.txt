@@ -139,6 +139,19 @@ add_test(NAME cli.measure_series_states COMMAND bash -c "$<TARGET_FILE:stc> meas
   && grep -q ',no_train,' measure_states.csv && grep -q ',in_array,in_array$' measure_states.csv"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.measure_series_states PROPERTIES LABELS cli)
+
+# The template method (docs/le-estimator.md): scored with the shipped 1 kHz template, identified from the fixture,
+# a log without the LE and a misspelt template key refused with located errors.
+stc_cli_test(measure_template 0 "" "template +0\\.[0-3][0-9]+ +[0-9.]+ +-?0\\.[01][0-9]+ .*template +176 +1\\.000 "
+  measure ${measure_run} --template ${PROJECT_SOURCE_DIR}/data/le_template_1khz.yaml)
+stc_cli_test(identify_template 0 "" "profiles +1\n.*tau_s +0\\.0[2-9]"
+  identify template ${measure_run} -o ${CMAKE_CURRENT_BINARY_DIR}/fixture_template.yaml)
+stc_cli_test(identify_template_no_truth 2 "--truth: .* has no dataset nope/x" "^$"
+  identify template ${measure_run} -o ${CMAKE_CURRENT_BINARY_DIR}/never.yaml --truth nope/x)
+stc_cli_test(measure_bad_template 2 "bad_le_template.yaml:6:3: le_template.residual_sigmaa: unknown key" "^$"
+  measure ${measure_run} --template ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_le_template.yaml)
+set_tests_properties(cli.measure_template cli.identify_template cli.identify_template_no_truth cli.measure_bad_template
+                     PROPERTIES FIXTURES_REQUIRED measure_run)
 set_tests_properties(cli.measure_edge_keys cli.measure_edge_table cli.measure_dead_station cli.measure_stuck_station
                      cli.measure_gain_station cli.measure_series_states PROPERTIES FIXTURES_REQUIRED measure_run)
 
