@@ -125,7 +125,9 @@ TEST_F(RunLoop, CaughtUpSetsLogNoComputeTime) {
   cfg.samples_per_set = 1;
   cfg.samples = 20;
   cfg.overrun_policy = OverrunPolicy::skip;
-  std::uint64_t busy_k = 0;  // the first stepped tick from 5 on (a loaded machine may skip tick 5 itself)
+  // The controller's 5th step or later (its own count: on a loaded machine sets skipped before it shift it
+  // against the loop's ticks, so the busy row is found by its time, not by this index).
+  std::uint64_t busy_k = 0;
   c.hook = [&](std::uint64_t k) {
     if (k < 5 || busy_k) return;
     busy_k = k;
@@ -145,12 +147,15 @@ TEST_F(RunLoop, CaughtUpSetsLogNoComputeTime) {
   ASSERT_GE(s.stats.skipped_sets, 1u);
   ASSERT_EQ(log.rows.size(), 20u);
   ASSERT_GE(busy_k, 5u);
-  EXPECT_GE(log.rows[busy_k].exec_cpu_s, 3e-3);
+  std::size_t busy_rows = 0;
   for (const auto& r : log.rows) {
     if (r.flags & kLoopSkipped) {
       EXPECT_EQ(r.exec_cpu_s, 0.0) << r.k;  // was the overrun set's 4 ms
+    } else if (r.exec_cpu_s >= 3e-3) {
+      ++busy_rows;  // the overrun set's own row carries its time
     }
   }
+  EXPECT_GE(busy_rows, 1u);
 }
 
 TEST_F(RunLoop, LateWakesAreFlagged) {
