@@ -5,6 +5,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/atomic_file.hpp"
 #include "core/format.hpp"
 #include "scenarios/parsed_file_cache.hpp"
@@ -22,7 +25,9 @@ std::vector<Field> le_template_fields() {
       {"le_template.xi_step_in", "number", "", "required: the points' spacing in xi, in", 1e-3, 10.0, "0.001 <= xi_step_in <= 10"},
       {"le_template.profiles", "list of maps", "", "required: the profiles, at increasing P0"},
       {"le_template.profiles[].p0_psia", "number", "", "required: the operating point the profile was identified at, psia", 1.0, 100.0, "1 <= p0_psia <= 100"},
-      {"le_template.profiles[].ratio", "list of numbers", "", "required: the mean p / p_tare at each xi"},
+      {"le_template.x_le_min_in", "number", "0", "the LE position of the profiles' first row, in"},
+      {"le_template.x_le_step_in", "number", "2", "the rows' spacing in the LE's position, in", 1e-3, 24.0, "0.001 <= x_le_step_in <= 24"},
+      {"le_template.profiles[].ratio", "list of rows of numbers", "", "required: one row per LE position (x_le_min_in + j x_le_step_in), each the mean p / p_tare at every xi; every row as long"},
       {"le_template.profiles[].map", "list of 4 numbers", "[0, 0, 0, 0]", "the LE's static map at this P0, x_s = sum map[k] phi^k, in (phi in deg): where the filter's dynamics pull the LE"},
       {"le_template.tare_p_over_p0", "list of 14 numbers", "", "required: each station's tare p/P0 (the denominators before a tare is measured)"},
       {"le_template.residual_sigma", "number", "", "required: rms of a station's ratio about the template", 1e-6, 10.0, "0 < residual_sigma <= 10"},
@@ -37,14 +42,42 @@ std::vector<Field> le_template_fields() {
   };
 }
 
+/// A profile's `ratio`: rows of equal length, flattened; the first profile fixes the table's shape.
+std::vector<double> read_rows(const YamlNode& p, control::LeTemplate& t) {
+  const YAML::Node rows = p.get("ratio");
+  const std::string where = p.sub("ratio");
+  if (!rows.IsSequence() || rows.size() == 0) p.fail("ratio", "expected a list of rows, one per LE position");
+  const bool first = t.profiles.empty();
+  if (first) t.x_le_points = rows.size();
+  if (rows.size() != t.x_le_points)
+    throw YamlError(p.file(), rows.Mark(), where, "expected " + std::to_string(t.x_le_points) + " rows, as profiles[0]");
+  std::vector<double> out;
+  for (std::size_t j = 0; j < rows.size(); ++j) {
+    const YAML::Node row = rows[j];
+    const std::string rw = where + "[" + std::to_string(j) + "]";
+    if (first && j == 0 && row.IsSequence()) t.xi_points = row.size();
+    if (!row.IsSequence() || row.size() != t.xi_points || t.xi_points < 2)
+      throw YamlError(p.file(), row.Mark(), rw, "expected a row of " + std::to_string(std::max<std::size_t>(t.xi_points, 2)) + " numbers, as the first");
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      double v = 0.0;
+      if (!YAML::convert<double>::decode(row[k], v) || !std::isfinite(v))
+        throw YamlError(p.file(), row[k].Mark(), rw + "[" + std::to_string(k) + "]", "expected a finite number");
+      out.push_back(v);
+    }
+  }
+  return out;
+}
+
 std::shared_ptr<const control::LeTemplate> parse_le_template(const std::string& path) {
   const YamlNode root = YamlNode::load_file(path, &le_template_schema(), "template");
   const YamlNode n = root.child("le_template");
   auto t = std::make_shared<control::LeTemplate>();
   t->xi_min_in = n.number("xi_min_in");
   t->xi_step_in = n.number("xi_step_in");
+  t->x_le_min_in = n.number("x_le_min_in");
+  t->x_le_step_in = n.number("x_le_step_in");
   for (const YamlNode& p : n.maps("profiles", "a list of {p0_psia, ratio, map} maps")) {
-    control::LeTemplateProfile prof{p.number("p0_psia"), p.numbers("ratio"), {}};
+    control::LeTemplateProfile prof{p.number("p0_psia"), read_rows(p, *t), {}};
     const std::vector<double> map = p.numbers("map", {0.0, 0.0, 0.0, 0.0});
     if (map.size() != 4) p.fail("map", "expected 4 coefficients (phi^0 .. phi^3)");
     std::copy(map.begin(), map.end(), prof.map.begin());
@@ -94,6 +127,8 @@ void write_le_template(const std::string& path, const control::LeTemplate& t, co
   e << YAML::BeginMap << YAML::Key << "le_template" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "xi_min_in" << YAML::Value << format_shortest(t.xi_min_in);
   e << YAML::Key << "xi_step_in" << YAML::Value << format_shortest(t.xi_step_in);
+  e << YAML::Key << "x_le_min_in" << YAML::Value << format_shortest(t.x_le_min_in);
+  e << YAML::Key << "x_le_step_in" << YAML::Value << format_shortest(t.x_le_step_in);
   e << YAML::Key << "residual_sigma" << YAML::Value << format_shortest(t.residual_sigma);
   e << YAML::Key << "no_train_below_deg" << YAML::Value << format_shortest(t.no_train_below_deg);
   e << YAML::Key << "identified_rate_hz" << YAML::Value << format_shortest(t.identified_rate_hz);
@@ -110,8 +145,11 @@ void write_le_template(const std::string& path, const control::LeTemplate& t, co
     e << YAML::BeginMap << YAML::Key << "p0_psia" << YAML::Value << format_shortest(p.p0_psia);
     e << YAML::Key << "map" << YAML::Value;
     emit_numbers(e, p.map);
-    e << YAML::Key << "ratio" << YAML::Value;
-    emit_numbers(e, p.ratio);
+    e << YAML::Key << "ratio" << YAML::Value << YAML::BeginSeq;
+    for (std::size_t j = 0; j < t.x_le_points; ++j)
+      emit_numbers(e, std::vector<double>(p.ratio.begin() + static_cast<std::ptrdiff_t>(j * t.xi_points),
+                                          p.ratio.begin() + static_cast<std::ptrdiff_t>((j + 1) * t.xi_points)));
+    e << YAML::EndSeq;
     e << YAML::EndMap;
   }
   e << YAML::EndSeq << YAML::EndMap;

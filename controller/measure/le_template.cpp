@@ -16,20 +16,22 @@
 
 namespace stc::control {
 
-double LeTemplate::xi_max_in() const {
-  const std::size_t n = profiles.empty() ? 1 : profiles.front().ratio.size();
-  return xi_min_in + xi_step_in * static_cast<double>(n - 1);
-}
-
-LeTemplate::Blend LeTemplate::blend(double p0_psia) const {
-  const LeTemplateProfile& first = profiles.front();
-  if (profiles.size() == 1 || !(p0_psia > first.p0_psia)) return {first.ratio.data(), first.ratio.data(), 0.0};
-  for (std::size_t k = 1; k < profiles.size(); ++k) {
-    const LeTemplateProfile& a = profiles[k - 1];
-    const LeTemplateProfile& b = profiles[k];
-    if (p0_psia <= b.p0_psia) return {a.ratio.data(), b.ratio.data(), (p0_psia - a.p0_psia) / (b.p0_psia - a.p0_psia)};
+void LeTemplate::blend_into(double p0_psia, double* out) const {
+  const std::size_t size = table_size();
+  const LeTemplateProfile* a = &profiles.front();
+  const LeTemplateProfile* b = a;
+  double w = 0.0;
+  if (profiles.size() > 1 && p0_psia > a->p0_psia) {
+    a = b = &profiles.back();
+    for (std::size_t k = 1; k < profiles.size(); ++k)
+      if (p0_psia <= profiles[k].p0_psia) {
+        a = &profiles[k - 1];
+        b = &profiles[k];
+        w = (p0_psia - a->p0_psia) / (b->p0_psia - a->p0_psia);
+        break;
+      }
   }
-  return {profiles.back().ratio.data(), profiles.back().ratio.data(), 0.0};
+  for (std::size_t i = 0; i < size; ++i) out[i] = a->ratio[i] + w * (b->ratio[i] - a->ratio[i]);
 }
 
 double LeTemplate::static_x_in(double phi_deg, double p0_psia) const {
@@ -58,15 +60,20 @@ void validate(const LeTemplate& t) {
   if (!std::isfinite(t.xi_min_in)) throw InputError("xi_min_in", "expected a finite number, in");
   if (!finite_pos(t.xi_step_in)) throw InputError("xi_step_in", "expected a positive step, in");
   if (t.profiles.empty()) throw InputError("profiles", "expected at least one profile");
-  const std::size_t n = t.profiles.front().ratio.size();
-  if (n < 2) throw InputError("profiles", "expected profiles of at least 2 points");
+  if (t.xi_points < 2) throw InputError("xi_points", "expected at least 2 points in xi");
+  if (!finite_pos(t.x_le_step_in) || !std::isfinite(t.x_le_min_in))
+    throw InputError("x_le_step_in", "expected a finite x_le_min_in and a positive step, in");
+  if (t.x_le_points < 1) throw InputError("x_le_points", "expected at least 1 row");
+  const std::size_t n = t.table_size();
   for (std::size_t k = 0; k < t.profiles.size(); ++k) {
     const LeTemplateProfile& p = t.profiles[k];
     const std::string where = "profiles[" + std::to_string(k) + "]";
     if (!finite_pos(p.p0_psia)) throw InputError(where + ".p0_psia", "expected a positive pressure, psia");
     if (k > 0 && !(p.p0_psia > t.profiles[k - 1].p0_psia))
       throw InputError(where + ".p0_psia", "expected the profiles at increasing P0");
-    if (p.ratio.size() != n) throw InputError(where + ".ratio", "expected " + std::to_string(n) + " points, as profiles[0]");
+    if (p.ratio.size() != n)
+      throw InputError(where + ".ratio", "expected " + std::to_string(t.x_le_points) + " rows of " +
+                                             std::to_string(t.xi_points) + " points");
     for (double v : p.ratio)
       if (!finite_pos(v)) throw InputError(where + ".ratio", "expected positive finite pressure ratios");
     for (double c : p.map)
@@ -94,7 +101,7 @@ double formed_p0(const TemplateRun& r) {
   return n ? s / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
-/// Calls f(xi, ratio) for every good station of every formed sample of `r`.
+/// Calls f(xi, x_le, ratio) for every good station of every formed sample of `r`.
 template <class F>
 void for_each_point(const TemplateRun& r, const MeasureConfig& c, F&& f) {
   StationScreen screen(c.screen);
@@ -105,32 +112,18 @@ void for_each_point(const TemplateRun& r, const MeasureConfig& c, F&& f) {
     for (std::size_t i = 0; i < kStations; ++i) {
       const double den = r.tare.p_psia[i];
       if (!has_station(c.stations.used, i) || has_station(failed, i) || !(std::isfinite(den) && den > 0.0)) continue;
-      f(c.stations.x_in[i] - r.x_true_in[k], s.p_psia[i] / den);
+      f(c.stations.x_in[i] - r.x_true_in[k], r.x_true_in[k], s.p_psia[i] / den);
     }
   }
 }
 
-/// The bin means of one P0 group; empty bins filled linearly from their neighbours, flat beyond the ends.
-std::vector<double> bin_profile(const std::vector<const TemplateRun*>& group, const TemplateIdentifyOptions& o,
-                                std::size_t n) {
-  std::vector<double> sum(n, 0.0);
-  std::vector<std::size_t> count(n, 0);
-  for (const TemplateRun* r : group)
-    for_each_point(*r, o.measure, [&](double xi, double ratio) {
-      const double u = std::floor((xi - o.xi_min_in) / o.xi_step_in + 0.5);
-      if (u < 0.0 || u >= static_cast<double>(n)) return;
-      const auto j = static_cast<std::size_t>(u);
-      sum[j] += ratio;
-      ++count[j];
-    });
-  std::vector<double> g(n, NAN);
-  for (std::size_t j = 0; j < n; ++j)
-    if (count[j] >= o.min_bin_samples) g[j] = sum[j] / static_cast<double>(count[j]);
+/// Bin means, linear between known bins and flat beyond them; false when fewer than 2 bins are known.
+bool fill_row(std::vector<double>& g) {
   std::vector<std::size_t> known;
-  for (std::size_t j = 0; j < n; ++j)
+  for (std::size_t j = 0; j < g.size(); ++j)
     if (std::isfinite(g[j])) known.push_back(j);
-  if (known.size() < 2) throw InputError("runs", "too few formed samples to identify a template; expected runs with a shock train in the array");
-  for (std::size_t j = 0; j < n; ++j) {
+  if (known.size() < 2) return false;
+  for (std::size_t j = 0; j < g.size(); ++j) {
     if (std::isfinite(g[j])) continue;
     const auto hi = std::lower_bound(known.begin(), known.end(), j);
     if (hi == known.begin()) g[j] = g[known.front()];
@@ -140,7 +133,47 @@ std::vector<double> bin_profile(const std::vector<const TemplateRun*>& group, co
       g[j] = g[a] + (g[b] - g[a]) * static_cast<double>(j - a) / static_cast<double>(b - a);
     }
   }
-  return g;
+  return true;
+}
+
+/// One P0 group's table: the bin means over (x_LE row, ξ). Each row's bins outside its data (the LE at x_j
+/// puts the stations only at ξ ∈ [x_1 − x_j, x_14 − x_j]) take the ξ-only profile, offset to meet the row's
+/// nearest known bin; a row without data is the ξ-only profile.
+std::vector<double> bin_table(const std::vector<const TemplateRun*>& group, const TemplateIdentifyOptions& o,
+                              std::size_t n, std::size_t m) {
+  std::vector<double> sum(n * m, 0.0), sum1(n, 0.0);
+  std::vector<std::size_t> count(n * m, 0), count1(n, 0);
+  for (const TemplateRun* r : group)
+    for_each_point(*r, o.measure, [&](double xi, double x_le, double ratio) {
+      const double u = std::floor((xi - o.xi_min_in) / o.xi_step_in + 0.5);
+      if (u < 0.0 || u >= static_cast<double>(n)) return;
+      const auto k = static_cast<std::size_t>(u);
+      const double v = std::clamp(std::floor((x_le - o.x_le_min_in) / o.x_le_step_in + 0.5), 0.0, static_cast<double>(m - 1));
+      const auto j = static_cast<std::size_t>(v);
+      sum[j * n + k] += ratio, ++count[j * n + k];
+      sum1[k] += ratio, ++count1[k];
+    });
+  std::vector<double> g1(n, std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t k = 0; k < n; ++k)
+    if (count1[k] >= o.min_bin_samples) g1[k] = sum1[k] / static_cast<double>(count1[k]);
+  if (!fill_row(g1)) throw InputError("runs", "too few formed samples to identify a template; expected runs with a shock train in the array");
+  std::vector<double> table(n * m);
+  for (std::size_t j = 0; j < m; ++j) {
+    std::vector<double> row(n, std::numeric_limits<double>::quiet_NaN());
+    std::size_t lo = n, hi = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      if (count[j * n + k] >= o.min_bin_samples) {
+        row[k] = sum[j * n + k] / static_cast<double>(count[j * n + k]);
+        lo = std::min(lo, k), hi = std::max(hi, k);
+      }
+    if (lo >= hi || !fill_row(row)) row = g1;
+    else {
+      for (std::size_t k = 0; k < lo; ++k) row[k] = g1[k] + (row[lo] - g1[lo]);
+      for (std::size_t k = hi + 1; k < n; ++k) row[k] = g1[k] + (row[hi] - g1[hi]);
+    }
+    std::copy(row.begin(), row.end(), table.begin() + static_cast<std::ptrdiff_t>(j * n));
+  }
+  return table;
 }
 
 /// The profiles, one per group of runs whose formed-sample P0 agree within o.p0_group_psia.
@@ -152,7 +185,7 @@ void identify_profiles(const std::vector<TemplateRun>& runs, const TemplateIdent
   }
   if (by_p0.empty()) throw InputError("runs", "no run has a formed shock train with P0 read; expected runs with a train");
   std::sort(by_p0.begin(), by_p0.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  const auto n = static_cast<std::size_t>(std::floor((o.xi_max_in - o.xi_min_in) / o.xi_step_in + 0.5)) + 1;
+  const std::size_t n = t.xi_points, m = t.x_le_points;
   for (std::size_t i = 0; i < by_p0.size();) {
     std::vector<const TemplateRun*> group;
     double p0_sum = 0.0;
@@ -161,7 +194,7 @@ void identify_profiles(const std::vector<TemplateRun>& runs, const TemplateIdent
       group.push_back(by_p0[j].second);
       p0_sum += by_p0[j].first;
     }
-    t.profiles.push_back({p0_sum / static_cast<double>(j - i), bin_profile(group, o, n)});
+    t.profiles.push_back({p0_sum / static_cast<double>(j - i), bin_table(group, o, n, m), {}});
     i = j;
   }
 }
@@ -174,10 +207,10 @@ void identify_levels(const std::vector<TemplateRun>& runs, const TemplateIdentif
   std::size_t n = 0;
   for (const TemplateRun& r : runs) {
     const double p0 = formed_p0(r);
-    const LeTemplate::Blend b = t.blend(std::isfinite(p0) ? p0 : t.profiles.front().p0_psia);
-    const std::size_t len = t.profiles.front().ratio.size();
-    for_each_point(r, o.measure, [&](double xi, double ratio) {
-      const double d = ratio - template_ratio(t, b, len, xi);
+    std::vector<double> table(t.table_size());
+    t.blend_into(std::isfinite(p0) ? p0 : t.profiles.front().p0_psia, table.data());
+    for_each_point(r, o.measure, [&](double xi, double x_le, double ratio) {
+      const double d = ratio - table_ratio(t, table.data(), xi, x_le);
       sq += d * d;
       ++n;
     });
@@ -307,8 +340,8 @@ void tune_filter(const std::vector<TemplateRun>& runs, const TemplateIdentifyOpt
   double best_rms = INFINITY;
   for (bool dyn : {false, true}) {
     if (dyn && !(t.filter.tau_s > 0.0)) continue;
-    for (double q : {0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0})
-      for (double rs : {0.1, 0.3, 1.0, 3.0, 10.0, 30.0}) {
+    for (double q : {0.0625, 0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0, 16.0})
+      for (double rs : {0.001, 0.003, 0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0}) {
         LeFilterParams p = t.filter;
         p.q_in_per_sqrt_s = q;
         p.r_scale = rs;
@@ -329,9 +362,15 @@ LeTemplate identify_le_template(const std::vector<TemplateRun>& runs, const Temp
       throw InputError("runs", "each run needs the LE and the formed flag at every sample");
   if (!(o.xi_step_in > 0.0 && o.xi_max_in > o.xi_min_in + o.xi_step_in))
     throw InputError("xi_step_in", "expected 0 < step and xi_min_in + step < xi_max_in");
+  if (!(o.x_le_step_in > 0.0 && o.x_le_max_in >= o.x_le_min_in))
+    throw InputError("x_le_step_in", "expected 0 < step and x_le_min_in <= x_le_max_in");
   LeTemplate t;
   t.xi_min_in = o.xi_min_in;
   t.xi_step_in = o.xi_step_in;
+  t.xi_points = static_cast<std::size_t>(std::floor((o.xi_max_in - o.xi_min_in) / o.xi_step_in + 0.5)) + 1;
+  t.x_le_min_in = o.x_le_min_in;
+  t.x_le_step_in = o.x_le_step_in;
+  t.x_le_points = static_cast<std::size_t>(std::floor((o.x_le_max_in - o.x_le_min_in) / o.x_le_step_in + 0.5)) + 1;
   t.identified_rate_hz = runs.front().sample_rate_hz;
   identify_profiles(runs, o, t);
   identify_levels(runs, o, t);

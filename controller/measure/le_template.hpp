@@ -19,7 +19,8 @@
 
 namespace stc::control {
 
-/// One profile: the mean of p / p_tare at ξ_k = xi_min_in + k · xi_step_in, at one operating point.
+/// One profile: the mean of p / p_tare at ξ_k = xi_min_in + k · xi_step_in (k < xi_points) for the LE at
+/// x_j = x_le_min_in + j · x_le_step_in (j < x_le_points), at one operating point; row-major by x_j.
 struct LeTemplateProfile {
   double p0_psia = 0.0;
   std::vector<double> ratio;
@@ -37,10 +38,18 @@ struct LeFilterParams {
   double tau_s = 0.0;
 };
 
+/// Why the LE's own position is a second dimension: the pressure recovered behind the train at a given distance
+/// from its LE depends on where the LE is (the supersonic friction loss ahead of it, Eq 5.15's P_BP slope). A
+/// profile of ξ alone mistakes that level for a shift of the LE; with the station nearest the LE missing, the
+/// recovery's level is all that places it.
 struct LeTemplate {
   double xi_min_in = -12.0;
   double xi_step_in = 0.1;
-  std::vector<LeTemplateProfile> profiles;  ///< at increasing p0_psia, each of the same length (≥ 2 points)
+  std::size_t xi_points = 0;
+  double x_le_min_in = 0.0;
+  double x_le_step_in = 2.0;
+  std::size_t x_le_points = 1;
+  std::vector<LeTemplateProfile> profiles;  ///< at increasing p0_psia, each x_le_points × xi_points
   /// Each station's tare as p/P0: the denominators when no tare was measured (set_tare not called).
   std::array<double, kStations> tare_p_over_p0 = Sample::filled(Sample::kMissing);
   double residual_sigma = 0.05;    ///< rms of a station's ratio about the template (the fit's noise)
@@ -48,24 +57,29 @@ struct LeTemplate {
   LeFilterParams filter;
   double identified_rate_hz = 0.0;  ///< the sample rate of the runs it was identified from (for the record)
 
-  double xi_max_in() const;
-  /// The two profiles around p0 and the weight of the second (clamped at the ends).
-  struct Blend {
-    const double* a;
-    const double* b;
-    double w;
-  };
-  Blend blend(double p0_psia) const;
-  /// The static map's LE at φ and P0 (the profiles' maps, blended as blend() blends their ratios).
+  std::size_t table_size() const { return xi_points * x_le_points; }
+  /// The profiles' tables blended linearly at p0 (clamped at the ends) into `out` (table_size() values).
+  void blend_into(double p0_psia, double* out) const;
+  /// The static map's LE at φ and P0 (the profiles' maps, blended as blend_into() blends their tables).
   double static_x_in(double phi_deg, double p0_psia) const;
 };
 
 /// InputError naming the offending field for anything a TemplateEstimator could not use.
 void validate(const LeTemplate& t);
 
-/// The template's ratio at ξ: linear between its points, flat beyond its ends (upstream of the LE's influence:
-/// the tare; far behind it: the recovery's last value).
-inline double template_ratio(const LeTemplate& t, const LeTemplate::Blend& b, std::size_t n, double xi_in) {
+/// A blended table's ratio at ξ for the LE at x_le: bilinear, flat beyond the grid's ends in both.
+inline double table_ratio(const LeTemplate& t, const double* table, double xi_in, double x_le_in) {
+  const std::size_t n = t.xi_points, m = t.x_le_points;
+  double v = (x_le_in - t.x_le_min_in) / t.x_le_step_in;
+  std::size_t j = 0;
+  double g = 0.0;
+  if (m > 1 && v >= static_cast<double>(m - 1)) {
+    j = m - 2;
+    g = 1.0;
+  } else if (m > 1 && v > 0.0) {
+    j = static_cast<std::size_t>(v);
+    g = v - static_cast<double>(j);
+  }
   const double u = (xi_in - t.xi_min_in) / t.xi_step_in;
   std::size_t k = 0;
   double f = 0.0;
@@ -76,10 +90,12 @@ inline double template_ratio(const LeTemplate& t, const LeTemplate::Blend& b, st
     k = static_cast<std::size_t>(u);
     f = u - static_cast<double>(k);
   }
-  const double ra = b.a[k] + f * (b.a[k + 1] - b.a[k]);
-  if (b.w == 0.0) return ra;
-  const double rb = b.b[k] + f * (b.b[k + 1] - b.b[k]);
-  return ra + b.w * (rb - ra);
+  const double* a = table + j * n + k;
+  const double ra = a[0] + f * (a[1] - a[0]);
+  if (g == 0.0) return ra;
+  const double* b = a + n;
+  const double rb = b[0] + f * (b[1] - b[0]);
+  return ra + g * (rb - ra);
 }
 
 /// One run with its LE known, for identification.
@@ -94,13 +110,15 @@ struct TemplateRun {
 
 struct TemplateIdentifyOptions {
   double xi_min_in = -12.0, xi_max_in = 20.0, xi_step_in = 0.1;
+  double x_le_min_in = 0.0, x_le_max_in = 24.0, x_le_step_in = 2.0;  ///< the LE's own grid
   double p0_group_psia = 1.0;         ///< runs whose mean P0 agree within this share one profile
   std::size_t min_bin_samples = 20;   ///< a bin with fewer is filled from its neighbours
   MeasureConfig measure;              ///< stations, screen, edge values (the tuning runs the estimator with it)
   bool tune_filter = true;            ///< choose q and r_scale by the e_RMS on the identification runs
 };
 
-/// The template of `runs`: per P0 group, the mean ratio in each ξ bin over every formed sample and good station;
+/// The template of `runs`: per P0 group, the mean ratio in each (x_LE, ξ) bin over every formed sample and good
+/// station (a bin without samples: from the ξ-only profile, offset to meet its row's nearest known bin);
 /// the tare ratios; the residual σ; the lowest angle with a train; the LE's first-order dynamics and static map
 /// by least squares on the truth; q and r_scale by a grid search on the runs' e_RMS. InputError when the runs
 /// cannot inform it (no formed sample, no tare).

@@ -23,15 +23,17 @@ constexpr int kFineHalf = 10;  // the fine scan spans ± one coarse step
 constexpr double kUpstreamReach_in = 3.0;
 constexpr double kDownstreamReach_in = 2.0;
 
-double sum_of_squares(const LeTemplate& t, const LeTemplate::Blend& b, std::size_t n, const double* xs,
-                      const double* r, std::size_t m, double x_in) {
+double sum_of_squares(const LeTemplate& t, const double* table, const double* xs, const double* r, std::size_t m,
+                      double x_in) {
   double s = 0.0;
   for (std::size_t i = 0; i < m; ++i) {
-    const double d = r[i] - template_ratio(t, b, n, xs[i] - x_in);
+    const double d = r[i] - table_ratio(t, table, xs[i] - x_in, x_in);
     s += d * d;
   }
   return s;
 }
+
+constexpr double kBlendStep_psia = 0.05;
 
 double first_used_x(const MeasureConfig& c) {
   for (std::size_t i = 0; i < kStations; ++i)
@@ -81,6 +83,7 @@ TemplateEstimator::TemplateEstimator(const MeasureConfig& c, std::shared_ptr<con
   if (!t_) throw InputError("template", "the template method needs an LE template file; expected measurement.template");
   validate(*t_);
   filter_ = TemplateFilter(t_->filter, cfg_.sample_rate_hz);
+  table_.assign(t_->table_size(), 0.0);
   if (tare) set_tare(*tare);
   reset();
 }
@@ -118,20 +121,26 @@ TemplateFit TemplateEstimator::fit(const Sample& s) {
   }
   if (m < 2) return f;
   const LeTemplate& t = *t_;
-  const LeTemplate::Blend b = t.blend(std::isfinite(s.p0_psia) ? s.p0_psia : t.profiles.front().p0_psia);
-  const std::size_t n = t.profiles.front().ratio.size();
+  const double p0 = std::isfinite(s.p0_psia) ? s.p0_psia : t.profiles.front().p0_psia;
+  const long long key = std::llround(p0 / kBlendStep_psia);
+  if (!table_valid_ || key != table_key_) {
+    t.blend_into(static_cast<double>(key) * kBlendStep_psia, table_.data());
+    table_key_ = key;
+    table_valid_ = true;
+  }
+  const double* table = table_.data();
   const double lo = xs[0] - kUpstreamReach_in, hi = xs[m - 1] + kDownstreamReach_in;
   const auto coarse = static_cast<int>((hi - lo) / kCoarseStep_in);
   double best = INFINITY, center = lo;
   for (int j = 0; j <= coarse; ++j) {
     const double x = lo + kCoarseStep_in * j;
-    const double v = sum_of_squares(t, b, n, xs.data(), r.data(), m, x);
+    const double v = sum_of_squares(t, table, xs.data(), r.data(), m, x);
     if (v < best) best = v, center = x;
   }
   std::array<double, 2 * kFineHalf + 1> fine{};
   int kb = kFineHalf;
   for (int k = -kFineHalf; k <= kFineHalf; ++k) {
-    fine[k + kFineHalf] = sum_of_squares(t, b, n, xs.data(), r.data(), m, center + kFineStep_in * k);
+    fine[k + kFineHalf] = sum_of_squares(t, table, xs.data(), r.data(), m, center + kFineStep_in * k);
     if (fine[k + kFineHalf] < fine[kb]) kb = k + kFineHalf;
   }
   double x = center + kFineStep_in * (kb - kFineHalf), curv = 0.0;
@@ -143,7 +152,7 @@ TemplateFit TemplateEstimator::fit(const Sample& s) {
   f.valid = true;
   f.x_in = x;
   f.x_static_in = t.filter.tau_s > 0.0 && std::isfinite(s.phi_meas_deg)
-                      ? t.static_x_in(s.phi_meas_deg, std::isfinite(s.p0_psia) ? s.p0_psia : t.profiles.front().p0_psia)
+                      ? t.static_x_in(s.phi_meas_deg, p0)
                       : std::numeric_limits<double>::quiet_NaN();
   // A flat minimum (no station near the LE) is no measurement: its variance is the duct's length squared.
   f.var_in2 = curv > 0.0 ? 2.0 * t.residual_sigma * t.residual_sigma / curv : 576.0;

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <memory>
 #include <string_view>
+#include <vector>
 
 #include "controller/measure/le_estimator.hpp"
 #include "controller/measure/le_template.hpp"
@@ -72,6 +73,11 @@ class TemplateEstimator final : public LeEstimator {
   TemplateFilter filter_;
   std::array<double, kStations> tare_psia_ = Sample::filled(Sample::kMissing);
   TemplateFit fit_;
+  /// The profiles blended at the sample's P0, kept while P0 stays in the same 0.05 psia step (P0 moves
+  /// slowly; a blend is a few thousand multiply-adds). Sized at construction.
+  std::vector<double> table_;
+  long long table_key_ = 0;
+  bool table_valid_ = false;
 };
 
 }  // namespace stc::control

@@ -24,6 +24,8 @@ inline LeTemplate synthetic_template() {
   LeTemplate t;
   t.xi_min_in = -12.0;
   t.xi_step_in = 0.1;
+  t.xi_points = 321;
+  t.x_le_points = 1;  // one row: the shape does not depend on where the LE is
   LeTemplateProfile p;
   p.p0_psia = kP0;
   for (int k = 0; k <= 320; ++k) p.ratio.push_back(shape(t.xi_min_in + 0.1 * k));

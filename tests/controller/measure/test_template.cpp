@@ -131,11 +131,13 @@ TEST(TemplateIdentify, RecoversTheTemplateAndTheDynamics) {
   const LeTemplate t = identify_le_template({r}, o);
   ASSERT_EQ(t.profiles.size(), 1u);
   EXPECT_NEAR(t.profiles[0].p0_psia, test::kP0, 1e-9);
-  // Away from the jump, where a 0.1 in bin is a straight piece of the shape, the bin mean is the shape.
-  for (double xi : {-5.0, -1.0, 1.0, 4.0, 8.0}) {
-    const auto k = static_cast<std::size_t>(std::lround((xi - t.xi_min_in) / t.xi_step_in));
-    EXPECT_NEAR(t.profiles[0].ratio[k], test::shape(xi), 0.01) << xi;
-  }
+  // Away from the jump, where a 0.1 in bin is a straight piece of the shape, the bin mean is the shape, in
+  // every row the run visited (the LE at 6-18 in: rows 3-9 of 2 in) and in the rows filled from the others.
+  for (std::size_t j = 0; j < t.x_le_points; ++j)
+    for (double xi : {-5.0, -1.0, 1.0, 4.0, 8.0}) {
+      const auto k = static_cast<std::size_t>(std::lround((xi - t.xi_min_in) / t.xi_step_in));
+      EXPECT_NEAR(t.profiles[0].ratio[j * t.xi_points + k], test::shape(xi), 0.01) << "row " << j << " xi " << xi;
+    }
   EXPECT_NEAR(t.tare_p_over_p0[0], test::kTareOverP0, 1e-12);
   EXPECT_DOUBLE_EQ(t.no_train_below_deg, 14.0 - 0.5);
   EXPECT_NEAR(t.filter.tau_s, tau, 0.05 * tau);
