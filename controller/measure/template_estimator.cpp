@@ -168,8 +168,10 @@ double TemplateEstimator::update(const Sample& s) {
   switch (filter_.state()) {
     case LeState::no_train: return finish(cfg_.edges.no_crossing_in, excl | kLeNoCrossing | kLeNoTrain, fit_.excluded);
     // No station sees it: the LE is at least as far as the last used station, the nearest place the readings allow
-    // (an LE just past it, called beyond, then errs by inches, not by the whole array as no_crossing_in would).
-    case LeState::beyond: return finish(last_used_x(cfg_), excl | kLeNoCrossing, fit_.excluded);
+    // (an LE just past it, called beyond, then errs by inches, not by the whole array as App H's 0 would), or the
+    // configured no_crossing_in where that lies further downstream (a closed loop's "just past the P_BP port").
+    case LeState::beyond:
+      return finish(std::max(last_used_x(cfg_), cfg_.edges.no_crossing_in), excl | kLeNoCrossing, fit_.excluded);
     case LeState::upstream: return finish(filter_.x_in(), excl | kLeOutsideArray, fit_.excluded);
     case LeState::in_array: break;
   }
