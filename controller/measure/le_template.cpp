@@ -16,43 +16,42 @@
 
 namespace stc::control {
 
+namespace {
+
+/// The two profiles around p0 and the weight of the second (clamped at the ends: one profile, weight 0).
+struct Bracket {
+  const LeTemplateProfile* a;
+  const LeTemplateProfile* b;
+  double w;
+};
+
+Bracket bracket(const std::vector<LeTemplateProfile>& profiles, double p0_psia) {
+  const LeTemplateProfile* first = &profiles.front();
+  if (profiles.size() == 1 || !(p0_psia > first->p0_psia)) return {first, first, 0.0};
+  for (std::size_t k = 1; k < profiles.size(); ++k)
+    if (p0_psia <= profiles[k].p0_psia) {
+      const LeTemplateProfile* a = &profiles[k - 1];
+      const LeTemplateProfile* b = &profiles[k];
+      return {a, b, (p0_psia - a->p0_psia) / (b->p0_psia - a->p0_psia)};
+    }
+  return {&profiles.back(), &profiles.back(), 0.0};
+}
+
+}  // namespace
+
 void LeTemplate::blend_into(double p0_psia, double* out) const {
-  const std::size_t size = table_size();
-  const LeTemplateProfile* a = &profiles.front();
-  const LeTemplateProfile* b = a;
-  double w = 0.0;
-  if (profiles.size() > 1 && p0_psia > a->p0_psia) {
-    a = b = &profiles.back();
-    for (std::size_t k = 1; k < profiles.size(); ++k)
-      if (p0_psia <= profiles[k].p0_psia) {
-        a = &profiles[k - 1];
-        b = &profiles[k];
-        w = (p0_psia - a->p0_psia) / (b->p0_psia - a->p0_psia);
-        break;
-      }
-  }
-  for (std::size_t i = 0; i < size; ++i) out[i] = a->ratio[i] + w * (b->ratio[i] - a->ratio[i]);
+  const Bracket br = bracket(profiles, p0_psia);
+  for (std::size_t i = 0, size = table_size(); i < size; ++i)
+    out[i] = br.a->ratio[i] + br.w * (br.b->ratio[i] - br.a->ratio[i]);
 }
 
 double LeTemplate::static_x_in(double phi_deg, double p0_psia) const {
   auto at = [phi_deg](const std::array<double, 4>& m) {
     return m[0] + phi_deg * (m[1] + phi_deg * (m[2] + phi_deg * m[3]));
   };
-  const LeTemplateProfile* a = &profiles.front();
-  const LeTemplateProfile* b = a;
-  double w = 0.0;
-  if (profiles.size() > 1 && p0_psia > a->p0_psia) {
-    a = b = &profiles.back();
-    for (std::size_t k = 1; k < profiles.size(); ++k)
-      if (p0_psia <= profiles[k].p0_psia) {
-        a = &profiles[k - 1];
-        b = &profiles[k];
-        w = (p0_psia - a->p0_psia) / (b->p0_psia - a->p0_psia);
-        break;
-      }
-  }
-  const double xa = at(a->map);
-  return w == 0.0 ? xa : xa + w * (at(b->map) - xa);
+  const Bracket br = bracket(profiles, p0_psia);
+  const double xa = at(br.a->map);
+  return br.w == 0.0 ? xa : xa + br.w * (at(br.b->map) - xa);
 }
 
 void validate(const LeTemplate& t) {
