@@ -21,6 +21,13 @@ add_test(NAME validation.beyond
                  --out ${CMAKE_BINARY_DIR}/validation/beyond)
 set_tests_properties(validation.beyond PROPERTIES LABELS validation TIMEOUT 1800)
 
+# The template method against the Ch IV methods (docs/le-estimator.md): the Ch IV runs, three test runs, a broken
+# station each in turn and the closed loop on Tables 6.2-6.3 (about 2 minutes); fails when it misses a criterion.
+add_test(NAME validation.le_estimator
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/le_estimator/le_tables.py --stc $<TARGET_FILE:stc>
+                 --work ${CMAKE_BINARY_DIR}/validation/le_estimator --out ${CMAKE_BINARY_DIR}/validation/le_estimator/tables.md --check)
+set_tests_properties(validation.le_estimator PROPERTIES LABELS validation TIMEOUT 900)
+
 # The whole validation report (`make validate` writes it to validation/report/REPORT.md): Ch IV-V tables,
 # errata, calibration residuals and the Ch VI tables above, headed by the fidelity verdict
 # (validation/targets/fidelity.yaml; the test fails when a fidelity target fails), ~4 minutes from scratch.

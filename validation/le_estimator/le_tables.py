@@ -6,7 +6,10 @@ validation/le_estimator/scenarios (other seeds, levels and Reynolds numbers), sc
 --template data/le_template.yaml` on all 14 and on the odd stations, breaks each station in turn (dead, stuck) on
 4.10 and test-wide, and closes the loop on the Table 6.2 and 6.3 runs (6.4-6.12) with the rig variant and lqg,
 each with the rise method and with the template method (data/le_template_1khz.yaml).
-Usage: validation/le_estimator/le_tables.py [--stc build/default/app/stc] [--work /tmp/stc-le] [--out FILE]"""
+With --check it exits 1, naming them, when the estimator misses its criteria: e_RMS above 0.8 x the best Ch IV
+method's with all stations or 0.7 x with the odd ones, a bias beyond +-0.1 in, edge frames (0.25 in margin) below
+99 % right, or one dead or stuck station away from the array's ends (2-13) costing more than 1.2 x.
+Usage: validation/le_estimator/le_tables.py [--stc build/default/app/stc] [--work /tmp/stc-le] [--out FILE] [--check]"""
 import argparse, json, os, re, subprocess, sys
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -29,6 +32,14 @@ def measure(stc, log, template, *extra):
     return json.loads(sh([stc, "measure", log, "--template", template, "--json", *extra]))
 
 
+FAILED = []
+
+
+def expect(ok, what):
+    if not ok:
+        FAILED.append(what)
+
+
 def ch4(stc, work, out):
     runs = {"4.9": os.path.join(LIB, "4.9.yaml"), "4.10": os.path.join(LIB, "4.10.yaml")}
     for t in ["test-low-re", "test-high-re", "test-wide"]:
@@ -43,6 +54,10 @@ def ch4(stc, work, out):
         for st in ["all", "odd"]:
             d = measure(stc, log, tpl, "--stations", st)
             best = min(THRESHOLD, key=lambda m: d[m + "_e_rms_in"])
+            ratio = d["template_e_rms_in"] / d[best + "_e_rms_in"]
+            expect(ratio <= (0.8 if st == "all" else 0.7), f"{k} {st}: e_RMS {ratio:.2f} x the best method's")
+            expect(abs(d["template_bias_in"]) <= 0.1, f"{k} {st}: bias {d['template_bias_in']:+.3f} in")
+            expect(d["template_edge_accuracy_margin"] >= 0.99, f"{k} {st}: edge accuracy {d['template_edge_accuracy_margin']:.4f}")
             out.append(f"| {k} | {st} | {best} | {d[best + '_e_rms_in']:.3f} | {d['template_e_rms_in']:.3f} | "
                        f"{d['template_e_rms_in'] / d[best + '_e_rms_in']:.2f} | {d['template_bias_in']:+.3f} | "
                        f"{d['edge_frames']} | {d['template_edge_accuracy']:.4f} | "
@@ -57,6 +72,7 @@ def ch4(stc, work, out):
             for i in range(1, 15):
                 e = measure(stc, logs[k], tpl, "--method", "template", f"--{fault}-station", str(i))["template_e_rms_in"]
                 cells.append(f"{e:.3f} ({e / base:.2f})")
+                expect(i in (1, 14) or e <= 1.2 * base, f"{k} station {i} {fault}: {e / base:.2f} x")
             out.append(f"| {k} {fault} | {base:.3f} | " + " | ".join(cells) + " |")
 
 
@@ -98,6 +114,7 @@ def main():
     ap.add_argument("--stc", default=os.path.join(ROOT, "build", "default", "app", "stc"))
     ap.add_argument("--work", default="/tmp/stc-le")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "results", "le-estimator-tables.md"))
+    ap.add_argument("--check", action="store_true", help="exit 1 when a criterion fails")
     a = ap.parse_args()
     os.makedirs(a.work, exist_ok=True)
     out = ["<!-- Written by validation/le_estimator/le_tables.py; rerun it rather than edit. -->",
@@ -107,6 +124,10 @@ def main():
     with open(a.out, "w") as f:
         f.write("\n".join(out) + "\n")
     print(a.out)
+    if a.check and FAILED:
+        print("FAILED: " + "; ".join(FAILED), file=sys.stderr)
+        return 1
+    return 0
 
 
 if __name__ == "__main__":
