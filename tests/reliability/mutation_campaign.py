@@ -3,7 +3,8 @@
 `stc`, and the contract of docs/formats/scenario.md (Validation) checked on each.
 
 The inputs are mutated from the library's scenarios (scenarios/library/), a CONTROLLER.yaml (validation/regress/),
-a MODEL.yaml and the plant calibration and reduced plant (data/), the campaigns (scenarios/campaigns/), an
+a MODEL.yaml, the plant calibration, the reduced plant and the LE template (data/), the campaigns
+(scenarios/campaigns/), an
 identification CSV (tests/vectors/) and argument lists of every subcommand: numbers replaced by -1, 0, nan, inf,
 1e300, 1e17, wrong types, huge strings, tags, quotes; keys deleted and duplicated; [lo, hi] pairs reversed; files
 truncated, given a second document, garbage bytes, 2 MiB of padding, or a directory in their place.
@@ -212,6 +213,10 @@ class Campaign:
                     "name: cal\nduration_s: 1.5\nplant: {calibration: CAL}\n", "CAL", 3 * self.per_file)
         self.beside("reduced_model", "reduced", self.read("data/reduced_plant.yaml"),
                     "name: red\nduration_s: 1.5\nplant: {model: reduced, reduced_model: RED}\n", "RED",
+                    3 * self.per_file)
+        # The template method's LE template (data/le_template_1khz.yaml), named by measurement.template.
+        self.beside("le_template", "le_template", self.read("data/le_template_1khz.yaml"),
+                    "name: tpl\nduration_s: 1.5\nmeasurement: {method: template, template: TPL}\n", "TPL",
                     3 * self.per_file)
 
     def campaigns(self):
