@@ -66,4 +66,4 @@ le_template:
 provenance:
   written_by: stc identify template /tmp/le/work/train-1khz-re4.5.h5 /tmp/le/work/train-1khz-re5.8.h5 /tmp/le/work/train-1khz.h5
   stc_version: 0.1.0
-  git_revision: 7ae9a4b5b48e-dirty
+  git_revision: f9d110f84b7e

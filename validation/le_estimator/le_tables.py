@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The template method against the Ch IV methods: writes docs/results/le-estimator.md.
 
-Runs (cached in WORK) the library's Ch IV runs 4.9 and 4.10 and the three test runs of
+Runs (cached in WORK) the library's Ch IV runs 4.1-4.14 and the three test runs of
 validation/le_estimator/scenarios (other seeds, levels and Reynolds numbers), scores them with `stc measure
 --template data/le_template.yaml` on all 14 and on the odd stations, breaks each station in turn (dead, stuck) on
 4.10 and test-wide, and closes the loop on the Table 6.2 and 6.3 runs (6.4-6.12) with the rig variant and lqg,
@@ -41,12 +41,12 @@ def expect(ok, what):
 
 
 def ch4(stc, work, out):
-    runs = {"4.9": os.path.join(LIB, "4.9.yaml"), "4.10": os.path.join(LIB, "4.10.yaml")}
+    runs = {f"4.{i}": os.path.join(LIB, f"4.{i}.yaml") for i in range(1, 15)}
     for t in ["test-low-re", "test-high-re", "test-wide"]:
         runs[t] = os.path.join(ROOT, "validation", "le_estimator", "scenarios", t + ".yaml")
     logs = {k: run(stc, v, os.path.join(work, k + ".h5")) for k, v in runs.items()}
     tpl = os.path.join(ROOT, "data", "le_template.yaml")
-    out.append("## Ch IV runs and three test runs, 10 kHz (in-array frames at 500 frames/s)\n")
+    out.append("## The library's Ch IV runs and three test runs, 10 kHz (in-array frames at 500 frames/s)\n")
     out.append("| run | stations | best Ch IV method | its e_RMS | template e_RMS | ratio | template bias | "
                "edge frames | edge accuracy | with 0.25 in margin |")
     out.append("|---|---|---|---|---|---|---|---|---|---|")
