@@ -1,4 +1,4 @@
-// `stc sweep CAMPAIGN.yaml -o RESULTS.h5 [-j N] [--shard i/N] [--run K [--log RUN.h5]]`,
+// `stc sweep CAMPAIGN.yaml -o RESULTS.h5 [-j N] [--shard i/N] [--run K [--log RUN.h5]] [--live [ADDR:PORT]]`,
 // `stc sweep merge A.h5 B.h5 ... -o ALL.h5`, `stc sweep diff A.h5 B.h5`, `stc sweep show RESULTS.h5`.
 #include <CLI/CLI.hpp>
 
@@ -15,6 +15,7 @@
 #include "runner/campaign.hpp"
 #include "runner/campaign_results.hpp"
 #include "app/arg_checks.hpp"
+#include "app/live/campaign_server.hpp"
 #include "app/commands.hpp"
 #include "core/format.hpp"
 #include "app/report.hpp"
@@ -34,31 +35,42 @@ std::string cell(double v) {
   return format_g(v, 6);
 }
 
+/// The summary per column (mean, p5, p50, p95, worst, finite) as one object keyed by the columns: what
+/// --json prints and what the live view's `end` event carries.
+Report summary_object(const ResultTable& t) {
+  const auto s = summarize(t);
+  Report summary;
+  for (std::size_t c = 0; c < t.columns.size(); ++c) {
+    Report col;
+    col.add_number_or_null("mean", s[c].mean);
+    col.add_number_or_null("p5", s[c].p5);
+    col.add_number_or_null("p50", s[c].p50);
+    col.add_number_or_null("p95", s[c].p95);
+    col.add_number_or_null("worst", s[c].worst);
+    col.add("finite", static_cast<long long>(s[c].finite));
+    summary.add_object(t.columns[c], std::move(col));
+  }
+  return summary;
+}
+
 /// The summary: a row per column (metric or dimension) with mean, p5, p50, p95, worst and the finite count.
 /// `extra` holds what the sweep itself adds (runs done, the wall time) before the summary.
+Report summary_report(const ResultTable& t, const Report& extra) {
+  Report r;
+  r.add("campaign", t.campaign_name);
+  r.add("runs", static_cast<long long>(t.rows.size()));
+  r.add("campaign_runs", static_cast<long long>(t.campaign_runs));
+  r.append(extra);
+  r.add_object("summary", summary_object(t));
+  return r;
+}
+
 void print_summary(const ResultTable& t, bool json, const Report& extra) {
-  const auto s = summarize(t);
   if (json) {
-    Report r;
-    r.add("campaign", t.campaign_name);
-    r.add("runs", static_cast<long long>(t.rows.size()));
-    r.add("campaign_runs", static_cast<long long>(t.campaign_runs));
-    r.append(extra);
-    Report summary;
-    for (std::size_t c = 0; c < t.columns.size(); ++c) {
-      Report col;
-      col.add_number_or_null("mean", s[c].mean);
-      col.add_number_or_null("p5", s[c].p5);
-      col.add_number_or_null("p50", s[c].p50);
-      col.add_number_or_null("p95", s[c].p95);
-      col.add_number_or_null("worst", s[c].worst);
-      col.add("finite", static_cast<long long>(s[c].finite));
-      summary.add_object(t.columns[c], std::move(col));
-    }
-    r.add_object("summary", std::move(summary));
-    r.print(std::cout, true);
+    summary_report(t, extra).print(std::cout, true);
     return;
   }
+  const auto s = summarize(t);
   std::printf("campaign %s: %zu of %llu runs\n", t.campaign_name.c_str(), t.rows.size(),
               static_cast<unsigned long long>(t.campaign_runs));
   std::printf("%-26s %12s %12s %12s %12s %12s %7s\n", "column", "mean", "p5", "p50", "p95", "worst", "finite");
@@ -92,6 +104,8 @@ void add_sweep_run(CLI::App& cmd) {
   auto only = std::make_shared<long long>(-1);
   auto json = std::make_shared<bool>(false);
   auto quiet = std::make_shared<bool>(false);
+  auto live = std::make_shared<std::string>();
+  auto hold = std::make_shared<double>(1.0);
   cmd.add_option("campaign", *file, "the campaign file (validation/regress/, scenarios/campaigns/)");
   cmd.add_option("-o,--output", *out, "the results file (HDF5); runs already in it are skipped");
   cmd.add_option("-j,--threads", *threads, "OpenMP threads over runs (1 to 256)")->check(integer_in(1, 256));
@@ -100,6 +114,11 @@ void add_sweep_run(CLI::App& cmd) {
   cmd.add_option("--log", *log, "with --run: also write that run's HDF5 run log");
   cmd.add_flag("--json", *json, "print the summary as one JSON object");
   cmd.add_flag("--quiet", *quiet, "no line per finished run on stderr");
+  auto* live_opt = cmd.add_option("--live", *live, "serve the campaign's live view (docs/cli/live.md) on ADDR:PORT while "
+                                                  "it runs (default 127.0.0.1:8765; port 0: any free one)")
+                       ->expected(0, 1);
+  cmd.add_option("--live-hold-s", *hold, "with --live: keep serving this long after the campaign ends")
+      ->check(number_in(0.0, 86400.0, "0 <= live_hold_s <= 86400"))->capture_default_str();
   cmd.callback([=, &cmd] {
     if (!cmd.get_subcommands().empty()) return;  // merge / diff / show ran
     if (file->empty()) throw InputError("campaign", "missing; give a campaign file");
@@ -116,15 +135,22 @@ void add_sweep_run(CLI::App& cmd) {
     o.quiet = *quiet;
     ThreadExecutor local(*threads);
     SweepExecutor& ex = distributed_executor() ? *distributed_executor() : local;
-    const SweepResult r = sweep(o, ex);
+    auto extra_of = [&ex](const SweepResult& r) {
+      Report extra;
+      extra.add("ran", static_cast<long long>(r.ran));
+      extra.add("skipped", static_cast<long long>(r.skipped));
+      extra.add_number_or_null("wall_s", r.wall_s);
+      extra.add_number_or_null("runs_per_s", r.runs_per_s);
+      extra.add("workers", ex.describe());
+      return extra;
+    };
+    const std::string address = live->empty() ? std::string("127.0.0.1:8765") : *live;
+    const bool serve = live_opt->count() && ex.coordinator();  // an MPI worker rank serves nothing
+    const SweepResult r = sweep_with_live(
+        o, serve ? &address : nullptr, *hold, [&ex](const SweepOptions& so) { return sweep(so, ex); },
+        [&](const SweepResult& res) { return summary_report(res.table, extra_of(res)); });
     if (!ex.coordinator()) return;
-    Report extra;
-    extra.add("ran", static_cast<long long>(r.ran));
-    extra.add("skipped", static_cast<long long>(r.skipped));
-    extra.add_number_or_null("wall_s", r.wall_s);
-    extra.add_number_or_null("runs_per_s", r.runs_per_s);
-    extra.add("workers", ex.describe());
-    print_summary(r.table, *json, extra);
+    print_summary(r.table, *json, extra_of(r));
     if (!*json)
       std::printf("ran %zu (skipped %zu present) on %s in %.3f s: %.3f runs/s -> %s\n", r.ran, r.skipped,
                   ex.describe().c_str(), r.wall_s, r.runs_per_s, out->c_str());

@@ -77,7 +77,8 @@ SweepResult sweep(const SweepOptions& o, SweepExecutor& ex) {
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t finished = 0;
   const std::size_t total = pending.size();
-  std::exception_ptr write_failure;
+  std::exception_ptr write_failure, observer_failure;
+  if (ex.coordinator() && o.on_start) o.on_start({c.name, t.columns, c.size(), total, res.skipped});
   ex.run(
       pending,
       [&](std::uint64_t i) { return campaign_row(c, i, o.only >= 0 ? o.log : std::string()); },
@@ -94,8 +95,15 @@ SweepResult sweep(const SweepOptions& o, SweepExecutor& ex) {
           std::fprintf(stderr, "[%zu/%zu] run %llu (%s) done, %.1f s\n", finished, total,
                        static_cast<unsigned long long>(i), c.label(i).c_str(), wall);
         }
+        if (o.on_row && !observer_failure) try {
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            o.on_row({finished, total, i, c.label(i), &t.rows[i], wall});
+          } catch (...) {  // as write_failure: kept, rethrown below
+            observer_failure = std::current_exception();
+          }
       });
   if (write_failure) std::rethrow_exception(write_failure);
+  if (observer_failure) std::rethrow_exception(observer_failure);
   res.ran = finished;
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   res.runs_per_s = res.wall_s > 0 ? static_cast<double>(finished) / res.wall_s : 0.0;

@@ -3,13 +3,32 @@
 // an executor; each row is (seed, the dimensions' values, the metrics) of a run that is a pure function of
 // (campaign, index). The results file is rewritten after every finished run (resumable).
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "runner/campaign.hpp"
 #include "runner/campaign_results.hpp"
 #include "runner/sweep_executor.hpp"
 
 namespace stc::runner {
+
+/// What an observer of a sweep is told before the first run: the campaign, its columns, the runs to do now.
+struct SweepStart {
+  std::string campaign_name;
+  std::vector<std::string> columns;
+  std::uint64_t campaign_runs = 0;  ///< the campaign's size
+  std::size_t total = 0;            ///< the runs this sweep does (the rest are present or another shard's)
+  std::size_t skipped = 0;          ///< the runs already in the results file
+};
+/// One finished run, in the order the runs finish.
+struct SweepProgress {
+  std::size_t finished = 0, total = 0;  ///< finished counts this row
+  std::uint64_t index = 0;
+  std::string label;                    ///< the campaign's label of the run (Campaign::label)
+  const std::vector<double>* values = nullptr;  ///< the row, in SweepStart::columns' order
+  double wall_s = 0.0;                  ///< since the first run started
+};
 
 struct SweepOptions {
   std::string campaign;         ///< the campaign file
@@ -18,6 +37,11 @@ struct SweepOptions {
   long long only = -1;          ///< >= 0: this run alone, recomputed; the output then holds that row only
   std::string log;              ///< with `only`: that run's HDF5 run log
   bool quiet = false;           ///< no line per finished run
+  /// Observers (the live view): on_start on the coordinator before any run, on_row after each finished row,
+  /// one call at a time, where the line per run is printed. An exception they throw is kept and rethrown by
+  /// sweep() once the runs in flight are done (it never crosses the executor's threads).
+  std::function<void(const SweepStart&)> on_start;
+  std::function<void(const SweepProgress&)> on_row;
 };
 
 struct SweepResult {

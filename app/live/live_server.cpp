@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/live/live_http.hpp"
 #include "app/live/live_page.hpp"
 #include "core/error.hpp"
 
@@ -43,18 +44,6 @@ constexpr auto kPumpPeriod = std::chrono::milliseconds(20);
 constexpr std::size_t kHistoryFrames = 3000;  // 60 s of run time kept for late or slow clients
 constexpr std::size_t kBacklogFrames = 500;   // what a new client gets first: the last 10 s
 
-std::string event(const char* name, const std::string& data) {
-  return std::string("event: ") + name + "\ndata: " + data + "\n\n";
-}
-
-std::string json_of(const Report& r) {
-  std::ostringstream os;
-  r.print(os, true);
-  std::string s = os.str();
-  while (!s.empty() && s.back() == '\n') s.pop_back();
-  return s;
-}
-
 /// One frame: the bin's last sample, its flags OR-ed over the bin.
 std::string frame_json(const hal::LiveSample& s, std::uint32_t loop_flags, std::uint32_t cmd_flags,
                        std::uint32_t stack_flags, bool unstarted, long long overruns) {
@@ -72,7 +61,7 @@ std::string frame_json(const hal::LiveSample& s, std::uint32_t loop_flags, std::
   r.add("sf", static_cast<long long>(stack_flags));
   r.add("u", unstarted);
   r.add("ov", overruns);
-  return json_of(r);
+  return json_line(r);
 }
 
 }  // namespace
@@ -186,11 +175,11 @@ struct LiveServer::Impl {
         batch += (batch.empty() ? "[" : ",") + e.json;
         continue;
       }
-      if (!batch.empty()) chunk += event("frames", batch + "]");
+      if (!batch.empty()) chunk += sse_event("frames", batch + "]");
       batch.clear();
-      chunk += event(e.name, e.json);
+      chunk += sse_event(e.name, e.json);
     }
-    if (!batch.empty()) chunk += event("frames", batch + "]");
+    if (!batch.empty()) chunk += sse_event("frames", batch + "]");
     done = ended && cursor == next_seq();
     return true;
   }
@@ -207,7 +196,7 @@ struct LiveServer::Impl {
     res.set_chunked_content_provider("text/event-stream", [this, cursor, sent_info](std::size_t, httplib::DataSink& sink) {
       std::string chunk;
       if (!*sent_info) {
-        chunk = event("info", info);
+        chunk = sse_event("info", info);
         *sent_info = true;
       }
       bool done = false;
@@ -220,23 +209,13 @@ struct LiveServer::Impl {
 };
 
 LiveServer::LiveServer(const LiveAddress& at, hal::LiveFeed& feed, Report run_info, Keep keep)
-    : impl_(std::make_unique<Impl>(feed, json_of(run_info))) {
+    : impl_(std::make_unique<Impl>(feed, json_line(run_info))) {
   Impl& d = *impl_;
   if (keep == Keep::all) d.history_frames = d.backlog_frames = static_cast<std::size_t>(-1);
   d.host = at.host;
-  d.http.Get("/", [](const httplib::Request&, httplib::Response& res) {
-    res.set_header("Cache-Control", "no-cache");
-    res.set_content(kLivePage, "text/html; charset=utf-8");
-  });
+  serve_read_only_page(d.http, kLivePage);
   d.http.Get("/stream", [&d](const httplib::Request&, httplib::Response& res) { d.serve_stream(res); });
-  d.port = at.port == 0 ? d.http.bind_to_any_port(at.host) : (d.http.bind_to_port(at.host, at.port) ? at.port : -1);
-  if (d.port <= 0)
-    throw InputError("live", "cannot listen on " + at.host + ":" + std::to_string(at.port) +
-                                   " (in use, or not an address of this machine)");
-  d.http_thread = std::thread([&d] { d.http.listen_after_bind(); });
-  // httplib's stop() does nothing until the listening loop runs, so a server stopped right after it was made
-  // (a run that ends at once) would listen for ever and its thread never join: wait for the loop (a few ms).
-  for (int i = 0; i < 5000 && !d.http.is_running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  d.port = listen_in_background(d.http, at, d.http_thread, "live view");
   d.pump_thread = std::thread([&d] { d.pump(); });
 }
 
@@ -252,13 +231,13 @@ LiveServer::~LiveServer() {
   if (d.http_thread.joinable()) d.http_thread.join();
 }
 
-std::string LiveServer::url() const { return "http://" + impl_->host + ":" + std::to_string(impl_->port) + "/"; }
+std::string LiveServer::url() const { return live_url(impl_->host, impl_->port); }
 
-void LiveServer::stopped(Report summary) { impl_->post("stopped", json_of(summary), false); }
+void LiveServer::stopped(Report summary) { impl_->post("stopped", json_line(summary), false); }
 
 void LiveServer::finish(Report summary) {
   Impl& d = *impl_;
-  d.post("end", json_of(summary), true);
+  d.post("end", json_line(summary), true);
   // The pump sends the feed's rest and the end at once; wait for it (bounded: the run is over anyway).
   std::unique_lock<std::mutex> lock(d.m);
   d.cv.wait_for(lock, std::chrono::seconds(2), [&d] { return d.ended || d.stopping; });

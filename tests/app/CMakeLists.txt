@@ -174,7 +174,16 @@ stc_gtest(test_measure_scoring SOURCES test_measure_scoring.cpp LIBS stc_app_com
 stc_gtest(test_live_server SOURCES test_live_server.cpp LIBS stc_app_commands PkgConfig::HTTPLIB)
 add_test(NAME cli.live_view COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/live_view.py $<TARGET_FILE:stc-rig>
          ${PROJECT_SOURCE_DIR}/scenarios/library/default.yaml $<TARGET_FILE:stc> WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cli.live_view PROPERTIES LABELS "cli;live" TIMEOUT 120)
+set_tests_properties(cli.live_view PROPERTIES LABELS "cli;live" TIMEOUT 120 RESOURCE_LOCK chromium)
+# The campaign's live view (`stc sweep --live`): its server read by an HTTP client, and the page in headless
+# Chromium beside a reduced-plant campaign (a row per run in the table, the summary at the end).
+stc_gtest(test_campaign_server SOURCES test_campaign_server.cpp LIBS stc_app_commands PkgConfig::HTTPLIB)
+add_test(NAME cli.sweep_live_view COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_live_view.py $<TARGET_FILE:stc>
+         ${PROJECT_SOURCE_DIR}/scenarios/campaigns/mc100_reduced.yaml WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# One headless Chromium at a time: two beside each other on 2 cores made the paced run's screenshot late.
+set_tests_properties(cli.sweep_live_view PROPERTIES LABELS "cli;live" TIMEOUT 60 RESOURCE_LOCK chromium)
+stc_cli_test(sweep_live_bad_address 2 "stc sweep: --live: 'bogus': expected ADDR:PORT, :PORT or PORT" "^$"
+  sweep ${PROJECT_SOURCE_DIR}/scenarios/campaigns/mc100_reduced.yaml --live bogus -o ${CMAKE_CURRENT_BINARY_DIR}/never_written_sweep.h5)
 stc_cli_test(run_live_bad_address 2 "stc run: --live: 'bogus': expected ADDR:PORT, :PORT or PORT" "^$"
   run ${PROJECT_SOURCE_DIR}/scenarios/library/default.yaml --live bogus -o ${CMAKE_CURRENT_BINARY_DIR}/never_written.h5)
 

@@ -1,6 +1,6 @@
 // The live view's server (app/live/live_server.hpp) read by an HTTP client: the page, then the stream's events in
 // order (info; frames, one per 20 ms of run time; stopped; end), each frame carrying its bin's last sample and
-// the bin's flags; the --live address parser's refusals.
+// the bin's flags; the --live address parser's refusals; a port in use refused.
 #include <gtest/gtest.h>
 
 #include <httplib.h>
@@ -99,6 +99,19 @@ TEST(LiveServer, ServesThePageAndTheEventsInOrder) {
   const std::string bin2 = frames.substr(second, frames.find('}', second) - second);
   EXPECT_NE(bin2.find("\"lf\": 17"), std::string::npos) << bin2;
   EXPECT_NE(bin2.find("\"ov\": 1"), std::string::npos) << bin2;
+}
+
+TEST(LiveServer, RefusesAPortInUse) {
+  hal::LiveFeed feed(1000.0);
+  LiveServer first(parse_live_address("127.0.0.1:0"), feed, Report{});
+  const std::string url = first.url();
+  const std::string port = url.substr(url.rfind(':') + 1, url.size() - url.rfind(':') - 2);
+  try {
+    LiveServer second(parse_live_address("127.0.0.1:" + port), feed, Report{});
+    ADD_FAILURE() << "a second server bound port " << port;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.param(), "live");
+  }
 }
 
 TEST(LiveServer, EndsPromptlyWhenTheEndFollowsTheStopAtOnce) {
