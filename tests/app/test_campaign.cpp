@@ -9,6 +9,7 @@
 
 #include "runner/campaign.hpp"
 #include "runner/campaign_results.hpp"
+#include "runner/sweep.hpp"
 #include "scenarios/yaml_input.hpp"
 #include "sim/forcing/seed.hpp"
 
@@ -129,6 +130,44 @@ TEST(Campaign, MoreThanTenMillionRunsAreRefusedBeforeAnyIsBuilt) {
     EXPECT_NE(e.message().find("stc_huge_grid.yaml:4:3: grid: 2.7e+10 runs"), std::string::npos) << e.message();
   }
   std::filesystem::remove(f);
+}
+
+TEST(Sweep, ObserversSeeTheCampaignThenEveryRowAndAThrowingOneIsRethrownAfterTheRuns) {
+  const std::string f = write_campaign("observed.yaml", "name: observed\nbase: short_base.yaml\n"
+                                                        "overrides: {plant.model: reduced, duration_s: 1.0}\n"
+                                                        "grid: {controller.ki_deg_per_in_s: [1.0, 1.5, 2.0]}\n");
+  SweepOptions o;
+  o.campaign = f;
+  o.quiet = true;
+  std::vector<std::string> seen;
+  o.on_start = [&](const SweepStart& s) {
+    seen.push_back(s.campaign_name + " " + std::to_string(s.total) + " " + std::to_string(s.columns.size()));
+  };
+  o.on_row = [&](const SweepProgress& p) {
+    ASSERT_NE(p.values, nullptr);
+    seen.push_back(std::to_string(p.finished) + "/" + std::to_string(p.total) + " " + p.label + " " +
+                   std::to_string(p.values->size()));
+  };
+  ThreadExecutor serial(1);
+  const SweepResult r = sweep(o, serial);
+  const std::string cols = std::to_string(r.table.columns.size());
+  EXPECT_EQ(seen, (std::vector<std::string>{"observed 3 " + cols, "1/3 run-0 " + cols, "2/3 run-1 " + cols,
+                                            "3/3 run-2 " + cols}));
+  // An observer that throws: the runs all finish (the table complete), then sweep() rethrows its exception.
+  int rows = 0;
+  o.on_start = nullptr;
+  o.on_row = [&rows](const SweepProgress&) {
+    ++rows;
+    throw std::runtime_error("observer broke");
+  };
+  ThreadExecutor two(2);
+  try {
+    (void)sweep(o, two);
+    ADD_FAILURE() << "the observer's exception was lost";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "observer broke");
+  }
+  EXPECT_EQ(rows, 1);  // called no more once it threw
 }
 
 TEST(Campaign, ARunsEntryCarriesItsOverridesAndLabel) {
