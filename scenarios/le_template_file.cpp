@@ -29,6 +29,7 @@ std::vector<Field> le_template_fields() {
       {"le_template.x_le_step_in", "number", "2", "the rows' spacing in the LE's position, in", 1e-3, 24.0, "0.001 <= x_le_step_in <= 24"},
       {"le_template.profiles[].ratio", "list of rows of numbers", "", "required: one row per LE position (x_le_min_in + j x_le_step_in), each the mean p / p_tare at every xi; every row as long"},
       {"le_template.profiles[].map", "list of 4 numbers", "[0, 0, 0, 0]", "the LE's static map at this P0, x_s = sum map[k] phi^k, in (phi in deg): where the filter's dynamics pull the LE"},
+      {"le_template.profiles[].map_phi_deg", "[lo, hi]", "[0, 90]", "the angles the map was fitted over; outside them phi is held at the nearer end, deg"},
       {"le_template.tare_p_over_p0", "list of 14 numbers", "", "required: each station's tare p/P0 (the denominators before a tare is measured)"},
       {"le_template.residual_sigma", "number", "", "required: rms of a station's ratio about the template", 1e-6, 10.0, "0 < residual_sigma <= 10"},
       {"le_template.no_train_below_deg", "number", "", "required: below this measured ramp angle no train was ever seen formed, deg", -90.0, 90.0, "-90..90 deg"},
@@ -81,6 +82,10 @@ std::shared_ptr<const control::LeTemplate> parse_le_template(const std::string& 
     const std::vector<double> map = p.numbers("map", {0.0, 0.0, 0.0, 0.0});
     if (map.size() != 4) p.fail("map", "expected 4 coefficients (phi^0 .. phi^3)");
     std::copy(map.begin(), map.end(), prof.map.begin());
+    const std::vector<double> range = p.numbers("map_phi_deg", {0.0, 90.0});
+    if (range.size() != 2) p.fail("map_phi_deg", "expected [lo, hi], deg");
+    prof.map_phi_lo_deg = range[0];
+    prof.map_phi_hi_deg = range[1];
     t->profiles.push_back(std::move(prof));
   }
   const std::vector<double> tare = n.numbers("tare_p_over_p0");
@@ -145,6 +150,8 @@ void write_le_template(const std::string& path, const control::LeTemplate& t, co
     e << YAML::BeginMap << YAML::Key << "p0_psia" << YAML::Value << format_shortest(p.p0_psia);
     e << YAML::Key << "map" << YAML::Value;
     emit_numbers(e, p.map);
+    e << YAML::Key << "map_phi_deg" << YAML::Value;
+    emit_numbers(e, std::vector<double>{p.map_phi_lo_deg, p.map_phi_hi_deg});
     e << YAML::Key << "ratio" << YAML::Value << YAML::BeginSeq;
     for (std::size_t j = 0; j < t.x_le_points; ++j)
       emit_numbers(e, std::vector<double>(p.ratio.begin() + static_cast<std::ptrdiff_t>(j * t.xi_points),

@@ -46,12 +46,15 @@ void LeTemplate::blend_into(double p0_psia, double* out) const {
 }
 
 double LeTemplate::static_x_in(double phi_deg, double p0_psia) const {
-  auto at = [phi_deg](const std::array<double, 4>& m) {
-    return m[0] + phi_deg * (m[1] + phi_deg * (m[2] + phi_deg * m[3]));
+  auto at = [phi_deg](const LeTemplateProfile& p) {
+    const double ph = std::clamp(phi_deg, p.map_phi_lo_deg, p.map_phi_hi_deg);
+    return p.map[0] + ph * (p.map[1] + ph * (p.map[2] + ph * p.map[3]));
   };
   const Bracket br = bracket(profiles, p0_psia);
-  const double xa = at(br.a->map);
-  return br.w == 0.0 ? xa : xa + br.w * (at(br.b->map) - xa);
+  const double xa = at(*br.a);
+  const double x = br.w == 0.0 ? xa : xa + br.w * (at(*br.b) - xa);
+  // And never off the template's own grid of LE positions.
+  return std::clamp(x, x_le_min_in, x_le_min_in + x_le_step_in * static_cast<double>(x_le_points - 1));
 }
 
 void validate(const LeTemplate& t) {
@@ -77,6 +80,8 @@ void validate(const LeTemplate& t) {
       if (!finite_pos(v)) throw InputError(where + ".ratio", "expected positive finite pressure ratios");
     for (double c : p.map)
       if (!std::isfinite(c)) throw InputError(where + ".map", "expected 4 finite coefficients");
+    if (!(std::isfinite(p.map_phi_lo_deg) && std::isfinite(p.map_phi_hi_deg) && p.map_phi_lo_deg <= p.map_phi_hi_deg))
+      throw InputError(where + ".map_phi_deg", "expected [lo, hi] with lo <= hi, deg");
   }
   for (double v : t.tare_p_over_p0)
     if (!finite_pos(v)) throw InputError("tare_p_over_p0", "expected 14 positive ratios");
@@ -235,6 +240,7 @@ void identify_levels(const std::vector<TemplateRun>& runs, const TemplateIdentif
 struct LagFit {
   double b = 0.0;
   std::array<double, 4> map{};
+  double phi_lo = 0.0, phi_hi = 90.0;  ///< the angles of the rows fitted
 };
 
 bool fit_lag(const std::vector<const TemplateRun*>& runs, const TemplateIdentifyOptions& o, LagFit& out) {
@@ -245,6 +251,7 @@ bool fit_lag(const std::vector<const TemplateRun*>& runs, const TemplateIdentify
   Eigen::MatrixXd a(static_cast<Eigen::Index>(rows), 5);
   Eigen::VectorXd y(static_cast<Eigen::Index>(rows));
   Eigen::Index m = 0;
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const TemplateRun* r : runs)
     for (std::size_t k = 0; k + 1 < r->samples.size(); ++k) {
       const double x = r->x_true_in[k], ph = r->samples[k].phi_meas_deg;
@@ -252,12 +259,15 @@ bool fit_lag(const std::vector<const TemplateRun*>& runs, const TemplateIdentify
       const double u = ph / kU;
       a.row(m) << 1.0, u, u * u, u * u * u, -x;
       y(m++) = r->x_true_in[k + 1] - x;
+      lo = std::min(lo, ph), hi = std::max(hi, ph);
     }
   if (m < 100) return false;
   const Eigen::VectorXd c = a.topRows(m).colPivHouseholderQr().solve(y.head(m));
   out.b = c(4);
   if (!(out.b > 0.0 && out.b < 1.0) || !std::isfinite(out.b)) return false;
   for (int k = 0; k < 4; ++k) out.map[static_cast<std::size_t>(k)] = c(k) / (out.b * std::pow(kU, k));
+  out.phi_lo = lo;
+  out.phi_hi = hi;
   return true;
 }
 
@@ -289,6 +299,8 @@ void identify_dynamics(const std::vector<TemplateRun>& runs, const TemplateIdent
       else if (g + d < t.profiles.size() && ok[g + d]) src = g + d;
     }
     t.profiles[g].map = fits[src].map;
+    t.profiles[g].map_phi_lo_deg = fits[src].phi_lo;
+    t.profiles[g].map_phi_hi_deg = fits[src].phi_hi;
   }
 }
 

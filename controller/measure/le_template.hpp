@@ -26,6 +26,9 @@ struct LeTemplateProfile {
   std::vector<double> ratio;
   /// The LE's static map at this P0, x_s = Σ map[k] φ^k (in, deg): where the filter's dynamics pull the LE.
   std::array<double, 4> map{};
+  /// The angles the map was fitted over: outside them a cubic says nothing, so φ is held at the nearer end
+  /// (a loop that drives the ramp past the identification runs' angles must not pull the LE off the duct).
+  double map_phi_lo_deg = 0.0, map_phi_hi_deg = 90.0;
 };
 
 /// How the per-sample fits are fused (a scalar Kalman filter on x_LE).

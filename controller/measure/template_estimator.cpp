@@ -138,16 +138,17 @@ TemplateFit TemplateEstimator::fit(const Sample& s) {
     if (v < best) best = v, center = x;
   }
   std::array<double, 2 * kFineHalf + 1> fine{};
-  int kb = kFineHalf;
-  for (int k = -kFineHalf; k <= kFineHalf; ++k) {
+  for (int k = -kFineHalf; k <= kFineHalf; ++k)
     fine[k + kFineHalf] = sum_of_squares(t, table, xs.data(), r.data(), m, center + kFineStep_in * k);
-    if (fine[k + kFineHalf] < fine[kb]) kb = k + kFineHalf;
-  }
+  int kb = 0;  // the fine minimum, over the whole scan (the first of equals)
+  for (int k = 1; k <= 2 * kFineHalf; ++k)
+    if (fine[k] < fine[kb]) kb = k;
   double x = center + kFineStep_in * (kb - kFineHalf), curv = 0.0;
   if (kb > 0 && kb < 2 * kFineHalf) {
+    // Through a minimum and its two neighbours the parabola's vertex lies within half a step of it.
     const double sm = fine[kb - 1], s0 = fine[kb], sp = fine[kb + 1];
     curv = (sp - 2.0 * s0 + sm) / (kFineStep_in * kFineStep_in);
-    if (curv > 0.0) x += 0.5 * kFineStep_in * (sm - sp) / (sp - 2.0 * s0 + sm);
+    if (curv > 0.0) x += std::clamp(0.5 * (sm - sp) / (sp - 2.0 * s0 + sm), -0.5, 0.5) * kFineStep_in;
   }
   f.valid = true;
   f.x_in = x;

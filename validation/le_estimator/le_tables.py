@@ -76,37 +76,51 @@ def ch4(stc, work, out):
             out.append(f"| {k} {fault} | {base:.3f} | " + " | ".join(cells) + " |")
 
 
+SEEDS = 5  # the scenario's own seed and four more, for the closed loop
+
+
+def closed_loop_run(stc, work, cdir, tpl, fam, variant, est, k):
+    """One closed-loop run: the library scenario FAMILY with the variant's controller, the estimator `est`, seed k
+    (0: the scenario's own; k > 0: 10 x its seed + k) -> its summary."""
+    text = open(os.path.join(LIB, fam + ".yaml")).read()
+    if variant == "lqg":
+        text = re.sub(r"file: controllers/\S+?\.yaml", "file: controllers/beyond_lqg.yaml", text)
+    folder = cdir if est == "template" else os.path.join(LIB, "controllers")
+    text = text.replace("file: controllers/", "file: " + folder + "/")
+    text = text.replace("measurement: {", "measurement: {template: " + tpl + ", ")
+    if k > 0:
+        text = re.sub(r"^seed: (\d+)", lambda m: f"seed: {10 * int(m.group(1)) + k}", text, flags=re.M)
+    path = os.path.join(work, f"cl-{fam}-{variant}-{est}-{k}.yaml")
+    open(path, "w").write(text)
+    return json.loads(sh([stc, "summary", run(stc, path, path[:-5] + ".h5"), "--json"]))
+
+
 def closed_loop(stc, work, out):
     tpl = os.path.join(ROOT, "data", "le_template_1khz.yaml")
     out.append("\n## Closed loop, 1 kHz: the rise method against the template method as the stack's estimator\n")
-    out.append("Schedule e_RMS is the truth against x_Des (runs 6.10-6.12); x_Meas - x_LE is the estimator's error in "
-               "the loop (Table 6.2's x_Meas - x_Optic, runs 6.4-6.9).\n")
-    out.append("| run | variant | rise_50: x_LE - x_Des | template | rise_50: x_Meas - x_LE | template | unstarts (rise / template) |")
-    out.append("|---|---|---|---|---|---|---|")
+    out.append(f"Each run with its own seed and {SEEDS - 1} more; the mean over the {SEEDS} seeds, and on how many "
+               "the template method did better. Schedule e_RMS is the truth against x_Des (runs 6.10-6.12); x_Meas - "
+               "x_LE is the estimator's error in the loop (Table 6.2's x_Meas - x_Optic, runs 6.4-6.9).\n")
+    out.append("| run | variant | rise_50: x_LE - x_Des | template | better | rise_50: x_Meas - x_LE | template | better "
+               "| unstarts (rise / template) |")
+    out.append("|---|---|---|---|---|---|---|---|---|")
     cdir = os.path.join(work, "controllers")
     os.makedirs(cdir, exist_ok=True)
     for f in os.listdir(os.path.join(LIB, "controllers")):
         text = open(os.path.join(LIB, "controllers", f)).read()
         open(os.path.join(cdir, f), "w").write(text.replace("estimator: rise_50", "estimator: template"))
     for fam in ["6.4", "6.5", "6.6", "6.7", "6.8", "6.9", "6.10", "6.11", "6.12"]:
-        base = open(os.path.join(LIB, fam + ".yaml")).read()
         for variant in ["rig", "lqg"]:
-            res = {}
-            for est in ["rise_50", "template"]:
-                text = base
-                if variant == "lqg":
-                    text = re.sub(r"file: controllers/\S+?\.yaml", "file: controllers/beyond_lqg.yaml", text)
-                folder = cdir if est == "template" else os.path.join(LIB, "controllers")
-                text = text.replace("file: controllers/", "file: " + folder + "/")
-                text = text.replace("measurement: {", "measurement: {template: " + tpl + ", ")
-                path = os.path.join(work, f"cl-{fam}-{variant}-{est}.yaml")
-                open(path, "w").write(text)
-                log = run(stc, path, path[:-5] + ".h5")
-                res[est] = json.loads(sh([stc, "summary", log, "--json"]))
-            r, t = res["rise_50"], res["template"]
-            out.append(f"| {fam} | {variant} | {r['e_rms_truth_vs_des_in']:.3f} | {t['e_rms_truth_vs_des_in']:.3f} | "
-                       f"{r['e_rms_meas_vs_truth_in']:.3f} | {t['e_rms_meas_vs_truth_in']:.3f} | "
-                       f"{r['unstarts']} / {t['unstarts']} |")
+            res = {est: [closed_loop_run(stc, work, cdir, tpl, fam, variant, est, k) for k in range(SEEDS)]
+                   for est in ["rise_50", "template"]}
+            cells = []
+            for key in ["e_rms_truth_vs_des_in", "e_rms_meas_vs_truth_in"]:
+                r = [d[key] for d in res["rise_50"]]
+                t = [d[key] for d in res["template"]]
+                better = sum(1 for a, b in zip(r, t) if b < a)
+                cells += [f"{sum(r) / SEEDS:.3f}", f"{sum(t) / SEEDS:.3f}", f"{better}/{SEEDS}"]
+            unst = [sum(d["unstarts"] for d in res[e]) for e in ["rise_50", "template"]]
+            out.append(f"| {fam} | {variant} | " + " | ".join(cells) + f" | {unst[0]} / {unst[1]} |")
 
 
 def main():
