@@ -13,6 +13,7 @@
 
 #include "app/arg_checks.hpp"
 #include "app/commands.hpp"
+#include "app/measure_scoring.hpp"
 #include "app/report.hpp"
 #include "controller/measure/le_template.hpp"
 #include "controller/measure/tare.hpp"
@@ -52,9 +53,7 @@ control::TemplateRun read_template_run(const std::string& path, const TemplateAr
     throw InputError("runs", "'" + path + "': its datasets are not all " + std::to_string(n) + " samples long");
   control::MeasureConfig cfg;
   control::TareEstimator tare(cfg.screen);
-  std::size_t tare_end = 0;
-  while (tare_end < n && std::abs(phi[tare_end]) < a.tare_max_deg) ++tare_end;
-  const auto two_s = static_cast<std::size_t>(std::llround(2.0 * r.sample_rate_hz));
+  const auto [tare_begin, tare_end] = rest_window(n, r.sample_rate_hz, a.tare_max_deg, [&phi](std::size_t k) { return phi[k]; });
   double p0_sum = 0.0;
   r.samples.resize(n);
   r.formed.resize(n);
@@ -65,7 +64,7 @@ control::TemplateRun read_template_run(const std::string& path, const TemplateAr
     s.p0_psia = p0[k];
     s.phi_meas_deg = phi[k];
     r.formed[k] = formed[k] > 0.5 && unstarted[k] < 0.5 ? 1 : 0;
-    if (k < tare_end && k + two_s >= tare_end) {
+    if (k >= tare_begin && k < tare_end) {
       tare.add(s);
       p0_sum += p0[k];
     }

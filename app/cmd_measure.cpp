@@ -26,6 +26,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "app/arg_checks.hpp"
@@ -185,9 +186,8 @@ std::pair<std::size_t, std::size_t> tare_window(const MeasureArgs& a, const RunD
     tare_end = tare_begin;
     while (tare_end < d.n && d.t_s[tare_end] < t1) ++tare_end;
   } else {
-    while (tare_end < d.n && std::abs(sample_at(d, tare_end).phi_meas_deg) < a.tare_max_deg) ++tare_end;
-    const auto two_s = static_cast<std::size_t>(std::llround(2.0 * d.rate));
-    tare_begin = tare_end > two_s ? tare_end - two_s : 0;
+    std::tie(tare_begin, tare_end) =
+        rest_window(d.n, d.rate, a.tare_max_deg, [&d](std::size_t k) { return sample_at(d, k).phi_meas_deg; });
   }
   if (tare_end - tare_begin < 10)
     throw InputError("tare_s", "the run has " + std::to_string(tare_end - tare_begin) +

@@ -17,19 +17,6 @@ double fraction(std::size_t right, std::size_t n) {
 
 }  // namespace
 
-UsedSpan used_span(const control::StationConfig& stations) {
-  UsedSpan span;
-  bool any = false;
-  for (std::size_t i = 0; i < control::kStations; ++i) {
-    if (!control::has_station(stations.used, i)) continue;
-    if (!any) span.first_in = stations.x_in[i];
-    span.last_in = stations.x_in[i];
-    any = true;
-  }
-  if (!any) throw InputError("stations", "no station is used; expected at least one");
-  return span;
-}
-
 std::optional<control::LeState> truth_state(double x_true_in, bool formed, bool unstarted, const UsedSpan& span) {
   if (unstarted) return std::nullopt;
   if (!formed) return control::LeState::no_train;

@@ -5,20 +5,28 @@
 // functions on numbers, so the rules are checked with hand-made frames (tests/app/test_measure_scoring.cpp).
 #include <array>
 #include <cstddef>
+#include <cmath>
 #include <optional>
+#include <utility>
 
 #include "controller/measure/locate.hpp"
 #include "controller/measure/measure_config.hpp"
 
 namespace stc::app {
 
-/// The positions of the first and the last used station, in.
-struct UsedSpan {
-  double first_in = 0.0;
-  double last_in = 0.0;
-};
-/// The span of `stations.used` (InputError "stations" when none is used).
-UsedSpan used_span(const control::StationConfig& stations);
+/// The default tare window (§3.2.1, "approximately two seconds" with the ramp down): [begin, end) of the samples
+/// before the measured angle first reaches `max_deg`, at most the last 2 s of them. `phi_at(k)` is sample k's
+/// measured angle, deg.
+template <class PhiAt>
+std::pair<std::size_t, std::size_t> rest_window(std::size_t n, double rate_hz, double max_deg, PhiAt phi_at) {
+  std::size_t end = 0;
+  while (end < n && std::abs(phi_at(end)) < max_deg) ++end;
+  const auto two_s = static_cast<std::size_t>(std::llround(2.0 * rate_hz));
+  return {end > two_s ? end - two_s : 0, end};
+}
+
+using control::UsedSpan;  // the used stations' span (controller/measure/measure_config.hpp)
+using control::used_span;
 
 /// The truth's state at one frame: nullopt when the run is unstarted (such a frame is never scored); no_train
 /// when no train is formed; else upstream below the span's first station, beyond past its last, else in_array.

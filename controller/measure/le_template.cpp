@@ -181,7 +181,10 @@ std::vector<double> bin_table(const std::vector<const TemplateRun*>& group, cons
 }
 
 /// The profiles, one per group of runs whose formed-sample P0 agree within o.p0_group_psia.
-void identify_profiles(const std::vector<TemplateRun>& runs, const TemplateIdentifyOptions& o, LeTemplate& t) {
+/// The runs of each profile, in the profiles' order.
+using Groups = std::vector<std::vector<const TemplateRun*>>;
+
+Groups identify_profiles(const std::vector<TemplateRun>& runs, const TemplateIdentifyOptions& o, LeTemplate& t) {
   std::vector<std::pair<double, const TemplateRun*>> by_p0;
   for (const TemplateRun& r : runs) {
     const double p0 = formed_p0(r);
@@ -190,6 +193,7 @@ void identify_profiles(const std::vector<TemplateRun>& runs, const TemplateIdent
   if (by_p0.empty()) throw InputError("runs", "no run has a formed shock train with P0 read; expected runs with a train");
   std::sort(by_p0.begin(), by_p0.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   const std::size_t n = t.xi_points, m = t.x_le_points;
+  Groups groups;
   for (std::size_t i = 0; i < by_p0.size();) {
     std::vector<const TemplateRun*> group;
     double p0_sum = 0.0;
@@ -199,8 +203,10 @@ void identify_profiles(const std::vector<TemplateRun>& runs, const TemplateIdent
       p0_sum += by_p0[j].first;
     }
     t.profiles.push_back({p0_sum / static_cast<double>(j - i), bin_table(group, o, n, m), {}});
+    groups.push_back(std::move(group));
     i = j;
   }
+  return groups;
 }
 
 /// The stations' tare as p/P0 (mean over the runs), the residual σ and the lowest angle with a train.
@@ -235,7 +241,7 @@ void identify_levels(const std::vector<TemplateRun>& runs, const TemplateIdentif
 }
 
 /// dx/dt = (x_s(φ) − x)/τ by least squares on consecutive formed samples inside the array: Δx = c·[1 u u² u³] − b x,
-/// u = φ/20 (scaled for conditioning). One fit per profile's runs (those whose P0 is nearest the profile's): its
+/// u = φ/20 (scaled for conditioning). One fit per profile's runs (the group its bins were made from): its
 /// map c/b; τ = dt/b, the median over the profiles. Left at 0 (no dynamics) when no fit is a stable lag.
 struct LagFit {
   double b = 0.0;
@@ -271,16 +277,7 @@ bool fit_lag(const std::vector<const TemplateRun*>& runs, const TemplateIdentify
   return true;
 }
 
-void identify_dynamics(const std::vector<TemplateRun>& runs, const TemplateIdentifyOptions& o, LeTemplate& t) {
-  std::vector<std::vector<const TemplateRun*>> groups(t.profiles.size());
-  for (const TemplateRun& r : runs) {
-    const double p0 = formed_p0(r);
-    if (!std::isfinite(p0)) continue;
-    std::size_t best = 0;
-    for (std::size_t g = 1; g < t.profiles.size(); ++g)
-      if (std::abs(t.profiles[g].p0_psia - p0) < std::abs(t.profiles[best].p0_psia - p0)) best = g;
-    groups[best].push_back(&r);
-  }
+void identify_dynamics(const Groups& groups, const TemplateIdentifyOptions& o, LeTemplate& t) {
   std::vector<double> taus;
   std::vector<LagFit> fits(t.profiles.size());
   std::vector<bool> ok(t.profiles.size(), false);
@@ -383,9 +380,9 @@ LeTemplate identify_le_template(const std::vector<TemplateRun>& runs, const Temp
   t.x_le_step_in = o.x_le_step_in;
   t.x_le_points = static_cast<std::size_t>(std::floor((o.x_le_max_in - o.x_le_min_in) / o.x_le_step_in + 0.5)) + 1;
   t.identified_rate_hz = runs.front().sample_rate_hz;
-  identify_profiles(runs, o, t);
+  const Groups groups = identify_profiles(runs, o, t);
   identify_levels(runs, o, t);
-  identify_dynamics(runs, o, t);
+  identify_dynamics(groups, o, t);
   if (o.tune_filter) tune_filter(runs, o, t);
   validate(t);
   return t;

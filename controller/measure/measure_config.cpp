@@ -82,4 +82,17 @@ std::size_t active_stations(StationMask used, StationMask excluded, std::array<s
   return n;
 }
 
+UsedSpan used_span(const StationConfig& stations) {
+  UsedSpan span;
+  bool any = false;
+  for (std::size_t i = 0; i < kStations; ++i) {
+    if (!has_station(stations.used, i)) continue;
+    if (!any) span.first_in = stations.x_in[i];
+    span.last_in = stations.x_in[i];
+    any = true;
+  }
+  if (!any) throw InputError("stations", "no station is used; expected at least one");
+  return span;
+}
+
 }  // namespace stc::control

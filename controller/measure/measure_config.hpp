@@ -111,6 +111,14 @@ void validate(const SigmaParams& p);
 void validate(const PsdParams& p);
 void validate(const PolynomialParams& p);
 
+/// The positions of the first and the last used station, in: the span the LE's states refer to.
+struct UsedSpan {
+  double first_in = 0.0;
+  double last_in = 0.0;
+};
+/// The span of `stations.used` (InputError "stations" when none is used).
+UsedSpan used_span(const StationConfig& stations);
+
 /// The used stations that are not in `excluded`, in order; returns how many (the rest of `out` is untouched).
 std::size_t active_stations(StationMask used, StationMask excluded, std::array<std::size_t, kStations>& out);
 

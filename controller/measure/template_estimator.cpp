@@ -35,18 +35,6 @@ double sum_of_squares(const LeTemplate& t, const double* table, const double* xs
 
 constexpr double kBlendStep_psia = 0.05;
 
-double first_used_x(const MeasureConfig& c) {
-  for (std::size_t i = 0; i < kStations; ++i)
-    if (has_station(c.stations.used, i)) return c.stations.x_in[i];
-  return c.stations.x_in.front();
-}
-
-double last_used_x(const MeasureConfig& c) {
-  for (std::size_t i = kStations; i-- > 0;)
-    if (has_station(c.stations.used, i)) return c.stations.x_in[i];
-  return c.stations.x_in.back();
-}
-
 }  // namespace
 
 TemplateFilter::TemplateFilter(const LeFilterParams& p, double sample_rate_hz) : p_(p), dt_s_(1.0 / sample_rate_hz) {}
@@ -80,6 +68,7 @@ void TemplateFilter::step(const TemplateFit& fit, double first_station_in) {
 TemplateEstimator::TemplateEstimator(const MeasureConfig& c, std::shared_ptr<const LeTemplate> t, const Tare* tare)
     : cfg_(c), t_(std::move(t)), screen_(c.screen), filter_(LeFilterParams{}, c.sample_rate_hz) {
   validate(cfg_);
+  span_ = used_span(cfg_.stations);
   if (!t_) throw InputError("template", "the template method needs an LE template file; expected measurement.template");
   validate(*t_);
   filter_ = TemplateFilter(t_->filter, cfg_.sample_rate_hz);
@@ -157,7 +146,7 @@ TemplateFit TemplateEstimator::fit(const Sample& s) {
                       : std::numeric_limits<double>::quiet_NaN();
   // A flat minimum (no station near the LE) is no measurement: its variance is the duct's length squared.
   f.var_in2 = curv > 0.0 ? 2.0 * t.residual_sigma * t.residual_sigma / curv : 576.0;
-  f.state = x > last_used_x(cfg_) ? LeState::beyond : (x < first_used_x(cfg_) ? LeState::upstream : LeState::in_array);
+  f.state = x > span_.last_in ? LeState::beyond : (x < span_.first_in ? LeState::upstream : LeState::in_array);
   return f;
 }
 
@@ -165,14 +154,14 @@ double TemplateEstimator::update(const Sample& s) {
   fit_ = fit(s);
   const std::uint32_t excl = fit_.excluded ? kLeStationExcluded : kLeOk;
   if (!fit_.valid) return hold(excl | kLeTooFewStations, fit_.excluded);
-  filter_.step(fit_, first_used_x(cfg_));
+  filter_.step(fit_, span_.first_in);
   switch (filter_.state()) {
     case LeState::no_train: return finish(cfg_.edges.no_crossing_in, excl | kLeNoCrossing | kLeNoTrain, fit_.excluded);
     // No station sees it: the LE is at least as far as the last used station, the nearest place the readings allow
     // (an LE just past it, called beyond, then errs by inches, not by the whole array as App H's 0 would), or the
     // configured no_crossing_in where that lies further downstream (a closed loop's "just past the P_BP port").
     case LeState::beyond:
-      return finish(std::max(last_used_x(cfg_), cfg_.edges.no_crossing_in), excl | kLeNoCrossing, fit_.excluded);
+      return finish(std::max(span_.last_in, cfg_.edges.no_crossing_in), excl | kLeNoCrossing, fit_.excluded);
     case LeState::upstream: return finish(filter_.x_in(), excl | kLeOutsideArray, fit_.excluded);
     case LeState::in_array: break;
   }

@@ -68,6 +68,7 @@ class TemplateEstimator final : public LeEstimator {
 
  private:
   MeasureConfig cfg_;
+  UsedSpan span_;  ///< the used stations' span, which the states refer to
   std::shared_ptr<const LeTemplate> t_;
   StationScreen screen_;
   TemplateFilter filter_;

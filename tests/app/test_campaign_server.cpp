@@ -15,22 +15,12 @@
 // After the project's headers: <resolv.h>, which httplib includes, defines `_res`, a name Eigen uses.
 #include <httplib.h>
 
+#include "sse_events.hpp"
+
 namespace stc::app {
 namespace {
 
-/// The events of a stream, in order: (name, data).
-std::vector<std::pair<std::string, std::string>> events_of(const std::string& body) {
-  std::vector<std::pair<std::string, std::string>> out;
-  std::size_t at = 0;
-  while ((at = body.find("event: ", at)) != std::string::npos) {
-    const std::size_t nl = body.find('\n', at);
-    const std::size_t data = body.find("data: ", nl) + 6;
-    const std::size_t end = body.find("\n\n", data);
-    out.emplace_back(body.substr(at + 7, nl - at - 7), body.substr(data, end - data));
-    at = end;
-  }
-  return out;
-}
+using test::events_of;
 
 struct Endpoint {
   std::string host;
