@@ -282,9 +282,9 @@ std::vector<std::pair<double, double>> parse_pairs(const std::string& spec, cons
 void add_sampling(CLI::App* cmd, std::string& sampling, double& max_step_ms) {
   cmd->add_option("--max-step-ms", max_step_ms, "dense output: CVODE's step cap, ms")
       ->check(number_in(1e-3, 100.0, "0.001 <= max_step_ms <= 100"))->capture_default_str();
-  cmd->add_option("--sampling", sampling, "dense: read each sample off CVODE's dense output, steps up to 0.5 ms across "
-                                          "samples; stop: a CVODE stop at every sample; auto: dense at 10 kHz, stop "
-                                          "at 1 kHz")
+  cmd->add_option("--sampling", sampling, "dense: read each sample off CVODE's dense output, steps up to --max-step-ms "
+                                          "across samples; stop: a CVODE stop at every sample; auto: dense, steps up to "
+                                          "--max-step-ms or one sample period, whichever is longer (1 ms at 1 kHz)")
       ->check(CLI::IsMember({"auto", "dense", "stop"}))->capture_default_str();
 }
 sim::Sampling sampling_of(const std::string& s) {

@@ -71,7 +71,7 @@ std::vector<Field> run_fields() {
       {"plant.fitted_cells", "integer", "the calibration's", "fitted solver: cells from the shock to the hinge", 10, 1000, "10 <= fitted_cells <= 1000"},
       {"plant.rtol", "number", "the calibration's", "CVODE's relative tolerance (either solver), replacing the calibration's", 1e-9, 1e-2, "1e-9 <= rtol <= 0.01"},
       {"plant.max_step_ms", "number", format_shortest(1e3 * sim::PlantConfig{}.dense_max_step_s), "dense sampling: CVODE's step cap, ms", 1e-3, 100.0, "0.001 <= max_step_ms <= 100"},
-      {"plant.sampling", "auto | dense | stop", "auto", "quasi1d: dense: read each sample off CVODE's dense output (steps up to 0.5 ms across samples); stop: stop CVODE at every sample; auto: dense at 10 kHz, stop at 1 kHz"},
+      {"plant.sampling", "auto | dense | stop", "auto", "quasi1d: dense: read each sample off CVODE's dense output (steps up to max_step_ms across samples); stop: stop CVODE at every sample; auto: dense, steps up to max_step_ms or one sample period, whichever is longer (1 ms at 1 kHz)"},
       {"plant.model", "quasi1d | reduced", "quasi1d", "quasi1d: the quasi-1D flow (the reference); reduced: the identified Hammerstein/ARX plant with its noise statistics (screening campaigns, >= 1e4 x real time)"},
       {"plant.reduced_model", "path", "data/reduced_plant.yaml", "model reduced: the reduced plant's file (validation/reduced/make_reduced_model.py), relative to the scenario's folder"},
       {"noise", "map", "", "the plant's stochastic inputs"},

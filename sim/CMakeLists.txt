@@ -9,6 +9,9 @@
 #   plant/        the plant sample by sample: actuator + flow (+ forcing, transducers, run sequence)
 add_library(stc_sim)
 target_link_libraries(stc_sim PUBLIC stc_core PRIVATE stc_warnings)
+# The plant's kernels at -O3 in the optimised builds: 9-11 % faster per sample (BENCHMARKS.md) and bit for bit
+# the -O2 results, because IEEE semantics stay (no -ffast-math; stc_warnings' -ffp-contract=off applies).
+target_compile_options(stc_sim PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
 foreach(part gas integrator flow actuator forcing transducers plant)
   add_subdirectory(${part})
 endforeach()

@@ -365,7 +365,7 @@ void FittedRhs::interior_fluxes(const euler::Prim& q1, double s, double x_s, dou
         const euler::Prim &a = w_[static_cast<std::size_t>(fc - 1)], &b = w_[static_cast<std::size_t>(fc)];
         const double ma = std::fabs(a.u) / euler::sound_speed(a, g);
         const double mb = std::fabs(b.u) / euler::sound_speed(b, g);
-        const double sw = 0.5 * (1.0 - std::tanh((0.5 * (ma + mb) - disp.mach_switch) / disp.mach_width));
+        const double sw = dispersion_switch(disp, 0.5 * (ma + mb));
         const double coef = four_thirds * 0.5 * (a.rho + b.rho) * k_.nu0_nd * chi * sw / h;
         f[1] -= coef * (b.u - a.u);
         f[2] -= coef * (euler::total_enthalpy(b, g) - euler::total_enthalpy(a, g));

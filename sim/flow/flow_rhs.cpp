@@ -162,7 +162,7 @@ RhsStatus FlowRhs::rhs(double t, const double* y, double* ydot) const {
       const euler::Prim &a = w_[fi + 1], &b = w_[fi + 2];  // cells fc−1 and fc
       const double ma = std::fabs(a.u) / euler::sound_speed(a, g);
       const double mb = std::fabs(b.u) / euler::sound_speed(b, g);
-      const double sw = 0.5 * (1.0 - std::tanh((0.5 * (ma + mb) - disp.mach_switch) / disp.mach_width));
+      const double sw = dispersion_switch(disp, 0.5 * (ma + mb));
       const double nu = k_.nu0_nd * chi[fi] * sw;
       const double rho_f = 0.5 * (a.rho + b.rho);
       const double h = xc[fi] - xc[fi - 1];
@@ -196,7 +196,7 @@ RhsStatus FlowRhs::rhs(double t, const double* y, double* ydot) const {
     double cf_i = cf;
     if (sub_factor_ != 1.0) {
       const double m = std::fabs(q.u) / euler::sound_speed(q, g);
-      cf_i *= 1.0 + (sub_factor_ - 1.0) * 0.5 * (1.0 - std::tanh((m - disp.mach_switch) / disp.mach_width));
+      cf_i *= 1.0 + (sub_factor_ - 1.0) * dispersion_switch(disp, m);
     }
     r[1] += q.p * (af[ii + 1] - af[ii]) * inv_dx - mask[ii] * cf_i * 0.5 * q.rho * q.u * std::fabs(q.u) * perim[ii];
   }

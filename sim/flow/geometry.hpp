@@ -4,6 +4,7 @@
 // §4: the throat's sampled area moves the LE). Everything the right-hand side needs per cell or face is
 // precomputed here, in the solver's units (lengths / L_ref, areas / L_ref², L_ref = D = the test section's
 // hydraulic diameter).
+#include <cmath>
 #include <vector>
 
 #include "sim/flow/flow_config.hpp"
@@ -16,6 +17,13 @@ double nozzle_area_ratio(const GeometryConfig& g, double x_in);
 /// χ(x) of the dispersion (docs/physics.md §2): 0 in the nozzle, a cosine rise over dispersion.onset_in, 1, a
 /// cosine fall to 0 at the hinge over dispersion.end_margin_in.
 double dispersion_mask(const FlowConfig& config, double x_in);
+
+/// The dispersion's Mach switch s(M) = ½(1 − tanh((M − mach_switch)/mach_width)): 1 in the slow flow of the
+/// pseudo-shock, 0 in the supersonic core. Written as 1/(1 + e^{2z}), the same function with one exp in place of
+/// tanh's expm1 and divisions: the right-hand sides evaluate it on every face (e^{2z} = ∞ gives 0, as it should).
+inline double dispersion_switch(const DispersionConfig& d, double mach) {
+  return 1.0 / (1.0 + std::exp(2.0 * (mach - d.mach_switch) / d.mach_width));
+}
 
 class Geometry {
  public:

@@ -3,6 +3,8 @@
 // the second of each pair kept for the next call.
 #include "sim/forcing/random_stream.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace stc::sim {
@@ -17,8 +19,18 @@ constexpr double kInvOdd[12] = {1.0,        1.0 / 3.0,  1.0 / 5.0,  1.0 / 7.0,  
 }  // namespace
 
 double portable_log(double x) {
+  // x = m·2ᵉ, m in [0.5, 1): frexp's exact split, read off the bits for a normal x (frexp itself, an
+  // out-of-line libm call, for the rest).
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  const auto biased = static_cast<int>((bits >> 52) & 0x7ffU);
   int e = 0;
-  double m = std::frexp(x, &e);  // x = m·2ᵉ, m in [0.5, 1)
+  double m = 0.0;
+  if (biased != 0 && biased != 0x7ff) {
+    e = biased - 1022;
+    m = std::bit_cast<double>((bits & 0x800fffffffffffffULL) | 0x3fe0000000000000ULL);
+  } else {
+    m = std::frexp(x, &e);
+  }
   if (m < 0.70710678118654752440) {  // move m into [√½, √2) so |z| stays small
     m *= 2.0;
     e -= 1;
@@ -41,17 +53,51 @@ double portable_log(double x) {
   return de * kLn2Hi + (ln_m + de * kLn2Lo);
 }
 
+namespace {
+
+/// One accepted polar pair (u, v, s = u² + v² in (0, 1)) from two uniforms per try.
+template <class Uniform>
+void polar_pair(Uniform&& uniform01, double& u, double& v, double& s) {
+  do {  // accepted with probability π/4; s = 0 is excluded because ln 0 diverges
+    u = 2.0 * uniform01() - 1.0;
+    v = 2.0 * uniform01() - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+}
+
+}  // namespace
+
+void RandomStream::fill_normal(double* out, std::size_t n) {
+  std::size_t k = 0;
+  if (n > 0 && has_spare_) {
+    has_spare_ = false;
+    out[k++] = spare_;
+  }
+  constexpr std::size_t kBatch = 8;
+  while (k < n) {
+    const std::size_t pairs = std::min(kBatch, (n - k + 1) / 2);
+    double u[kBatch], v[kBatch], s[kBatch], f[kBatch];
+    for (std::size_t i = 0; i < pairs; ++i) polar_pair([this] { return uniform01(); }, u[i], v[i], s[i]);
+    for (std::size_t i = 0; i < pairs; ++i) f[i] = std::sqrt(-2.0 * portable_log(s[i]) / s[i]);
+    for (std::size_t i = 0; i < pairs; ++i) {
+      out[k++] = u[i] * f[i];
+      if (k < n) {
+        out[k++] = v[i] * f[i];
+      } else {  // an odd count: the pair's second normal is the next call's, as in normal()
+        spare_ = v[i] * f[i];
+        has_spare_ = true;
+      }
+    }
+  }
+}
+
 double RandomStream::normal() {
   if (has_spare_) {
     has_spare_ = false;
     return spare_;
   }
   double u = 0.0, v = 0.0, s = 0.0;
-  do {  // accepted with probability π/4; s = 0 is excluded because ln 0 diverges
-    u = 2.0 * uniform01() - 1.0;
-    v = 2.0 * uniform01() - 1.0;
-    s = u * u + v * v;
-  } while (s >= 1.0 || s == 0.0);
+  polar_pair([this] { return uniform01(); }, u, v, s);
   const double f = std::sqrt(-2.0 * portable_log(s) / s);
   spare_ = v * f;
   has_spare_ = true;

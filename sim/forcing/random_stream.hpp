@@ -2,6 +2,7 @@
 // One reproducible random stream: std::mt19937_64 (its output sequence is fixed by the C++ standard, unlike
 // every std::*_distribution, whose algorithms are implementation-defined) and the two draws the plant needs,
 // implemented here so that a seed means the same numbers with any standard library on any IEEE-754 machine.
+#include <cstddef>
 #include <cstdint>
 #include <random>
 
@@ -23,6 +24,11 @@ class RandomStream {
   /// -ffp-contract=off keeps the compiler from fusing them).
   double normal();
 
+  /// out[0 … n) = n successive normal() draws, bit for bit (the same uniforms in the same order, the spare
+  /// kept the same way), with the logarithms and square roots of up to eight pairs computed together: they
+  /// are independent, so the processor overlaps them instead of waiting on each in turn.
+  void fill_normal(double* out, std::size_t n);
+
  private:
   std::mt19937_64 engine_;
   double spare_ = 0.0;
@@ -30,7 +36,7 @@ class RandomStream {
 };
 
 /// Natural logarithm of x > 0 (finite, normal) from IEEE basic operations only: x = m·2ᵉ with m in [√½, √2)
-/// (frexp, exact), ln m = 2 atanh(z) = 2 (z + z³/3 + z⁵/5 + …) with z = (m − 1)/(m + 1), |z| ≤ 0.172, summed to
+/// (exact: the exponent and mantissa fields of the bits, as frexp), ln m = 2 atanh(z) = 2 (z + z³/3 + z⁵/5 + …) with z = (m − 1)/(m + 1), |z| ≤ 0.172, summed to
 /// z²³ (the next term is below 2⁻⁵⁶ of the sum) in a fixed order, plus e·ln 2 in two parts. Within a few ulp
 /// of the true value: its point is not accuracy but the same bits everywhere.
 double portable_log(double x);

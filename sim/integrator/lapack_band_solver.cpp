@@ -41,12 +41,14 @@ struct Content {
   int ku;    // upper bandwidth mu (not the stored smu)
   int ldab;  // SUNBandMatrix's ldim = 2·kl + ku + 1
   int* pivots;
+  double* inv_diag;  // 1 / U(j, j) of the latest factorisation
   sunindextype last_flag;
 };
 
 void destroy(Content* c) noexcept {
   if (c == nullptr) return;
   std::free(c->pivots);
+  std::free(c->inv_diag);
   std::free(c);
 }
 
@@ -86,16 +88,24 @@ int setup(SUNLinearSolver s, SUNMatrix a) noexcept {
   if (info > 0) return SUNLS_LUFACT_FAIL;
   // info < 0: LAPACK rejected argument −info — a bug here, not a property of the matrix.
   if (info < 0) return SUNLS_PACKAGE_FAIL_UNREC;
+  const double* ab = SUNBandMatrix_Data(a);
+  const int kd = c.kl + c.ku;
+  for (int j = 0; j < c.n; ++j) c.inv_diag[j] = 1.0 / ab[static_cast<std::ptrdiff_t>(j) * c.ldab + kd];
   return SUNLS_SUCCESS;
 }
 
-// dgbtrs("N") for one right-hand side on dgbtrf's factors, in the same operations and order as reference
-// LAPACK's (row interchanges and the unit-lower multipliers column by column, as its DGER; then the upper band
-// of kl + ku diagonals backwards, as DTBSV). The library's is the same arithmetic behind two BLAS calls per
-// column, and Debian's BLAS runs them through its generic reference kernels: 0.5 µs of work took 2 µs.
+// dgbtrs("N")'s two triangular solves for one right-hand side on dgbtrf's factors. The forward one as reference
+// LAPACK does it (row interchanges and the unit-lower multipliers column by column, as its DGER). The backward
+// one by rows instead of DTBSV's columns, with the reciprocal pivots of the factorisation: each unknown is its
+// row's dot product over the kl + ku diagonals times one reciprocal, the product with the unknown found just
+// before added last. Its chain from one unknown to the next is then a multiply, a subtraction and a multiply,
+// where the column form waits for a division and a store to the next column: on the plant's Newton matrix
+// (183 unknowns, kl = ku = 8) this was the integrator's largest single cost. The result differs from dgbtrs
+// only by rounding (tested: the same backward error).
 }  // namespace
 
-void band_lu_solve(int n, int kl, int ku, const double* ab, int ldab, const int* ipiv, double* b) noexcept {
+void band_lu_solve(int n, int kl, int ku, const double* ab, int ldab, const int* ipiv, const double* inv_diag,
+                   double* b) noexcept {
   const int kd = kl + ku;  // the diagonal's row in each column of AB (0-based)
   if (kl > 0) {
     for (int j = 0; j < n - 1; ++j) {
@@ -108,12 +118,16 @@ void band_lu_solve(int n, int kl, int ku, const double* ab, int ldab, const int*
       for (int i = 0; i < lm; ++i) b[j + 1 + i] += col[i] * temp;
     }
   }
-  for (int j = n - 1; j >= 0; --j) {
-    if (b[j] == 0.0) continue;
-    const double* col = ab + static_cast<std::ptrdiff_t>(j) * ldab;
-    b[j] = b[j] / col[kd];
-    const double temp = b[j];
-    for (int i = j - 1, i0 = std::max(0, j - kd); i >= i0; --i) b[i] -= temp * col[kd + i - j];
+  // U(i, k) sits at ab[k·ldab + kd + i − k] = ab[k·(ldab − 1) + kd + i].
+  const std::ptrdiff_t stride = ldab - 1;
+  for (int i = n - 1; i >= 0; --i) {
+    const int k_end = std::min(n - 1, i + kd);
+    const double* u = ab + kd + i;
+    double far = 0.0;
+    for (int k = k_end; k > i + 1; --k) far += u[static_cast<std::ptrdiff_t>(k) * stride] * b[k];
+    double s = b[i] - far;
+    if (i + 1 <= k_end) s -= u[static_cast<std::ptrdiff_t>(i + 1) * stride] * b[i + 1];
+    b[i] = s * inv_diag[i];
   }
 }
 
@@ -131,16 +145,17 @@ int solve(SUNLinearSolver s, SUNMatrix a, N_Vector x, N_Vector b, sunrealtype /*
     c.last_flag = SUNLS_MEM_FAIL;
     return SUNLS_MEM_FAIL;
   }
-  band_lu_solve(c.n, c.kl, c.ku, SUNBandMatrix_Data(a), c.ldab, c.pivots, xd);
+  band_lu_solve(c.n, c.kl, c.ku, SUNBandMatrix_Data(a), c.ldab, c.pivots, c.inv_diag, xd);
   c.last_flag = 0;
   return SUNLS_SUCCESS;  // the shape was checked; a solve with valid factors cannot fail
 }
 
 sunindextype last_flag(SUNLinearSolver s) noexcept { return content(s).last_flag; }
 
-// Workspace in SUNDIALS' units: no reals (the LU lives in the matrix), the pivots plus the shape as integers.
+// Workspace in SUNDIALS' units: the reciprocal pivots as reals (the LU lives in the matrix), the pivots plus the
+// shape as integers.
 int space(SUNLinearSolver s, long int* lenrw, long int* leniw) noexcept {
-  *lenrw = 0;
+  *lenrw = static_cast<long int>(content(s).n);
   *leniw = 4 + static_cast<long int>(content(s).n);
   return SUNLS_SUCCESS;
 }
@@ -192,9 +207,10 @@ SUNLinearSolver make_lapack_band_solver(N_Vector y, SUNMatrix a, SUNContext ctx)
   if (!c) return nullptr;
   // All four fit an int: lapack_band_fits.
   *c = Content{static_cast<int>(n), static_cast<int>(ml), static_cast<int>(mu), static_cast<int>(ldim), nullptr,
-               SUNLS_SUCCESS};
+               nullptr, SUNLS_SUCCESS};
   c->pivots = static_cast<int*>(std::malloc(static_cast<std::size_t>(n) * sizeof(int)));
-  if (c->pivots == nullptr) return nullptr;
+  c->inv_diag = static_cast<double*>(std::malloc(static_cast<std::size_t>(n) * sizeof(double)));
+  if (c->pivots == nullptr || c->inv_diag == nullptr) return nullptr;
 
   SUNLinearSolver s = SUNLinSolNewEmpty(ctx);
   if (s == nullptr) return nullptr;

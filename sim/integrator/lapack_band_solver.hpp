@@ -1,6 +1,6 @@
 #pragma once
 // A SUNDIALS band linear solver (SUNLinearSolver) that factors with LAPACK's dgbtrf and solves on its factors
-// with band_lu_solve (dgbtrs' arithmetic without its per-column BLAS calls).
+// with band_lu_solve (dgbtrs' solves without its per-column BLAS calls, the back substitution by rows).
 // Internal to sim/integrator (it names SUNDIALS types); cvode_integrator.cpp is its only user.
 //
 // Why: Debian 12's libsundials 6.4.1 is built without optimisation and without its own LAPACK band module,
@@ -29,10 +29,11 @@ bool lapack_band_fits(long long n, long long mu, long long ml) noexcept;
 /// matrix is outside lapack_band_fits(), or when memory runs out. Free with SUNLinSolFree.
 SUNLinearSolver make_lapack_band_solver(N_Vector y, SUNMatrix a, SUNContext ctx) noexcept;
 
-/// Reference LAPACK's dgbtrs("N") for one right-hand side b (overwritten by the solution) on dgbtrf's factors
-/// `ab` (LDAB = ldab ≥ 2·kl + ku + 1) and 1-based pivots, operation for operation: bit for bit its result
-/// (tested against the library), without two BLAS calls per column (Debian's BLAS runs them through generic
-/// kernels, 4× slower at the plant's bandwidth).
-void band_lu_solve(int n, int kl, int ku, const double* ab, int ldab, const int* ipiv, double* b) noexcept;
+/// dgbtrs("N") for one right-hand side b (overwritten by the solution) on dgbtrf's factors `ab` (LDAB = ldab ≥
+/// 2·kl + ku + 1), its 1-based pivots and inv_diag[j] = 1 / U(j, j): the same solution to rounding (its
+/// backward error is tested against the library's), without two BLAS calls per column (Debian's BLAS runs them
+/// through generic kernels, 4× slower at the plant's bandwidth) and with the back substitution by rows.
+void band_lu_solve(int n, int kl, int ku, const double* ab, int ldab, const int* ipiv, const double* inv_diag,
+                   double* b) noexcept;
 
 }  // namespace stc::sim::detail

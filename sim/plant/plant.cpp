@@ -77,14 +77,19 @@ const char* sampling_name(Sampling s) {
 namespace {
 
 Sampling resolve(const PlantConfig& c) {
-  if (c.sampling != Sampling::automatic) return c.sampling;
-  return c.actuator.sample_period_s < c.dense_max_step_s * (1.0 - 1e-9) ? Sampling::dense_output
-                                                                         : Sampling::stop_at_samples;
+  return c.sampling == Sampling::automatic ? Sampling::dense_output : c.sampling;
+}
+
+/// Dense output's step cap: the configured one; automatic sampling allows one sample period where that is
+/// longer (1 kHz: the 1 ms steps the stopping path took, without its stops).
+double dense_step_cap_s(const PlantConfig& c) {
+  return c.sampling == Sampling::automatic ? std::max(c.dense_max_step_s, c.actuator.sample_period_s)
+                                           : c.dense_max_step_s;
 }
 
 FlowConfig flow_for(const PlantConfig& c) {
   FlowConfig f = c.flow;
-  if (resolve(c) == Sampling::dense_output) f.max_step_s = c.dense_max_step_s;
+  if (resolve(c) == Sampling::dense_output) f.max_step_s = dense_step_cap_s(c);
   return f;
 }
 

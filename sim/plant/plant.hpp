@@ -49,8 +49,9 @@ struct HoleConfig {
 /// How the flow is sampled. Both integrate the same ODE to the same tolerances; they differ in where CVODE's
 /// steps end (docs/physics.md, "Sampling the flow"; BENCHMARKS.md, "Plant speed").
 enum class Sampling {
-  /// dense_output when samples come faster than PlantConfig::dense_max_step_s (10 kHz), else
-  /// stop_at_samples (1 kHz: the stops cost nothing the accuracy does not need, and it is the calibrated plant).
+  /// dense_output with steps up to PlantConfig::dense_max_step_s or one sample period, whichever is longer:
+  /// 0.5 ms at 10 kHz, 1 ms at 1 kHz (the steps of the stopping path, without the short steps its stops cut
+  /// off: as accurate against a tight reference, and 10-15 % faster at 1 kHz; BENCHMARKS.md, "Plant speed").
   automatic,
   /// CVODE steps across sample instants, up to the actuator's look-ahead horizon (its delay), steps capped
   /// at dense_max_step_s, and each sample is its dense output at t_{k+1}.

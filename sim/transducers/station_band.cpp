@@ -47,7 +47,7 @@ StationBand::StationBand(double sigma, double corner_hz, double corr_length_in, 
 
 void StationBand::correlated_drive(RandomStream& rng, std::array<double, kStations>& out) const {
   std::array<double, kStations> w;
-  for (double& x : w) x = rng.normal();
+  rng.fill_normal(w.data(), w.size());
   for (std::size_t i = 0; i < kStations; ++i) {
     double s = 0.0;
     for (std::size_t j = 0; j <= i; ++j) s += chol_[i * kStations + j] * w[j];

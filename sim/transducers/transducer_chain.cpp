@@ -3,6 +3,7 @@
 // by the same draws each sample and then applies each channel's fault (stuck, dropout, out of range).
 #include "sim/transducers/transducer_chain.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -136,18 +137,22 @@ const DaqFrame& TransducerChain::finish_sample(std::span<const double, kStations
   up_.step(up_rng_);
   low_.step(low_rng_);
   high_.step(high_rng_);
+  std::array<double, kStations + 1> white;  // the stations', then P0's
+  white_rng_.fill_normal(white.data(), white.size());
+  std::array<double, 2> aux;  // T0's, then φ's
+  aux_rng_.fill_normal(aux.data(), aux.size());
   for (std::size_t i = 0; i < kStations; ++i) {
     const bool upstream = x_eval_in_[i] < in.x_le_in;
     const double rel = upstream ? up_.value(i) : low_.value(i) + high_.value(i);
     fluct_psi_[i] = rel * in.q1_psi;
-    const double p = gains_[i] * (p_q1d_psia[i] + fluct_psi_[i]) + params_.white_noise_psi * white_rng_.normal();
+    const double p = gains_[i] * (p_q1d_psia[i] + fluct_psi_[i]) + params_.white_noise_psi * white[i];
     deliver(i, p, volts_from_psia(params_.calibration[i], p));
   }
-  const double p0 = gains_[daq_channel::kP0] * in.p0_psia + params_.white_noise_psi * white_rng_.normal();
+  const double p0 = gains_[daq_channel::kP0] * in.p0_psia + params_.white_noise_psi * white[kStations];
   deliver(daq_channel::kP0, p0, volts_from_psia(params_.calibration[kP0CalibrationRow], p0));
-  const double t0 = in.t0_R + params_.t0_noise_R * aux_rng_.normal();
+  const double t0 = in.t0_R + params_.t0_noise_R * aux[0];
   deliver(daq_channel::kT0, t0, (t0 - params_.t0_R_at_zero_volts) / params_.t0_R_per_volt);
-  const double phi = in.phi_meas_deg + params_.phi_noise_deg * aux_rng_.normal();
+  const double phi = in.phi_meas_deg + params_.phi_noise_deg * aux[1];
   deliver(daq_channel::kPhi, phi, (phi - params_.phi_deg_at_zero_volts) / params_.phi_deg_per_volt);
   delivered_ = true;
   return frame_;

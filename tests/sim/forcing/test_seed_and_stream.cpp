@@ -7,6 +7,7 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <vector>
 
 #include "sim/forcing/random_stream.hpp"
 #include "sim/forcing/seed.hpp"
@@ -94,6 +95,33 @@ TEST(RandomStream, SameSeedSameBitsOtherSeedOtherBits) {
     differ += x != c.normal() ? 1 : 0;
   }
   EXPECT_EQ(differ, 1000);
+}
+
+TEST(RandomStream, FillNormalIsSuccessiveNormalDraws) {
+  // Every batch length, from a stream with and without a spare normal kept: the same bits as normal() one by
+  // one, and the stream left in the same state (the next draws agree too).
+  for (std::size_t n = 0; n <= 20; ++n) {
+    for (const bool odd_start : {false, true}) {
+      RandomStream one(11), batch(11);
+      if (odd_start) {
+        ASSERT_EQ(one.normal(), batch.normal());  // leaves a spare in both
+      }
+      std::vector<double> got(n + 1, -7.0);
+      batch.fill_normal(got.data(), n);
+      for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(got[i], one.normal()) << "n " << n << " draw " << i;
+      EXPECT_EQ(got[n], -7.0) << "wrote past n = " << n;
+      for (int i = 0; i < 5; ++i) ASSERT_EQ(batch.normal(), one.normal()) << "after a batch of " << n;
+    }
+  }
+}
+
+TEST(RandomStream, PortableLogOfSubnormals) {
+  // The exponent read off the bits serves normal numbers; subnormals take frexp's path, as accurately.
+  for (const double x : {std::numeric_limits<double>::denorm_min(), 3e-310, 1e-308 / 3.0}) {
+    const double ref = std::log(x);
+    EXPECT_LE(std::fabs(portable_log(x) - ref), 4.0 * std::fabs(ref) * std::numeric_limits<double>::epsilon())
+        << "x = " << x;
+  }
 }
 
 TEST(RandomStream, NormalDrawsArePinned) {

@@ -15,6 +15,7 @@
 #include <array>
 #include <cstddef>
 #include <climits>
+#include <limits>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -212,7 +213,7 @@ TEST_F(LapackBandSolver, DescribesItselfAsADirectCustomSolver) {
   EXPECT_EQ(SUNLinSolLastFlag(s.get()), SUNLS_SUCCESS);
   long lenrw = -1, leniw = -1;
   EXPECT_EQ(SUNLinSolSpace(s.get(), &lenrw, &leniw), SUNLS_SUCCESS);
-  EXPECT_EQ(lenrw, 0);
+  EXPECT_EQ(lenrw, 10);  // the reciprocal pivots
   EXPECT_EQ(leniw, 14);  // the pivots and the four shape integers
 }
 
@@ -266,33 +267,68 @@ void dgbtrs_(const char* trans, const int* n, const int* kl, const int* ku, cons
 namespace stc::sim {
 namespace {
 
-TEST(BandLuSolve, IsLapacksDgbtrsBitForBit) {
-  // Random band matrices of the plant's shapes and others (kl ≠ ku, kl = 0, N small), weak diagonals so that
-  // rows are interchanged: the hand-written solve on dgbtrf's factors equals dgbtrs exactly, every element.
+/// max_i |(A x − b)_i| / (‖A‖∞ ‖x‖∞ + ‖b‖∞): the normwise backward error of x for the band matrix in `ab`
+/// (dgbtrf's input layout, before the factorisation).
+double backward_error(int n, int kl, int ku, const std::vector<double>& ab, int ldab, const std::vector<double>& x,
+                      const std::vector<double>& b) {
+  double r_max = 0.0, a_norm = 0.0, x_norm = 0.0, b_norm = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double r = -b[static_cast<std::size_t>(i)], row = 0.0;
+    for (int j = std::max(0, i - kl); j <= std::min(n - 1, i + ku); ++j) {
+      const double a = ab[static_cast<std::size_t>(j * ldab + kl + ku + i - j)];
+      r += a * x[static_cast<std::size_t>(j)];
+      row += std::fabs(a);
+    }
+    r_max = std::max(r_max, std::fabs(r));
+    a_norm = std::max(a_norm, row);
+    x_norm = std::max(x_norm, std::fabs(x[static_cast<std::size_t>(i)]));
+    b_norm = std::max(b_norm, std::fabs(b[static_cast<std::size_t>(i)]));
+  }
+  return r_max / (a_norm * x_norm + b_norm);
+}
+
+TEST(BandLuSolve, SolvesAsWellAsLapacksDgbtrs) {
+  // Random band matrices of the plant's shapes and others (kl ≠ ku, kl = 0, N small). Weak diagonals, so that
+  // rows are interchanged; then diagonally dominant ones like CVODE's I − γJ. The solve on dgbtrf's factors
+  // reorders dgbtrs' back substitution and multiplies by reciprocal pivots, so it may differ in the last bits:
+  // its backward error must be as small as the library's (within 4×, or 8 n ε, both far below the 1e-3 of
+  // any Newton iteration), and on the well-conditioned matrices its solution the library's to 1e-12.
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   int compared = 0;
-  for (auto [n, kl, ku] : {std::array<int, 3>{183, 8, 8}, {453, 8, 8}, {40, 3, 5}, {40, 5, 2}, {17, 0, 4},
-                           {5, 4, 4}, {1, 0, 0}}) {
-    const int ldab = 2 * kl + ku + 1;
-    std::vector<double> ab(static_cast<std::size_t>(ldab) * static_cast<std::size_t>(n), 0.0);
-    for (int j = 0; j < n; ++j)
-      for (int i = std::max(0, j - ku); i <= std::min(n - 1, j + kl); ++i)
-        ab[static_cast<std::size_t>(j * ldab + kl + ku + i - j)] = u(rng) + (i == j ? 0.1 : 0.0);
-    std::vector<int> ipiv(static_cast<std::size_t>(n));
-    int info = 0;
-    dgbtrf_(&n, &n, &kl, &ku, ab.data(), &ldab, ipiv.data(), &info);
-    ASSERT_EQ(info, 0);
-    std::vector<double> b(static_cast<std::size_t>(n));
-    for (auto& v : b) v = u(rng);
-    std::vector<double> ours = b, lapack = b;
-    const int nrhs = 1;
-    dgbtrs_("N", &n, &kl, &ku, &nrhs, ab.data(), &ldab, ipiv.data(), lapack.data(), &n, &info, 1);
-    ASSERT_EQ(info, 0);
-    detail::band_lu_solve(n, kl, ku, ab.data(), ldab, ipiv.data(), ours.data());
-    for (int i = 0; i < n; ++i) {
-      ASSERT_EQ(ours[static_cast<std::size_t>(i)], lapack[static_cast<std::size_t>(i)]) << "n " << n << " row " << i;
-      ++compared;
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (const double diagonal : {0.1, 4.0}) {
+    for (auto [n, kl, ku] : {std::array<int, 3>{183, 8, 8}, {453, 8, 8}, {40, 3, 5}, {40, 5, 2}, {17, 0, 4},
+                             {5, 4, 4}, {1, 0, 0}}) {
+      const int ldab = 2 * kl + ku + 1;
+      std::vector<double> a(static_cast<std::size_t>(ldab) * static_cast<std::size_t>(n), 0.0);
+      for (int j = 0; j < n; ++j)
+        for (int i = std::max(0, j - ku); i <= std::min(n - 1, j + kl); ++i)
+          a[static_cast<std::size_t>(j * ldab + kl + ku + i - j)] = u(rng) + (i == j ? diagonal : 0.0);
+      std::vector<double> ab = a;
+      std::vector<int> ipiv(static_cast<std::size_t>(n));
+      int info = 0;
+      dgbtrf_(&n, &n, &kl, &ku, ab.data(), &ldab, ipiv.data(), &info);
+      ASSERT_EQ(info, 0);
+      std::vector<double> inv_diag(static_cast<std::size_t>(n));
+      for (int j = 0; j < n; ++j) inv_diag[static_cast<std::size_t>(j)] = 1.0 / ab[static_cast<std::size_t>(j * ldab + kl + ku)];
+      std::vector<double> b(static_cast<std::size_t>(n));
+      for (auto& v : b) v = u(rng);
+      std::vector<double> ours = b, lapack = b;
+      const int nrhs = 1;
+      dgbtrs_("N", &n, &kl, &ku, &nrhs, ab.data(), &ldab, ipiv.data(), lapack.data(), &n, &info, 1);
+      ASSERT_EQ(info, 0);
+      detail::band_lu_solve(n, kl, ku, ab.data(), ldab, ipiv.data(), inv_diag.data(), ours.data());
+      const double be_ours = backward_error(n, kl, ku, a, ldab, ours, b);
+      const double be_lapack = backward_error(n, kl, ku, a, ldab, lapack, b);
+      EXPECT_LE(be_ours, std::max(4.0 * be_lapack, 8.0 * n * eps)) << "n " << n << " diagonal " << diagonal;
+      if (diagonal > 1.0) {
+        for (int i = 0; i < n; ++i) {
+          const auto k = static_cast<std::size_t>(i);
+          EXPECT_NEAR(ours[k], lapack[k], 1e-12 * (1.0 + std::fabs(lapack[k]))) << "n " << n << " row " << i;
+          ++compared;
+        }
+      }
     }
   }
   EXPECT_GT(compared, 700);

@@ -1,7 +1,8 @@
 // The two band LUs behind the Newton iteration (IntegratorOptions::linear_solver): LAPACK's dgbtrf/dgbtrs,
 // the default, and SUNDIALS' SUNLinSol_Band. Both factor the same band matrix with partial pivoting, so on
-// the same system they must give the same solution within the integration tolerance and statistics of the
-// same order (in practice identical: the two LUs agree to rounding). An exactly singular Newton matrix must
+// the same system they must give the same solution within the integration's accuracy and statistics of the
+// same order (the two solves agree to rounding; the rounding then takes the step sequences apart, so the
+// solutions differ by the integrations' own global errors). An exactly singular Newton matrix must
 // be a recoverable failure on both — CVODE cuts the step and retries — never a crash or a hard error.
 //
 // The systems cover both symmetric and asymmetric bandwidths (a KL/KU mix-up in the LAPACK call would go
@@ -84,8 +85,10 @@ class AdvectionDiffusion : public OdeSystem {
 };
 
 // Runs `sys` from u0 on both solvers to the same sample times and checks that they agree: at every sample
-// within the local tolerance rtol·max|y| + atol (the solutions are in fact equal to rounding), and in the
-// statistics within 20 % (as printed, they are in fact equal).
+// within 100 local tolerances rtol·max|y| + atol, and in the statistics within 20 %. Two correct integrations
+// whose step sequences part at a rounding differ by their global errors, measured at 0.06-15 tolerances here
+// (15: the undamped oscillator after two periods); a bandwidth mixed up or a wrong pivot gives differences of
+// order one, 10⁵-10⁷ tolerances, and Newton iterations that fail to converge.
 void expect_same_on_both(const OdeSystem& sys, const std::vector<double>& u0, double dt, int samples,
                          const char* label) {
   CvodeIntegrator lapack(sys, 0.0, u0, with_solver(LinearSolverKind::lapack_band));
@@ -106,7 +109,7 @@ void expect_same_on_both(const OdeSystem& sys, const std::vector<double>& u0, do
               "newton %ld/%ld, conv fails %ld/%ld\n",
               label, worst, sa.steps, sb.steps, sa.lin_setups, sb.lin_setups, sa.newton_iters, sb.newton_iters,
               sa.newton_conv_fails, sb.newton_conv_fails);
-  EXPECT_LE(worst, 1.0) << label;
+  EXPECT_LE(worst, 100.0) << label;
   auto same_order = [&](long x, long y, const char* what) {
     EXPECT_GE(static_cast<double>(x), 0.8 * static_cast<double>(y)) << label << ": " << what;
     EXPECT_LE(static_cast<double>(x), 1.25 * static_cast<double>(y)) << label << ": " << what;

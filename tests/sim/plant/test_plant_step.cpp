@@ -189,10 +189,41 @@ TEST(PlantSampling, DenseOutputSwallowsAndReformsWhereTheStoppingPathDoes) {
   for (std::size_t i = 0; i < stop.size(); ++i) EXPECT_LE(std::labs(dense[i] - stop[i]), 1) << "transition " << i;
 }
 
-TEST(PlantSampling, AutomaticStopsAt1kHzAndStepsAcrossAt10kHz) {
-  EXPECT_EQ(Plant(testing::rig_config()).sampling(), Sampling::stop_at_samples);
+TEST(PlantSampling, AutomaticStepsAcrossSamplesAtBothRates) {
+  EXPECT_EQ(Plant(testing::rig_config()).sampling(), Sampling::dense_output);
   EXPECT_EQ(Plant(testing::rig_config_10khz(Sampling::automatic)).sampling(), Sampling::dense_output);
   EXPECT_EQ(Plant(testing::rig_config_10khz(Sampling::stop_at_samples)).sampling(), Sampling::stop_at_samples);
+}
+
+TEST(PlantSampling, AutomaticAt1kHzTakesTheStoppingPathsStepsWithoutItsStops) {
+  // At 1 kHz automatic sampling caps dense output's steps at one sample period, 1 ms, not at the 0.5 ms
+  // dense_max_step_s: the step length of the stopping path. Over the 17 → 19° step (noise off, 0.5 s) the two
+  // give the same trajectory to within the 1e-3 tolerance (the bound of the 10 kHz test above), and dense
+  // output takes about one step per sample (capped at 0.5 ms it would take 1000, uncapped ≈ 50).
+  auto run = [](Sampling sampling) {
+    PlantConfig cfg = testing::rig_config();
+    cfg.sampling = sampling;
+    Plant plant(cfg);
+    plant.reset(17.0);
+    for (int k = 0; k < 1500; ++k) plant.step(17.0);
+    StepRun r;
+    const long s0 = plant.flow().stats().steps;
+    for (int k = 0; k < 500; ++k) {
+      plant.step(19.0);
+      r.x_le_in.push_back(plant.truth().x_le_in);
+    }
+    r.steps = plant.flow().stats().steps - s0;
+    return r;
+  };
+  const StepRun stop = run(Sampling::stop_at_samples), automatic = run(Sampling::automatic);
+  double worst_x = 0.0;
+  for (std::size_t k = 0; k < stop.x_le_in.size(); ++k)
+    worst_x = std::max(worst_x, std::fabs(automatic.x_le_in[k] - stop.x_le_in[k]));
+  std::printf("1 kHz step: automatic %ld steps, stop %ld; worst LE difference %.4f in\n", automatic.steps,
+              stop.steps, worst_x);
+  EXPECT_LT(worst_x, 0.03);
+  EXPECT_GE(automatic.steps, 495);  // the cap binds: one step per ms
+  EXPECT_LE(automatic.steps, 530);
 }
 
 }  // namespace
