@@ -32,6 +32,8 @@ double area_ratio_of(double m, double g) {
 }
 }  // namespace
 
+// Newton from the caller's last Mach number; converged when a step is below 1e-10 M (the next error,
+// quadratic in it, is then below an ulp: see supersonic_newton in upstream_flow.cpp).
 double subsonic_mach_from_area_ratio(double ratio, double g, double guess) {
   if (!(ratio > 1.0)) return 1.0;
   double m = (guess > 0.0 && guess < 1.0) ? guess : 0.5;
@@ -42,7 +44,7 @@ double subsonic_mach_from_area_ratio(double ratio, double g, double guess) {
     const double step = (r - ratio) / dr;
     double next = m - step;
     if (!(next > 0.0 && next < 1.0)) next = next <= 0.0 ? 0.5 * m : 0.5 * (m + 1.0);
-    if (std::fabs(next - m) <= 4e-16 * m) return next;
+    if (std::fabs(next - m) <= 1e-10 * m) return next;
     m = next;
   }
   return m;

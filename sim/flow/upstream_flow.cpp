@@ -18,7 +18,9 @@ double impulse_function(double m, double g) {
   return m * std::sqrt(1.0 + k * m * m) / (1.0 + g * m * m);
 }
 
-/// Newton on a monotone function on the supersonic branch, bracketed to M > 1.
+/// Newton on a monotone function on the supersonic branch, bracketed to M > 1. Converged when a step is
+/// below 1e-10 M: Newton's next error, (f''/2f') step², is then below 1e-18 M for |f''/2f'| < 100, under half
+/// an ulp (a warm start one sample old mostly takes one step).
 template <class F>
 double supersonic_newton(F&& f_and_df, double guess) {
   double m = guess > 1.0 ? guess : 1.8;
@@ -28,7 +30,7 @@ double supersonic_newton(F&& f_and_df, double guess) {
     double next = m - r / df;
     if (!(next > 1.0)) next = 0.5 * (m + 1.0);
     if (!(next < 50.0)) next = 0.5 * (m + 50.0);
-    if (std::fabs(next - m) <= 4e-16 * m) return next;
+    if (std::fabs(next - m) <= 1e-10 * m) return next;
     m = next;
   }
   return m;

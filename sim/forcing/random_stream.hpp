@@ -1,16 +1,18 @@
 #pragma once
-// One reproducible random stream: std::mt19937_64 (its output sequence is fixed by the C++ standard, unlike
-// every std::*_distribution, whose algorithms are implementation-defined) and the two draws the plant needs,
-// implemented here so that a seed means the same numbers with any standard library on any IEEE-754 machine.
+// One reproducible random stream: MT19937-64 (its output sequence is fixed by the C++ standard's
+// std::mt19937_64, unlike every std::*_distribution, whose algorithms are implementation-defined) and the two
+// draws the plant needs, implemented here so that a seed means the same numbers with any standard library on
+// any IEEE-754 machine.
 #include <cstddef>
 #include <cstdint>
-#include <random>
+
+#include "sim/forcing/mt19937_64.hpp"
 
 namespace stc::sim {
 
 class RandomStream {
  public:
-  /// `seed` goes to std::mt19937_64's standard seeding; derive it with derive_seed() (sim/forcing/seed.hpp).
+  /// `seed` goes to MT19937-64's standard seeding (std::mt19937_64(seed)'s); derive it with derive_seed() (sim/forcing/seed.hpp).
   explicit RandomStream(std::uint64_t seed) : engine_(seed) {}
 
   /// Uniform on [0, 1): the top 53 bits of one 64-bit output, scaled by 2⁻⁵³ (exact in double).
@@ -30,7 +32,7 @@ class RandomStream {
   void fill_normal(double* out, std::size_t n);
 
  private:
-  std::mt19937_64 engine_;
+  Mt19937_64 engine_;
   double spare_ = 0.0;
   bool has_spare_ = false;
 };

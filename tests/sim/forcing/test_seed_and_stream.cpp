@@ -9,6 +9,7 @@
 #include <set>
 #include <vector>
 
+#include "sim/forcing/mt19937_64.hpp"
 #include "sim/forcing/random_stream.hpp"
 #include "sim/forcing/seed.hpp"
 
@@ -36,6 +37,18 @@ TEST(RandomStream, EngineIsTheStandardMersenneTwister) {
   // [rand.predef]: the 10000th consecutive output of a default-constructed mt19937_64 is 9981545732273789042.
   std::mt19937_64 e;  // default seed 5489, as RandomStream(5489) uses
   e.discard(9999);
+  EXPECT_EQ(e(), 9981545732273789042ULL);
+}
+
+TEST(RandomStream, OwnEngineIsTheStandardLibrarys) {
+  // Mt19937_64 against std::mt19937_64 over several refills of the state, for the default seed and others.
+  for (const std::uint64_t seed : {5489ULL, 0ULL, 1ULL, 42ULL, 0xffffffffffffffffULL, 0x9e3779b97f4a7c15ULL}) {
+    std::mt19937_64 reference(seed);
+    Mt19937_64 ours(seed);
+    for (int i = 0; i < 2000; ++i) ASSERT_EQ(ours(), reference()) << "seed " << seed << " output " << i;
+  }
+  Mt19937_64 e(5489);  // [rand.predef]'s check
+  for (int i = 0; i < 9999; ++i) e();
   EXPECT_EQ(e(), 9981545732273789042ULL);
 }
 
