@@ -110,8 +110,8 @@ euler::Prim FittedRhs::jump(const euler::Prim& q1, double s) const {
 
 double FittedRhs::solve_shock_speed(const euler::Prim& q1, double j_minus) const {
   // J⁻(post(s)) = s + a2(s)(M⁺ − 2/(γ−1)) rises monotonically with s (dJ/ds > 1), so Newton from the last
-  // speed converges in a few iterations; a step below 1e-10 of the speeds' scale leaves an error quadratic in
-  // it, below rounding. The shock is at least a Mach wave: s ≤ u1 − a1.
+  // speed converges in a few iterations (to 1e-14 of the speeds' scale; stopping at 1e-10, as the Mach-number
+  // solves do, saved nothing measurable here). The shock is at least a Mach wave: s ≤ u1 − a1.
   const double g = g_, k = 0.5 * (g - 1.0);
   const double a1 = euler::sound_speed(q1, g);
   const double s_max = q1.u - a1 * (1.0 + 1e-6);
@@ -124,7 +124,7 @@ double FittedRhs::solve_shock_speed(const euler::Prim& q1, double j_minus) const
     const double r = q2.u - two_gm1 * a2 - j_minus;
     const double dj = 1.0 + (two_gm1 - m_plus) * k * (q1.u - s) / (a2 * (1.0 + k * m_plus * m_plus));
     double next = std::min(s - r / dj, s_max);
-    if (std::fabs(next - s) <= 1e-10 * (std::fabs(q1.u) + a1)) {
+    if (std::fabs(next - s) <= 1e-14 * (std::fabs(q1.u) + a1)) {
       s = next;
       break;
     }
