@@ -65,12 +65,12 @@ const char* sampling_name(Sampling s);
 
 struct PlantConfig {
   Sampling sampling = Sampling::automatic;
-  /// The step cap of dense output, s. Uncapped, dense output at the plant's tolerance (fitted.rtol 1e-3) lets
-  /// the steps grow to ≈ 10 ms on smooth stretches and the LE err 0.1 in rms in closed loop: the calibrated
-  /// plant's accuracy came from the 1 ms steps of its 1 kHz stops, not from the error test. At 1 ms the
-  /// station spectra lose 5–13 % per octave between 150 Hz and 1.4 kHz (BDF2 damps them); at 0.5 ms they are
-  /// within 5 % of the stopping path and 3.6 % of a 1e-5 reference, the LE's statistics within 0.1 %
-  /// (8 seeds at 10 kHz, BENCHMARKS.md, "Plant speed").
+  /// The step cap of dense output, s (automatic sampling: this or one sample period, whichever is longer).
+  /// Uncapped, dense output at the plant's tolerance (fitted.rtol 1e-3) lets the steps grow to ≈ 10 ms on
+  /// smooth stretches and the LE err 0.1 in rms in closed loop: the calibrated plant's accuracy came from the
+  /// 1 ms steps of its 1 kHz stops, not from the error test. At 1 ms the station spectra at 10 kHz lose 5–10 %
+  /// per octave between 88 Hz and 2.8 kHz (BDF2 damps them); at 0.5 ms they are within 5 % of the stopping path
+  /// and 3.6 % of a 1e-5 reference, the LE's statistics within 0.1 % (8 seeds; BENCHMARKS.md, "Plant speed").
   double dense_max_step_s = 5e-4;
   FlowConfig flow;
   HoleConfig hole;

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # regress_gain_change.sh STC DIR: `stc regress` on a scratch copy of the regression campaign DIR passes as
 # committed, fails (exit 1) and names the moved metrics when a controller gain is changed by 20 % (the integral
-# scenario's ki, the stack's controller file's ki, the LQG's control weight r divided by 1.2), and passes again
-# when restored. (On the calibrated plant r × 1.2, the gentler direction, moves lqg_step by less than its
-# tolerances: e_RMS +0.0003 in, overshoot −0.03 points.)
+# scenario's ki, the stack's controller file's ki, the LQG's state weight q_x times 1.44: its LQR gains scale about as
+# √(q/r), so about 1.2×), and passes again when restored. (r divided by 1.2, a 10 % gain change, moves lqg_step by less
+# than its tolerances: e_RMS −0.008 in against 0.012.)
 set -u
 stc=$1; src=$2
 dir=$(mktemp -d); trap 'rm -rf "$dir"' EXIT
@@ -25,6 +25,6 @@ change() {
 }
 change integral_step.yaml 's/ki_deg_per_in_s: 1.5/ki_deg_per_in_s: 1.8/' "ki_deg_per_in_s: 1.8" integral_step "integral gain"
 change controller.yaml 's/^  ki: 0.0075$/  ki: 0.009/' "^  ki: 0.009$" stack_step "stack gain"
-change controller_lqg.yaml 's/r: 0.01}/r: 0.0083}/' "r: 0.0083}" lqg_step "LQG control weight"
+change controller_lqg.yaml 's/weights: {q_x: 1.0,/weights: {q_x: 1.44,/' "q_x: 1.44," lqg_step "LQG state weight"
 regress; [ $rc = 0 ] || fail "restoring the gains does not pass (rc $rc)"
 echo "PASS"
