@@ -50,7 +50,7 @@ reference: build
 # (saved under build/fuzz/findings/); FUZZ_FORK=1 goes on after a finding. `make fuzz-smoke` runs each for
 # about 10 s (part of `make test`).
 FUZZ_SECONDS ?= 600
-FUZZ_TARGETS := fuzz_scenario fuzz_controller fuzz_model fuzz_campaign fuzz_run_log
+FUZZ_TARGETS := fuzz_scenario fuzz_controller fuzz_model fuzz_le_template fuzz_campaign fuzz_run_log
 fuzz-build: deps
 	@cmake --preset fuzz >/dev/null
 	@cmake --build --preset fuzz -j $(JOBS) --target $(FUZZ_TARGETS)
@@ -64,7 +64,7 @@ fuzz-smoke: fuzz-build
 	@rm -rf build/fuzz/smoke-corpus
 	FUZZ_CORPUS=build/fuzz/smoke-corpus FUZZ_SEED=1 FUZZ_TIMEOUT_S=120 fuzz/run.sh 10 $(FUZZ_SMOKE_TARGETS)
 
-FUZZ_SMOKE_TARGETS ?= scenario controller model campaign run_log
+FUZZ_SMOKE_TARGETS ?= scenario controller model le_template campaign run_log
 
 asan-test: deps
 	cmake --preset asan >/dev/null

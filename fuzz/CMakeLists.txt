@@ -11,7 +11,7 @@ if(STC_BUILD_FUZZ)
     message(FATAL_ERROR "STC_BUILD_FUZZ needs clang (the preset `fuzz`): libFuzzer is clang's")
   endif()
   # The preset instruments every library with -fsanitize=fuzzer-no-link; only the targets link libFuzzer's main.
-  foreach(target scenario controller model campaign run_log)
+  foreach(target scenario controller model le_template campaign run_log)
     add_executable(fuzz_${target} fuzz_target.cpp)
     target_compile_definitions(fuzz_${target} PRIVATE STC_FUZZ_TARGET="${target}")
     target_link_libraries(fuzz_${target} PRIVATE stc_fuzz_feed stc_warnings)

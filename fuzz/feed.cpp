@@ -22,6 +22,7 @@
 #include "core/error.hpp"
 #include "runner/campaign.hpp"
 #include "scenarios/controller_file.hpp"
+#include "scenarios/le_template_file.hpp"
 #include "scenarios/model_file.hpp"
 #include "scenarios/scenario.hpp"
 
@@ -119,6 +120,11 @@ void feed_model(const std::uint8_t* data, std::size_t size) {
   (void)scenario::hammerstein(scenario::read_model_file(write_input("MODEL.yaml", data, size)));
 }
 
+void feed_le_template(const std::uint8_t* data, std::size_t size) {
+  // The reader also builds the template (its grids, blends and static maps), as `measurement.template` does.
+  (void)scenario::read_le_template(write_input("LE_TEMPLATE.yaml", data, size));
+}
+
 void feed_campaign(const std::uint8_t* data, std::size_t size) {
   // Parsing validates every run's scenario with its overrides applied, as `stc sweep` and `stc regress` do first.
   static const std::string file = STC_SOURCE_DIR "/scenarios/campaigns/fuzz-input.yaml";
@@ -139,6 +145,7 @@ const std::map<std::string, Feed>& feeds() {
   static const std::map<std::string, Feed> f = {{"scenario", feed_scenario},
                                                 {"controller", feed_controller},
                                                 {"model", feed_model},
+                                                {"le_template", feed_le_template},
                                                 {"campaign", feed_campaign},
                                                 {"run_log", feed_run_log}};
   return f;
@@ -147,7 +154,8 @@ const std::map<std::string, Feed>& feeds() {
 }  // namespace
 
 const std::vector<std::string>& feed_names() {
-  static const std::vector<std::string> names = {"scenario", "controller", "model", "campaign", "run_log"};
+  static const std::vector<std::string> names = {"scenario", "controller", "model", "le_template", "campaign",
+                                                 "run_log"};
   return names;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// The five readers a libFuzzer target drives (docs/fuzzing.md), each given an input's bytes exactly as the
-// command line would read them: the scenario, CONTROLLER.yaml, MODEL.yaml, the campaign, and the run log
+// The six readers a libFuzzer target drives (docs/fuzzing.md), each given an input's bytes exactly as the
+// command line would read them: the scenario, CONTROLLER.yaml, MODEL.yaml, LE_TEMPLATE.yaml, the campaign, and the run log
 // through `stc summary`, `stc export` and `stc measure`. The fuzz targets (fuzz_target.cpp) and the regression
 // test of their findings (tests/app/test_fuzz_regressions.cpp) call the same functions, so a finding replays in
 // the ordinary build. The contract: a feed returns, or throws stc::InputError for bad input; anything else
@@ -15,7 +15,7 @@ namespace stc::fuzz {
 
 using Feed = std::function<void(const std::uint8_t* data, std::size_t size)>;
 
-/// The feeds by target name: scenario, controller, model, campaign, run_log.
+/// The feeds by target name: scenario, controller, model, le_template, campaign, run_log.
 const std::vector<std::string>& feed_names();
 /// The feed of a target; std::invalid_argument for an unknown name.
 Feed feed_named(const std::string& name);

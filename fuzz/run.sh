@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer targets of build/fuzz/ (`make fuzz`, `make fuzz-smoke`; docs/fuzzing.md), one at a time:
-#   fuzz/run.sh SECONDS [TARGET...]      (targets: scenario controller model campaign run_log; default all)
+#   fuzz/run.sh SECONDS [TARGET...]      (targets: scenario controller model le_template campaign run_log; default all)
 # Each starts from its committed seeds (fuzz/corpus/TARGET/, read-only) and grows its own corpus in
 # $FUZZ_CORPUS/TARGET/ (default build/fuzz/corpus; `make fuzz-smoke` uses a fresh one, so that a smoke run
 # costs its seconds and not the replay of a long run's corpus); a finding (a crash, a sanitizer report, an exception other than InputError, an
@@ -13,7 +13,7 @@ set -uo pipefail
 seconds=${1:?usage: fuzz/run.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(scenario controller model campaign run_log)
+[ ${#targets[@]} -eq 0 ] && targets=(scenario controller model le_template campaign run_log)
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${FUZZ_BUILD:-$root/build/fuzz}
 timeout_s=${FUZZ_TIMEOUT_S:-10}

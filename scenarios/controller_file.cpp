@@ -157,7 +157,7 @@ control::StackConfig parse_stack_config(const YamlNode& node) {
   read_bound(n, stack_keys(), c);
   if (n.has("state_feedback")) c.feedback = parse_feedback(n.child("state_feedback"));
   // The stack checks every range (and that the models give controllable, observable designs); report its
-  // refusal at the map that holds the keys.
+  // refusal at the key it names where the file has one, else at the map that holds the keys.
   try {
     // The template method's template is the scenario's (measurement.template), checked where the scenario is
     // read; the file's own check stands in the plain rise method for it.
@@ -165,7 +165,7 @@ control::StackConfig parse_stack_config(const YamlNode& node) {
     if (checked.estimator == "template" && !checked.measure.le_template) checked.estimator = "rise_50";
     const control::ControlStack check(checked, nullptr);
   } catch (const InputError& e) {
-    throw YamlError(n.file(), n.node().Mark(), n.path().empty() ? e.param() : n.path() + "." + e.param(), e.message());
+    n.fail(e.param(), e.message());
   }
   return c;
 }

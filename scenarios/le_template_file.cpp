@@ -102,7 +102,7 @@ std::shared_ptr<const control::LeTemplate> parse_le_template(const std::string& 
   try {
     control::validate(*t);
   } catch (const InputError& e) {
-    throw YamlError(path, n.node().Mark(), "le_template." + e.param(), e.message());
+    n.fail(e.param(), e.message());
   }
   return t;
 }

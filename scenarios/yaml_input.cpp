@@ -169,7 +169,36 @@ void YamlNode::fail_at(const YAML::Node& at, const std::string& key_path, const 
 void YamlNode::fail_here(const std::string& what) const { fail_at(node_, path_, what); }
 
 void YamlNode::fail(const std::string& key, const std::string& what) const {
-  fail_at(has(key) ? node_[key] : node_, sub(key), what);
+  // Walk the path's keys and [indices] as far as the file has them; the error points at the deepest found.
+  // reset() rebinds: a YAML::Node's operator= would write into the tree.
+  YAML::Node at;
+  at.reset(node_);
+  std::size_t i = 0;
+  while (i < key.size()) {
+    const std::size_t j = std::min(key.find_first_of(".[", i), key.size());
+    if (j > i) {
+      const YAML::Node& map = at;
+      const std::string k = key.substr(i, j - i);
+      if (!map.IsMap() || !map[k].IsDefined() || map[k].IsNull()) break;
+      at.reset(map[k]);
+    }
+    i = j;
+    bool found = true;
+    while (found && i < key.size() && key[i] == '[') {
+      const std::size_t close = key.find(']', i);
+      const std::string digits = close == std::string::npos ? "" : key.substr(i + 1, close - i - 1);
+      const YAML::Node& list = at;
+      found = !digits.empty() && digits.find_first_not_of("0123456789") == std::string::npos && list.IsSequence() &&
+              digits.size() < 10 && std::stoul(digits) < list.size();
+      if (found) {
+        at.reset(list[std::stoul(digits)]);
+        i = close + 1;
+      }
+    }
+    if (!found) break;
+    if (i < key.size() && key[i] == '.') ++i;
+  }
+  fail_at(at, sub(key), what);
 }
 
 YamlNode YamlNode::with_schema(const Schema* schema, const std::string& schema_path) const {

@@ -100,7 +100,8 @@ class YamlNode {
   /// The same against the schema's keys under this node's path; duplicate keys are refused too.
   void check_keys() const;
 
-  /// Fails at `key` (its value's position when given, else this map's).
+  /// Fails at `key`: a key of this map or a path below it (`filter.tau_s`, `profiles[1].p0_psia`), named in full
+  /// and located at the deepest part of it the file has (this map where none is).
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
   /// Fails at this node.
   [[noreturn]] void fail_here(const std::string& what) const;

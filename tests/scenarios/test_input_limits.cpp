@@ -128,5 +128,26 @@ TEST(InputLimits, TheStackCannotCloseInsideTheTare) {
             std::string::npos) << e;
 }
 
+TEST(YamlNodeFail, LocatesAPathBelowTheMapAtItsDeepestPartInTheFile) {
+  // The checks made after reading (a template's, a stack's) name a path, not a key; the error points at it.
+  const YamlNode n = YamlNode::parse("top:\n  a: 1\n  list:\n    - {x: 1}\n    - {x: 2, y: 3}\n", "f.yaml").child("top");
+  auto where = [&](const std::string& path) {
+    try {
+      n.fail(path, "bad");
+    } catch (const YamlError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(where("a").find("f.yaml:2:6: top.a: bad"), std::string::npos) << where("a");
+  EXPECT_NE(where("list[1].y").find("f.yaml:5:17: top.list[1].y: bad"), std::string::npos) << where("list[1].y");
+  EXPECT_NE(where("list[1]").find("f.yaml:5:7: top.list[1]: bad"), std::string::npos) << where("list[1]");
+  // Where the file stops short of the path: at the deepest part it has, named in full.
+  EXPECT_NE(where("list[1].z").find("f.yaml:5:7: top.list[1].z: bad"), std::string::npos) << where("list[1].z");
+  EXPECT_NE(where("list[7].x").find("f.yaml:4:5: top.list[7].x: bad"), std::string::npos) << where("list[7].x");
+  EXPECT_NE(where("nothing.here").find("f.yaml:2:3: top.nothing.here: bad"), std::string::npos) << where("nothing.here");
+  EXPECT_NE(where("list[x]").find("f.yaml:4:5: top.list[x]: bad"), std::string::npos) << where("list[x]");
+}
+
 }  // namespace
 }  // namespace stc::scenario
