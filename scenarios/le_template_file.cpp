@@ -45,6 +45,8 @@ std::vector<Field> le_template_fields() {
 
 /// A profile's `ratio`: rows of equal length, flattened; the first profile fixes the table's shape.
 std::vector<double> read_rows(const YamlNode& p, control::LeTemplate& t) {
+  // An absent key's node is invalid (yaml-cpp throws on asking its type), so absence is checked first.
+  if (!p.has("ratio")) p.fail("ratio", "missing; expected a list of rows, one per LE position");
   const YAML::Node rows = p.get("ratio");
   const std::string where = p.sub("ratio");
   if (!rows.IsSequence() || rows.size() == 0) p.fail("ratio", "expected a list of rows, one per LE position");
