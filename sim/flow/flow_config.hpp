@@ -117,9 +117,12 @@ struct FlowConfig {
   GridConfig grid;
   double gamma = 1.4;
   double rtol = 1e-4;              ///< the captured solver's (the fitted one has fitted.rtol)
-  /// Cap on CVODE's step, s (0: none). The plant sets it when it samples by dense output
-  /// (PlantConfig::dense_max_step_s); stopped at every 1 kHz sample, the steps never exceed 1 ms anyway.
-  double max_step_s = 0.0;
+  /// Cap on CVODE's step, s (0: none). The flow's accuracy at its tolerance rests on steps of at most 1 ms (the
+  /// error test bounds an RMS over every cell, in which the shock position is one component): uncapped, a steady
+  /// state is approached with steps of ≈ 10 ms and the LE wanders ±0.07 in about it at noise off, so a static map
+  /// point could miss the steadiness test for 5 s or pass it on a passing extreme. The plant sets its own cap
+  /// when it samples by dense output (PlantConfig::dense_max_step_s).
+  double max_step_s = 1e-3;
   double atol = 1e-6;              ///< of the reference scales (P0, ρ0, a0)
 };
 
