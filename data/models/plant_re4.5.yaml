@@ -9,12 +9,12 @@ output:
   unit: in
 static:
   coefficients:  # u_NL = c0 + c1 v + c2 v^2 + ...
-    [-26.277118245962473, 8.569553978962052, -0.484665923809151, 0.006105485620727794]
-  input_range: [11, 19.290910531271766]
+    [-26.64755278436008, 8.65495703879591, -0.490882116603231, 0.0062503896974031295]
+  input_range: [11.25, 19.2911704201535]
   method: steady_map
 inverse:
   coefficients:  # v = d0 + d1 u_NL + d2 u_NL^2 + ... (regressed separately)
-    [21.184912901078693, -0.8611206474936488, 0.07548632739638703, -0.0032714465037908024]
+    [21.02216787606532, -0.7829123583807351, 0.06541054063258567, -0.00289768597807816]
 dynamic:
   type: arx
   na: 2
@@ -38,4 +38,4 @@ provenance:
   metrics:  # horizon: 1 one-step, 0 free run (simulation)
     {}
   stc_version: 0.1.0
-  git_revision: 6d2e61f6e4f1-dirty
+  git_revision: 593aa56d9e50-dirty

@@ -9,12 +9,12 @@ output:
   unit: in
 static:
   coefficients:  # u_NL = c0 + c1 v + c2 v^2 + ...
-    [-37.64412986331115, 10.49897300469786, -0.5758828027791241, 0.007536239632777609]
-  input_range: [11.75, 19.92990807373223]
+    [-34.93113461961194, 9.983940761511752, -0.5440577429019096, 0.006892859446475788]
+  input_range: [12, 19.929900923297602]
   method: steady_map
 inverse:
   coefficients:  # v = d0 + d1 u_NL + d2 u_NL^2 + ... (regressed separately)
-    [21.727038163933628, -0.7839152046180775, 0.06341970372548132, -0.0026177624741258333]
+    [21.56387983934895, -0.7111338189399077, 0.05470058546182714, -0.002318723029585068]
 dynamic:
   type: arx
   na: 2
@@ -38,4 +38,4 @@ provenance:
   metrics:  # horizon: 1 one-step, 0 free run (simulation)
     {}
   stc_version: 0.1.0
-  git_revision: 6d2e61f6e4f1-dirty
+  git_revision: 593aa56d9e50-dirty

@@ -9,12 +9,12 @@ output:
   unit: in
 static:
   coefficients:  # u_NL = c0 + c1 v + c2 v^2 + ...
-    [-42.05306198050065, 11.033441619815653, -0.5832776488368833, 0.007305342404543023]
-  input_range: [12.25, 20.345317994682183]
+    [-42.6505690011102, 11.158396382264455, -0.5916160861291474, 0.007484775855553863]
+  input_range: [12.25, 20.345383226232407]
   method: steady_map
 inverse:
   coefficients:  # v = d0 + d1 u_NL + d2 u_NL^2 + ... (regressed separately)
-    [21.977710653187714, -0.7124332823195884, 0.05519919735553162, -0.0022579734394992685]
+    [21.96891916164165, -0.7080428851974527, 0.0546143006361796, -0.00223594971156726]
 dynamic:
   type: arx
   na: 2
@@ -38,4 +38,4 @@ provenance:
   metrics:  # horizon: 1 one-step, 0 free run (simulation)
     {}
   stc_version: 0.1.0
-  git_revision: 6d2e61f6e4f1-dirty
+  git_revision: 593aa56d9e50-dirty

@@ -6,12 +6,12 @@ controller:
   ki: 0.0075
   delay_samples: 45
   samples_per_set: 1
-  phi_min_deg: 11
-  phi_max_deg: 19.290910531271766
+  phi_min_deg: 11.25
+  phi_max_deg: 19.2911704201535
   rate_max_deg_s: 0
   safe_deg: 0
-  static_map: [-26.277118245962473, 8.569553978962052, -0.484665923809151, 0.006105485620727794]
-  inverse_map: [21.184912901078693, -0.8611206474936488, 0.07548632739638703, -0.0032714465037908024]
+  static_map: [-26.64755278436008, 8.65495703879591, -0.490882116603231, 0.0062503896974031295]
+  inverse_map: [21.02216787606532, -0.7829123583807351, 0.06541054063258567, -0.00289768597807816]
   shock_train:
     a: [0.6725, 0.3018]
     b: [0.2623, -0.2361]
@@ -30,6 +30,6 @@ design:
   observability_condition_shock_train: 20.101683383370503
   observability_condition_ramp: 2.588441256291347
   model: data/models/plant_re4.5.yaml
-  model_hash: fnv1a64:5752134994c56915
+  model_hash: fnv1a64:fc0f48abbbde7455
   stc_version: 0.1.0
-  git_revision: 6d2e61f6e4f1-dirty
+  git_revision: 593aa56d9e50-dirty

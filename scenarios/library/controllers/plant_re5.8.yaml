@@ -6,12 +6,12 @@ controller:
   ki: 0.0075
   delay_samples: 45
   samples_per_set: 1
-  phi_min_deg: 11.75
-  phi_max_deg: 19.92990807373223
+  phi_min_deg: 12
+  phi_max_deg: 19.929900923297602
   rate_max_deg_s: 0
   safe_deg: 0
-  static_map: [-37.64412986331115, 10.49897300469786, -0.5758828027791241, 0.007536239632777609]
-  inverse_map: [21.727038163933628, -0.7839152046180775, 0.06341970372548132, -0.0026177624741258333]
+  static_map: [-34.93113461961194, 9.983940761511752, -0.5440577429019096, 0.006892859446475788]
+  inverse_map: [21.56387983934895, -0.7111338189399077, 0.05470058546182714, -0.002318723029585068]
   shock_train:
     a: [0.6725, 0.3018]
     b: [0.2623, -0.2361]
@@ -30,6 +30,6 @@ design:
   observability_condition_shock_train: 20.101683383370503
   observability_condition_ramp: 2.588441256291347
   model: data/models/plant_re5.8.yaml
-  model_hash: fnv1a64:1e067ef0437c56ed
+  model_hash: fnv1a64:26cc59f428462522
   stc_version: 0.1.0
-  git_revision: 6d2e61f6e4f1-dirty
+  git_revision: 593aa56d9e50-dirty

@@ -7,11 +7,11 @@ controller:
   delay_samples: 45
   samples_per_set: 1
   phi_min_deg: 12.25
-  phi_max_deg: 20.345317994682183
+  phi_max_deg: 20.345383226232407
   rate_max_deg_s: 0
   safe_deg: 0
-  static_map: [-42.05306198050065, 11.033441619815653, -0.5832776488368833, 0.007305342404543023]
-  inverse_map: [21.977710653187714, -0.7124332823195884, 0.05519919735553162, -0.0022579734394992685]
+  static_map: [-42.6505690011102, 11.158396382264455, -0.5916160861291474, 0.007484775855553863]
+  inverse_map: [21.96891916164165, -0.7080428851974527, 0.0546143006361796, -0.00223594971156726]
   shock_train:
     a: [0.6725, 0.3018]
     b: [0.2623, -0.2361]
@@ -30,6 +30,6 @@ design:
   observability_condition_shock_train: 20.101683383370503
   observability_condition_ramp: 2.588441256291347
   model: data/models/plant_re7.0.yaml
-  model_hash: fnv1a64:fe0210a781512401
+  model_hash: fnv1a64:b74400ec1668679f
   stc_version: 0.1.0
-  git_revision: 6d2e61f6e4f1-dirty
+  git_revision: 593aa56d9e50-dirty
