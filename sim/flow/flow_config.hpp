@@ -119,7 +119,7 @@ struct FlowConfig {
   double rtol = 1e-4;              ///< the captured solver's (the fitted one has fitted.rtol)
   /// Cap on CVODE's step, s (0: none). The flow's accuracy at its tolerance rests on steps of at most 1 ms (the
   /// error test bounds an RMS over every cell, in which the shock position is one component): uncapped, a steady
-  /// state is approached with steps of ≈ 10 ms and the LE wanders ±0.07 in about it at noise off, so a static map
+  /// state is approached with steps of ≈ 10 ms and the LE wanders ±0.1 in about it at noise off, so a static map
   /// point could miss the steadiness test for 5 s or pass it on a passing extreme. The plant sets its own cap
   /// when it samples by dense output (PlantConfig::dense_max_step_s).
   double max_step_s = 1e-3;

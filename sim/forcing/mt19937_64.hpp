@@ -15,7 +15,6 @@ class Mt19937_64 {
     // [rand.eng.mers]: x_0 = seed, x_i = f (x_{i−1} ⊕ (x_{i−1} ≫ (w − 2))) + i.
     x_[0] = seed;
     for (std::size_t i = 1; i < kN; ++i) x_[i] = kF * (x_[i - 1] ^ (x_[i - 1] >> 62)) + i;
-    i_ = kN;
   }
 
   std::uint64_t operator()() {
@@ -46,7 +45,7 @@ class Mt19937_64 {
   }
 
   std::array<std::uint64_t, kN> x_{};
-  std::size_t i_ = kN;
+  std::size_t i_ = kN;  ///< the next word; kN: refill first
 };
 
 }  // namespace stc::sim

@@ -51,7 +51,7 @@ struct HoleConfig {
 enum class Sampling {
   /// dense_output with steps up to PlantConfig::dense_max_step_s or one sample period, whichever is longer:
   /// 0.5 ms at 10 kHz, 1 ms at 1 kHz (the steps of the stopping path, without the short steps its stops cut
-  /// off: as accurate against a tight reference, and 10-15 % faster at 1 kHz; BENCHMARKS.md, "Plant speed").
+  /// off: as accurate against a tight reference, and ≈ 18 % faster at 1 kHz; BENCHMARKS.md, "Plant speed").
   automatic,
   /// CVODE steps across sample instants, up to the actuator's look-ahead horizon (its delay), steps capped
   /// at dense_max_step_s, and each sample is its dense output at t_{k+1}.
