@@ -8,6 +8,8 @@ validation/reduced/deviation.md:
    trajectories of both plants, sample by sample (RMS and largest difference), and the steady x_LE after each step.
 2. scenarios/campaigns/closed_loop_base.yaml (integral loop, x_Des 12 -> 14 in, hole at 3 s), noise on, three
    seeds each: the campaign metrics (e_RMS, overshoot, steady error) and the LE's standard deviation.
+3. scenarios/campaigns/mc100.yaml and mc100_reduced.yaml: the same 100 Monte Carlo runs on each plant, the
+   campaign metrics' mean / p5 / p95 (`stc sweep --json`).
 """
 import argparse, json, os, re, subprocess, sys
 import numpy as np
@@ -79,5 +81,20 @@ q = np.array([r[2:7] for r in rows if r[1] == "q1d"]); rd = np.array([r[2:7] for
 lines += ["", "Mean over the seeds, reduced minus quasi-1D: " +
           ", ".join(f"{n} {v:+.3f}" for n, v in zip(["e_RMS truth", "e_RMS meas", "overshoot %", "x_LE after 3.5 s", "sigma x_LE"],
                                                     rd.mean(axis=0) - q.mean(axis=0))), ""]
+# 3. the same Monte Carlo campaign on both plants
+def sweep(campaign, out):
+    if os.path.exists(out):
+        os.remove(out)  # a results file's runs would be skipped
+    return json.loads(subprocess.run([a.stc, "sweep", campaign, "-o", out, "-j", "2", "--quiet", "--json"],
+                                     check=True, capture_output=True, text=True).stdout)["summary"]
+camp = {m: sweep(f"scenarios/campaigns/{c}.yaml", f"{a.work}/{c}.h5") for m, c in (("q1d", "mc100"), ("red", "mc100_reduced"))}
+lines += ["## 3. A campaign on both plants (`scenarios/campaigns/mc100.yaml` and `mc100_reduced.yaml`)", "",
+          "The same 100 Monte Carlo runs (P0, T0, hole size and time, loop gain, per-run seeds) on each plant",
+          "(`stc sweep CAMPAIGN -o RESULTS.h5 -j 2 --json`). e_RMS counted from the moment the loop closes.", "",
+          "| metric | quasi-1D mean / p5 / p95 | reduced mean / p5 / p95 |", "|---|---|---|"]
+for key, fmt in (("e_rms_truth_in", ".2f"), ("e_rms_meas_in", ".2f"), ("overshoot_max_pct", ".0f"), ("steady_error_in", ".2f")):
+    cell = lambda st: " / ".join(format(st[key][q], fmt) for q in ("mean", "p5", "p95"))
+    lines.append(f"| {key} | {cell(camp['q1d'])} | {cell(camp['red'])} |")
+lines += [f"| unstarts (worst run) | {camp['q1d']['unstarts']['worst']:g} | {camp['red']['unstarts']['worst']:g} |", ""]
 open(a.out, "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))

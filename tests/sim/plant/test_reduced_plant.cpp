@@ -20,6 +20,16 @@ std::shared_ptr<const ReducedModel> model() {
   return m;
 }
 
+// x_LE at the static map's node nearest phi_deg (the nodes are 0.5 deg apart).
+double map_node(double phi_deg) {
+  const auto& m = *model();
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < m.phi_deg.size(); ++i)
+    if (std::fabs(m.phi_deg[i] - phi_deg) < std::fabs(m.phi_deg[best] - phi_deg)) best = i;
+  EXPECT_LT(std::fabs(m.phi_deg[best] - phi_deg), 1e-3);
+  return m.x_le_in[best];
+}
+
 PlantConfig quiet() {
   PlantConfig c;
   c.forcing.throat_sigma = 0.0;
@@ -48,9 +58,10 @@ TEST(ReducedPlant, StepRespondsAfterTheDelayAndSettlesOnTheStaticMap) {
   ReducedPlant plant(quiet(), model());
   plant.reset(17.0);
   const double x0 = plant.truth().x_le_in;
-  // data/reduced_plant.yaml's static map at the true angle of a 17 deg command (17.020625: Eq 3.1's DC gain
-  // g = K/a² = 1.00121), to its 6 printed decimals
-  EXPECT_NEAR(x0, 12.916609, 1e-5);
+  // The shipped file's static-map node at the true angle of a 17 deg command (Eq 3.1's DC gain g = K/a² =
+  // 1.00121; the node is the measured mean angle, within 1e-4 deg of 17 g), to its 6 printed decimals.
+  const double g = 27225.0 / (164.9 * 164.9);
+  EXPECT_NEAR(x0, map_node(17.0 * g), 1e-5);
   std::vector<double> x;
   for (int k = 0; k < 4000; ++k) {
     plant.step(19.0);
@@ -61,10 +72,9 @@ TEST(ReducedPlant, StepRespondsAfterTheDelayAndSettlesOnTheStaticMap) {
   for (int k = 0; k < 19; ++k) EXPECT_NEAR(x[static_cast<std::size_t>(k)], x0, 1e-6) << k;  // rounding only
   EXPECT_LT(x[19], x0 - 1e-5);  // moving at the 20th sample
   EXPECT_LT(x[100], x0 - 0.5);
-  // Unit DC gain: the static map at the ramp's final angle, 19 deg × g (the table's node 19.023051).
-  const double g = 27225.0 / (164.9 * 164.9);
+  // Unit DC gain: the static map at the ramp's final angle, 19 deg × g.
   EXPECT_NEAR(plant.phi_deg(), 19.0 * g, 1e-9);
-  EXPECT_NEAR(x.back(), 7.206246, 1e-4);
+  EXPECT_NEAR(x.back(), map_node(19.0 * g), 1e-4);
 }
 
 TEST(ReducedPlant, PressuresScaleWithP0AndCodesAreTheAdcs) {
