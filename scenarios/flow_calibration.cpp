@@ -62,7 +62,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::vector<Field> calibration_fields() {
   FlowConfig d;
-  const sim::TransducerChainParams t;
+  sim::TransducerChainParams t;  // its defaults (the key table binds non-const members)
   std::vector<Field> f = {{"solver", "fitted | captured", d.solver == sim::SolverKind::captured ? "captured" : "fitted",
                            "the flow solver a scenario uses unless it names one"}};
   const std::pair<const char*, const char*> sections[] = {
@@ -83,10 +83,10 @@ std::vector<Field> calibration_fields() {
     const ForcingRange& r = kForcingRanges[i];
     f.push_back({std::string("unsteadiness.") + r.key, "number", format_shortest(defaults[i]), r.help, r.lo, r.hi, r.expected});
   }
-  f.push_back({"transducers", "map", "", "what the wall stations see"});
-  f.push_back({"transducers.wall_interaction_length_in", "number", format_shortest(t.wall_interaction_length_in),
-               "the length over which a station averages the wall pressure, in", 0.0, 2.5,
-               "0 <= wall_interaction_length_in <= 2.5 in"});
+  f.push_back({"transducers", "map", "", "what the wall stations see, and the chain's noise"});
+  for (const TransducerKey& k : kTransducerKeys)
+    f.push_back({std::string("transducers.") + k.key, "number", format_shortest(k.field(t)), k.help, k.lo, k.hi,
+                 k.expected});
   for (const char* rec : {"residuals", "summary", "fidelity_residuals"})
     f.push_back({rec, "map", "", "the fit's record (residual tables), written by the calibrators; not read", -kInf, kInf, "", true});
   return f;
@@ -129,8 +129,11 @@ PlantCalibration parse_plant_calibration(const std::string& path) {
       v = u.number(kForcingRanges[i].key, v);
     }
   }
-  if (root.has("transducers"))
-    cal.wall_interaction_length_in = root.child("transducers").number("wall_interaction_length_in");
+  if (root.has("transducers")) {
+    const YamlNode t = root.child("transducers");
+    for (std::size_t i = 0; i < std::size(kTransducerKeys); ++i)
+      if (t.has(kTransducerKeys[i].key)) cal.transducers[i] = t.number(kTransducerKeys[i].key);
+  }
   return cal;
 }
 
@@ -148,7 +151,8 @@ void apply_transducer_calibration(const std::string& path, sim::TransducerChainP
 }
 
 void apply_transducer_calibration(const PlantCalibration& cal, sim::TransducerChainParams& params) {
-  if (cal.wall_interaction_length_in) params.wall_interaction_length_in = *cal.wall_interaction_length_in;
+  for (std::size_t i = 0; i < std::size(kTransducerKeys); ++i)
+    if (cal.transducers[i]) kTransducerKeys[i].field(params) = *cal.transducers[i];
 }
 
 sim::FlowConfig calibrated_flow_config(const std::string& path) { return load_plant_calibration(path).flow; }

@@ -1,6 +1,7 @@
 #pragma once
 // The plant's calibration file (data/plant_calibration.yaml, written by validation/calibrate_static): the
 // fitted and held parameters of the flow model, with the residual tables beside them (ignored here).
+#include <array>
 #include <cstddef>
 #include <iterator>
 #include <optional>
@@ -19,13 +20,37 @@ std::string default_calibration_path();
 /// The file's keys, each declared once (`stc schema calibration`); the flow parameters' defaults are FlowConfig's.
 const Schema& calibration_schema();
 
+/// The calibration's `transducers` keys, each bound to the TransducerChainParams member it sets (whose default
+/// is the documented one): what the wall stations see and the chain's noise, which `stc calibrate --logs` fits.
+struct TransducerKey {
+  const char* key;
+  double lo, hi;
+  const char* expected;
+  const char* help;
+  double& (*field)(sim::TransducerChainParams&);
+};
+inline constexpr TransducerKey kTransducerKeys[] = {
+    {"wall_interaction_length_in", 0.0, 2.5, "0 <= wall_interaction_length_in <= 2.5 in",
+     "the length over which a station averages the wall pressure, in",
+     [](sim::TransducerChainParams& t) -> double& { return t.wall_interaction_length_in; }},
+    {"upstream_sigma_q", 0.0, 0.05, "0 <= upstream_sigma_q <= 0.05",
+     "the wall-pressure fluctuation ahead of the LE, relative to the core's dynamic pressure q (below its corner)",
+     [](sim::TransducerChainParams& t) -> double& { return t.upstream_sigma_q; }},
+    {"downstream_sigma_q1", 0.0, 0.2, "0 <= downstream_sigma_q1 <= 0.2",
+     "the fluctuation behind the LE, relative to q upstream of it (both bands together)",
+     [](sim::TransducerChainParams& t) -> double& { return t.downstream_sigma_q1; }},
+    {"white_noise_psi", 0.0, 1.0, "0 <= white_noise_psi <= 1 psi",
+     "each channel's white noise per sample (the amplifier and the DAQ), psi",
+     [](sim::TransducerChainParams& t) -> double& { return t.white_noise_psi; }},
+};
+
 /// Everything a calibration file says, read once: the flow (FlowConfig's defaults overlaid), the unsteadiness
-/// (ForcingConfig's where absent; the seed stays 1, it comes from the run) and the stations' wall-interaction
-/// length when given.
+/// (ForcingConfig's where absent; the seed stays 1, it comes from the run) and the `transducers` keys the file
+/// gives (kTransducerKeys' order; absent ones keep the chain's values).
 struct PlantCalibration {
   sim::FlowConfig flow;
   sim::ForcingConfig forcing;
-  std::optional<double> wall_interaction_length_in;
+  std::array<std::optional<double>, std::size(kTransducerKeys)> transducers{};
 };
 PlantCalibration load_plant_calibration(const std::string& path = default_calibration_path());
 
@@ -57,8 +82,8 @@ inline double& forcing_field(sim::ForcingConfig& f, std::size_t i) {
   return *fields[i];
 }
 
-/// The calibration file's `transducers` section (what the wall stations see: wall_interaction_length_in)
-/// applied to `params`; keys absent keep their values.
+/// The calibration file's `transducers` section (kTransducerKeys) applied to `params`; keys absent keep their
+/// values.
 void apply_transducer_calibration(const std::string& path, sim::TransducerChainParams& params);
 void apply_transducer_calibration(const PlantCalibration& calibration, sim::TransducerChainParams& params);
 

@@ -80,6 +80,27 @@ TEST(Scenario, BadUnsteadinessIsLocated) {
                YamlError);
 }
 
+TEST(Scenario, TheTransducerNoiseComesFromTheCalibrationAndNoiseOffSilencesIt) {
+  const std::string cal = calibration_file("stc_test_transducers.yaml",
+                                           "transducers: {white_noise_psi: 0.011, upstream_sigma_q: 0.006}\n");
+  const std::string head = "name: u\nduration_s: 1\nseed: 7\nplant: {calibration: " + cal + "}\n";
+  const Scenario s = parse_scenario(head, "u.yaml");
+  EXPECT_EQ(s.plant.transducers.white_noise_psi, 0.011);
+  EXPECT_EQ(s.plant.transducers.upstream_sigma_q, 0.006);
+  const sim::TransducerChainParams d;
+  EXPECT_EQ(s.plant.transducers.downstream_sigma_q1, d.downstream_sigma_q1);  // left out: the chain's
+  EXPECT_EQ(s.plant.transducers.wall_interaction_length_in, d.wall_interaction_length_in);
+  const Scenario q = parse_scenario(head + "noise: {transducers: false}\n", "u.yaml");
+  EXPECT_EQ(q.plant.transducers.white_noise_psi, 0.0);
+  EXPECT_EQ(q.plant.transducers.upstream_sigma_q, 0.0);
+  try {
+    load_plant_calibration(calibration_file("stc_test_bad_noise.yaml", "transducers:\n  white_noise_psi: -1\n"));
+    FAIL() << "accepted a negative white noise";
+  } catch (const YamlError& e) {
+    EXPECT_NE(e.message().find("transducers.white_noise_psi"), std::string::npos) << e.message();
+  }
+}
+
 TEST(Scenario, AprbsFollowsAppendixD) {
   // docs/reference.md: from [1, 0, 0, 0] the symbols are 1,0,0,3,0,2,0,4,...; levels 16..20 deg map 0..4.
   const Scenario s = parse_scenario(
