@@ -1,7 +1,8 @@
-// `stc calibrate --targets FILE`: fits the plant's calibration parameters to the dissertation's statistics.
-// The statistics are the validation report's (validation/report/targets.py evaluates a target file with the
-// same code that writes REPORT.md), so the fit lives beside them in validation/calibrate/calibrate.py; this
-// command checks the arguments, then hands the process to that script with this binary as its `stc`.
+// `stc calibrate --targets FILE` fits the plant's calibration parameters to the dissertation's statistics;
+// `stc calibrate --logs RUN.h5 ...` fits them to a rig's own run logs. The statistics are computed in Python
+// beside the validation report's (validation/report/targets.py for the targets; validation/calibrate/
+// calibrate_logs.py for the logs), so the fits live there; this command checks the arguments and the files,
+// then hands the process to the script with this binary as its `stc`.
 #include <CLI/CLI.hpp>
 
 #include <unistd.h>
@@ -22,7 +23,8 @@ namespace stc::app {
 namespace {
 
 struct CalibrateArgs {
-  std::string targets, params, base, output, work;
+  std::string targets, params, base, output, work, report;
+  std::vector<std::string> logs, holdout;
   int seeds = 1;
   int max_evals = 40;
   bool json = false;
@@ -40,12 +42,25 @@ void require_file(const std::string& path, const std::string& param) {
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(param, "'" + path + "' is not a readable file");
 }
 
-[[noreturn]] void hand_over(const CalibrateArgs& a) {
-  const std::string script = STC_SOURCE_DIR "/validation/calibrate/calibrate.py";
-  require_file(script, "targets");  // a build tree without its sources cannot calibrate
-  std::vector<std::string> args = {"/usr/bin/python3", script, "--targets", a.targets, "-o", a.output,
-                                   "--stc", self_path(), "--seeds", std::to_string(a.seeds),
-                                   "--max-evals", std::to_string(a.max_evals)};
+[[noreturn]] void hand_over(const CalibrateArgs& a, bool max_evals_given) {
+  const bool from_logs = !a.logs.empty();
+  const std::string script = std::string(STC_SOURCE_DIR "/validation/calibrate/") +
+                             (from_logs ? "calibrate_logs.py" : "calibrate.py");
+  require_file(script, from_logs ? "logs" : "targets");  // a build tree without its sources cannot calibrate
+  std::vector<std::string> args = {"/usr/bin/python3", script, "-o", a.output, "--stc", self_path()};
+  if (from_logs) {
+    args.emplace_back("--logs");
+    args.insert(args.end(), a.logs.begin(), a.logs.end());
+    if (!a.holdout.empty()) {
+      args.emplace_back("--holdout");
+      args.insert(args.end(), a.holdout.begin(), a.holdout.end());
+    }
+    if (!a.report.empty()) args.insert(args.end(), {"--report", a.report});
+    if (max_evals_given) args.insert(args.end(), {"--max-evals", std::to_string(a.max_evals)});
+  } else {
+    args.insert(args.end(), {"--targets", a.targets, "--seeds", std::to_string(a.seeds), "--max-evals",
+                             std::to_string(a.max_evals)});
+  }
   if (!a.params.empty()) args.insert(args.end(), {"--params", a.params});
   if (!a.base.empty()) args.insert(args.end(), {"--base", a.base});
   if (!a.work.empty()) args.insert(args.end(), {"--work", a.work});
@@ -61,24 +76,32 @@ void require_file(const std::string& path, const std::string& param) {
 
 void add_calibrate_commands(CLI::App& app) {
   auto a = std::make_shared<CalibrateArgs>();
-  auto* cmd = app.add_subcommand("calibrate", "fit the plant's calibration (unsteadiness, dispersion, ...) to the "
-                                              "dissertation's statistics in a target file");
-  cmd->add_option("--targets", a->targets, "target file (validation/targets/fidelity.yaml)")->required();
+  auto* cmd = app.add_subcommand("calibrate", "fit the plant's calibration to the dissertation's statistics in a "
+                                              "target file (--targets) or to a rig's run logs (--logs)");
+  auto* targets = cmd->add_option("--targets", a->targets, "target file (validation/targets/fidelity.yaml)");
+  auto* logs = cmd->add_option("--logs", a->logs, "run logs of the rig (stc-rig, stc run) to calibrate from")
+                   ->excludes(targets);
+  cmd->add_option("--holdout", a->holdout, "with --logs: logs scored at the fit, not fitted")->needs(logs);
+  cmd->add_option("--report", a->report, "with --logs: write DIR/REPORT.md (residual table, figures)")->needs(logs);
   cmd->add_option("--params", a->params,
-                  "calibration keys to fit, KEY[:LO:HI],... (default: unsteadiness.throat_sigma, "
-                  "unsteadiness.throat_tau_s)");
+                  "calibration keys to fit, KEY[:LO:HI],... (default: --targets unsteadiness.throat_sigma, "
+                  "unsteadiness.throat_tau_s; --logs every key the logs inform, docs/cli/calibrate.md)");
   cmd->add_option("--base", a->base, "the calibration to start from (default: the build's data/plant_calibration.yaml)");
   cmd->add_option("-o,--output", a->output, "the calibration file to write")->required();
-  cmd->add_option("--seeds", a->seeds, "seeds per scenario (the shipped one, then seed + 1000 k)")
-      ->check(CLI::Range(1, 20))->capture_default_str();
-  cmd->add_option("--max-evals", a->max_evals, "most evaluations of the target set")
-      ->check(CLI::Range(1, 10000))->capture_default_str();
+  cmd->add_option("--seeds", a->seeds, "with --targets: seeds per scenario (the shipped one, then seed + 1000 k)")
+      ->check(CLI::Range(1, 20))->capture_default_str()->excludes(logs);
+  auto* max_evals = cmd->add_option("--max-evals", a->max_evals,
+                                    "most evaluations of the target set (--logs: per stage, default 150)")
+                        ->check(CLI::Range(1, 10000))->capture_default_str();
   cmd->add_option("--work", a->work, "work folder: run logs and the evaluation cache (a rerun resumes)");
   cmd->add_flag("--json", a->json, "a JSON summary on stdout");
-  cmd->callback([a] {
-    require_file(a->targets, "targets");
+  cmd->callback([a, max_evals] {
+    if (a->logs.empty() && a->targets.empty()) throw InputError("targets", "give --targets FILE or --logs RUN.h5 ...");
+    if (a->logs.empty()) require_file(a->targets, "targets");
+    for (const auto& f : a->logs) require_file(f, "logs");
+    for (const auto& f : a->holdout) require_file(f, "holdout");
     if (!a->base.empty()) require_file(a->base, "base");
-    hand_over(*a);
+    hand_over(*a, max_evals->count() > 0);
   });
 }
 

@@ -87,7 +87,7 @@ std::vector<Field> calibration_fields() {
   for (const TransducerKey& k : kTransducerKeys)
     f.push_back({std::string("transducers.") + k.key, "number", format_shortest(k.field(t)), k.help, k.lo, k.hi,
                  k.expected});
-  for (const char* rec : {"residuals", "summary", "fidelity_residuals"})
+  for (const char* rec : {"residuals", "summary", "fidelity_residuals", "log_fit"})
     f.push_back({rec, "map", "", "the fit's record (residual tables), written by the calibrators; not read", -kInf, kInf, "", true});
   return f;
 }

@@ -28,6 +28,13 @@ add_test(NAME validation.le_estimator
                  --work ${CMAKE_BINARY_DIR}/validation/le_estimator --out ${CMAKE_BINARY_DIR}/validation/le_estimator/tables.md --check)
 set_tests_properties(validation.le_estimator PROPERTIES LABELS validation TIMEOUT 900)
 
+# `stc calibrate --logs` round trip (docs/results/calibrate-logs-round-trip.md): logs of a plant with five parameters
+# changed, without their truth, calibrated back from the shipped calibration (about 5 minutes).
+add_test(NAME validation.calibrate_logs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibrate/round_trip_logs.py --stc $<TARGET_FILE:stc>
+                 --work ${CMAKE_BINARY_DIR}/validation/round_trip_logs --out ${CMAKE_BINARY_DIR}/validation/round_trip_logs/result.md --check)
+set_tests_properties(validation.calibrate_logs PROPERTIES LABELS validation TIMEOUT 1800)
+
 # The whole validation report (`make validate` writes it to validation/report/REPORT.md): Ch IV-V tables,
 # errata, calibration residuals and the Ch VI tables above, headed by the fidelity verdict
 # (validation/targets/fidelity.yaml; the test fails when a fidelity target fails), ~4 minutes from scratch.

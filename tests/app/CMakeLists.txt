@@ -225,6 +225,13 @@ stc_cli_test(calibrate_missing_targets 2 "stc calibrate: --targets: 'no-such-tar
   calibrate --targets no-such-targets.yaml -o /tmp/never.yaml)
 stc_cli_test(calibrate_bad_param 2 "--params ramp.cd: expected unsteadiness" "^$"
   calibrate --targets ${PROJECT_SOURCE_DIR}/validation/targets/fidelity.yaml --params ramp.cd -o /tmp/never.yaml)
+# `stc calibrate --logs`: --targets and --logs exclude each other (exit 2, nothing run); the smoke test fits one
+# parameter to a short log and refuses an old log naming what it lacks; the round trip is validation.calibrate_logs.
+stc_cli_test(calibrate_logs_and_targets 2 "--logs excludes --targets" "^$"
+  calibrate --targets ${PROJECT_SOURCE_DIR}/validation/targets/fidelity.yaml --logs ${PROJECT_SOURCE_DIR}/validation/targets/fidelity.yaml -o /tmp/never.yaml)
+add_test(NAME cli.calibrate_logs_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_logs_smoke.sh $<TARGET_FILE:stc>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.calibrate_logs_smoke PROPERTIES LABELS cli TIMEOUT 300)
 # stc identify on a run log: x_meas is the logged estimate, x_le the truth.
 add_test(NAME cli.identify_run_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/identify_run_log.sh $<TARGET_FILE:stc>
          ${CMAKE_CURRENT_SOURCE_DIR}/data/identify_log.yaml)

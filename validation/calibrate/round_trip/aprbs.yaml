@@ -1,0 +1,10 @@
+# Round trip of `stc calibrate --logs`: a rig's identification run — the tare, then App D's APRBS over 16-20 deg.
+name: rt-aprbs
+seed: 52
+duration_s: 22.0
+sample_rate_hz: 1000
+operating_point: {p0_psia: 23.6, t0_R: 520}
+run_sequence: {tare_s: 2.0, tare_deg: 0}
+ramp_program: {type: aprbs, levels_deg: [16, 17, 18, 19, 20], hold_s: 0.1}
+measurement: {method: rise_50}
+output: {truth: false}
