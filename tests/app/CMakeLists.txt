@@ -227,7 +227,7 @@ stc_cli_test(calibrate_bad_param 2 "--params ramp.cd: expected unsteadiness" "^$
   calibrate --targets ${PROJECT_SOURCE_DIR}/validation/targets/fidelity.yaml --params ramp.cd -o /tmp/never.yaml)
 # `stc calibrate --logs`: --targets and --logs exclude each other (exit 2, nothing run); the smoke test fits one
 # parameter to a short log and refuses an old log naming what it lacks; the round trip is validation.calibrate_logs.
-stc_cli_test(calibrate_logs_and_targets 2 "--logs excludes --targets" "^$"
+stc_cli_test(calibrate_logs_and_targets 2 "--targets excludes --logs" "^$"
   calibrate --targets ${PROJECT_SOURCE_DIR}/validation/targets/fidelity.yaml --logs ${PROJECT_SOURCE_DIR}/validation/targets/fidelity.yaml -o /tmp/never.yaml)
 add_test(NAME cli.calibrate_logs_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_logs_smoke.sh $<TARGET_FILE:stc>
          ${PROJECT_SOURCE_DIR})

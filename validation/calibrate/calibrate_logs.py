@@ -155,9 +155,10 @@ def dead_stations(log):
     return bad
 
 
-def statistics(log, exclude=None):
+def statistics(log, exclude=None, held=None):
     """{name: (value, kind, floor)}: what the log says, each with the family that it informs. EXCLUDE: stations
-    (1-based) left out (default: the log's dead ones)."""
+    (1-based) left out (default: the log's dead ones). HELD: for a replay, the held windows that its log chose
+    (where the log sees the LE): they are scored whatever the replay's LE does there."""
     s, seg, fs = {}, segments(log), log["rate"]
     p, p0, x = log["p"], log["p0"], log["x"]
     skip = set(dead_stations(log) if exclude is None else exclude)
@@ -174,13 +175,15 @@ def statistics(log, exclude=None):
     # ratio: a transducer's gain error cancels, as it does on the rig), else to P0.
     ref = (p[seg["tare"][0]:seg["tare"][1]].mean(axis=0) / p0[seg["tare"][0]:seg["tare"][1]].mean()
            if seg["tare"] else np.ones(14))
+    # Only where the log sees the LE inside the array: a train near the hinge or not formed makes every statistic
+    # a switch (formation, swallowing), which a fit of the map's shape must not chase.
     for k, (a, b) in enumerate(seg["held"]):
-        m0 = p0[a:b].mean()
-        for i in range(14):
-            if i + 1 not in skip:
-                s[f"held{k}.p{i + 1}"] = (p[a:b, i].mean() / m0 / ref[i], "static", 2e-3)
         xs = in_array(x[a:b])
-        if len(xs) >= 0.8 * (b - a):
+        if (len(xs) >= 0.8 * (b - a)) if held is None else (k in held and len(xs) >= 2):
+            m0 = p0[a:b].mean()
+            for i in range(14):
+                if i + 1 not in skip:
+                    s[f"held{k}.p{i + 1}"] = (p[a:b, i].mean() / m0 / ref[i], "static", 2e-3)
             s[f"held{k}.x_mean"] = (float(xs.mean()), "static", 0.02)
             if (b - a) / fs >= LONG_HELD_S:
                 s[f"held{k}.x_std"] = (float(xs.std()), "unsteady", 0.01)
@@ -331,7 +334,8 @@ class Replayer:
             if p.returncode != 0:
                 raise RuntimeError(f"replay of {log['path']}: stc run: rc {p.returncode}: {p.stderr.strip()[-300:]}")
             rep = read_log(base + ".h5")
-            st = {k: v[0] for k, v in statistics(rep, exclude=dead_stations(log)).items()}
+            chosen = {int(n.split(".")[0][4:]) for n in statistics(log) if n.startswith("held")}
+            st = {k: v[0] for k, v in statistics(rep, exclude=dead_stations(log), held=chosen).items()}
             if check:
                 st["aprbs.hammerstein_e_rms"] = hammerstein_e_rms(self.stc, base + ".h5", rep)
             os.unlink(base + ".h5")
@@ -608,6 +612,46 @@ def write_report(d, info, rows, holdout, logs, rep, start, values):
         f.write("\n".join(L) + "\n")
 
 
+def announce(logs, log_stats):
+    """Says per log what it informs, what it lacks and which stations it leaves out."""
+    for lg, ls in zip(logs, log_stats):
+        name, seg = os.path.basename(lg["path"]), segments(lg)
+        dead = dead_stations(lg)
+        if dead:
+            print(f"calibrate: {name}: station(s) {', '.join(map(str, dead))} excluded (a NaN, or a reading that "
+                  "never moves: a dead or stuck channel)", file=sys.stderr)
+        lacks = ([] if seg["tare"] else ["tare (run_sequence.tare_s >= 0.4 s)"]) + \
+                ([] if seg["held"] else [f"held command (>= {HELD_MIN_S:g} s)"]) + \
+                ([] if seg["aprbs"] else [f"APRBS programme (>= {APRBS_CHANGES} command changes)"])
+        print(f"calibrate: {name}: informs {', '.join(kinds_of(ls)) or 'nothing'} ({len(ls)} statistics)"
+              + (f"; it has no {', no '.join(lacks)}" if lacks else ""), file=sys.stderr)
+
+
+def run_fit(fit, informed, fitted, max_evals):
+    """The stages twice (the spreads re-estimated between), then the joint polish; → (cost, n, sd, trade-offs)."""
+    kinds_all = sorted(informed)
+    for pass_ in (1, 2):
+        for kind, keys in STAGES:
+            if kind in informed:
+                fit.stage(keys, [kind], f"{kind} (pass {pass_})")
+        if pass_ == 1:
+            # A statistic's spread depends on where the LE sits and how hard it is forced: estimated again at
+            # the first pass's values, the stages rerun with it.
+            fit.noise = fit.seed_noise()
+    fit.max_evals = min(max_evals, 40)  # the stages did the search; the joint pass settles their coupling
+    fit.stage([k for k, _, _ in fitted], kinds_all, "joint")
+    r, _ = fit.residuals(fit.values, kinds_all)
+    cost = float(np.sum(r * r))
+    sd, corr, keys = fit.uncertainty(kinds_all, cost, len(r))
+    trade = [f"{keys[i]} ~ {keys[j]} ({corr[i, j]:+.2f})" for i in range(len(keys)) for j in range(i + 1, len(keys))
+             if math.isfinite(corr[i, j]) and abs(corr[i, j]) > 0.8]
+    if "unsteadiness.throat_sigma" in keys and "unsteadiness.throat_tau_s" not in keys:
+        q = fit.values["unsteadiness.throat_sigma"] ** 2 * section_value(fit.rep.base, "unsteadiness.throat_tau_s")
+        trade.append("unsteadiness.throat_sigma ~ unsteadiness.throat_tau_s (held): the LE's statistics fix "
+                     f"sigma^2 tau = {q:.4g} s")
+    return cost, len(r), sd, trade
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--logs", nargs="+", required=True)
@@ -631,17 +675,7 @@ def main():
         usage(f"calibrate: {e}")
     log_stats = [statistics(lg) for lg in logs]
     informed = {k for ls in log_stats for k in kinds_of(ls)}
-    for lg, ls in zip(logs, log_stats):
-        name, seg = os.path.basename(lg["path"]), segments(lg)
-        dead = dead_stations(lg)
-        if dead:
-            print(f"calibrate: {name}: station(s) {', '.join(map(str, dead))} excluded (a NaN, or a reading that "
-                  "never moves: a dead or stuck channel)", file=sys.stderr)
-        lacks = ([] if seg["tare"] else ["a tare (run_sequence.tare_s >= 0.4 s)"]) + \
-                ([] if seg["held"] else [f"a held command (>= {HELD_MIN_S:g} s)"]) + \
-                ([] if seg["aprbs"] else [f"a programme of >= {APRBS_CHANGES} command changes (APRBS)"])
-        print(f"calibrate: {name}: informs {', '.join(kinds_of(ls)) or 'nothing'} ({len(ls)} statistics)"
-              + (f"; it has no {', no '.join(lacks)}" if lacks else ""), file=sys.stderr)
+    announce(logs, log_stats)
     fitted = [(k, lo, hi) for k, lo, hi in params if PARAMS[k][2] in informed]
     held = [k for k, _, _ in params if PARAMS[k][2] not in informed]
     if held:
@@ -652,42 +686,22 @@ def main():
     rep = Replayer(os.path.abspath(a.stc), os.path.abspath(a.work), a.jobs, os.path.abspath(a.base))
     fit = Fit(rep, logs, log_stats, fitted, a.max_evals)
     start = dict(fit.values)
-    kinds_all = sorted(informed)
-    for pass_ in (1, 2):
-        for kind, keys in STAGES:
-            if kind in informed:
-                fit.stage(keys, [kind], f"{kind} (pass {pass_})")
-        if pass_ == 1:
-            # A statistic's spread depends on where the LE sits and how hard it is forced: estimated again at
-            # the first pass's values, the stages rerun with it.
-            fit.noise = fit.seed_noise()
-    fit.max_evals = min(a.max_evals, 40)  # the stages did the search; the joint pass settles their coupling
-    fit.stage([k for k, _, _ in fitted], kinds_all, "joint")
-    r, _ = fit.residuals(fit.values, kinds_all)
-    cost = float(np.sum(r * r))
-    sd, corr, keys = fit.uncertainty(kinds_all, cost, len(r))
-    trade = [f"{keys[i]} ~ {keys[j]} ({corr[i, j]:+.2f})" for i in range(len(keys)) for j in range(i + 1, len(keys))
-             if math.isfinite(corr[i, j]) and abs(corr[i, j]) > 0.8]
-    if "unsteadiness.throat_sigma" in keys and "unsteadiness.throat_tau_s" not in keys:
-        trade.append("unsteadiness.throat_sigma ~ unsteadiness.throat_tau_s (held): the LE's statistics fix "
-                     "sigma^2 tau = " + f"{fit.values['unsteadiness.throat_sigma'] ** 2 * section_value(rep.base, 'unsteadiness.throat_tau_s'):.4g} s")
+    cost, n_stats, sd, trade = run_fit(fit, informed, fitted, a.max_evals)
     cmdline = "stc calibrate --logs " + " ".join(a.logs) + f" -o {a.out}"
-    info = {"cmdline": cmdline, "logs": [lg["path"] for lg in logs], "held": held, "cost": cost, "n_stats": len(r),
+    info = {"cmdline": cmdline, "logs": [lg["path"] for lg in logs], "held": held, "cost": cost, "n_stats": n_stats,
             "fitted": {k: {"value": fit.values[k], "sigma": sd[k], "start": start[k]} for k, _, _ in fitted},
             "tradeoffs": trade, "replays": rep.runs, "evaluations": fit.evals}
     cal_path, _ = rep.candidate(fit.values)
-    text = open(cal_path).read()
     head = (f"# Fitted from rig logs by `stc calibrate --logs` (validation/calibrate/calibrate_logs.py, revision "
-            f"{CAL.git_revision()}), cost {cost:.4g} over {len(r)} statistics:\n# {cmdline}\n")
+            f"{CAL.git_revision()}), cost {cost:.4g} over {n_stats} statistics:\n# {cmdline}\n")
     with open(a.out, "w") as f:
-        f.write(head + text.rstrip("\n") + "\n" + record_block(info))
-    rows = stat_table(logs, log_stats, fit, fit.values, kinds_all)
+        f.write(head + open(cal_path).read().rstrip("\n") + "\n" + record_block(info))
+    rows = stat_table(logs, log_stats, fit, fit.values, sorted(informed))
     hrows = holdout_table(rep, holdout, fit.values) if holdout else []
     info["holdout_summary"] = holdout_summary(hrows) if hrows else {}
     if hrows:
-        h = info["holdout_summary"]
         print("calibrate: held-out logs at the fit: " + ", ".join(
-            f"{k} {v:.3g}" for k, v in h.items()), file=sys.stderr)
+            f"{k} {v:.3g}" for k, v in info["holdout_summary"].items()), file=sys.stderr)
     info["wall_s"] = time.time() - t_start
     if a.report:
         write_report(a.report, info, rows, hrows, logs, rep, start, fit.values)

@@ -13,7 +13,8 @@ ones are calibrated back, starting from the shipped calibration.
 3. `stc calibrate --logs` on the three, from the shipped calibration, the held-out log as --holdout.
 With --check it exits 1 unless every changed parameter is within 10 % of the rig's value and every unchanged one
 within 10 % of where it was; where the fit names two parameters as trading off (|correlation| > 0.8) and one of
-them misses, the held-out logs' statistics of their kind within 10 % stand in for them (the issue's rule), and
+them misses, the held-out logs' statistics of their kind within 10 % stand in for them (the issue's rule: for the
+throat forcing's sigma and tau, the held-out LE std and Hammerstein free-run e_RMS), and
 unless the held-out logs are reproduced: the static map within 0.3 in rms, the LE's std within 15 %, the
 Hammerstein free-run e_RMS within 20 %."""
 import argparse
@@ -45,17 +46,9 @@ HOLDOUT = {  # another operating point and other seeds: a static-map run and an 
 HOLDOUT_LIMITS = {"static_rms_in": (None, 0.3), "le_std_ratio": (0.85, 1.15), "hammerstein_ratio": (0.8, 1.2)}
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--stc", default=os.path.join(ROOT, "build", "default", "app", "stc"))
-    ap.add_argument("--work", default=os.path.join(ROOT, "build", "default", "validation", "round_trip_logs"))
-    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "results", "calibrate-logs-round-trip.md"))
-    ap.add_argument("--check", action="store_true")
-    a = ap.parse_args()
-    stc, work = os.path.abspath(a.stc), os.path.abspath(a.work)
-    os.makedirs(work, exist_ok=True)
-    base_path = os.path.join(ROOT, "data", "plant_calibration.yaml")
-    base_text = open(base_path).read()
+def make_logs(stc, work):
+    """The rig's calibration and its logs (truth not written) → (log paths: fitted ones then held-out, shipped, rig)."""
+    base_text = open(os.path.join(ROOT, "data", "plant_calibration.yaml")).read()
     base = yaml.safe_load(base_text)
     shipped = {k: CL.section_value(base, k) for k in CL.PARAMS}
     rig = {k: shipped[k] * CHANGES.get(k, 1.0) for k in CL.PARAMS}
@@ -73,19 +66,14 @@ def main():
         log = os.path.join(work, f"rig-{name}.h5")
         subprocess.run([stc, "run", path, "-o", log, "--no-progress"], check=True, capture_output=True)
         logs.append(log)
-    out_cal = os.path.join(work, "fitted.yaml")
-    p = subprocess.run([stc, "calibrate", "--logs", *logs[:3], "--holdout", *logs[3:], "-o", out_cal, "--json",
-                        "--work", os.path.join(work, "calibrate"), "--report", os.path.join(work, "report")],
-                       capture_output=True, text=True)
-    sys.stderr.write(p.stderr[-3000:])
-    if p.returncode != 0:
-        print(f"round trip: stc calibrate --logs failed (rc {p.returncode})", file=sys.stderr)
-        return 1
-    res = json.loads(p.stdout)
+    return logs, shipped, rig
+
+
+def judge(res, shipped, rig):
+    """Each parameter against the rig's value (10 %, or the trade-off rule) → (rows, failures)."""
     fitted = {k: v["value"] for k, v in res["fitted"].items()}
     sigma = {k: v["sigma"] for k, v in res["fitted"].items()}
-    trade = res["tradeoffs"]
-    hold = [r for r in res["holdout"]]
+    trade, hold, hs = res["tradeoffs"], res["holdout"], res.get("holdout_summary", {})
     rows, failures = [], []
     for k in CL.PARAMS:
         value = fitted.get(k, shipped[k])  # a key held by the fit keeps the shipped value
@@ -93,23 +81,18 @@ def main():
         ok = abs(err) <= 0.10
         note = ""
         if not ok and k.startswith("unsteadiness.throat_") and any("throat_sigma ~" in t for t in trade):
-            # sigma and tau trade off (the LE sees sigma^2 tau): the product, and the held-out LE, stand in for them
+            # sigma and tau trade off (the LE sees sigma^2 tau): the held-out statistics stand in for them
             q_fit = fitted["unsteadiness.throat_sigma"] ** 2 * fitted.get("unsteadiness.throat_tau_s",
                                                                             shipped["unsteadiness.throat_tau_s"])
             q_rig = rig["unsteadiness.throat_sigma"] ** 2 * rig["unsteadiness.throat_tau_s"]
-            hs = res.get("holdout_summary", {})
-            worst = max(abs(q_fit / q_rig - 1), abs(hs.get("le_std_ratio", math.inf) - 1))
-            ok = worst <= 0.10
-            note = (f"trades off with the other: sigma^2 tau {q_fit:.3g} against the rig's {q_rig:.3g} "
-                    f"({q_fit / q_rig - 1:+.1%}), the held-out LE std {hs.get('le_std_ratio', math.nan) - 1:+.1%}")
+            worst = max(abs(hs.get("le_std_ratio", math.inf) - 1), abs(hs.get("hammerstein_ratio", math.inf) - 1))
+            ok = worst <= 0.10  # the issue's rule: where parameters trade off, the held-out statistics within 10 %
+            note = (f"trades off with the other (sigma^2 tau {q_fit:.3g} against the rig's {q_rig:.3g}, "
+                    f"{q_fit / q_rig - 1:+.1%}): the held-out LE std {hs.get('le_std_ratio', math.nan) - 1:+.1%}, "
+                    f"Hammerstein free run {hs.get('hammerstein_ratio', math.nan) - 1:+.1%}")
         elif not ok and any(k in t for t in trade):
-            # where parameters trade off, the held-out statistics that they set stand in for them (within 10 %)
             kind = CL.PARAMS[k][2]
-            hs = res.get("holdout_summary", {})
-            if kind == "unsteady":
-                worst = max(abs(hs.get("le_std_ratio", math.inf) - 1), abs(hs.get("hammerstein_ratio", math.inf) - 1))
-            else:
-                worst = max((abs(r["relative"]) for r in hold if r["kind"] == kind), default=math.inf)
+            worst = max((abs(r["relative"]) for r in hold if r["kind"] == kind), default=math.inf)
             ok = worst <= 0.10
             note = f"trades off ({'; '.join(t for t in trade if k in t)}): the held-out {kind} statistics within {worst:.1%}"
         if k not in fitted:
@@ -117,6 +100,15 @@ def main():
         rows.append((k, shipped[k], rig[k], value, sigma.get(k, float("nan")), err, ok, note))
         if not ok:
             failures.append(f"{k}: {value:.5g} against {rig[k]:.5g} ({err:+.1%})")
+    for k, (lo, hi) in HOLDOUT_LIMITS.items():
+        v = hs.get(k, float("nan"))
+        if not ((lo is None or v >= lo) and (hi is None or v <= hi)):
+            failures.append(f"held-out {k} {v:.3f} outside {'<= %g' % hi if lo is None else '%g-%g' % (lo, hi)}")
+    return rows, failures
+
+
+def render(res, rows):
+    """The results page's lines."""
     L = ["# `stc calibrate --logs`: the round trip", "",
          "Written by `validation/calibrate/round_trip_logs.py` (the `validation.calibrate_logs` test runs it with "
          "`--check`). Logs made by the plant with the parameters below changed from the shipped calibration, their "
@@ -127,21 +119,50 @@ def main():
         L.append(f"| `{k}` | {s0:.5g} | {r0:.5g} | {f0:.5g} | {sd:.2g} | {err:+.1%} | {'yes' if ok else 'no'}"
                  f"{' — ' + note if note else ''} |")
     hs = res.get("holdout_summary", {})
-    L += ["", f"Trade-offs the fit reported: {'; '.join(trade) if trade else 'none'}.", "",
+    L += ["", f"Trade-offs the fit reported: {'; '.join(res['tradeoffs']) if res['tradeoffs'] else 'none'}.", "",
           "Held-out logs (P0 19.63 psia, T0 511 R: a static-map run 15 -> 18.5 deg, an APRBS run over 15.5-19.5 deg; "
           "seeds the fit never saw), against the mean of three replays at the fitted calibration:", "",
           "| criterion | value | limit | met |", "|---|---|---|---|"]
     for k, (lo, hi) in HOLDOUT_LIMITS.items():
         v = hs.get(k, float("nan"))
         ok = (lo is None or v >= lo) and (hi is None or v <= hi)
-        lim = f"<= {hi:g}" if lo is None else f"{lo:g}-{hi:g}"
-        L.append(f"| {k} | {v:.3f} | {lim} | {'yes' if ok else 'no'} |")
-        if not ok:
-            failures.append(f"held-out {k} {v:.3f} outside {lim}")
+        L.append(f"| {k} | {v:.3f} | {'<= %g' % hi if lo is None else '%g-%g' % (lo, hi)} | {'yes' if ok else 'no'} |")
     L += ["", "| log | statistic | logged | simulated | relative |", "|---|---|---|---|---|"]
-    for r in hold:
+    for r in res["holdout"]:
         if not r["statistic"].startswith("tare.") and ".p" not in r["statistic"]:
             L.append(f"| {r['log']} | {r['statistic']} | {r['logged']:.5g} | {r['simulated']:.5g} | {r['relative']:+.1%} |")
+    return L
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--stc", default=os.path.join(ROOT, "build", "default", "app", "stc"))
+    ap.add_argument("--work", default=os.path.join(ROOT, "build", "default", "validation", "round_trip_logs"))
+    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "results", "calibrate-logs-round-trip.md"))
+    ap.add_argument("--from-json", default="", help="render a finished run's WORK/result.json again (no runs)")
+    ap.add_argument("--check", action="store_true")
+    a = ap.parse_args()
+    stc, work = os.path.abspath(a.stc), os.path.abspath(a.work)
+    os.makedirs(work, exist_ok=True)
+    if a.from_json:
+        base = yaml.safe_load(open(os.path.join(ROOT, "data", "plant_calibration.yaml")))
+        shipped = {k: CL.section_value(base, k) for k in CL.PARAMS}
+        rig = {k: shipped[k] * CHANGES.get(k, 1.0) for k in CL.PARAMS}
+        res = json.load(open(a.from_json))
+    else:
+        logs, shipped, rig = make_logs(stc, work)
+        p = subprocess.run([stc, "calibrate", "--logs", *logs[:3], "--holdout", *logs[3:], "-o",
+                            os.path.join(work, "fitted.yaml"), "--json", "--work", os.path.join(work, "calibrate"),
+                            "--report", os.path.join(work, "report")], capture_output=True, text=True)
+        sys.stderr.write(p.stderr[-3000:])
+        if p.returncode != 0:
+            print(f"round trip: stc calibrate --logs failed (rc {p.returncode})", file=sys.stderr)
+            return 1
+        res = json.loads(p.stdout)
+        with open(os.path.join(work, "result.json"), "w") as f:
+            json.dump(res, f, indent=1)
+    rows, failures = judge(res, shipped, rig)
+    L = render(res, rows)
     with open(a.out, "w") as f:
         f.write("\n".join(L) + "\n")
     print("\n".join(L))
