@@ -275,7 +275,9 @@ class Replayer:
         self.cache_path = os.path.join(work, "replays.json")
         self.cache = json.load(open(self.cache_path)) if os.path.exists(self.cache_path) else {}
         st = os.stat(stc)
-        self.stc_id = f"{st.st_size}:{st.st_mtime_ns}"
+        with open(os.path.abspath(__file__), "rb") as me:  # the statistics' definitions are part of the key
+            code = hashlib.sha1(me.read()).hexdigest()[:8]
+        self.stc_id = f"{st.st_size}:{st.st_mtime_ns}:{code}"
         self.runs = 0
 
     def candidate(self, values):
