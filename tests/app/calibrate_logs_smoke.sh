@@ -19,7 +19,7 @@ YAML
 "$stc" calibrate --logs "$w/run.h5" --params friction.cf_ref --max-evals 8 -o "$w/cal.yaml" --work "$w/work" --json \
   > "$w/out.json" 2> "$w/err.txt"
 grep -q "run.h5: informs static, tare, unsteady" "$w/err.txt" || { cat "$w/err.txt"; echo "no 'informs' line"; exit 1; }
-/usr/bin/python3 - "$w" <<'PY'
+/usr/bin/python3 - "$w" "$src" <<'PY'
 import json, sys, yaml
 w = sys.argv[1]
 out = json.load(open(f"{w}/out.json"))
@@ -29,7 +29,8 @@ assert 0.0015 <= cf <= 0.0035, cf
 assert abs(cal["friction"]["cf_ref"] - cf) < 1e-8, (cal["friction"]["cf_ref"], cf)
 assert cal["log_fit"]["fitted"][0]["key"] == "friction.cf_ref", cal["log_fit"]
 # one log made with the shipped calibration: the fit stays within its 10 % of the shipped value
-assert abs(cf / 0.00242 - 1) < 0.10, cf
+shipped = yaml.safe_load(open(sys.argv[2] + "/data/plant_calibration.yaml"))["friction"]["cf_ref"]
+assert abs(cf / shipped - 1) < 0.10, (cf, shipped)
 PY
 printf 'name: uses\nduration_s: 1\nplant: {calibration: %s}\n' "$w/cal.yaml" > "$w/uses.yaml"
 "$stc" run "$w/uses.yaml" --check > /dev/null

@@ -72,10 +72,7 @@ FIT_SEED = 9101
 HELD_MIN_S, SETTLE_S, LONG_HELD_S, APRBS_CHANGES = 0.5, 0.3, 1.0, 20
 
 
-def usage(message):
-    """A bad argument or an unusable log: one line on stderr, exit code 2, nothing run."""
-    print(message, file=sys.stderr)
-    sys.exit(2)
+usage = CAL.usage  # a bad argument or an unusable log: one line on stderr, exit 2, nothing run
 
 
 class LogError(Exception):
@@ -87,8 +84,9 @@ def text_attr(f, key, default=""):
     return v.decode() if isinstance(v, bytes) else str(v)
 
 
-def read_log(path):
-    """The parts of a run log the calibration uses, or LogError saying what is missing and who wrote it."""
+def read_log(path, hashed=True):
+    """The parts of a run log the calibration uses, or LogError saying what is missing and who wrote it; HASHED:
+    with the file's hash (the replay cache's key; a replay's own log needs none)."""
     try:
         f = h5py.File(path, "r")
     except OSError:
@@ -112,8 +110,9 @@ def read_log(path):
         raise LogError(f"{path}: {who} holds {n} samples")
     for k in ("t", "p", "p0", "t0", "cmd", "x"):
         log[k] = log[k][:n]
-    with open(path, "rb") as fh:
-        log["hash"] = hashlib.sha1(fh.read()).hexdigest()[:16]
+    if hashed:
+        with open(path, "rb") as fh:
+            log["hash"] = hashlib.sha1(fh.read()).hexdigest()[:16]
     return log
 
 
@@ -129,7 +128,7 @@ def segments(log):
     if tare_s >= 0.4:
         out["tare"] = (i_pre + int(0.5 * tare_s * fs), i_deploy)  # its second half: the flow settled
     c = cmd[i_deploy:]
-    edges = [0] + [k for k in range(1, len(c)) if c[k] != c[k - 1]] + [len(c)]
+    edges = [0] + (np.flatnonzero(np.diff(c)) + 1).tolist() + [len(c)]
     for a, b in zip(edges[:-1], edges[1:]):
         if (b - a) / fs >= HELD_MIN_S:
             out["held"].append((i_deploy + a + int(SETTLE_S * fs), i_deploy + b))
@@ -299,10 +298,8 @@ class Replayer:
         fs, cmd = log["rate"], log["cmd"]
         dep = seg["deploy"]
         c = cmd[dep:]
-        steps = [[0.0, float(c[0]) if len(c) else 0.0]]
-        for k in range(1, len(c)):
-            if c[k] != c[k - 1]:
-                steps.append([round(k / fs, 9), float(c[k])])
+        steps = [[0.0, float(c[0]) if len(c) else 0.0]] + \
+                [[round(k / fs, 9), float(c[k])] for k in (np.flatnonzero(np.diff(c)) + 1).tolist()]
         sc["ramp_program"] = {"type": "steps", "steps": steps}
         sc["operating_point"] = {"p0_psia": round(float(np.mean(log["p0"])), 4), "t0_R": round(float(np.mean(log["t0"])), 3)}
         sc["name"] = f"replay-{log['hash'][:8]}"
@@ -320,7 +317,7 @@ class Replayer:
             yaml.safe_dump(self.scenario(log, cal_path, seed, False), f, sort_keys=False)
         subprocess.run([self.stc, "run", path + ".yaml", "-o", path, "--no-progress"], check=True, capture_output=True)
         os.unlink(path + ".yaml")
-        return read_log(path)
+        return read_log(path, hashed=False)
 
     def stats(self, log, values, seed, tare_only=False, check=False):
         """The replay's statistics; CHECK adds the Hammerstein free-run e_RMS (held-out logs)."""
@@ -335,9 +332,11 @@ class Replayer:
                                capture_output=True, text=True)
             if p.returncode != 0:
                 raise RuntimeError(f"replay of {log['path']}: stc run: rc {p.returncode}: {p.stderr.strip()[-300:]}")
-            rep = read_log(base + ".h5")
-            chosen = {int(n.split(".")[0][4:]) for n in statistics(log) if n.startswith("held")}
-            st = {k: v[0] for k, v in statistics(rep, exclude=dead_stations(log), held=chosen).items()}
+            rep = read_log(base + ".h5", hashed=False)
+            if "chosen" not in log:  # the log's own choices, once per log
+                log["dead"] = dead_stations(log)
+                log["chosen"] = {int(n.split(".")[0][4:]) for n in statistics(log) if n.startswith("held")}
+            st = {k: v[0] for k, v in statistics(rep, exclude=log["dead"], held=log["chosen"]).items()}
             if check:
                 st["aprbs.hammerstein_e_rms"] = hammerstein_e_rms(self.stc, base + ".h5", rep)
             os.unlink(base + ".h5")
@@ -482,9 +481,9 @@ def stat_table(logs, log_stats, fit, values, kinds):
         for name, (v, kind, _) in ls.items():
             if kind in kinds:
                 sv = sims[li].get(name, float("nan"))
+                n = fit.noise[li][name]
                 rows.append({"log": os.path.basename(lg["path"]), "statistic": name, "kind": kind, "logged": v,
-                             "simulated": sv, "noise": fit.noise[li][name] if li < len(fit.noise) else float("nan"),
-                             "residual": (sv - v) / (math.sqrt(2.0) * fit.noise[li][name]) if li < len(fit.noise) else None})
+                             "simulated": sv, "noise": n, "residual": (sv - v) / (math.sqrt(2.0) * n)})
     return rows
 
 
