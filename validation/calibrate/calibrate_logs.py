@@ -7,25 +7,30 @@
 
 What a log is read for (never its truth datasets: `truth/*`, `actuator/phi_deg` are not opened):
 `sample/p_psia` (the volts through the rig file's calibration, as logged), `sample/p0_psia`, `sample/t0_R`,
-`actuator/phi_cmd_deg`, `control/x_meas_in` (the LE estimate of the scenario's measurement method) and the
-`scenario` attribute (its run sequence and measurement). Each log is cut into what it can inform:
+`actuator/phi_cmd_deg`, `control/x_meas_in` (the LE estimate of the scenario's measurement method), the
+`scenario` attribute (its run sequence and measurement) and, where the log has one, the optical LE track
+(`optical/time_s`, `optical/x_le_in`: a shadowgraph's frames, NaN where a frame shows no LE; the replays then
+give the plant's LE at the same frame rate). Each log is cut into what it can inform:
   - the tare (the first `run_sequence.tare_s`, ramp at tare_deg): the stations' p/P0 (the Fanno profile:
     friction.cf_ref), their fluctuation (transducers.upstream_sigma_q) and P0's sample-to-sample noise
     (transducers.white_noise_psi: the P0 channel carries the white noise and no flow fluctuation);
   - held commands (>= 0.5 s): the stations' pressure ratios to their tare and the LE's mean (the static map:
-    ramp.k2_per_deg2, friction.cf_ref); held >= 1.3 s also the LE's std and its median range in 51 ms (the unsteadiness:
-    unsteadiness.throat_sigma, unsteadiness.throat_tau_s);
+    ramp.k2_per_deg2, friction.cf_ref); held >= 1 s also the LE's std and its median range in 51 ms (the
+    unsteadiness: unsteadiness.throat_sigma, unsteadiness.throat_tau_s);
   - a programme of >= 20 command changes (APRBS): the LE's mean, std and 10 ms increments (both).
+The LE's statistics count only where the pressures show the train in the array (in_view) and the estimator
+placed it in the duct: a held command where that holds for >= 80 % of its samples, the programme's samples where
+it holds.
 A parameter that no given log informs keeps its prior (the base's) value and is named so.
 
 The plant is run on each log's own inputs: its scenario with the ramp programme replaced by the logged
 command (as steps), open loop, at the log's mean P0 and T0, with the candidate calibration and a fixed
 seed. Each statistic s_j is matched, not the time series: r_j = (sim_j - log_j) / (sqrt(2) n_j), n_j its
-seed-to-seed spread (five seeds at the start values, with a floor), so that r_j ~ N(0, 1) at the truth.
-The fit goes by stages that follow what informs what (tare -> cf_ref and the transducer noise; static ->
-k2; unsteadiness -> sigma and tau), then a joint polish of all; each a bounded Nelder-Mead on the parameters
-scaled to [0, 1] (the statistics are deterministic at fixed seeds but not smooth: an edge frame or a
-crossing makes them jump). Uncertainties: the Jacobian of r at the fit by central differences, covariance
+seed-to-seed spread (five seeds at the start values, with floors: seed_noise), so that r_j ~ N(0, 1) at the
+truth. The fit goes by stages that follow what informs what (tare -> the transducer noise; tare and static ->
+cf_ref; static -> k2; unsteadiness -> sigma and tau), pass after pass until the values settle (run_fit); each
+a bounded Nelder-Mead (one parameter: Brent's bounded search) on the parameters scaled to [0, 1] (the
+statistics are deterministic at fixed seeds but not smooth: an edge frame or a crossing makes them jump). Uncertainties: the Jacobian of r at the fit by central differences, covariance
 (J^T J)^-1; parameters that trade off show as a large correlation and are named.
 Every replay is cached in WORK (keyed by the candidate calibration's text, the log and the seed): a rerun
 resumes. Progress goes to stderr; --json prints a summary."""
@@ -63,9 +68,14 @@ PARAMS = {
 # that product and not the split (measured: docs/results/calibrate-logs-round-trip.md). Name it in --params to
 # fit it anyway; the fit then reports the trade-off.
 DEFAULT_PARAMS = ",".join(k for k in PARAMS if k != "unsteadiness.throat_tau_s")
-STAGES = [("tare", ["friction.cf_ref", "transducers.upstream_sigma_q", "transducers.white_noise_psi"]),
-          ("static", ["ramp.k2_per_deg2"]),
-          ("unsteady", ["unsteadiness.throat_sigma", "unsteadiness.throat_tau_s"])]
+# The stages: (label, the parameters, the families of statistics they are fitted on). Friction has a stage of its
+# own on the tare and the held commands together: the held ratios pin it 5-10x more sharply than the tare's p/P0
+# (ten library logs: a 2 % change costs 2600 there and 28 in the tare), so fitted on the tare alone it lands where the
+# tare's small biases put it (-2 %) and k2 then compensates (+15 %).
+STAGES = [("tare", ["transducers.upstream_sigma_q", "transducers.white_noise_psi"], ["tare"]),
+          ("friction", ["friction.cf_ref"], ["tare", "static"]),
+          ("static", ["ramp.k2_per_deg2"], ["static"]),
+          ("unsteady", ["unsteadiness.throat_sigma", "unsteadiness.throat_tau_s"], ["unsteady"])]
 REQUIRED = ["time_s", "sample/p_psia", "sample/p0_psia", "sample/t0_R", "actuator/phi_cmd_deg", "control/x_meas_in"]
 NOISE_SEEDS = (9101, 9102, 9103, 9104, 9105)
 FIT_SEED = 9101
@@ -105,6 +115,8 @@ def read_log(path, hashed=True):
                "rate": float(f.attrs["sample_rate_hz"]), "scenario": yaml.safe_load(text_attr(f, "scenario")),
                "t": f["time_s"][:], "p": f["sample/p_psia"][:], "p0": f["sample/p0_psia"][:],
                "t0": f["sample/t0_R"][:], "cmd": f["actuator/phi_cmd_deg"][:], "x": f["control/x_meas_in"][:]}
+        if "optical/time_s" in f and "optical/x_le_in" in f:
+            log["optical"] = (f["optical/time_s"][:], f["optical/x_le_in"][:])
     n = min(len(log[k]) for k in ("t", "p", "p0", "t0", "cmd", "x"))
     if n < 10:
         raise LogError(f"{path}: {who} holds {n} samples")
@@ -142,6 +154,21 @@ def in_array(x):
     return x[np.isfinite(x) & (x > 0.5) & (x < 23.0)]
 
 
+# A station behind the train's leading edge reads at least this ratio to its tare (measured on the plant: 1.0 ahead
+# of the train, 2.0-2.8 behind it, nothing between), so the LE is in the array when one of stations 1-13 does.
+TRAIN_RISE = 1.3
+
+
+def in_view(p, p0, ref, skip):
+    """Per sample: True where the pressures say the train's LE is inside the array (a station of 1-13, not
+    SKIPped, reads >= TRAIN_RISE x its tare ratio REF). Beyond the last station the estimator has no crossing to
+    find and, without its edge rules, reports noise: those samples inform nothing."""
+    live = [i for i in range(13) if i + 1 not in skip]
+    if not live:
+        return np.zeros(len(p0), dtype=bool)
+    return np.max(p[:, live] / (p0[:, None] * ref[live]), axis=1) >= TRAIN_RISE
+
+
 def dead_stations(log):
     """Stations (1-based) the log cannot be trusted on: a NaN, or a reading that does not move (a dead channel or
     a stuck one) over the deployed part. They are left out of every statistic, here and in the replays."""
@@ -154,10 +181,10 @@ def dead_stations(log):
     return bad
 
 
-def statistics(log, exclude=None, held=None):
+def statistics(log, exclude=None, want=None):
     """{name: (value, kind, floor)}: what the log says, each with the family that it informs. EXCLUDE: stations
-    (1-based) left out (default: the log's dead ones). HELD: for a replay, the held windows that its log chose
-    (where the log sees the LE): they are scored whatever the replay's LE does there."""
+    (1-based) left out (default: the log's dead ones). WANT: for a replay, the names of its log's statistics: the
+    windows its log chose (where the log sees the LE) are scored whatever the replay's LE does there."""
     s, seg, fs = {}, segments(log), log["rate"]
     p, p0, x = log["p"], log["p0"], log["x"]
     skip = set(dead_stations(log) if exclude is None else exclude)
@@ -174,45 +201,110 @@ def statistics(log, exclude=None, held=None):
     # ratio: a transducer's gain error cancels, as it does on the rig), else to P0.
     ref = (p[seg["tare"][0]:seg["tare"][1]].mean(axis=0) / p0[seg["tare"][0]:seg["tare"][1]].mean()
            if seg["tare"] else np.ones(14))
-    # Only where the log sees the LE inside the array: a train near the hinge or not formed makes every statistic
-    # a switch (formation, swallowing), which a fit of the map's shape must not chase.
+    # The train's rise is judged against the tare, or without one against each station's lowest level over the
+    # deployed part (5th percentile of p/P0: the station ahead of the train).
+    rise_ref = ref if seg["tare"] else np.percentile(p[seg["deploy"]:] / p0[seg["deploy"]:, None], 5, axis=0)
+    # Only where the log sees the LE inside the array (the pressures say the train is there, and the estimator
+    # placed it in the duct): a train beyond the last station, near the hinge or not formed makes every statistic
+    # a switch (formation, swallowing) or the estimator's noise, which a fit of the map's shape must not chase.
     for k, (a, b) in enumerate(seg["held"]):
-        xs = in_array(x[a:b])
-        if (len(xs) >= 0.8 * (b - a)) if held is None else (k in held and len(xs) >= 2):
+        seen = in_view(p[a:b], p0[a:b], rise_ref, skip)
+        xs = in_array(x[a:b][seen])
+        if (len(xs) >= 0.8 * (b - a)) if want is None else (f"held{k}.x_mean" in want and len(xs) >= 2):
             m0 = p0[a:b].mean()
+            # A station that the LE crosses during the window is a switch (its mean says how long the LE spent
+            # upstream of it, which x_mean says better): only stations wholly ahead of or behind the train count.
+            behind = (p[a:b] / (p0[a:b, None] * rise_ref) >= TRAIN_RISE).mean(axis=0)
             for i in range(14):
-                if i + 1 not in skip:
-                    s[f"held{k}.p{i + 1}"] = (p[a:b, i].mean() / m0 / ref[i], "static", 2e-3)
+                name = f"held{k}.p{i + 1}"
+                if i + 1 not in skip and ((behind[i] in (0.0, 1.0)) if want is None else name in want):
+                    s[name] = (p[a:b, i].mean() / m0 / ref[i], "static", 2e-3)
             s[f"held{k}.x_mean"] = (float(xs.mean()), "static", 0.02)
             if (b - a) / fs >= LONG_HELD_S:
                 s[f"held{k}.x_std"] = (float(xs.std()), "unsteady", 0.01)
                 w = max(2, int(round(0.0512 * fs)))
-                xw = x[a:b][: (b - a) // w * w].reshape(-1, w)
+                xw = np.where(seen, x[a:b], np.nan)[: (b - a) // w * w].reshape(-1, w)
                 ok = np.all(np.isfinite(xw), axis=1)
                 if ok.sum() >= 5:
                     s[f"held{k}.x_range51"] = (float(np.median(np.ptp(xw[ok], axis=1))), "unsteady", 0.01)
+    if "optical" in log:
+        s.update(optical_statistics(log, seg, want))
     if seg["aprbs"]:
         a, b = seg["aprbs"]
-        xs = in_array(x[a:b])
-        if len(xs) >= 0.8 * (b - a):
+        seen = in_view(p[a:b], p0[a:b], rise_ref, skip)
+        xs = in_array(x[a:b][seen])
+        if (len(xs) >= 0.8 * (b - a)) if want is None else ("aprbs.x_mean" in want and len(xs) >= 2):
             s["aprbs.x_mean"] = (float(xs.mean()), "static", 0.02)
             s["aprbs.x_std"] = (float(xs.std()), "unsteady", 0.01)
             lag = max(1, int(round(0.01 * fs)))
-            d = x[a + lag:b] - x[a:b - lag]
-            s["aprbs.dx10_std"] = (float(np.nanstd(d)), "unsteady", 0.005)
+            xv = np.where(seen, x[a:b], np.nan)
+            s["aprbs.dx10_std"] = (float(np.nanstd(xv[lag:] - xv[:-lag])), "unsteady", 0.005)
     return s
+
+
+def optical_statistics(log, seg, want=None):
+    """The optical LE's (a shadowgraph track: `optical/time_s`, `optical/x_le_in`, NaN where a frame shows no LE)
+    statistics: per held command its mean (static) and, held >= 1 s, its std (unsteady); over an APRBS programme
+    its mean, std and the std of its 10 ms increments. A window counts where >= 80 % of its frames show the LE:
+    the camera sees it where the array does not (beyond the last station), without the estimator's error. WANT:
+    as statistics()."""
+    t_f, x_f = log["optical"]
+    t, fs, s = log["t"], log["rate"], {}
+
+    def chosen(xo, name, least):
+        n = int(np.isfinite(xo).sum())
+        return (len(xo) >= least and n >= 0.8 * len(xo)) if want is None else (name in want and n >= 2)
+
+    def frames(a, b):
+        i0, i1 = np.searchsorted(t_f, [t[a] - 0.5 / fs, t[b - 1] + 0.5 / fs])
+        return x_f[i0:i1]
+    for k, (a, b) in enumerate(seg["held"]):
+        xo = frames(a, b)
+        if chosen(xo, f"held{k}.xo_mean", 5):
+            s[f"held{k}.xo_mean"] = (float(np.nanmean(xo)), "static", 0.02)
+            if (b - a) / fs >= LONG_HELD_S:
+                s[f"held{k}.xo_std"] = (float(np.nanstd(xo)), "unsteady", 0.01)
+    if seg["aprbs"]:
+        a, b = seg["aprbs"]
+        xo = frames(a, b)
+        if chosen(xo, "aprbs.xo_mean", 20):
+            s["aprbs.xo_mean"] = (float(np.nanmean(xo)), "static", 0.02)
+            s["aprbs.xo_std"] = (float(np.nanstd(xo)), "unsteady", 0.01)
+            lag = max(1, int(round(0.01 * len(t_f) / max(t_f[-1] - t_f[0], 1e-9))))
+            s["aprbs.dxo10_std"] = (float(np.nanstd(xo[lag:] - xo[:-lag])), "unsteady", 0.005)
+    return s
+
+
+def shadowgraph(rep_path, frame_rate_hz):
+    """A replay's optical track as the rig's camera would have had it: the plant's LE at the frame instants
+    (every sample_rate / frame_rate-th sample, as sim/plant/shadowgraph.hpp), NaN with no train formed."""
+    with h5py.File(rep_path, "r") as f:
+        t, x, formed = f["time_s"][:], f["truth/x_le_in"][:], f["truth/formed"][:]
+        fs = float(f.attrs["sample_rate_hz"])
+    step = max(1, int(round(fs / frame_rate_hz)))
+    k = np.arange(step - 1, len(t), step)
+    return t[k], np.where(formed[k] > 0, x[k], np.nan)
+
+
+def frame_rate(optical):
+    t_f = optical[0]
+    return float((len(t_f) - 1) / (t_f[-1] - t_f[0])) if len(t_f) > 1 and t_f[-1] > t_f[0] else 500.0
 
 
 def hammerstein_e_rms(stc, path, log):
     """Table 5.10's check on a log with an APRBS programme: the phi_meas -> x_Meas Hammerstein model (cubic map,
-    ARX(2, 2), nk 1; `stc identify`) fitted on the programme, its free-run e_RMS there, in; NaN without one."""
+    ARX(2, 2), nk 1; `stc identify`) fitted on the programme, its free-run e_RMS there, in; NaN without one.
+    The map and the ARX in one least squares (--static-method regress): over an APRBS of 2 deg (what keeps the LE
+    in the array on a steep map) the two-stage method's rank-1 step is ill-conditioned, and one seed in four gave a
+    cubic of coefficients 6179, -976, 51.5, -0.906 and a free run of 1.83 in against 0.86-0.98 for the others;
+    regress gave 1.11-1.24 over the same four."""
     seg = segments(log)
     if not seg["aprbs"]:
         return float("nan")
     t0 = seg["aprbs"][0] / log["rate"]
     model = f"{path}.{os.getpid()}.{threading.get_ident()}.model.yaml"
     p = subprocess.run([stc, "identify", "--data", path, "--input", "phi_meas", "--output", "x_meas", "--na", "2",
-                        "--nb", "2", "--nk", "1", "--t-start-s", f"{t0:.3f}", "-o", model, "--json"],
+                        "--nb", "2", "--nk", "1", "--static-method", "regress", "--t-start-s", f"{t0:.3f}", "-o", model, "--json"],
                        capture_output=True, text=True)
     if os.path.exists(model):
         os.unlink(model)
@@ -307,7 +399,7 @@ class Replayer:
         sc["duration_s"] = (len(cmd) / fs) if not tare_only else min(len(cmd) / fs, (dep + 1) / fs)
         sc["sample_rate_hz"] = fs
         sc["plant"] = {**(sc.get("plant") or {}), "calibration": cal_path, "model": "quasi1d"}
-        sc["output"] = {"truth": False}
+        sc["output"] = {"truth": "optical" in log}  # the plant's LE stands in for the rig's camera
         return sc
 
     def replay_file(self, log, values, seed, path):
@@ -333,10 +425,12 @@ class Replayer:
             if p.returncode != 0:
                 raise RuntimeError(f"replay of {log['path']}: stc run: rc {p.returncode}: {p.stderr.strip()[-300:]}")
             rep = read_log(base + ".h5", hashed=False)
+            if "optical" in log:
+                rep["optical"] = shadowgraph(base + ".h5", frame_rate(log["optical"]))
             if "chosen" not in log:  # the log's own choices, once per log
                 log["dead"] = dead_stations(log)
-                log["chosen"] = {int(n.split(".")[0][4:]) for n in statistics(log) if n.startswith("held")}
-            st = {k: v[0] for k, v in statistics(rep, exclude=log["dead"], held=log["chosen"]).items()}
+                log["chosen"] = set(statistics(log))
+            st = {k: v[0] for k, v in statistics(rep, exclude=log["dead"], want=log["chosen"]).items()}
             if check:
                 st["aprbs.hammerstein_e_rms"] = hammerstein_e_rms(self.stc, base + ".h5", rep)
             os.unlink(base + ".h5")
@@ -370,15 +464,26 @@ class Fit:
         self.noise = self.seed_noise()
 
     def seed_noise(self):
-        """n_j: each statistic's spread over five seeds at the start values (floored)."""
+        """n_j: each statistic's spread over five seeds at the current values, floored by its own floor and by half
+        the median spread of its family in its log (the same statistic over the log's windows: `held*.x_mean`,
+        `held*.p7`, ...). Five seeds estimate a spread to about +-35 %, and now and then far too small (the lower
+        5 % point is 0.4x): the family's floor keeps one such statistic from ruling the cost."""
         runs = [self.rep.all_stats(self.logs, self.values, s) for s in NOISE_SEEDS]
         noise = []
         for li, ls in enumerate(self.log_stats):
+            sd = {}
+            for name in ls:
+                vals = [r[li].get(name, float("nan")) for r in runs]
+                sd[name] = float(np.std(vals, ddof=1)) if all(math.isfinite(v) for v in vals) else float("nan")
+            family = {}
+            for name, v in sd.items():
+                if math.isfinite(v):
+                    family.setdefault(re.sub(r"^held\d+\.", "held.", name), []).append(v)
             n = {}
             for name, (_, _, floor) in ls.items():
-                vals = [r[li].get(name, float("nan")) for r in runs]
-                sd = float(np.std(vals, ddof=1)) if all(math.isfinite(v) for v in vals) else float("nan")
-                n[name] = max(sd, floor) if math.isfinite(sd) else floor
+                fam = family.get(re.sub(r"^held\d+\.", "held.", name))
+                floor = max(floor, 0.5 * float(np.median(fam))) if fam else floor
+                n[name] = max(sd[name], floor) if math.isfinite(sd[name]) else floor
             noise.append(n)
         return noise
 
@@ -398,7 +503,7 @@ class Fit:
         return np.array(r), names
 
     def stage(self, keys, kinds, label):
-        from scipy.optimize import minimize
+        from scipy.optimize import minimize, minimize_scalar
         keys = [k for k in keys if k in self.bounds]
         if not keys:
             return
@@ -420,10 +525,27 @@ class Fit:
                   + f" cost={c:.4g}", file=sys.stderr)
             return c
         n = len(keys)
-        simplex = [z0] + [np.clip(z0 + 0.15 * np.eye(n)[i] * (1 if z0[i] <= 0.8 else -1), 0, 1) for i in range(n)]
         try:
-            minimize(cost, z0, method="Nelder-Mead", bounds=[(0.0, 1.0)] * n,
-                     options={"initial_simplex": np.array(simplex), "xatol": 0.005, "fatol": 0.05, "maxfev": 60 * n})
+            if n == 1:
+                # One parameter: the start, then Brent's bounded search over +-0.15 of its range about it (about
+                # 10 evaluations to 0.004 of the range, where Nelder-Mead took 45-50), moved once if the minimum
+                # is at the window's inner edge. The statistics are rough at that scale: the best evaluation wins,
+                # the start included.
+                cost(z0)
+                w0, w1 = max(0.0, z0[0] - 0.15), min(1.0, z0[0] + 0.15)
+                for _ in range(2):
+                    z = minimize_scalar(lambda v: cost([v]), bounds=(w0, w1), method="bounded",
+                                        options={"xatol": 0.004}).x
+                    if not ((z - w0 < 0.01 and w0 > 0.0) or (w1 - z < 0.01 and w1 < 1.0)):
+                        break
+                    w0, w1 = max(0.0, z - 0.15), min(1.0, z + 0.15)
+            else:
+                # fatol: a cost change below 1 (chi-square) is below the statistics' own resolution.
+                simplex = [z0] + [np.clip(z0 + 0.15 * np.eye(n)[i] * (1 if z0[i] <= 0.8 else -1), 0, 1)
+                                  for i in range(n)]
+                minimize(cost, z0, method="Nelder-Mead", bounds=[(0.0, 1.0)] * n,
+                         options={"initial_simplex": np.array(simplex), "xatol": 0.005, "fatol": 1.0,
+                                  "maxfev": 60 * n})
         except StopIteration:
             print(f"  {label}: stopped at --max-evals {self.max_evals}", file=sys.stderr)
         print(f"calibrate: {label}: " + ", ".join(f"{k} {best[0][k]:.5g}" for k in keys) + f" (cost {best[1]:.4g}, "
@@ -624,23 +746,36 @@ def announce(logs, log_stats):
         lacks = ([] if seg["tare"] else ["tare (run_sequence.tare_s >= 0.4 s)"]) + \
                 ([] if seg["held"] else [f"held command (>= {HELD_MIN_S:g} s)"]) + \
                 ([] if seg["aprbs"] else [f"APRBS programme (>= {APRBS_CHANGES} command changes)"])
-        print(f"calibrate: {name}: informs {', '.join(kinds_of(ls)) or 'nothing'} ({len(ls)} statistics)"
+        optical = (f"; its optical LE track: {len(lg['optical'][0])} frames, "
+                   f"{sum('.xo_' in n or '.dxo' in n for n in ls)} statistics") if "optical" in lg else ""
+        print(f"calibrate: {name}: informs {', '.join(kinds_of(ls)) or 'nothing'} ({len(ls)} statistics{optical})"
               + (f"; it has no {', no '.join(lacks)}" if lacks else ""), file=sys.stderr)
 
 
 def run_fit(fit, informed, fitted, max_evals):
-    """The stages twice (the spreads re-estimated between), then the joint polish; → (cost, n, sd, trade-offs)."""
+    """The stages in turn, pass after pass (the spreads re-estimated after the first), until a pass moves no
+    parameter by more than 1 % of its range (at most three); → (cost, n, sd, trade-offs).
+    The coupling between the families (the forcing's level shifts the LE's mean on the static map; the friction
+    shows in the tare and in the held ratios) is settled by the passes, each stage fitting its family at the
+    others' latest values. No joint fit of everything on every statistic: there the ~1000 static statistics,
+    whose realisation at a fixed seed changes with every parameter, outweigh the dozen unsteady ones, and a
+    joint Nelder-Mead moved the forcing's sigma by -70 % to chase the static statistics' seed noise (ten
+    library logs: cost 1160 -> 982, i.e. within what 5 free parameters buy from noise of that roughness)."""
     kinds_all = sorted(informed)
-    for pass_ in (1, 2):
-        for kind, keys in STAGES:
-            if kind in informed:
-                fit.stage(keys, [kind], f"{kind} (pass {pass_})")
+    for pass_ in (1, 2, 3):
+        before = dict(fit.values)
+        for label, keys, kinds in STAGES:
+            kinds = [k for k in kinds if k in informed]
+            if kinds:
+                fit.stage(keys, kinds, f"{label} (pass {pass_})")
+        moved = [k for k, _, _ in fitted
+                 if abs(fit.values[k] - before[k]) > 0.01 * (fit.bounds[k][1] - fit.bounds[k][0])]
         if pass_ == 1:
             # A statistic's spread depends on where the LE sits and how hard it is forced: estimated again at
             # the first pass's values, the stages rerun with it.
             fit.noise = fit.seed_noise()
-    fit.max_evals = min(max_evals, 40)  # the stages did the search; the joint pass settles their coupling
-    fit.stage([k for k, _, _ in fitted], kinds_all, "joint")
+        elif not moved:
+            break
     r, _ = fit.residuals(fit.values, kinds_all)
     cost = float(np.sum(r * r))
     sd, corr, keys = fit.uncertainty(kinds_all, cost, len(r))

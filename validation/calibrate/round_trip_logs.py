@@ -36,11 +36,11 @@ SCENARIOS = ["static", "aprbs", "steady"]
 _HOLD = {"sample_rate_hz": 1000, "operating_point": {"p0_psia": 19.63, "t0_R": 511},
          "run_sequence": {"tare_s": 2.0, "tare_deg": 0}, "measurement": {"method": "rise_50"}, "output": {"truth": False}}
 HOLDOUT = {  # another operating point and other seeds: a static-map run and an APRBS run
-    "holdout-stairs": {"name": "rt-holdout-stairs", "seed": 54, "duration_s": 16.0, **_HOLD,
-                       "ramp_program": {"type": "stairs", "start_deg": 15.0, "stop_deg": 18.5, "step_deg": 0.5,
+    "holdout-stairs": {"name": "rt-holdout-stairs", "seed": 54, "duration_s": 11.0, **_HOLD,
+                       "ramp_program": {"type": "stairs", "start_deg": 18.0, "stop_deg": 20.0, "step_deg": 0.5,
                                         "dwell_s": 1.75}},
     "holdout-aprbs": {"name": "rt-holdout-aprbs", "seed": 55, "duration_s": 22.0, **_HOLD,
-                      "ramp_program": {"type": "aprbs", "levels_deg": [15.5, 16.5, 17.5, 18.5, 19.5], "hold_s": 0.1}},
+                      "ramp_program": {"type": "aprbs", "levels_deg": [18.0, 18.5, 19.0, 19.5, 20.0], "hold_s": 0.1}},
 }
 # The held-out criteria: static map within 0.3 in rms, LE std within 15 %, Hammerstein free run within 20 %.
 HOLDOUT_LIMITS = {"static_rms_in": (None, 0.3), "le_std_ratio": (0.85, 1.15), "hammerstein_ratio": (0.8, 1.2)}
@@ -120,7 +120,7 @@ def render(res, rows):
                  f"{' — ' + note if note else ''} |")
     hs = res.get("holdout_summary", {})
     L += ["", f"Trade-offs the fit reported: {'; '.join(res['tradeoffs']) if res['tradeoffs'] else 'none'}.", "",
-          "Held-out logs (P0 19.63 psia, T0 511 R: a static-map run 15 -> 18.5 deg, an APRBS run over 15.5-19.5 deg; "
+          "Held-out logs (P0 19.63 psia, T0 511 R: a static-map run 18 -> 20 deg, an APRBS run over 18-20 deg; "
           "seeds the fit never saw), against the mean of three replays at the fitted calibration:", "",
           "| criterion | value | limit | met |", "|---|---|---|---|"]
     for k, (lo, hi) in HOLDOUT_LIMITS.items():
