@@ -30,10 +30,10 @@ seed-to-seed spread (five seeds at the start values, with floors: seed_noise), s
 truth. The fit goes by stages that follow what informs what (tare -> the transducer noise; tare and static ->
 cf_ref; static -> k2; unsteadiness -> sigma and tau), pass after pass until the values settle (run_fit); each
 a bounded Nelder-Mead (one parameter: Brent's bounded search) on the parameters scaled to [0, 1] (the
-statistics are deterministic at fixed seeds but not smooth: an edge frame or a crossing makes them jump). Uncertainties: the Jacobian of r at the fit by central differences, covariance
-(J^T J)^-1; parameters that trade off show as a large correlation and are named.
-Every replay is cached in WORK (keyed by the candidate calibration's text, the log and the seed): a rerun
-resumes. Progress goes to stderr; --json prints a summary."""
+statistics are deterministic at fixed seeds but not smooth: an edge frame or a crossing makes them jump).
+Uncertainties: the Jacobian of r at the fit by central differences, covariance (J^T J)^-1; parameters that
+trade off show as a large correlation and are named. Every replay is cached in WORK (keyed by the candidate
+calibration's text, the log, the seed and this file's code): a rerun resumes. Progress goes to stderr; --json prints a summary."""
 import argparse
 import concurrent.futures as cf
 import hashlib
@@ -304,7 +304,8 @@ def hammerstein_e_rms(stc, path, log):
     t0 = seg["aprbs"][0] / log["rate"]
     model = f"{path}.{os.getpid()}.{threading.get_ident()}.model.yaml"
     p = subprocess.run([stc, "identify", "--data", path, "--input", "phi_meas", "--output", "x_meas", "--na", "2",
-                        "--nb", "2", "--nk", "1", "--static-method", "regress", "--t-start-s", f"{t0:.3f}", "-o", model, "--json"],
+                        "--nb", "2", "--nk", "1", "--static-method", "regress", "--t-start-s", f"{t0:.3f}", "-o", model,
+                        "--json"],
                        capture_output=True, text=True)
     if os.path.exists(model):
         os.unlink(model)
