@@ -19,7 +19,7 @@ YAML
 "$stc" run "$w/run.yaml" -o "$w/run.h5" --no-progress > /dev/null
 "$stc" calibrate --logs "$w/run.h5" --params friction.cf_ref --max-evals 8 -o "$w/cal.yaml" --work "$w/work" --json \
   > "$w/out.json" 2> "$w/err.txt"
-grep -q "run.h5: informs static, tare, unsteady" "$w/err.txt" || { cat "$w/err.txt"; echo "no 'informs' line"; exit 1; }
+grep -q "run.h5: informs downstream, static, tare, unsteady" "$w/err.txt" || { cat "$w/err.txt"; echo "no 'informs' line"; exit 1; }
 /usr/bin/python3 - "$w" "$src" <<'PY'
 import json, sys, yaml
 w = sys.argv[1]

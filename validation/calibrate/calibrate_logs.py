@@ -17,7 +17,9 @@ give the plant's LE at the same frame rate). Each log is cut into what it can in
   - held commands (>= 0.5 s): the stations' pressure ratios to their tare and the LE's mean (the static map:
     ramp.k2_per_deg2, friction.cf_ref); held >= 1 s also the LE's std and its median range in 51 ms (the
     unsteadiness: unsteadiness.throat_sigma, unsteadiness.throat_tau_s);
-  - a programme of >= 20 command changes (APRBS): the LE's mean, std and 10 ms increments (both).
+  - a programme of >= 20 command changes (APRBS): the LE's mean, std and 10 ms increments (both);
+  - held commands, the stations wholly behind the train: their sample-to-sample fluctuation
+    (transducers.downstream_sigma_q1).
 The LE's statistics count only where the pressures show the train in the array (in_view) and the estimator
 placed it in the duct: a held command where that holds for >= 80 % of its samples, the programme's samples where
 it holds.
@@ -59,6 +61,7 @@ PARAMS = {
     "friction.cf_ref": (0.0015, 0.0035, "tare", None),
     "transducers.upstream_sigma_q": (0.0005, 0.02, "tare", 0.004),
     "transducers.white_noise_psi": (0.0005, 0.05, "tare", 0.005),
+    "transducers.downstream_sigma_q1": (0.002, 0.1, "downstream", 0.02),
     "ramp.k2_per_deg2": (0.0, 0.0008, "static", None),
     "unsteadiness.throat_sigma": (0.0005, 0.012, "unsteady", 0.0),
     "unsteadiness.throat_tau_s": (0.0012, 0.03, "unsteady", 0.01),
@@ -75,6 +78,7 @@ DEFAULT_PARAMS = ",".join(k for k in PARAMS if k != "unsteadiness.throat_tau_s")
 STAGES = [("tare", ["transducers.upstream_sigma_q", "transducers.white_noise_psi"], ["tare"]),
           ("friction", ["friction.cf_ref"], ["tare", "static"]),
           ("static", ["ramp.k2_per_deg2"], ["static"]),
+          ("downstream", ["transducers.downstream_sigma_q1"], ["downstream"]),
           ("unsteady", ["unsteadiness.throat_sigma", "unsteadiness.throat_tau_s"], ["unsteady"])]
 REQUIRED = ["time_s", "sample/p_psia", "sample/p0_psia", "sample/t0_R", "actuator/phi_cmd_deg", "control/x_meas_in"]
 NOISE_SEEDS = (9101, 9102, 9103, 9104, 9105)
@@ -219,6 +223,18 @@ def statistics(log, exclude=None, want=None):
                 name = f"held{k}.p{i + 1}"
                 if i + 1 not in skip and ((behind[i] in (0.0, 1.0)) if want is None else name in want):
                     s[name] = (p[a:b, i].mean() / m0 / ref[i], "static", 2e-3)
+            # Behind the train the wall sees the subsonic flow's fluctuation (transducers.downstream_sigma_q1): its
+            # sample-to-sample part, over the stations wholly behind but the first of them (the LE's slow wander,
+            # 40-60 ms, hardly moves a 1 ms difference, but at the foot of the train the stations' fast position
+            # jitter on the steep rise does; the white noise, a few % of it, is the tare's).
+            live = [i for i in range(14) if i + 1 not in skip]
+            back = [i for i in live if behind[i] == 1.0][1:]
+            if not back and want is not None:  # a replay whose LE sits further back than its log's: what it has
+                back = [i for i in live if behind[i] == 1.0] or [i for i in live if behind[i] > 0.5]
+            name = f"held{k}.behind_sd"
+            if back and (want is None or name in want):
+                d = np.diff(p[a:b, back], axis=0).std(axis=0) / math.sqrt(2.0) / m0
+                s[name] = (float(d.mean()), "downstream", 1e-5)
             s[f"held{k}.x_mean"] = (float(xs.mean()), "static", 0.02)
             if (b - a) / fs >= LONG_HELD_S:
                 s[f"held{k}.x_std"] = (float(xs.std()), "unsteady", 0.01)

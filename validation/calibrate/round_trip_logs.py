@@ -5,8 +5,8 @@ ones are calibrated back, starting from the shipped calibration.
     validation/calibrate/round_trip_logs.py [--stc build/default/app/stc] [--work DIR] [--out FILE.md] [--check]
 
 1. The "rig": data/plant_calibration.yaml with the throat forcing's size x1.4 and time scale x0.6, the
-   friction coefficient x0.85, the blockage curvature k2 x1.3 and the transducers' white noise x2 (the
-   upstream fluctuation left as shipped).
+   friction coefficient x0.85, the blockage curvature k2 x1.3, the transducers' white noise and the fluctuation
+   behind the train x2 (the upstream fluctuation left as shipped).
 2. Its logs, written without their truth datasets (output.truth: false): the scenarios of
    validation/calibrate/round_trip/ (a static-map run, an APRBS run, a steady run at another P0 and T0), and
    two held-out runs at a third operating point that the fit does not see (a static-map run, an APRBS run).
@@ -31,14 +31,16 @@ sys.path.insert(0, os.path.join(ROOT, "validation", "calibrate"))
 import calibrate_logs as CL  # noqa: E402
 
 CHANGES = {"unsteadiness.throat_sigma": 1.4, "unsteadiness.throat_tau_s": 0.6, "friction.cf_ref": 0.85,
-           "ramp.k2_per_deg2": 1.3, "transducers.white_noise_psi": 2.0}
+           "ramp.k2_per_deg2": 1.3, "transducers.white_noise_psi": 2.0, "transducers.downstream_sigma_q1": 2.0}
 SCENARIOS = ["static", "aprbs", "steady"]
 _HOLD = {"sample_rate_hz": 1000, "operating_point": {"p0_psia": 19.63, "t0_R": 511},
          "run_sequence": {"tare_s": 2.0, "tare_deg": 0}, "measurement": {"method": "rise_50"}, "output": {"truth": False}}
-HOLDOUT = {  # another operating point and other seeds: a static-map run and an APRBS run
-    "holdout-stairs": {"name": "rt-holdout-stairs", "seed": 54, "duration_s": 11.0, **_HOLD,
+# Another operating point and other seeds: a static-map run and an APRBS run. The stairs hold 2.5 s as the fitted
+# run does: a window's LE mean spreads by ~0.4 in from seed to seed over 1.45 s, the 0.3 in criterion's own size.
+HOLDOUT = {
+    "holdout-stairs": {"name": "rt-holdout-stairs", "seed": 54, "duration_s": 14.5, **_HOLD,
                        "ramp_program": {"type": "stairs", "start_deg": 18.0, "stop_deg": 20.0, "step_deg": 0.5,
-                                        "dwell_s": 1.75}},
+                                        "dwell_s": 2.5}},
     "holdout-aprbs": {"name": "rt-holdout-aprbs", "seed": 55, "duration_s": 22.0, **_HOLD,
                       "ramp_program": {"type": "aprbs", "levels_deg": [18.0, 18.5, 19.0, 19.5, 20.0], "hold_s": 0.1}},
 }
