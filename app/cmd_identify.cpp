@@ -164,6 +164,21 @@ control::HammersteinFit fit(const IdentifyArgs& a, const std::vector<IoRecord>& 
                                  h.inverse, h.static_regression, h.first_stage_rank1};
 }
 
+/// The two-stage method's first stage fits one coefficient per lag and power, a matrix of rank one for an exact
+/// Hammerstein system. Far from rank one the map and the dynamics do not separate, and the polynomial can be
+/// meaningless while the fit still looks fine (measured: 0.9991–0.99996 on the library's APRBS runs; 0.990 on an
+/// APRBS of 0.4°, whose cubic came out 137801 − 21986 φ + 1169 φ² − 20.7 φ³; 0.9916 on one seed of a 2° APRBS,
+/// free run 1.83 in against 0.86–0.98 for three other seeds). Empty when there is nothing to say.
+std::string separation_warning(const IdentifyArgs& a, const control::HammersteinFit& h) {
+  constexpr double kRank1Min = 0.995;
+  if (a.static_method != "two-stage" || h.first_stage_rank1 >= kRank1Min) return {};
+  std::ostringstream w;
+  w << "the first stage is far from rank one (sigma_1 share " << h.first_stage_rank1 << " < " << kRank1Min
+    << "): the static map and the dynamics do not separate and the polynomial may be meaningless (an input range "
+       "too narrow for its order?); --static-method regress fits both in one least squares";
+  return w.str();
+}
+
 /// MODEL.yaml's content: the fit, the input's range, the provenance; metrics are added by the caller.
 scenario::ModelFile model_file(const IdentifyArgs& a, const control::HammersteinOptions& o,
                                const control::HammersteinFit& h, const std::vector<Loaded>& le,
@@ -299,6 +314,10 @@ void identify(const IdentifyArgs& a) {
   r.add("static_order", static_cast<long long>(o.static_order));
   r.add("static_method", a.static_method);
   r.add("first_stage_rank1", h.first_stage_rank1);
+  if (const std::string w = separation_warning(a, h); !w.empty()) {
+    std::cerr << "identify: warning: " << w << "\n";
+    r.add("static_warning", w);
+  }
   r.add("terms", control::format_terms(dyn.terms()));
   if (dyn.linear()) {
     r.add("dominant_pole", mf.dominant_pole);

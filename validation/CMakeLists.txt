@@ -22,14 +22,14 @@ add_test(NAME validation.beyond
 set_tests_properties(validation.beyond PROPERTIES LABELS validation TIMEOUT 1800)
 
 # The template method against the Ch IV methods (docs/le-estimator.md): the Ch IV runs, three test runs, a broken
-# station each in turn and the closed loop on Tables 6.2-6.3 (about 2 minutes); fails when it misses a criterion.
+# station each in turn and the closed loop on Tables 6.2-6.3 (about 3 minutes); fails when it misses a criterion.
 add_test(NAME validation.le_estimator
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/le_estimator/le_tables.py --stc $<TARGET_FILE:stc>
                  --work ${CMAKE_BINARY_DIR}/validation/le_estimator --out ${CMAKE_BINARY_DIR}/validation/le_estimator/tables.md --check)
 set_tests_properties(validation.le_estimator PROPERTIES LABELS validation TIMEOUT 900)
 
 # `stc calibrate --logs` round trip (docs/results/calibrate-logs-round-trip.md): logs of a plant with five parameters
-# changed, without their truth, calibrated back from the shipped calibration (about 2 minutes).
+# changed, without their truth, calibrated back from the shipped calibration (about 3 minutes).
 add_test(NAME validation.calibrate_logs
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibrate/round_trip_logs.py --stc $<TARGET_FILE:stc>
                  --work ${CMAKE_BINARY_DIR}/validation/round_trip_logs --out ${CMAKE_BINARY_DIR}/validation/round_trip_logs/result.md --check)

@@ -232,6 +232,11 @@ stc_cli_test(calibrate_logs_and_targets 2 "--targets excludes --logs" "^$"
 add_test(NAME cli.calibrate_logs_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_logs_smoke.sh $<TARGET_FILE:stc>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.calibrate_logs_smoke PROPERTIES LABELS cli TIMEOUT 300)
+# stc identify warns when the two-stage Hammerstein's map and dynamics do not separate (a 0.4 deg APRBS), not on
+# the library's 4 deg one, not with --static-method regress.
+add_test(NAME cli.identify_separation COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/identify_separation.sh $<TARGET_FILE:stc>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.identify_separation PROPERTIES LABELS cli TIMEOUT 120)
 # stc identify on a run log: x_meas is the logged estimate, x_le the truth.
 add_test(NAME cli.identify_run_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/identify_run_log.sh $<TARGET_FILE:stc>
          ${CMAKE_CURRENT_SOURCE_DIR}/data/identify_log.yaml)
