@@ -28,7 +28,7 @@ add_test(NAME validation.le_estimator
                  --work ${CMAKE_BINARY_DIR}/validation/le_estimator --out ${CMAKE_BINARY_DIR}/validation/le_estimator/tables.md --check)
 set_tests_properties(validation.le_estimator PROPERTIES LABELS validation TIMEOUT 900)
 
-# `stc calibrate --logs` round trip (docs/results/calibrate-logs-round-trip.md): logs of a plant with five parameters
+# `stc calibrate --logs` round trip (docs/results/calibrate-logs-round-trip.md): logs of a plant with six parameters
 # changed, without their truth, calibrated back from the shipped calibration (about 3 minutes).
 add_test(NAME validation.calibrate_logs
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibrate/round_trip_logs.py --stc $<TARGET_FILE:stc>

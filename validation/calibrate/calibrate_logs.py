@@ -35,7 +35,8 @@ a bounded Nelder-Mead (one parameter: Brent's bounded search) on the parameters 
 statistics are deterministic at fixed seeds but not smooth: an edge frame or a crossing makes them jump).
 Uncertainties: the Jacobian of r at the fit by central differences, covariance (J^T J)^-1; parameters that
 trade off show as a large correlation and are named. Every replay is cached in WORK (keyed by the candidate
-calibration's text, the log, the seed and this file's code): a rerun resumes. Progress goes to stderr; --json prints a summary."""
+calibration's text, the log, the seed and this file's code): a rerun resumes. Progress goes to stderr; --json
+prints a summary."""
 import argparse
 import concurrent.futures as cf
 import hashlib
@@ -72,9 +73,9 @@ PARAMS = {
 # fit it anyway; the fit then reports the trade-off.
 DEFAULT_PARAMS = ",".join(k for k in PARAMS if k != "unsteadiness.throat_tau_s")
 # The stages: (label, the parameters, the families of statistics they are fitted on). Friction has a stage of its
-# own on the tare and the held commands together: the held ratios pin it 5-10x more sharply than the tare's p/P0
-# (ten library logs: a 2 % change costs 2600 there and 28 in the tare), so fitted on the tare alone it lands where the
-# tare's small biases put it (-2 %) and k2 then compensates (+15 %).
+# own on the tare and the held commands together: the held ratios pin it about 10x more sharply than the tare's p/P0
+# (ten library logs, C_f -2 %: the static cost 961 -> 3592, the tare's 216 -> 188, its own minimum there), so fitted
+# on the tare alone it lands where the tare's small biases put it (-2 %) and k2 then compensates (+15 %).
 STAGES = [("tare", ["transducers.upstream_sigma_q", "transducers.white_noise_psi"], ["tare"]),
           ("friction", ["friction.cf_ref"], ["tare", "static"]),
           ("static", ["ramp.k2_per_deg2"], ["static"]),
@@ -132,6 +133,11 @@ def read_log(path, hashed=True):
     return log
 
 
+def command_changes(c):
+    """The indices where the command C takes a new value."""
+    return (np.flatnonzero(np.diff(c)) + 1).tolist()
+
+
 def segments(log):
     """The log cut into the tare, held commands and a programme: {tare: (i0, i1) | None, held: [(i0, i1)],
     aprbs: (i0, i1) | None} in sample indices (windows already past their settling)."""
@@ -144,7 +150,7 @@ def segments(log):
     if tare_s >= 0.4:
         out["tare"] = (i_pre + int(0.5 * tare_s * fs), i_deploy)  # its second half: the flow settled
     c = cmd[i_deploy:]
-    edges = [0] + (np.flatnonzero(np.diff(c)) + 1).tolist() + [len(c)]
+    edges = [0] + command_changes(c) + [len(c)]
     for a, b in zip(edges[:-1], edges[1:]):
         if (b - a) / fs >= HELD_MIN_S:
             out["held"].append((i_deploy + a + int(SETTLE_S * fs), i_deploy + b))
@@ -163,14 +169,17 @@ def in_array(x):
 TRAIN_RISE = 1.3
 
 
-def in_view(p, p0, ref, skip):
+def behind_train(p, p0, ref):
+    """[n x 14]: True where a station reads >= TRAIN_RISE x its tare ratio REF (it is behind the train's LE)."""
+    return p / (p0[:, None] * ref) >= TRAIN_RISE
+
+
+def in_view(behind, skip):
     """Per sample: True where the pressures say the train's LE is inside the array (a station of 1-13, not
-    SKIPped, reads >= TRAIN_RISE x its tare ratio REF). Beyond the last station the estimator has no crossing to
-    find and, without its edge rules, reports noise: those samples inform nothing."""
+    SKIPped, is BEHIND it). Beyond the last station the estimator has no crossing to find and, without its edge
+    rules, reports noise: those samples inform nothing."""
     live = [i for i in range(13) if i + 1 not in skip]
-    if not live:
-        return np.zeros(len(p0), dtype=bool)
-    return np.max(p[:, live] / (p0[:, None] * ref[live]), axis=1) >= TRAIN_RISE
+    return behind[:, live].any(axis=1) if live else np.zeros(len(behind), dtype=bool)
 
 
 def dead_stations(log):
@@ -212,13 +221,14 @@ def statistics(log, exclude=None, want=None):
     # placed it in the duct): a train beyond the last station, near the hinge or not formed makes every statistic
     # a switch (formation, swallowing) or the estimator's noise, which a fit of the map's shape must not chase.
     for k, (a, b) in enumerate(seg["held"]):
-        seen = in_view(p[a:b], p0[a:b], rise_ref, skip)
+        mask = behind_train(p[a:b], p0[a:b], rise_ref)
+        seen = in_view(mask, skip)
         xs = in_array(x[a:b][seen])
         if (len(xs) >= 0.8 * (b - a)) if want is None else (f"held{k}.x_mean" in want and len(xs) >= 2):
             m0 = p0[a:b].mean()
             # A station that the LE crosses during the window is a switch (its mean says how long the LE spent
             # upstream of it, which x_mean says better): only stations wholly ahead of or behind the train count.
-            behind = (p[a:b] / (p0[a:b, None] * rise_ref) >= TRAIN_RISE).mean(axis=0)
+            behind = mask.mean(axis=0)
             for i in range(14):
                 name = f"held{k}.p{i + 1}"
                 if i + 1 not in skip and ((behind[i] in (0.0, 1.0)) if want is None else name in want):
@@ -247,7 +257,7 @@ def statistics(log, exclude=None, want=None):
         s.update(optical_statistics(log, seg, want))
     if seg["aprbs"]:
         a, b = seg["aprbs"]
-        seen = in_view(p[a:b], p0[a:b], rise_ref, skip)
+        seen = in_view(behind_train(p[a:b], p0[a:b], rise_ref), skip)
         xs = in_array(x[a:b][seen])
         if (len(xs) >= 0.8 * (b - a)) if want is None else ("aprbs.x_mean" in want and len(xs) >= 2):
             s["aprbs.x_mean"] = (float(xs.mean()), "static", 0.02)
@@ -286,7 +296,7 @@ def optical_statistics(log, seg, want=None):
         if chosen(xo, "aprbs.xo_mean", 20):
             s["aprbs.xo_mean"] = (float(np.nanmean(xo)), "static", 0.02)
             s["aprbs.xo_std"] = (float(np.nanstd(xo)), "unsteady", 0.01)
-            lag = max(1, int(round(0.01 * len(t_f) / max(t_f[-1] - t_f[0], 1e-9))))
+            lag = max(1, int(round(0.01 * frame_rate(log["optical"]))))
             s["aprbs.dxo10_std"] = (float(np.nanstd(xo[lag:] - xo[:-lag])), "unsteady", 0.005)
     return s
 
@@ -303,6 +313,7 @@ def shadowgraph(rep_path, frame_rate_hz):
 
 
 def frame_rate(optical):
+    """An optical track's frames per second (500 when it is too short to tell)."""
     t_f = optical[0]
     return float((len(t_f) - 1) / (t_f[-1] - t_f[0])) if len(t_f) > 1 and t_f[-1] > t_f[0] else 500.0
 
@@ -408,7 +419,7 @@ class Replayer:
         dep = seg["deploy"]
         c = cmd[dep:]
         steps = [[0.0, float(c[0]) if len(c) else 0.0]] + \
-                [[round(k / fs, 9), float(c[k])] for k in (np.flatnonzero(np.diff(c)) + 1).tolist()]
+                [[round(k / fs, 9), float(c[k])] for k in command_changes(c)]
         sc["ramp_program"] = {"type": "steps", "steps": steps}
         sc["operating_point"] = {"p0_psia": round(float(np.mean(log["p0"])), 4), "t0_R": round(float(np.mean(log["t0"])), 3)}
         sc["name"] = f"replay-{log['hash'][:8]}"
@@ -769,7 +780,7 @@ def announce(logs, log_stats):
               + (f"; it has no {', no '.join(lacks)}" if lacks else ""), file=sys.stderr)
 
 
-def run_fit(fit, informed, fitted, max_evals):
+def run_fit(fit, informed, fitted):
     """The stages in turn, pass after pass (the spreads re-estimated after the first), until a pass moves no
     parameter by more than 1 % of its range (at most three); → (cost, n, sd, trade-offs).
     The coupling between the families (the forcing's level shifts the LE's mean on the static map; the friction
@@ -777,7 +788,7 @@ def run_fit(fit, informed, fitted, max_evals):
     others' latest values. No joint fit of everything on every statistic: there the ~1000 static statistics,
     whose realisation at a fixed seed changes with every parameter, outweigh the dozen unsteady ones, and a
     joint Nelder-Mead moved the forcing's sigma by -70 % to chase the static statistics' seed noise (ten
-    library logs: cost 1160 -> 982, i.e. within what 5 free parameters buy from noise of that roughness)."""
+    library logs: from about 1160 at the start, static 975 + tare 175 + unsteady ~10, to 982)."""
     kinds_all = sorted(informed)
     for pass_ in (1, 2, 3):
         before = dict(fit.values)
@@ -839,7 +850,7 @@ def main():
     rep = Replayer(os.path.abspath(a.stc), os.path.abspath(a.work), a.jobs, os.path.abspath(a.base))
     fit = Fit(rep, logs, log_stats, fitted, a.max_evals)
     start = dict(fit.values)
-    cost, n_stats, sd, trade = run_fit(fit, informed, fitted, a.max_evals)
+    cost, n_stats, sd, trade = run_fit(fit, informed, fitted)
     cmdline = "stc calibrate --logs " + " ".join(a.logs) + f" -o {a.out}"
     info = {"cmdline": cmdline, "logs": [lg["path"] for lg in logs], "held": held, "cost": cost, "n_stats": n_stats,
             "fitted": {k: {"value": fit.values[k], "sigma": sd[k], "start": start[k]} for k, _, _ in fitted},

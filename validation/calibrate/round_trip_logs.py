@@ -48,12 +48,23 @@ HOLDOUT = {
 HOLDOUT_LIMITS = {"static_rms_in": (None, 0.3), "le_std_ratio": (0.85, 1.15), "hammerstein_ratio": (0.8, 1.2)}
 
 
+def shipped_and_rig():
+    """→ (the base's text, the shipped values, the rig's values) of every calibrated key."""
+    base_text = open(os.path.join(ROOT, "data", "plant_calibration.yaml")).read()
+    shipped = {k: CL.section_value(yaml.safe_load(base_text), k) for k in CL.PARAMS}
+    return base_text, shipped, {k: shipped[k] * CHANGES.get(k, 1.0) for k in CL.PARAMS}
+
+
+def held_out_met(k, v):
+    """→ (criterion K met by V, the limit in words)."""
+    lo, hi = HOLDOUT_LIMITS[k]
+    return (lo is None or v >= lo) and (hi is None or v <= hi), ("<= %g" % hi if lo is None else "%g-%g" % (lo, hi))
+
+
 def make_logs(stc, work):
     """The rig's calibration and its logs (truth not written) → (log paths: fitted ones then held-out, shipped, rig)."""
-    base_text = open(os.path.join(ROOT, "data", "plant_calibration.yaml")).read()
+    base_text, shipped, rig = shipped_and_rig()
     base = yaml.safe_load(base_text)
-    shipped = {k: CL.section_value(base, k) for k in CL.PARAMS}
-    rig = {k: shipped[k] * CHANGES.get(k, 1.0) for k in CL.PARAMS}
     rig_cal = os.path.join(work, "rig_calibration.yaml")
     with open(rig_cal, "w") as f:
         f.write(CL.with_values(base_text, base, {k: rig[k] for k in CHANGES}))
@@ -102,10 +113,11 @@ def judge(res, shipped, rig):
         rows.append((k, shipped[k], rig[k], value, sigma.get(k, float("nan")), err, ok, note))
         if not ok:
             failures.append(f"{k}: {value:.5g} against {rig[k]:.5g} ({err:+.1%})")
-    for k, (lo, hi) in HOLDOUT_LIMITS.items():
+    for k in HOLDOUT_LIMITS:
         v = hs.get(k, float("nan"))
-        if not ((lo is None or v >= lo) and (hi is None or v <= hi)):
-            failures.append(f"held-out {k} {v:.3f} outside {'<= %g' % hi if lo is None else '%g-%g' % (lo, hi)}")
+        ok, limit = held_out_met(k, v)
+        if not ok:
+            failures.append(f"held-out {k} {v:.3f} outside {limit}")
     return rows, failures
 
 
@@ -125,10 +137,10 @@ def render(res, rows):
           "Held-out logs (P0 19.63 psia, T0 511 R: a static-map run 18 -> 20 deg, an APRBS run over 18-20 deg; "
           "seeds the fit never saw), against the mean of three replays at the fitted calibration:", "",
           "| criterion | value | limit | met |", "|---|---|---|---|"]
-    for k, (lo, hi) in HOLDOUT_LIMITS.items():
+    for k in HOLDOUT_LIMITS:
         v = hs.get(k, float("nan"))
-        ok = (lo is None or v >= lo) and (hi is None or v <= hi)
-        L.append(f"| {k} | {v:.3f} | {'<= %g' % hi if lo is None else '%g-%g' % (lo, hi)} | {'yes' if ok else 'no'} |")
+        ok, limit = held_out_met(k, v)
+        L.append(f"| {k} | {v:.3f} | {limit} | {'yes' if ok else 'no'} |")
     L += ["", "| log | statistic | logged | simulated | relative |", "|---|---|---|---|---|"]
     for r in res["holdout"]:
         if not r["statistic"].startswith("tare.") and ".p" not in r["statistic"]:
@@ -147,9 +159,7 @@ def main():
     stc, work = os.path.abspath(a.stc), os.path.abspath(a.work)
     os.makedirs(work, exist_ok=True)
     if a.from_json:
-        base = yaml.safe_load(open(os.path.join(ROOT, "data", "plant_calibration.yaml")))
-        shipped = {k: CL.section_value(base, k) for k in CL.PARAMS}
-        rig = {k: shipped[k] * CHANGES.get(k, 1.0) for k in CL.PARAMS}
+        _, shipped, rig = shipped_and_rig()
         res = json.load(open(a.from_json))
     else:
         logs, shipped, rig = make_logs(stc, work)
