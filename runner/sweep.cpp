@@ -78,7 +78,12 @@ SweepResult sweep(const SweepOptions& o, SweepExecutor& ex) {
   std::size_t finished = 0;
   const std::size_t total = pending.size();
   std::exception_ptr write_failure, observer_failure;
-  if (ex.coordinator() && o.on_start) o.on_start({c.name, t.columns, c.size(), total, res.skipped});
+  if (ex.coordinator() && o.on_start) {
+    SweepStart start{c.name, t.columns, c.size(), total, res.skipped, {}};
+    for (const auto& [i, row] : t.rows)
+      if (o.only < 0 && i % o.shard_count == o.shard_index) start.present.push_back({0, total, i, c.label(i), &row, 0.0});
+    o.on_start(start);
+  }
   ex.run(
       pending,
       [&](std::uint64_t i) { return campaign_row(c, i, o.only >= 0 ? o.log : std::string()); },

@@ -13,14 +13,6 @@
 
 namespace stc::runner {
 
-/// What an observer of a sweep is told before the first run: the campaign, its columns, the runs to do now.
-struct SweepStart {
-  std::string campaign_name;
-  std::vector<std::string> columns;
-  std::uint64_t campaign_runs = 0;  ///< the campaign's size
-  std::size_t total = 0;            ///< the runs this sweep does (the rest are present or another shard's)
-  std::size_t skipped = 0;          ///< the runs already in the results file
-};
 /// One finished run, in the order the runs finish.
 struct SweepProgress {
   std::size_t finished = 0, total = 0;  ///< finished counts this row
@@ -28,6 +20,17 @@ struct SweepProgress {
   std::string label;                    ///< the campaign's label of the run (Campaign::label)
   const std::vector<double>* values = nullptr;  ///< the row, in SweepStart::columns' order
   double wall_s = 0.0;                  ///< since the first run started
+};
+/// What an observer of a sweep is told before the first run: the campaign, its columns, the runs to do now.
+struct SweepStart {
+  std::string campaign_name;
+  std::vector<std::string> columns;
+  std::uint64_t campaign_runs = 0;  ///< the campaign's size
+  std::size_t total = 0;            ///< the runs this sweep does (the rest are present or another shard's)
+  std::size_t skipped = 0;          ///< the runs already in the results file
+  /// Those runs (this shard's), by index, finished = 0: a resumed campaign's view shows them beside the new ones.
+  /// Their values point into the sweep's table, valid during the callback.
+  std::vector<SweepProgress> present;
 };
 
 struct SweepOptions {

@@ -99,10 +99,14 @@ void CampaignServer::start(const runner::SweepStart& s) {
   std::string json = json_line(r);
   json.pop_back();  // the object's '}': the columns, a list of strings, follow
   impl_->post(sse_event("campaign", json + ", \"columns\": " + strings_json(s.columns) + "}"), false);
+  for (const runner::SweepProgress& p : s.present) post_row(p, true);
 }
 
-void CampaignServer::row(const runner::SweepProgress& p) {
+void CampaignServer::row(const runner::SweepProgress& p) { post_row(p, false); }
+
+void CampaignServer::post_row(const runner::SweepProgress& p, bool resumed) {
   Report r;
+  if (resumed) r.add("resumed", true);
   r.add("finished", static_cast<long long>(p.finished));
   r.add("total", static_cast<long long>(p.total));
   r.add("index", static_cast<long long>(p.index));

@@ -1,8 +1,8 @@
 #pragma once
 // The live view of a campaign (`stc sweep --live`; docs/cli/live.md): a read-only HTTP server on its own
 // threads with one page (the progress, the results table as rows arrive, the summary at the end) and one
-// Server-Sent Events stream — `campaign` (the name, the runs, the columns), a `row` per finished run, `end`
-// (the summary). Every event is kept: a client that connects late first gets all of them so far. Each client
+// Server-Sent Events stream — `campaign` (the name, the runs, the columns), a `row` per run already in the
+// results file (marked `resumed`) and per finished run, `end` (the summary). Every event is kept: a client that connects late first gets all of them so far. Each client
 // is sent from that history by its own position on its own connection's thread; a slow client only falls
 // behind, and the sweep never waits for one (appending an event takes a lock, never a socket).
 #include <cstdint>
@@ -27,7 +27,8 @@ class CampaignServer {
   CampaignServer& operator=(const CampaignServer&) = delete;
 
   std::string url() const;
-  /// The `campaign` event: name, campaign_runs, total (the runs this sweep does), skipped, columns.
+  /// The `campaign` event: name, campaign_runs, total (the runs this sweep does), skipped, columns; then a `row`
+  /// event with `resumed: true` for each run already in the results file.
   void start(const runner::SweepStart& s);
   /// A `row` event: finished, total, index, label, wall_s, values (null where NaN).
   void row(const runner::SweepProgress& p);
@@ -37,6 +38,7 @@ class CampaignServer {
   std::size_t events() const;
 
  private:
+  void post_row(const runner::SweepProgress& p, bool resumed);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

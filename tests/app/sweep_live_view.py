@@ -10,7 +10,9 @@ Checks, in the DOM:
     and the progress says N / N;
   - the summary table appears with a row per column when the `end` event arrives;
 and beside it: a second client that connects after the end still gets every row; `stc sweep` exits 0; the
-results file is the same, row for row and bit for bit (`stc sweep diff`), as a sweep without --live. Prints
+results file is the same, row for row and bit for bit (`stc sweep diff`), as a sweep without --live. Then the
+campaign resumed from a file holding half its runs: the page shows all of them, those marked, the progress
+counting the rest, and the file ends up the same as one sweep's. Prints
 what it measured; exit status 1 on a failure. The screenshot is kept as sweep_live_view.png in the working folder.
 """
 import base64
@@ -45,6 +47,33 @@ def wait_for(page, expr, timeout_s):
     while time.time() < deadline and not page.js(expr):
         time.sleep(0.05)
     return page.js(expr)
+
+
+def resumed_view(stc, campaign, work, page, size):
+    """A campaign resumed from a results file holding half its runs (shard 0/2): the page shows those rows too,
+    marked, beside the ones this sweep runs, whose progress alone the bar counts; the file ends up whole."""
+    part = os.path.join(work, "resumed.h5")
+    subprocess.run([stc, "sweep", campaign, "-o", part, "--quiet", "--shard", "0/2"], stdout=subprocess.DEVNULL,
+                   check=True)
+    sweep = subprocess.Popen([stc, "sweep", campaign, "-o", part, "--quiet", "--live", "127.0.0.1:0",
+                              "--live-hold-s", "4"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    m = re.search(r"live view: (http://\S+)", sweep.stderr.readline())
+    check(m is not None, "the resumed stc sweep printed the live view's address")
+    if not m:
+        sweep.kill()
+        return
+    page.call("Page.navigate", url=m.group(1))
+    ended = wait_for(page, "document.getElementById('status').textContent === 'ended'", 20)
+    check(ended, "the resumed campaign's page says ended")
+    n = page.js("document.getElementById('results').tBodies[0].rows.length")
+    resumed = page.js("document.querySelectorAll('#results tr.resumed').length")
+    done = page.js("+document.getElementById('done').textContent")
+    total = page.js("+document.getElementById('total').textContent")
+    present = (size + 1) // 2  # indexes 0, 2, 4, ...
+    print(f"     resumed: {n} rows, {resumed} of them already in the file; progress {done} / {total}")
+    check(n == size and resumed == present, f"the resumed view shows every run, {present} marked resumed: {n}, {resumed}")
+    check(done == total == size - present, f"its progress counts this sweep's runs: {done} / {total}")
+    check(sweep.wait(timeout=30) == 0, "the resumed stc sweep --live exited 0")
 
 
 def main():
@@ -89,6 +118,7 @@ def main():
         check(late == size, f"a client connecting after the end gets every row: {late}")
         rc = sweep.wait(timeout=30)
         check(rc == 0, f"stc sweep --live exited {rc}")
+        resumed_view(stc, campaign, work, page, size)
     finally:
         chrome.kill()
         chrome.wait()
@@ -100,6 +130,9 @@ def main():
     m = re.search(r'"campaign_runs": (\d+)', show.stdout)
     check(m is not None and int(m.group(1)) == size, f"the campaign has {m.group(1) if m else '?'} runs, the page showed {size}")
     check(diff.returncode == 0, f"the results file is that of a sweep without --live: {diff.stdout.strip()}")
+    diff = subprocess.run([stc, "sweep", "diff", os.path.join(work, "resumed.h5"), os.path.join(work, "plain.h5")],
+                          capture_output=True, text=True)
+    check(diff.returncode == 0, f"the resumed results file is that of one sweep: {diff.stdout.strip()}")
     shutil.rmtree(work, ignore_errors=True)
     fails = live_view.FAIL
     print("FAILED: " + "; ".join(fails) if fails else "all checks passed")
