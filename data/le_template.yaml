@@ -14,6 +14,8 @@ le_template:
     r_scale: 0.03
     r_floor_in: 0.02
     tau_s: 0.06388653867503023
+    wander_sigma_in: 0.6916492631002227
+    beyond_smoothing_s: 0.001
   profiles:
     - p0_psia: 15.001935892974023
       map: [-48.046268076014805, 13.349263043597878, -0.8266181318429908, 0.013947641150817664]
@@ -86,4 +88,4 @@ le_template:
 provenance:
   written_by: stc identify template /tmp/stc-le/train-re4.5.h5 /tmp/stc-le/train.h5 /tmp/stc-le/train-low-re.h5 /tmp/stc-le/train-high-re.h5
   stc_version: 0.1.0
-  git_revision: 530f399cb537-dirty
+  git_revision: 3ba53e65e3a7-dirty

@@ -14,6 +14,8 @@ le_template:
     r_scale: 0.01
     r_floor_in: 0.02
     tau_s: 0.06162628879557715
+    wander_sigma_in: 0.6750596900953253
+    beyond_smoothing_s: 0.002
   profiles:
     - p0_psia: 15.042072364122292
       map: [-69.39321733547712, 18.21191369929999, -1.178685686301483, 0.0221103730461024]
@@ -69,4 +71,4 @@ le_template:
 provenance:
   written_by: stc identify template /tmp/stc-le/train-1khz-re4.5.h5 /tmp/stc-le/train-1khz-re5.8.h5 /tmp/stc-le/train-1khz.h5
   stc_version: 0.1.0
-  git_revision: 530f399cb537-dirty
+  git_revision: 3ba53e65e3a7-dirty

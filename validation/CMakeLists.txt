@@ -22,7 +22,7 @@ add_test(NAME validation.beyond
 set_tests_properties(validation.beyond PROPERTIES LABELS validation TIMEOUT 1800)
 
 # The template method against the Ch IV methods (docs/le-estimator.md): the Ch IV runs, three test runs, a broken
-# station each in turn and the closed loop on Tables 6.2-6.3 (about 3 minutes); fails when it misses a criterion.
+# station each in turn and the closed loop on Tables 6.2-6.3 (about 7 minutes); fails when it misses a criterion.
 add_test(NAME validation.le_estimator
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/le_estimator/le_tables.py --stc $<TARGET_FILE:stc>
                  --work ${CMAKE_BINARY_DIR}/validation/le_estimator --out ${CMAKE_BINARY_DIR}/validation/le_estimator/tables.md --check)

@@ -53,7 +53,8 @@ double LeTemplate::static_x_in(double phi_deg, double p0_psia) const {
   const Bracket br = bracket(profiles, p0_psia);
   const double xa = at(*br.a);
   const double x = br.w == 0.0 ? xa : xa + br.w * (at(*br.b) - xa);
-  // And never off the template's own grid of LE positions.
+  // And never off the template's own grid of LE positions (a one-row template has no such grid).
+  if (x_le_points < 2) return x;
   return std::clamp(x, x_le_min_in, x_le_min_in + x_le_step_in * static_cast<double>(x_le_points - 1));
 }
 
@@ -92,6 +93,10 @@ void validate(const LeTemplate& t) {
   if (!finite_pos(f.r_scale)) throw InputError("filter.r_scale", "expected a positive scale");
   if (!(std::isfinite(f.r_floor_in) && f.r_floor_in >= 0.0)) throw InputError("filter.r_floor_in", "expected >= 0 in");
   if (!(std::isfinite(f.tau_s) && f.tau_s >= 0.0)) throw InputError("filter.tau_s", "expected >= 0 s (0: no dynamics)");
+  if (!(std::isfinite(f.wander_sigma_in) && f.wander_sigma_in >= 0.0))
+    throw InputError("filter.wander_sigma_in", "expected >= 0 in");
+  if (!(std::isfinite(f.beyond_smoothing_s) && f.beyond_smoothing_s >= 0.0))
+    throw InputError("filter.beyond_smoothing_s", "expected >= 0 s (0: no smoothing)");
 }
 
 namespace {
@@ -301,21 +306,60 @@ void identify_dynamics(const Groups& groups, const TemplateIdentifyOptions& o, L
   }
 }
 
+/// The LE's rms distance from where the dynamics alone put it: dx/dt = (x_s(φ_meas, P0) − x)/τ run free over each
+/// stretch of formed samples from the truth at its start, against the truth (0 without dynamics).
+double wander_sigma(const std::vector<TemplateRun>& runs, const LeTemplate& t) {
+  if (!(t.filter.tau_s > 0.0)) return 0.0;
+  double sq = 0.0;
+  std::size_t n = 0;
+  for (const TemplateRun& r : runs) {
+    const double a = std::min(1.0, 1.0 / (r.sample_rate_hz * t.filter.tau_s));
+    bool on = false;
+    double x = 0.0;
+    for (std::size_t k = 0; k < r.samples.size(); ++k) {
+      const Sample& s = r.samples[k];
+      const bool known = std::isfinite(r.x_true_in[k]) && std::isfinite(s.phi_meas_deg) && std::isfinite(s.p0_psia);
+      if (!r.formed[k] || !known) {
+        on = false;
+        continue;
+      }
+      if (!on) x = r.x_true_in[k], on = true;
+      else x += a * (t.static_x_in(s.phi_meas_deg, s.p0_psia) - x);
+      sq += (r.x_true_in[k] - x) * (r.x_true_in[k] - x);
+      ++n;
+    }
+  }
+  return n ? std::sqrt(sq / static_cast<double>(n)) : 0.0;
+}
+
 /// The runs' fits, computed once: the filter's grid search replays them.
 struct Replay {
   std::vector<TemplateFit> fits;
   std::vector<double> phi, truth;
-  std::vector<std::uint8_t> scored;
+  std::vector<std::uint8_t> formed, scored;
   double rate = 1000.0;
 };
 
-double replay_rms(const std::vector<Replay>& replays, const LeFilterParams& p, double first_station_in) {
+/// How many formed samples the filter puts on the wrong side of the span's last station.
+std::size_t beyond_errors(const std::vector<Replay>& replays, const LeFilterParams& p, const UsedSpan& span) {
+  std::size_t wrong = 0;
+  for (const Replay& rp : replays) {
+    TemplateFilter f(p, rp.rate);
+    for (std::size_t k = 0; k < rp.fits.size(); ++k) {
+      f.step(rp.fits[k], span);
+      if (rp.formed[k] && (f.state() == LeState::beyond) != (rp.truth[k] > span.last_in)) ++wrong;
+    }
+  }
+  return wrong;
+}
+
+double replay_rms(const std::vector<Replay>& replays, const LeFilterParams& p, const UsedSpan& span) {
   double sq = 0.0;
   std::size_t n = 0;
   for (const Replay& rp : replays) {
     TemplateFilter f(p, rp.rate);
     for (std::size_t k = 0; k < rp.fits.size(); ++k) {
-      f.step(rp.fits[k], first_station_in);
+      f.step(rp.fits[k], span);
       if (!rp.scored[k] || !f.tracking()) continue;
       const double e = f.x_in() - rp.truth[k];
       sq += e * e;
@@ -340,10 +384,12 @@ void tune_filter(const std::vector<TemplateRun>& runs, const TemplateIdentifyOpt
       rp.fits.push_back(est.fit(r.samples[k]));
       rp.phi.push_back(r.samples[k].phi_meas_deg);
       rp.truth.push_back(r.x_true_in[k]);
+      rp.formed.push_back(r.formed[k]);
       rp.scored.push_back(r.formed[k] && r.x_true_in[k] >= x_lo && r.x_true_in[k] <= x_hi ? 1 : 0);
     }
     replays.push_back(std::move(rp));
   }
+  const UsedSpan span = used_span(o.measure.stations);
   LeFilterParams best = t.filter;
   double best_rms = INFINITY;
   for (bool dyn : {false, true}) {
@@ -354,11 +400,21 @@ void tune_filter(const std::vector<TemplateRun>& runs, const TemplateIdentifyOpt
         p.q_in_per_sqrt_s = q;
         p.r_scale = rs;
         if (!dyn) p.tau_s = 0.0;
-        const double e = replay_rms(replays, p, x_lo);
+        const double e = replay_rms(replays, p, span);
         if (e < best_rms) best_rms = e, best = p;
       }
   }
-  t.filter = best;
+  // The beyond verdicts' smoothing, by the samples put on the wrong side of the last station (the shortest of
+  // equals): it changes no position, so it is chosen after q and r_scale.
+  std::size_t best_wrong = std::numeric_limits<std::size_t>::max();
+  LeFilterParams chosen = best;
+  for (double ts : {0.0, 0.1e-3, 0.2e-3, 0.5e-3, 1e-3, 2e-3, 5e-3}) {
+    LeFilterParams p = best;
+    p.beyond_smoothing_s = ts;
+    const std::size_t w = beyond_errors(replays, p, span);
+    if (w < best_wrong) best_wrong = w, chosen = p;
+  }
+  t.filter = chosen;
 }
 
 }  // namespace
@@ -383,6 +439,7 @@ LeTemplate identify_le_template(const std::vector<TemplateRun>& runs, const Temp
   const Groups groups = identify_profiles(runs, o, t);
   identify_levels(runs, o, t);
   identify_dynamics(groups, o, t);
+  t.filter.wander_sigma_in = wander_sigma(runs, t);
   if (o.tune_filter) tune_filter(runs, o, t);
   validate(t);
   return t;

@@ -39,6 +39,13 @@ struct LeFilterParams {
   /// The LE's identified dynamics: dx/dt = (x_s(φ_meas, P0) − x)/τ, x_s the profiles' static maps blended at
   /// P0 as their ratios are. τ = 0: a pure random walk (no model of the ramp's effect).
   double tau_s = 0.0;
+  /// The LE's rms distance from where the dynamics alone put it (identified on runs whose LE is known, in): the
+  /// spread of the prior where no station sees the LE, a stretch the span's last station, dead, leaves blind.
+  /// 0: the dynamics' value itself.
+  double wander_sigma_in = 0.0;
+  /// Beyond the last station the fits' verdicts are smoothed with this time constant (the shock foot's
+  /// jitter flips the last station's jump on and off while the LE sits at it). 0: each fit decides alone.
+  double beyond_smoothing_s = 0.0;
 };
 
 /// Why the LE's own position is a second dimension: the pressure recovered behind the train at a given distance

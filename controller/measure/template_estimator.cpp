@@ -37,32 +37,99 @@ constexpr double kBlendStep_psia = 0.05;
 
 }  // namespace
 
-TemplateFilter::TemplateFilter(const LeFilterParams& p, double sample_rate_hz) : p_(p), dt_s_(1.0 / sample_rate_hz) {}
+TemplateFilter::TemplateFilter(const LeFilterParams& p, double sample_rate_hz)
+    : p_(p),
+      dt_s_(1.0 / sample_rate_hz),
+      beyond_gain_(p.beyond_smoothing_s > 0.0 ? 1.0 - std::exp(-dt_s_ / p.beyond_smoothing_s) : 1.0) {}
 
-void TemplateFilter::step(const TemplateFit& fit, double first_station_in) {
+void TemplateFilter::reset() {
+  tracking_ = false;
+  beyond_ = 0.0;
+}
+
+void TemplateFilter::predict(const TemplateFit& fit) {
+  if (p_.tau_s > 0.0 && std::isfinite(fit.x_static_in)) {
+    const double a = std::min(1.0, dt_s_ / p_.tau_s);
+    x_ += a * (fit.x_static_in - x_);
+    var_ *= (1.0 - a) * (1.0 - a);
+  }
+  var_ += p_.q_in_per_sqrt_s * p_.q_in_per_sqrt_s * dt_s_;
+}
+
+void TemplateFilter::update(double z_in, double r_in2) {
+  const double k = var_ / (var_ + r_in2);
+  x_ += k * (z_in - x_);
+  var_ *= 1.0 - k;
+}
+
+void TemplateFilter::step(const TemplateFit& fit, const UsedSpan& span) {
   if (!fit.valid) return;
-  if (fit.state == LeState::no_train || fit.state == LeState::beyond) {
-    tracking_ = false;  // nothing to track: the next fit in view starts the track afresh
+  if (fit.state == LeState::no_train) {
+    reset();  // nothing to track: the next fit in view starts the track afresh
     state_ = fit.state;
     return;
   }
-  const double r = std::max(p_.r_scale * fit.var_in2, p_.r_floor_in * p_.r_floor_in);
-  if (!tracking_) {
+  const double r_floor = p_.r_floor_in * p_.r_floor_in;
+  if (fit.past_active) {
+    // No station sees the LE: it is at least as far as the last active station, by how much the readings cannot
+    // say. Where that is the span's last, the track is held at it, the nearest place they allow (an LE that only
+    // flickers past the station as the foot jitters keeps its track). With the span's last station out, the
+    // stretch between the two is blind: the track runs on the dynamics alone and blind() places the LE.
+    if (tracking_) {
+      predict(fit);
+      if (fit.last_active_in < span.last_in) {
+        blind(fit.last_active_in, span);
+        return;
+      }
+      update(fit.last_active_in, r_floor);
+    }
+  } else if (!tracking_) {
     x_ = fit.x_in;
-    var_ = r;
+    var_ = std::max(p_.r_scale * fit.var_in2, r_floor);
     tracking_ = true;
   } else {
-    if (p_.tau_s > 0.0 && std::isfinite(fit.x_static_in)) {
-      const double a = std::min(1.0, dt_s_ / p_.tau_s);
-      x_ += a * (fit.x_static_in - x_);
-      var_ *= (1.0 - a) * (1.0 - a);
-    }
-    var_ += p_.q_in_per_sqrt_s * p_.q_in_per_sqrt_s * dt_s_;
-    const double k = var_ / (var_ + r);
-    x_ += k * (fit.x_in - x_);
-    var_ *= 1.0 - k;
+    predict(fit);
+    update(fit.x_in, std::max(p_.r_scale * fit.var_in2, r_floor));
   }
-  state_ = x_ < first_station_in ? LeState::upstream : LeState::in_array;
+  out_ = x_;
+  out_var_ = var_;
+  decide(fit.past_active, span);
+}
+
+// A fit at the last station is its jump seen or not, and the shock foot's jitter turns that on and off while the
+// LE sits there: the verdicts are smoothed over beyond_smoothing_s, beyond while more than half say so.
+void TemplateFilter::decide(bool beyond_fit, const UsedSpan& span) {
+  beyond_ += beyond_gain_ * ((beyond_fit ? 1.0 : 0.0) - beyond_);
+  if (beyond_ > 0.5 || !tracking_) state_ = LeState::beyond;
+  else state_ = out_ < span.first_in ? LeState::upstream : LeState::in_array;
+}
+
+void TemplateFilter::blind(double c_in, const UsedSpan& span) {
+  const double last_in = span.last_in;
+  // Where the dynamics put the LE, m = x_, with the LE's spread about them σ: given the readings' "past c",
+  // the LE is N(m, σ²) cut at c. Reported: that distribution's mean m + σλ and variance σ²(1 + αλ − λ²),
+  // α = (c − m)/σ, λ = φ(α)/Q(α), Q the upper tail; beyond the span when more than half of it lies past the
+  // span's last station, Q((last − m)/σ) > Q(α)/2.
+  const double sig = p_.wander_sigma_in;
+  const double m = x_;
+  bool beyond = m > last_in;
+  out_ = std::max(m, c_in);
+  out_var_ = var_;
+  if (sig > 0.0) {
+    constexpr double kInvSqrt2 = 0.70710678118654752440, kInvSqrt2Pi = 0.39894228040143267794;
+    const double a = (c_in - m) / sig;
+    const double qa = 0.5 * std::erfc(a * kInvSqrt2);
+    if (qa > 1e-300) {
+      const double lambda = kInvSqrt2Pi * std::exp(-0.5 * a * a) / qa;
+      out_ = m + sig * lambda;
+      out_var_ = sig * sig * std::max(1.0 + a * lambda - lambda * lambda, 0.0);
+      beyond = 0.5 * std::erfc((last_in - m) / sig * kInvSqrt2) > 0.5 * qa;
+    } else {
+      out_ = c_in;  // far in the tail the cut distribution sits on its edge
+      beyond = false;
+    }
+  }
+  decide(beyond, span);
 }
 
 TemplateEstimator::TemplateEstimator(const MeasureConfig& c, std::shared_ptr<const LeTemplate> t, const Tare* tare)
@@ -141,6 +208,8 @@ TemplateFit TemplateEstimator::fit(const Sample& s) {
   }
   f.valid = true;
   f.x_in = x;
+  f.last_active_in = xs[m - 1];
+  f.past_active = x > xs[m - 1];
   f.x_static_in = t.filter.tau_s > 0.0 && std::isfinite(s.phi_meas_deg)
                       ? t.static_x_in(s.phi_meas_deg, p0)
                       : std::numeric_limits<double>::quiet_NaN();
@@ -154,7 +223,7 @@ double TemplateEstimator::update(const Sample& s) {
   fit_ = fit(s);
   const std::uint32_t excl = fit_.excluded ? kLeStationExcluded : kLeOk;
   if (!fit_.valid) return hold(excl | kLeTooFewStations, fit_.excluded);
-  filter_.step(fit_, span_.first_in);
+  filter_.step(fit_, span_);
   switch (filter_.state()) {
     case LeState::no_train: return finish(cfg_.edges.no_crossing_in, excl | kLeNoCrossing | kLeNoTrain, fit_.excluded);
     // No station sees it: the LE is at least as far as the last used station, the nearest place the readings allow

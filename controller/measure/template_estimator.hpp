@@ -27,26 +27,40 @@ struct TemplateFit {
   double x_in = 0.0;    ///< the least-squares LE (meaningless when state is beyond or no_train)
   double var_in2 = 0.0; ///< its variance, from the sum of squares' curvature and the template's residual σ
   double x_static_in = 0.0;  ///< the static map's LE at this sample's φ and P0 (NaN: no dynamics to apply)
+  double last_active_in = 0.0;  ///< the last station that took part in the fit
+  bool past_active = false;     ///< the fit lies past it: no station sees the LE
   StationMask excluded = 0;
 };
 
-/// The scalar Kalman filter on x_LE; one step per sample.
+/// The scalar Kalman filter on x_LE, and the state it reports; one step per sample. The track is held through
+/// fits that no station sees (past the last active station) at that station; only no_train drops it.
 class TemplateFilter {
  public:
   TemplateFilter(const LeFilterParams& p, double sample_rate_hz);
-  /// The fit of this sample (its state decides: no_train and beyond drop the track, the rest update it).
-  void step(const TemplateFit& fit, double first_station_in);
-  void reset() { tracking_ = false; }
+  void step(const TemplateFit& fit, const UsedSpan& span);
+  void reset();
   bool tracking() const { return tracking_; }
-  double x_in() const { return x_; }
-  double var_in2() const { return var_; }
+  /// The estimate and its variance: the track's, or where no station sees the LE in a blind stretch, those of the
+  /// dynamics' prior cut at the last active station.
+  double x_in() const { return out_; }
+  double var_in2() const { return out_var_; }
   LeState state() const { return state_; }
 
  private:
+  void predict(const TemplateFit& fit);
+  void update(double z_in, double r_in2);
+  /// The state from this sample's verdict "beyond the span" (smoothed) and the estimate.
+  void decide(bool beyond_fit, const UsedSpan& span);
+  /// No station sees the LE, and the span's last station is out: the estimate from the dynamics and the cut.
+  void blind(double c_in, const UsedSpan& span);
+
   LeFilterParams p_;
   double dt_s_;
+  double beyond_gain_;  ///< the smoothing of the beyond verdicts per sample (1: none)
   bool tracking_ = false;
   double x_ = 0.0, var_ = 0.0;
+  double out_ = 0.0, out_var_ = 0.0;  ///< what x_in() and var_in2() report
+  double beyond_ = 0.0;  ///< the smoothed share of recent fits past the array
   LeState state_ = LeState::no_train;
 };
 
@@ -61,6 +75,8 @@ class TemplateEstimator final : public LeEstimator {
   LeState state() const override { return filter_.state(); }
   /// The filtered estimate's variance, in² (0 when no track is held).
   double variance_in2() const { return filter_.tracking() ? filter_.var_in2() : 0.0; }
+  /// The filter's estimate, in, whatever the state reports (meaningful while variance_in2() > 0).
+  double filter_x_in() const { return filter_.x_in(); }
   /// The last sample's fit, before the filter.
   const TemplateFit& last_fit() const { return fit_; }
   /// The fit alone (no filter, no output state): what identification tunes the filter on.

@@ -1,12 +1,14 @@
 // The template method (controller/measure/template_estimator.hpp) on samples made from a known template: it
 // returns the LE they were made with, says where the LE is when it is outside the array, survives a dead station
-// and a missing tare, and its filter beats the single-sample fit on noisy samples. Identification recovers the
+// and a missing tare, and its filter beats the single-sample fit on noisy samples; the verdicts beyond the last
+// station are smoothed and a dead last station's blind stretch placed by the dynamics. Identification recovers the
 // template, the formation angle and the LE's time constant from runs generated with them.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <utility>
 
 #include "controller/measure/le_estimator.hpp"
 #include "core/error.hpp"
@@ -65,6 +67,88 @@ TEST(TemplateEstimator, EdgeStates) {
   est.update(test::template_sample(10.0));
   EXPECT_EQ(est.state(), LeState::in_array);
   EXPECT_NEAR(est.last_in(), 10.0, 0.02);
+}
+
+TEST(TemplateEstimator, BeyondVerdictsAreSmoothedAndTheTrackHeld) {
+  // At 10 kHz with the verdicts smoothed over 1 ms (gain 1 - e^-0.1 = 0.095 per sample).
+  LeTemplate t = test::synthetic_template();
+  t.filter.beyond_smoothing_s = 1e-3;
+  const MeasureConfig c = config_with(t, 10000.0);
+  const Tare tare = test::synthetic_tare();
+  TemplateEstimator est(c, c.le_template, &tare);
+  const double last = kRigStationX_in.back();  // 18.01 in
+  // A little noise: readings that repeat exactly would be screened out as stuck.
+  std::uint64_t rng = 11;
+  auto at = [&rng](double x) { return test::template_sample(x, 17.0, 0.002, &rng); };
+  for (int k = 0; k < 100; ++k) est.update(at(17.5));
+  ASSERT_EQ(est.state(), LeState::in_array);
+  // The jump at station 14 flickering off one sample in three (the LE at the station, the foot's jitter): the
+  // smoothed share of verdicts past it settles near 1/3 < 1/2, so the state stays in the array, where one fit
+  // alone would call every third sample beyond; the track is held, not restarted, and stays by the station.
+  for (int k = 0; k < 300; ++k) {
+    est.update(at(k % 3 == 2 ? 18.3 : 17.9));
+    EXPECT_EQ(est.state(), LeState::in_array) << k;
+    EXPECT_NEAR(est.last_in(), 18.0, 0.15) << k;
+  }
+  // Past the station for good: beyond once the share passes 1/2, i.e. after ln(s / 0.5) / 0.1 samples from a share s
+  // of about 1/3 (4 samples, within one for where in the cycle it starts); reported at the last station.
+  int n = 0;
+  while (est.state() != LeState::beyond && n < 50) est.update(at(20.5)), ++n;
+  EXPECT_GE(n, 3);
+  EXPECT_LE(n, 6);
+  EXPECT_EQ(est.last_in(), last);
+  for (int k = 0; k < 200; ++k) est.update(at(20.5));
+  // The track is held at the station, the nearest place the readings allow (the synthetic template has no
+  // dynamics to pull it).
+  EXPECT_NEAR(est.filter_x_in(), last, 1e-3);
+  // Back in view: in the array once the share falls below 1/2, ln 2 / 0.1 = 7 samples.
+  n = 0;
+  while (est.state() != LeState::in_array && n < 50) est.update(at(16.0)), ++n;
+  EXPECT_EQ(n, 7);
+}
+
+/// The mean and variance of x ~ N(m, sigma^2) given x > c, by the trapezoidal rule over [c, m + 12 sigma] (an
+/// independent check of the closed forms the estimator uses).
+std::pair<double, double> cut_moments(double m, double sigma, double c) {
+  const int n = 200000;
+  const double hi = std::max(c, m) + 12.0 * sigma, h = (hi - c) / n;
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double x = c + h * k, w = (k == 0 || k == n ? 0.5 : 1.0) * std::exp(-0.5 * std::pow((x - m) / sigma, 2));
+    s0 += w;
+    s1 += w * x;
+    s2 += w * x * x;
+  }
+  const double mean = s1 / s0;
+  return {mean, s2 / s0 - mean * mean};
+}
+
+TEST(TemplateEstimator, DeadLastStationLeavesABlindStretchPlacedByTheDynamics) {
+  // Station 14 (18.01 in) dead: past station 13 (16.82 in) no station sees the LE. The dynamics pull it to the
+  // static map's 17.0 (or 18.5) in with tau = 10 ms; the LE's spread about them is 0.5 in. Once the track has
+  // relaxed there (300 ms = 30 tau), the estimate and its variance are those of N(map, 0.5^2) cut at 16.82, and
+  // the state is beyond only when most of that cut distribution lies past 18.01: P(x > 18.01 | x > 16.82) = 0.034
+  // at 17.0 in, 0.84 at 18.5.
+  for (double map : {17.0, 18.5}) {
+    LeTemplate t = test::synthetic_template();
+    t.filter.tau_s = 0.01;
+    t.filter.wander_sigma_in = 0.5;
+    t.profiles[0].map = {map, 0.0, 0.0, 0.0};
+    const MeasureConfig c = config_with(t);
+    const Tare tare = test::synthetic_tare();
+    TemplateEstimator est(c, c.le_template, &tare);
+    std::uint64_t rng = 5;
+    for (int k = 0; k < 20; ++k) est.update(test::template_sample(15.0, 17.0, 0.002, &rng));
+    for (int k = 0; k < 300; ++k) {
+      Sample s = test::template_sample(17.5, 17.0, 0.002, &rng);
+      s.p_psia[13] = std::numeric_limits<double>::quiet_NaN();
+      est.update(s);
+    }
+    const auto [mean, var] = cut_moments(map, 0.5, kRigStationX_in[12]);
+    EXPECT_NEAR(est.filter_x_in(), mean, 1e-4) << map;
+    EXPECT_NEAR(est.variance_in2(), var, 1e-4) << map;
+    EXPECT_EQ(est.state(), map < 18.0 ? LeState::in_array : LeState::beyond) << map;
+  }
 }
 
 TEST(TemplateEstimator, DeadStationAndNoTare) {
@@ -154,6 +238,10 @@ TEST(TemplateIdentify, RecoversTheTemplateAndTheDynamics) {
   EXPECT_DOUBLE_EQ(t.profiles[0].map_phi_hi_deg, 18.0);
   EXPECT_DOUBLE_EQ(t.static_x_in(2.0, test::kP0), t.static_x_in(14.0, test::kP0));
   EXPECT_DOUBLE_EQ(t.static_x_in(40.0, test::kP0), t.static_x_in(18.0, test::kP0));
+  // wander_sigma_in: the truth follows the identified dynamics exactly here (it was made by them), so the free run
+  // of the identified lag and map stays within the map's fit error of it: a few hundredths of an inch.
+  EXPECT_GT(t.filter.wander_sigma_in, 0.0);
+  EXPECT_LT(t.filter.wander_sigma_in, 0.1);
 }
 
 }  // namespace
