@@ -65,12 +65,14 @@ struct MeasureArgs {
   double edge_margin_in = 0.25;
   std::vector<std::string> dead_stations, stuck_stations, gain_stations;  // 1-based numbers; N:G
   double stuck_from_s = -1.0;  // < 0: the first frame time
+  double gain_from_s = -1.0;   // < 0: the whole run, the tare included
 };
 
 /// What one method did over the frames: its positions on the in-array frames, its states on all.
 struct Score {
   std::string name;
   double e_rms_in = 0, bias_in = 0, max_abs_in = 0, edge_frac = 0, excluded_frac = 0;
+  double nees = NAN;  ///< mean of e² / the method's variance over the in-array frames that have one
   StateTally states;
 };
 
@@ -177,6 +179,17 @@ void freeze_stuck(const MeasureArgs& a, const RunData& d, double from_s, Station
   f.freeze(k, faulted_sample(d, k, f));
 }
 
+/// --gain-from-s: the gains act from the first sample at or after it (a drift after the tare), else on every sample.
+void start_gains(const MeasureArgs& a, const RunData& d, StationFaults& f) {
+  if (a.gain_from_s < 0) return;
+  std::size_t k = 0;
+  while (k < d.n && d.t_s[k] < a.gain_from_s - 1e-12) ++k;
+  if (k == d.n)
+    throw InputError("gain_from_s", format_double(a.gain_from_s) + " s is after the run's last sample; expected an "
+                                                                   "earlier time");
+  f.gain_from_k = k;
+}
+
 /// The tare window [begin, end): --tare-s, or the samples before the measured angle moves (at most the last 2 s).
 std::pair<std::size_t, std::size_t> tare_window(const MeasureArgs& a, const RunData& d) {
   std::size_t tare_begin = 0, tare_end = 0;
@@ -270,7 +283,7 @@ struct Scoring {
 
 /// One method's running sums of the position error over the in-array frames.
 struct PositionSums {
-  double sum2 = 0, sum = 0, maxabs = 0, edges = 0, excl = 0;
+  double sum2 = 0, sum = 0, maxabs = 0, edges = 0, excl = 0, nees = 0, nees_n = 0;
   void add(const control::LeEstimator& est, double x_true_in) {
     constexpr std::uint32_t kEdge = control::kLeNoCrossing | control::kLeFirstStation | control::kLeLastStation;
     const double e = est.last_in() - x_true_in;  // Eq 4.1
@@ -279,6 +292,7 @@ struct PositionSums {
     maxabs = std::max(maxabs, std::abs(e));
     if (est.flags() & kEdge) edges += 1;
     if (est.flags() & control::kLeStationExcluded) excl += 1;
+    if (const double v = est.variance_in2(); std::isfinite(v) && v > 0.0) nees += e * e / v, nees_n += 1;
   }
 };
 
@@ -321,6 +335,7 @@ Scoring score(const MeasureArgs& a, const RunData& d, const std::vector<std::str
     sc.max_abs_in = pos[j].maxabs;
     sc.edge_frac = pos[j].edges / nf;
     sc.excluded_frac = pos[j].excl / nf;
+    if (pos[j].nees_n > 0) sc.nees = pos[j].nees / pos[j].nees_n;
   }
   return out;
 }
@@ -387,6 +402,7 @@ Report header(const MeasureArgs& a, const RunData& d, const control::Tare& tare,
   const double nan = std::numeric_limits<double>::quiet_NaN();
   r.add_number_or_null("stuck_from_s", f.stuck != 0 ? d.t_s[f.stuck_from_k] : nan);
   r.add("gain_stations", gains_text(f));
+  r.add_number_or_null("gain_from_s", f.gain_from_k > 0 ? d.t_s[f.gain_from_k] : nan);
   return r;
 }
 
@@ -409,6 +425,7 @@ void add_method_keys(Report& r, const std::vector<Score>& scores) {
     r.add(s.name + "_max_abs_in", s.max_abs_in);
     r.add(s.name + "_edge_frac", s.edge_frac);
     r.add(s.name + "_excluded_frac", s.excluded_frac);
+    if (std::isfinite(s.nees)) r.add(s.name + "_nees", s.nees);
   }
 }
 
@@ -417,6 +434,7 @@ void run_measure(const MeasureArgs& a, StationFaults faults) {
   const control::MeasureConfig cfg = measure_config(a, d.rate);
   const auto [tare_begin, tare_end] = tare_window(a, d);
   const double from_s = first_frame_s(a, d);
+  start_gains(a, d, faults);
   freeze_stuck(a, d, from_s, faults);
   control::TareEstimator tare_est(cfg.screen);
   for (std::size_t k = tare_begin; k < tare_end; ++k) tare_est.add(faulted_sample(d, k, faults));
@@ -445,6 +463,9 @@ void add_fault_options(CLI::App* cmd, MeasureArgs& a) {
                                                      "sample (repeatable, or a comma list)")->delimiter(',');
   cmd->add_option("--stuck-station", a.stuck_stations, "station N (1-14) frozen at its reading at --stuck-from-s "
                                                        "(repeatable, or a comma list)")->delimiter(',');
+  cmd->add_option("--gain-from-s", a.gain_from_s, "when the gains of --gain-station start, s (default: the whole "
+                                                  "run, the tare included, where a gain cancels in the ratio to it)")
+      ->check(number_in(0.0, 1e6, "0 <= gain_from_s <= 1e6"));
   cmd->add_option("--stuck-from-s", a.stuck_from_s, "when the stuck stations freeze, s (default: the first frame "
                                                     "time)")->check(number_in(0.0, 1e6, "0 <= stuck_from_s <= 1e6"));
   cmd->add_option("--gain-station", a.gain_stations, "N:G: station N's pressure times G > 0, a gain drift "

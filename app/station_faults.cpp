@@ -63,7 +63,7 @@ void StationFaults::freeze(std::size_t k, const control::Sample& at_k) {
 
 void StationFaults::apply(control::Sample& s, std::size_t k) const {
   for (std::size_t i = 0; i < control::kStations; ++i) {
-    s.p_psia[i] *= gain[i];
+    if (k >= gain_from_k) s.p_psia[i] *= gain[i];
     if (k >= stuck_from_k && control::has_station(stuck, i)) s.p_psia[i] = stuck_psia[i];
     if (control::has_station(dead, i)) s.p_psia[i] = control::Sample::kMissing;
   }

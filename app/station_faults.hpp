@@ -1,7 +1,7 @@
 #pragma once
 // Broken stations for `stc measure`, as a rig has them: a dead channel (its reading NaN in every sample), a
 // stuck one (its reading frozen, bit for bit, from one sample on, which the screen's stuck test must catch)
-// and a gain drift (its pressure times G). They act on the psia the estimators and the tare see, never on
+// and a gain drift (its pressure times G, over the whole run or from one sample on, after the tare). They act on the psia the estimators and the tare see, never on
 // the truth the frames are scored against.
 #include <array>
 #include <cstddef>
@@ -17,6 +17,7 @@ struct StationFaults {
   control::StationMask dead = 0;
   control::StationMask stuck = 0;
   std::array<double, control::kStations> gain = control::Sample::filled(1.0);
+  std::size_t gain_from_k = 0;  ///< the first sample the gains act on (0: the whole run, the tare included)
   /// Set by freeze(): the first stuck sample and the stuck stations' values from it on.
   std::size_t stuck_from_k = std::numeric_limits<std::size_t>::max();
   std::array<double, control::kStations> stuck_psia = control::Sample::filled(control::Sample::kMissing);

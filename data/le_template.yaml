@@ -15,6 +15,7 @@ le_template:
     r_floor_in: 0.02
     tau_s: 0.06388653867503023
     wander_sigma_in: 0.6916492631002227
+    variance_scale: 422.6764578653926
     beyond_smoothing_s: 0.001
   profiles:
     - p0_psia: 15.001935892974023
@@ -88,4 +89,4 @@ le_template:
 provenance:
   written_by: stc identify template /tmp/stc-le/train-re4.5.h5 /tmp/stc-le/train.h5 /tmp/stc-le/train-low-re.h5 /tmp/stc-le/train-high-re.h5
   stc_version: 0.1.0
-  git_revision: 3ba53e65e3a7-dirty
+  git_revision: 1e4001b17d4d-dirty

@@ -15,6 +15,7 @@ le_template:
     r_floor_in: 0.02
     tau_s: 0.06162628879557715
     wander_sigma_in: 0.6750596900953253
+    variance_scale: 147.04037543855912
     beyond_smoothing_s: 0.002
   profiles:
     - p0_psia: 15.042072364122292
@@ -71,4 +72,4 @@ le_template:
 provenance:
   written_by: stc identify template /tmp/stc-le/train-1khz-re4.5.h5 /tmp/stc-le/train-1khz-re5.8.h5 /tmp/stc-le/train-1khz.h5
   stc_version: 0.1.0
-  git_revision: 3ba53e65e3a7-dirty
+  git_revision: 1e4001b17d4d-dirty

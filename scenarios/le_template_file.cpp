@@ -40,6 +40,7 @@ std::vector<Field> le_template_fields() {
       {"le_template.filter.r_floor_in", "number", "0.02", "the fit's standard deviation is never taken below this, in", 0.0, 10.0, "0 <= r_floor_in <= 10"},
       {"le_template.filter.tau_s", "number", "0", "the LE's time constant towards the static map (0: a random walk, no model)", 0.0, 100.0, "0 <= tau_s <= 100"},
       {"le_template.filter.wander_sigma_in", "number", "0", "the LE's rms distance from where the dynamics alone put it, in: where a dead last station leaves a stretch blind, the LE is placed by the dynamics, this spread and the readings' 'past the last active station'", 0.0, 24.0, "0 <= wander_sigma_in <= 24"},
+      {"le_template.filter.variance_scale", "number", "1", "the reported variance is the filter's times this: the mean of error^2 / variance over the identification runs' in-array samples", 1e-6, 1e12, "0 < variance_scale <= 1e12"},
       {"le_template.filter.beyond_smoothing_s", "number", "0", "the time constant over which the fits' verdicts 'past the last station' are smoothed, s (0: each fit decides alone)", 0.0, 1.0, "0 <= beyond_smoothing_s <= 1"},
       {"provenance", "map", "", "for the record: what wrote the file; not read", -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), "", true},
   };
@@ -104,6 +105,7 @@ std::shared_ptr<const control::LeTemplate> parse_le_template(const std::string& 
   t->filter.r_floor_in = f.number("r_floor_in");
   t->filter.tau_s = f.number("tau_s");
   t->filter.wander_sigma_in = f.number("wander_sigma_in");
+  t->filter.variance_scale = f.number("variance_scale");
   t->filter.beyond_smoothing_s = f.number("beyond_smoothing_s");
   try {
     control::validate(*t);
@@ -151,6 +153,7 @@ void write_le_template(const std::string& path, const control::LeTemplate& t, co
   e << YAML::Key << "r_floor_in" << YAML::Value << format_shortest(t.filter.r_floor_in);
   e << YAML::Key << "tau_s" << YAML::Value << format_shortest(t.filter.tau_s);
   e << YAML::Key << "wander_sigma_in" << YAML::Value << format_shortest(t.filter.wander_sigma_in);
+  e << YAML::Key << "variance_scale" << YAML::Value << format_shortest(t.filter.variance_scale);
   e << YAML::Key << "beyond_smoothing_s" << YAML::Value << format_shortest(t.filter.beyond_smoothing_s);
   e << YAML::EndMap;
   e << YAML::Key << "profiles" << YAML::Value << YAML::BeginSeq;

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -45,6 +46,8 @@ class LeEstimator {
     if (flags_ & kLeFirstStation) return LeState::upstream;
     return LeState::in_array;
   }
+  /// The variance of the last estimate, in², where the method gives one (the template method); NaN otherwise.
+  virtual double variance_in2() const { return std::numeric_limits<double>::quiet_NaN(); }
   StationMask excluded() const { return excluded_; }  ///< used stations skipped at the last update
   double last_in() const { return last_in_; }
 

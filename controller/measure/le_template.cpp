@@ -95,6 +95,8 @@ void validate(const LeTemplate& t) {
   if (!(std::isfinite(f.tau_s) && f.tau_s >= 0.0)) throw InputError("filter.tau_s", "expected >= 0 s (0: no dynamics)");
   if (!(std::isfinite(f.wander_sigma_in) && f.wander_sigma_in >= 0.0))
     throw InputError("filter.wander_sigma_in", "expected >= 0 in");
+  if (!(std::isfinite(f.variance_scale) && f.variance_scale > 0.0))
+    throw InputError("filter.variance_scale", "expected a positive scale");
   if (!(std::isfinite(f.beyond_smoothing_s) && f.beyond_smoothing_s >= 0.0))
     throw InputError("filter.beyond_smoothing_s", "expected >= 0 s (0: no smoothing)");
 }
@@ -353,6 +355,23 @@ std::size_t beyond_errors(const std::vector<Replay>& replays, const LeFilterPara
   return wrong;
 }
 
+/// The mean of error² / the filter's variance over the scored samples a track covers (1 when there are none).
+double variance_ratio(const std::vector<Replay>& replays, const LeFilterParams& p, const UsedSpan& span) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const Replay& rp : replays) {
+    TemplateFilter f(p, rp.rate);
+    for (std::size_t k = 0; k < rp.fits.size(); ++k) {
+      f.step(rp.fits[k], span);
+      if (!rp.scored[k] || !f.tracking() || !(f.var_in2() > 0.0)) continue;
+      const double e = f.x_in() - rp.truth[k];
+      sum += e * e / f.var_in2();
+      ++n;
+    }
+  }
+  return n ? sum / static_cast<double>(n) : 1.0;
+}
+
 double replay_rms(const std::vector<Replay>& replays, const LeFilterParams& p, const UsedSpan& span) {
   double sq = 0.0;
   std::size_t n = 0;
@@ -414,6 +433,9 @@ void tune_filter(const std::vector<TemplateRun>& runs, const TemplateIdentifyOpt
     const std::size_t w = beyond_errors(replays, p, span);
     if (w < best_wrong) best_wrong = w, chosen = p;
   }
+  // And the reported variance's scale, with the filter as chosen (its own variance at scale 1).
+  chosen.variance_scale = 1.0;
+  chosen.variance_scale = variance_ratio(replays, chosen, span);
   t.filter = chosen;
 }
 
@@ -439,8 +461,8 @@ LeTemplate identify_le_template(const std::vector<TemplateRun>& runs, const Temp
   const Groups groups = identify_profiles(runs, o, t);
   identify_levels(runs, o, t);
   identify_dynamics(groups, o, t);
-  t.filter.wander_sigma_in = wander_sigma(runs, t);
   if (o.tune_filter) tune_filter(runs, o, t);
+  t.filter.wander_sigma_in = wander_sigma(runs, t);  // with the dynamics the tuning kept (none: 0)
   validate(t);
   return t;
 }

@@ -43,6 +43,10 @@ struct LeFilterParams {
   /// spread of the prior where no station sees the LE, a stretch the span's last station, dead, leaves blind.
   /// 0: the dynamics' value itself.
   double wander_sigma_in = 0.0;
+  /// The filter's variance times this is the estimate's reported variance: the mean of (error² / variance) over
+  /// the identification runs' in-array samples, so that the reported variance is the error's (the tuned q and
+  /// r_scale make the filter's own variance a fusion weight, far below the error). 1: the filter's as it is.
+  double variance_scale = 1.0;
   /// Beyond the last station the fits' verdicts are smoothed with this time constant (the shock foot's
   /// jitter flips the last station's jump on and off while the LE sits at it). 0: each fit decides alone.
   double beyond_smoothing_s = 0.0;

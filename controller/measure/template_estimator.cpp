@@ -92,7 +92,7 @@ void TemplateFilter::step(const TemplateFit& fit, const UsedSpan& span) {
     update(fit.x_in, std::max(p_.r_scale * fit.var_in2, r_floor));
   }
   out_ = x_;
-  out_var_ = var_;
+  out_var_ = p_.variance_scale * var_;
   decide(fit.past_active, span);
 }
 
@@ -114,7 +114,7 @@ void TemplateFilter::blind(double c_in, const UsedSpan& span) {
   const double m = x_;
   bool beyond = m > last_in;
   out_ = std::max(m, c_in);
-  out_var_ = var_;
+  out_var_ = p_.variance_scale * var_;
   if (sig > 0.0) {
     constexpr double kInvSqrt2 = 0.70710678118654752440, kInvSqrt2Pi = 0.39894228040143267794;
     const double a = (c_in - m) / sig;

@@ -73,8 +73,9 @@ class TemplateEstimator final : public LeEstimator {
   void reset() override;
   void set_tare(const Tare& tare) noexcept override;
   LeState state() const override { return filter_.state(); }
-  /// The filtered estimate's variance, in² (0 when no track is held).
-  double variance_in2() const { return filter_.tracking() ? filter_.var_in2() : 0.0; }
+  /// The estimate's variance, in² (0 when no track is held): the filter's times variance_scale, or in a blind
+  /// stretch that of the cut prior.
+  double variance_in2() const override { return filter_.tracking() ? filter_.var_in2() : 0.0; }
   /// The filter's estimate, in, whatever the state reports (meaningful while variance_in2() > 0).
   double filter_x_in() const { return filter_.x_in(); }
   /// The last sample's fit, before the filter.

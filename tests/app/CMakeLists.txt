@@ -115,7 +115,7 @@ set_tests_properties(cli.measure_json cli.measure_one_method cli.measure_bad_tar
 # The edge frames (the tare's no-train frames among them) scored as states: the run-level counts and each
 # method's accuracies; a threshold method cannot say no_train, so ratio_150 gets none of those right.
 stc_cli_test(measure_edge_keys 0 ""
-  "\"edge_frames\": [1-9][0-9]*, \"edge_frames_upstream\": [0-9]+, \"edge_frames_beyond\": [0-9]+, \"edge_frames_no_train\": [1-9][0-9]*, \"edge_frames_margin\": [1-9][0-9]*, \"edge_margin_in\": 0\\.25, \"dead_stations\": \"none\", \"stuck_stations\": \"none\", \"stuck_from_s\": null, \"gain_stations\": \"none\", \"ratio_150_edge_accuracy\": [0-9.]+, \"ratio_150_edge_accuracy_margin\": [0-9.]+, \"ratio_150_edge_accuracy_upstream\": (null|[0-9.]+), \"ratio_150_edge_accuracy_beyond\": (null|[0-9.]+), \"ratio_150_edge_accuracy_no_train\": 0, \"ratio_150_in_array_state_accuracy\": [0-9.]+, \"ratio_150_e_rms_in\": 0\\.[0-9]+"
+  "\"edge_frames\": [1-9][0-9]*, \"edge_frames_upstream\": [0-9]+, \"edge_frames_beyond\": [0-9]+, \"edge_frames_no_train\": [1-9][0-9]*, \"edge_frames_margin\": [1-9][0-9]*, \"edge_margin_in\": 0\\.25, \"dead_stations\": \"none\", \"stuck_stations\": \"none\", \"stuck_from_s\": null, \"gain_stations\": \"none\", \"gain_from_s\": null, \"ratio_150_edge_accuracy\": [0-9.]+, \"ratio_150_edge_accuracy_margin\": [0-9.]+, \"ratio_150_edge_accuracy_upstream\": (null|[0-9.]+), \"ratio_150_edge_accuracy_beyond\": (null|[0-9.]+), \"ratio_150_edge_accuracy_no_train\": 0, \"ratio_150_in_array_state_accuracy\": [0-9.]+, \"ratio_150_e_rms_in\": 0\\.[0-9]+"
   measure ${measure_run} --method ratio_150 --json)
 stc_cli_test(measure_edge_table 0 "" "edge_frames edge_acc +margin +upstream +beyond +no_train +in_array"
   measure ${measure_run} --method rise_50)
@@ -131,6 +131,18 @@ stc_cli_test(measure_gain_station 0 "" "\"gain_stations\": \"1:1\\.3,2:0\\.9\""
   measure ${measure_run} --method rise_50 --gain-station 1:1.3,2:0.9 --json)
 stc_cli_test(measure_bad_dead_station 2 "--dead-station: '15' is not a station number; expected 1 to 14" "^$"
   measure /nonexistent.h5 --dead-station 15)
+# A gain over the whole run is seen by the tare too and cancels in the ratio to it: the template method scores the
+# fixture as without it (to rounding, 1e-12 in). From a time after the tare (0.8 s; the ramp moves at 0.3 s) it is a drift the
+# tare does not see: reported with its start, and the score moves.
+stc_cli_test(measure_gain_from 0 "" "\"gain_stations\": \"3:1\\.2\", \"gain_from_s\": 0\\.8"
+  measure ${measure_run} --method rise_50 --gain-station 3:1.2 --gain-from-s 0.8 --json)
+add_test(NAME cli.measure_gain_cancels COMMAND bash -c "m() { $<TARGET_FILE:stc> measure ${measure_run} --method template \
+  --template ${PROJECT_SOURCE_DIR}/data/le_template_1khz.yaml --json \"$@\" | grep -o '\"template_e_rms_in\": [0-9.e-]*' | cut -d' ' -f2; }; \
+  a=$(m) && b=$(m --gain-station 8:1.2) && c=$(m --gain-station 8:1.2 --gain-from-s 0.8) && echo \"$a $b $c\" && \
+  awk -v a=\"$a\" -v b=\"$b\" -v c=\"$c\" 'BEGIN { d = a - b; e = c - a; exit !(a > 0 && d * d < 1e-24 && e * e > 1e-6) }'")
+set_tests_properties(cli.measure_gain_cancels PROPERTIES LABELS cli)
+stc_cli_test(measure_gain_from_after_run 2 "--gain-from-s: 1e\\+06 s is after the run's last sample" "^$"
+  measure ${measure_run} --gain-station 3:1.2 --gain-from-s 1000000)
 stc_cli_test(measure_bad_gain_station 2 "--gain-station: '3:0' is not N:G" "^$"
   measure /nonexistent.h5 --gain-station 3:0)
 # --series: the position columns first, then the states; the tare's frames are there as no_train rows.
@@ -153,7 +165,8 @@ stc_cli_test(measure_bad_template 2 "bad_le_template.yaml:6:3: le_template.resid
 set_tests_properties(cli.measure_template cli.identify_template cli.identify_template_no_truth cli.measure_bad_template
                      PROPERTIES FIXTURES_REQUIRED measure_run)
 set_tests_properties(cli.measure_edge_keys cli.measure_edge_table cli.measure_dead_station cli.measure_stuck_station
-                     cli.measure_gain_station cli.measure_series_states PROPERTIES FIXTURES_REQUIRED measure_run)
+                     cli.measure_gain_station cli.measure_gain_from cli.measure_gain_from_after_run
+                     cli.measure_gain_cancels cli.measure_series_states PROPERTIES FIXTURES_REQUIRED measure_run)
 
 # `stc design` (Ch VI): the dissertation's model (Eq 5.19, 5.23, 5.26) gives K_DB of Eq 6.30 and L of Eq 6.32.
 set(design_model ${PROJECT_SOURCE_DIR}/data/models/hutzler_eq5_26.yaml)

@@ -133,6 +133,17 @@ TEST(StationFaults, DeadStuckAndGained) {
   EXPECT_EQ(gains_text(StationFaults{}), "none");
 }
 
+TEST(StationFaults, GainsFromASampleOn) {
+  // A drift after the tare: the gain acts from gain_from_k on, the samples before read as they were.
+  StationFaults f = parse_station_faults({}, {}, {"3:1.5"});
+  f.gain_from_k = 4;
+  for (std::size_t k : {0u, 3u, 4u, 9u}) {
+    control::Sample s = ramp_sample(0.1 * static_cast<double>(k));
+    f.apply(s, k);
+    EXPECT_DOUBLE_EQ(s.p_psia[2], (k >= 4 ? 1.5 : 1.0) * (2.0 + 0.1 * static_cast<double>(k))) << k;
+  }
+}
+
 TEST(StationFaults, BadItemsNameTheirOption) {
   auto param = [](std::vector<std::string> dead, std::vector<std::string> stuck, std::vector<std::string> gain) {
     try {

@@ -4,8 +4,9 @@
 Runs (cached in WORK) the library's Ch IV runs 4.1-4.14 and the three test runs of
 validation/le_estimator/scenarios (other seeds, levels and Reynolds numbers), scores them with `stc measure
 --template data/le_template.yaml` on all 14 and on the odd stations, breaks each station in turn (dead, stuck) on
-4.1, 4.10 and test-wide (dead alone on every run), and closes the loop on the Table 6.2 and 6.3 runs (6.4-6.12)
-with the rig variant and lqg, each with the rise method and with the template method (data/le_template_1khz.yaml).
+4.1, 4.10 and test-wide (dead alone on every run), drifts each station's gain after the tare on 4.10 and
+test-wide, and closes the loop on the Table 6.2 and 6.3 runs (6.4-6.12) with the rig variant and lqg, each with
+the rise method and with the template method (data/le_template_1khz.yaml).
 With --check it exits 1, naming them, when the estimator misses its criteria: e_RMS above 0.8 x the best Ch IV
 method's with all stations or 0.7 x with the odd ones, a bias beyond +-0.1 in, edge frames (0.25 in margin) below
 99 % right, or one dead or stuck station on 4.10 or test-wide costing more than 1.2 x (station 14: or more than the
@@ -81,6 +82,12 @@ def jump_reference(log, series_csv, last):
     return best[1], best[2]
 
 
+def run_duration_s(log):
+    import h5py
+    with h5py.File(log) as f:
+        return float(f["time_s"][-1])
+
+
 def blind_reference(series_csv, c_in):
     """The e_RMS over the in-array frames of a run scored with its last station out, had the frames whose truth
     lies past the last active station c_in (where no station sees the LE) been placed at those frames' own mean
@@ -104,9 +111,11 @@ def ch4(stc, work, out):
                "their state; in-array: the in-array frames given theirs. Beyond: the frames past the last used station "
                "given theirs, by the template method and by that station's jump alone, smoothed as well as this "
                "run's own truth allows (see docs/le-estimator.md).\n")
-    out.append("| run | stations | best Ch IV method | its e_RMS | template e_RMS | ratio | template bias | "
+    out.append("NEES: the mean of e^2 / the template method's reported variance over the in-array frames (1: the "
+               "variance is the error's).\n")
+    out.append("| run | stations | best Ch IV method | its e_RMS | template e_RMS | ratio | template bias | NEES | "
                "edge frames | edge accuracy | with 0.25 in margin | in-array | beyond | last station's jump |")
-    out.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    out.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for k, log in logs.items():
         for st in ["all", "odd"]:
             series = os.path.join(work, f"{k}-{st}.csv")
@@ -120,6 +129,7 @@ def ch4(stc, work, out):
             expect(d["template_edge_accuracy_margin"] >= 0.99, f"{k} {st}: edge accuracy {d['template_edge_accuracy_margin']:.4f}")
             out.append(f"| {k} | {st} | {best} | {d[best + '_e_rms_in']:.3f} | {d['template_e_rms_in']:.3f} | "
                        f"{d['template_e_rms_in'] / d[best + '_e_rms_in']:.2f} | {d['template_bias_in']:+.3f} | "
+                       f"{d['template_nees']:.2f} | "
                        f"{d['edge_frames']} | {d['template_edge_accuracy']:.4f} | "
                        f"{d['template_edge_accuracy_margin']:.4f} | {d['template_in_array_state_accuracy']:.4f} | "
                        + (f"{tb:.3f} | {jb:.3f} |" if tb is not None else "- | - |"))
@@ -153,6 +163,21 @@ def ch4(stc, work, out):
     out.append("\nRun 4.1 (the ramp stepped to 15 deg, P0 24.46 psia) holds its LE at 16-18 in, half its frames "
                "between stations 13 and 14: the station beside a parked LE carries most of what places it, and without it the "
                "recovery's level behind the train is all there is. It is shown, not checked.\n")
+    out.append("\n## A gain drift after the tare (template method: one station x 1.05 from the run's middle; e_RMS in, "
+               "and / all-station)\n")
+    out.append("A gain over the whole run cancels in the ratio to the measured tare; one that changes after it does "
+               "not, and nothing screens it out.\n")
+    out.append("| run | all stations | " + " | ".join(f"{i}" for i in range(1, 15)) + " |")
+    out.append("|---|---|" + "---|" * 14)
+    for k in ["4.10", "test-wide"]:
+        base = measure(stc, logs[k], tpl, "--method", "template")["template_e_rms_in"]
+        mid = run_duration_s(logs[k]) / 2
+        cells = []
+        for i in range(1, 15):
+            e = measure(stc, logs[k], tpl, "--method", "template", "--gain-station", f"{i}:1.05", "--gain-from-s",
+                        f"{mid:g}")["template_e_rms_in"]
+            cells.append(f"{e:.3f} ({e / base:.2f})")
+        out.append(f"| {k} | {base:.3f} | " + " | ".join(cells) + " |")
     out.append("\n## Every run: the dearest dead station (template method, e_RMS / all-station)\n")
     out.append("| run | all stations | dearest station | its ratio | next dearest | its ratio | stations over 1.2 x |")
     out.append("|---|---|---|---|---|---|---|")

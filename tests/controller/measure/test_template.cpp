@@ -197,22 +197,25 @@ TEST(TemplateIdentify, RecoversTheTemplateAndTheDynamics) {
   // A run made with the synthetic template: the LE follows dx/dt = (x_s(φ) − x)/τ, τ = 50 ms, x_s = 60 − 3 φ,
   // under a ramp stepping between 14 and 18 deg every 0.3 s, after a 1 s tare at 0 deg.
   const double rate = 1000.0, tau = 0.05;
-  TemplateRun r;
-  r.sample_rate_hz = rate;
-  r.tare = test::synthetic_tare();
-  r.tare_p0_psia = test::kP0;
-  double x = 12.0;
-  std::uint64_t rng = 3;
-  for (int k = 0; k < 7000; ++k) {
-    const bool tare = k < 1000;
-    const double phi = tare ? 0.0 : 14.0 + 1.0 * ((k / 300) % 5);
-    Sample s = test::template_sample(tare ? 30.0 : x, phi, 0.01, &rng);
-    if (tare) for (double& p : s.p_psia) p = test::kTareOverP0 * test::kP0;
-    r.samples.push_back(s);
-    r.x_true_in.push_back(tare ? std::numeric_limits<double>::quiet_NaN() : x);
-    r.formed.push_back(tare ? 0 : 1);
-    if (!tare) x += (60.0 - 3.0 * phi - x) / (tau * rate);
-  }
+  auto make_run = [&](std::uint64_t rng) {
+    TemplateRun r;
+    r.sample_rate_hz = rate;
+    r.tare = test::synthetic_tare();
+    r.tare_p0_psia = test::kP0;
+    double x = 12.0;
+    for (int k = 0; k < 7000; ++k) {
+      const bool tare = k < 1000;
+      const double phi = tare ? 0.0 : 14.0 + 1.0 * ((k / 300) % 5);
+      Sample s = test::template_sample(tare ? 30.0 : x, phi, 0.01, &rng);
+      if (tare) for (double& p : s.p_psia) p = test::kTareOverP0 * test::kP0;
+      r.samples.push_back(s);
+      r.x_true_in.push_back(tare ? std::numeric_limits<double>::quiet_NaN() : x);
+      r.formed.push_back(tare ? 0 : 1);
+      if (!tare) x += (60.0 - 3.0 * phi - x) / (tau * rate);
+    }
+    return r;
+  };
+  const TemplateRun r = make_run(3);
   TemplateIdentifyOptions o;
   o.measure.sample_rate_hz = rate;
   const LeTemplate t = identify_le_template({r}, o);
@@ -242,6 +245,27 @@ TEST(TemplateIdentify, RecoversTheTemplateAndTheDynamics) {
   // of the identified lag and map stays within the map's fit error of it: a few hundredths of an inch.
   EXPECT_GT(t.filter.wander_sigma_in, 0.0);
   EXPECT_LT(t.filter.wander_sigma_in, 0.1);
+  // variance_scale: the reported variance is the error's, error^2 / variance averaging 1 over the in-array samples
+  // of the identification run (by construction) and near 1 on a run with other noise (its draws are all that
+  // differ), while the filter's own variance is a fusion weight far from it.
+  EXPECT_GT(t.filter.variance_scale, 0.0);
+  const MeasureConfig c = config_with(t);
+  auto nees = [&](const TemplateRun& run) {
+    TemplateEstimator e(c, c.le_template, &run.tare);
+    double sum = 0.0;
+    int m = 0;
+    for (std::size_t k = 0; k < run.samples.size(); ++k) {
+      e.update(run.samples[k]);
+      if (!run.formed[k] || !(e.variance_in2() > 0.0)) continue;
+      sum += std::pow(e.filter_x_in() - run.x_true_in[k], 2) / e.variance_in2();
+      ++m;
+    }
+    return sum / m;
+  };
+  EXPECT_NEAR(nees(r), 1.0, 1e-9);
+  const double other = nees(make_run(17));
+  EXPECT_GT(other, 0.7);
+  EXPECT_LT(other, 1.4);
 }
 
 }  // namespace
