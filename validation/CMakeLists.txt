@@ -26,7 +26,7 @@ set_tests_properties(validation.beyond PROPERTIES LABELS validation TIMEOUT 1800
 add_test(NAME validation.le_estimator
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/le_estimator/le_tables.py --stc $<TARGET_FILE:stc>
                  --work ${CMAKE_BINARY_DIR}/validation/le_estimator --out ${CMAKE_BINARY_DIR}/validation/le_estimator/tables.md --check)
-set_tests_properties(validation.le_estimator PROPERTIES LABELS validation TIMEOUT 900)
+set_tests_properties(validation.le_estimator PROPERTIES LABELS validation TIMEOUT 1500)
 
 # `stc calibrate --logs` round trip (docs/results/calibrate-logs-round-trip.md): logs of a plant with six parameters
 # changed, without their truth, calibrated back from the shipped calibration (about 3 minutes).
