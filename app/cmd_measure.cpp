@@ -167,27 +167,26 @@ control::Sample faulted_sample(const RunData& d, std::size_t k, const StationFau
   return s;
 }
 
+/// The first sample at or after t_s; InputError naming `param` when t_s lies after the run's last sample.
+std::size_t first_sample_at(const RunData& d, double t_s, const char* param) {
+  std::size_t k = 0;
+  while (k < d.n && d.t_s[k] < t_s - 1e-12) ++k;
+  if (k == d.n)
+    throw InputError(param, format_double(t_s) + " s is after the run's last sample; expected an earlier time");
+  return k;
+}
+
 /// --stuck-station: the stuck stations freeze at the first sample at or after --stuck-from-s (default: the
 /// first frame time).
 void freeze_stuck(const MeasureArgs& a, const RunData& d, double from_s, StationFaults& f) {
   if (f.stuck == 0) return;
-  const double t = a.stuck_from_s < 0 ? from_s : a.stuck_from_s;
-  std::size_t k = 0;
-  while (k < d.n && d.t_s[k] < t - 1e-12) ++k;
-  if (k == d.n)
-    throw InputError("stuck_from_s", format_double(t) + " s is after the run's last sample; expected an earlier time");
+  const std::size_t k = first_sample_at(d, a.stuck_from_s < 0 ? from_s : a.stuck_from_s, "stuck_from_s");
   f.freeze(k, faulted_sample(d, k, f));
 }
 
 /// --gain-from-s: the gains act from the first sample at or after it (a drift after the tare), else on every sample.
 void start_gains(const MeasureArgs& a, const RunData& d, StationFaults& f) {
-  if (a.gain_from_s < 0) return;
-  std::size_t k = 0;
-  while (k < d.n && d.t_s[k] < a.gain_from_s - 1e-12) ++k;
-  if (k == d.n)
-    throw InputError("gain_from_s", format_double(a.gain_from_s) + " s is after the run's last sample; expected an "
-                                                                   "earlier time");
-  f.gain_from_k = k;
+  if (a.gain_from_s >= 0) f.gain_from_k = first_sample_at(d, a.gain_from_s, "gain_from_s");
 }
 
 /// The tare window [begin, end): --tare-s, or the samples before the measured angle moves (at most the last 2 s).

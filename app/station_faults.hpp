@@ -1,8 +1,8 @@
 #pragma once
 // Broken stations for `stc measure`, as a rig has them: a dead channel (its reading NaN in every sample), a
 // stuck one (its reading frozen, bit for bit, from one sample on, which the screen's stuck test must catch)
-// and a gain drift (its pressure times G, over the whole run or from one sample on, after the tare). They act on the psia the estimators and the tare see, never on
-// the truth the frames are scored against.
+// and a gain drift (its pressure times G, over the whole run or from one sample on, after the tare). They act on
+// the psia the estimators and the tare see, never on the truth the frames are scored against.
 #include <array>
 #include <cstddef>
 #include <limits>

@@ -2,9 +2,10 @@
 // The live view of a campaign (`stc sweep --live`; docs/cli/live.md): a read-only HTTP server on its own
 // threads with one page (the progress, the results table as rows arrive, the summary at the end) and one
 // Server-Sent Events stream — `campaign` (the name, the runs, the columns), a `row` per run already in the
-// results file (marked `resumed`) and per finished run, `end` (the summary). Every event is kept: a client that connects late first gets all of them so far. Each client
-// is sent from that history by its own position on its own connection's thread; a slow client only falls
-// behind, and the sweep never waits for one (appending an event takes a lock, never a socket).
+// results file (marked `resumed`) and per finished run, `end` (the summary). Every event is kept: a client that
+// connects late first gets all of them so far. Each client is sent from that history by its own position on its
+// own connection's thread; a slow client only falls behind, and the sweep never waits for one (appending an
+// event takes a lock, never a socket).
 #include <cstdint>
 #include <functional>
 #include <memory>

@@ -337,55 +337,59 @@ double wander_sigma(const std::vector<TemplateRun>& runs, const LeTemplate& t) {
 /// The runs' fits, computed once: the filter's grid search replays them.
 struct Replay {
   std::vector<TemplateFit> fits;
-  std::vector<double> phi, truth;
+  std::vector<double> truth;
   std::vector<std::uint8_t> formed, scored;
   double rate = 1000.0;
 };
 
-/// How many formed samples the filter puts on the wrong side of the span's last station.
-std::size_t beyond_errors(const std::vector<Replay>& replays, const LeFilterParams& p, const UsedSpan& span) {
-  std::size_t wrong = 0;
+/// The filter with `p` over every replay, `visit(replay, k, filter)` after each sample's step.
+template <class Visit>
+void replay(const std::vector<Replay>& replays, const LeFilterParams& p, const UsedSpan& span, Visit&& visit) {
   for (const Replay& rp : replays) {
     TemplateFilter f(p, rp.rate);
     for (std::size_t k = 0; k < rp.fits.size(); ++k) {
       f.step(rp.fits[k], span);
-      if (rp.formed[k] && (f.state() == LeState::beyond) != (rp.truth[k] > span.last_in)) ++wrong;
+      visit(rp, k, f);
     }
   }
+}
+
+/// How many formed samples the filter puts on the wrong side of the span's last station.
+std::size_t beyond_errors(const std::vector<Replay>& replays, const LeFilterParams& p, const UsedSpan& span) {
+  std::size_t wrong = 0;
+  replay(replays, p, span, [&](const Replay& rp, std::size_t k, const TemplateFilter& f) {
+    if (rp.formed[k] && (f.state() == LeState::beyond) != (rp.truth[k] > span.last_in)) ++wrong;
+  });
   return wrong;
+}
+
+/// Over the scored samples a track covers: the sum of the squared errors and of their ratios to the filter's
+/// variance, and their count.
+struct ScoredErrors {
+  double sq = 0.0, nees = 0.0;
+  std::size_t n = 0, n_nees = 0;  ///< the samples, and those with a positive variance
+};
+ScoredErrors scored_errors(const std::vector<Replay>& replays, const LeFilterParams& p, const UsedSpan& span) {
+  ScoredErrors s;
+  replay(replays, p, span, [&](const Replay& rp, std::size_t k, const TemplateFilter& f) {
+    if (!rp.scored[k] || !f.tracking()) return;
+    const double e2 = (f.x_in() - rp.truth[k]) * (f.x_in() - rp.truth[k]);
+    s.sq += e2;
+    ++s.n;
+    if (f.var_in2() > 0.0) s.nees += e2 / f.var_in2(), ++s.n_nees;
+  });
+  return s;
 }
 
 /// The mean of error² / the filter's variance over the scored samples a track covers (1 when there are none).
 double variance_ratio(const std::vector<Replay>& replays, const LeFilterParams& p, const UsedSpan& span) {
-  double sum = 0.0;
-  std::size_t n = 0;
-  for (const Replay& rp : replays) {
-    TemplateFilter f(p, rp.rate);
-    for (std::size_t k = 0; k < rp.fits.size(); ++k) {
-      f.step(rp.fits[k], span);
-      if (!rp.scored[k] || !f.tracking() || !(f.var_in2() > 0.0)) continue;
-      const double e = f.x_in() - rp.truth[k];
-      sum += e * e / f.var_in2();
-      ++n;
-    }
-  }
-  return n ? sum / static_cast<double>(n) : 1.0;
+  const ScoredErrors s = scored_errors(replays, p, span);
+  return s.n_nees ? s.nees / static_cast<double>(s.n_nees) : 1.0;
 }
 
 double replay_rms(const std::vector<Replay>& replays, const LeFilterParams& p, const UsedSpan& span) {
-  double sq = 0.0;
-  std::size_t n = 0;
-  for (const Replay& rp : replays) {
-    TemplateFilter f(p, rp.rate);
-    for (std::size_t k = 0; k < rp.fits.size(); ++k) {
-      f.step(rp.fits[k], span);
-      if (!rp.scored[k] || !f.tracking()) continue;
-      const double e = f.x_in() - rp.truth[k];
-      sq += e * e;
-      ++n;
-    }
-  }
-  return n ? std::sqrt(sq / static_cast<double>(n)) : std::numeric_limits<double>::infinity();
+  const ScoredErrors s = scored_errors(replays, p, span);
+  return s.n ? std::sqrt(s.sq / static_cast<double>(s.n)) : std::numeric_limits<double>::infinity();
 }
 
 /// q and r_scale (and whether the dynamics help) by the e_RMS over the runs' formed, in-array samples.
@@ -401,7 +405,6 @@ void tune_filter(const std::vector<TemplateRun>& runs, const TemplateIdentifyOpt
     rp.rate = r.sample_rate_hz;
     for (std::size_t k = 0; k < r.samples.size(); ++k) {
       rp.fits.push_back(est.fit(r.samples[k]));
-      rp.phi.push_back(r.samples[k].phi_meas_deg);
       rp.truth.push_back(r.x_true_in[k]);
       rp.formed.push_back(r.formed[k]);
       rp.scored.push_back(r.formed[k] && r.x_true_in[k] >= x_lo && r.x_true_in[k] <= x_hi ? 1 : 0);

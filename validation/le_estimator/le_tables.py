@@ -49,9 +49,9 @@ SMOOTHING_S = [0.0, 0.1e-3, 0.2e-3, 0.5e-3, 1e-3, 2e-3, 5e-3]
 def jump_reference(log, series_csv, last):
     """What the last used station's jump alone tells of "beyond it": its ratio to the tare above 1.4 (half the
     jump's ~1.8) or not, smoothed over each of SMOOTHING_S, the smoothing chosen on this run's own truth (the
-    fewest frames on the wrong side of the station). Returns its accuracy on the beyond frames and on the in-array
-    frames: what no causal use of that station does much better, since the shock foot's jitter turns its jump
-    on and off while the LE sits at it."""
+    fewest frames on the wrong side of the station). Returns its accuracy on the beyond frames: what no causal use
+    of that station does much better, since the shock foot's jitter turns its jump on and off while the LE sits
+    at it."""
     import h5py
     import numpy as np
     with h5py.File(log) as f:
@@ -64,7 +64,6 @@ def jump_reference(log, series_csv, last):
     rows = list(csv.DictReader(open(series_csv)))
     idx = np.minimum(np.searchsorted(t_s, [float(r["t_s"]) - 0.5 / rate for r in rows]), len(t_s) - 1)
     truth = [r["state_true"] for r in rows]
-    x_last = STATION_X[last]
     best = None
     for ts in SMOOTHING_S:
         g = 1.0 - math.exp(-1.0 / (rate * ts)) if ts > 0 else 1.0
@@ -78,8 +77,8 @@ def jump_reference(log, series_csv, last):
         i = [not s for s, t in zip(said, truth) if t == "in_array"]
         wrong = b.count(False) + i.count(False)
         if best is None or wrong < best[0]:
-            best = (wrong, sum(b) / len(b) if b else float("nan"), sum(i) / len(i) if i else float("nan"))
-    return best[1], best[2]
+            best = (wrong, sum(b) / len(b) if b else float("nan"))
+    return best[1]
 
 
 def run_duration_s(log):
@@ -120,7 +119,7 @@ def ch4(stc, work, out):
         for st in ["all", "odd"]:
             series = os.path.join(work, f"{k}-{st}.csv")
             d = measure(stc, log, tpl, "--stations", st, "--series", series)
-            jb, _ = jump_reference(log, series, 13 if st == "all" else 12)
+            jb = jump_reference(log, series, 13 if st == "all" else 12)
             tb = d["template_edge_accuracy_beyond"]
             best = min(THRESHOLD, key=lambda m: d[m + "_e_rms_in"])
             ratio = d["template_e_rms_in"] / d[best + "_e_rms_in"]
