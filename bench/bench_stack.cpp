@@ -1,7 +1,9 @@
 // The control stack's step (the target: ≤ 1 µs): the 50 %-rise measurement on 14 stations, the two observers,
 // the integral loop, the inverse map and the limits, per 1 kHz sample, both variants; and the scheduled
 // controllers beyond the rig (scenarios/library/controllers/beyond_{lqr,lqg}.yaml: a 23-state model,
-// the Kalman update, the gain blend over P0 and the LE, the map's inverse by Newton).
+// the Kalman update, the gain blend over P0 and the LE, the map's inverse by Newton), and the lqg with its constraint
+// layer (beyond_lqg_governed.yaml): at a safe x_Des (10 in) and binding (1 in: its rows blended and checked every
+// sample).
 //   build/default/bench/stc_bench_stack
 #include <benchmark/benchmark.h>
 
@@ -33,13 +35,13 @@ std::vector<Sample> samples() {
 }
 
 /// Steps `c`'s stack over the samples, one per iteration.
-void time_steps(benchmark::State& state, const StackConfig& c, const char* label) {
+void time_steps(benchmark::State& state, const StackConfig& c, const char* label, double x_des_in = 10.0) {
   ControlStack stack(c, nullptr);
   stack.engage(17.0);
   const auto in = samples();
   std::size_t k = 0;
   for (auto _ : state) {
-    const StackOutput o = stack.step(in[k++ & 4095], 10.0);
+    const StackOutput o = stack.step(in[k++ & 4095], x_des_in);
     benchmark::DoNotOptimize(o.phi_cmd_deg);
   }
   state.SetLabel(label);
@@ -53,11 +55,23 @@ void BM_StackStep(benchmark::State& state) {
 BENCHMARK(BM_StackStep)->Arg(0)->Arg(1);
 
 void BM_ScheduledStep(benchmark::State& state) {
-  const char* name = state.range(0) == 0 ? "beyond_lqr.yaml" : "beyond_lqg.yaml";
+  static const char* const kNames[] = {"lqr", "lqg", "lqg_governed"};
+  const char* name = kNames[state.range(0)];
   time_steps(state,
-             stc::scenario::read_controller_file(std::string(STC_SOURCE_DIR) + "/scenarios/library/controllers/" + name),
-             state.range(0) == 0 ? "lqr" : "lqg");
+             stc::scenario::read_controller_file(std::string(STC_SOURCE_DIR) + "/scenarios/library/controllers/beyond_" +
+                                                 name + ".yaml"),
+             name);
 }
-BENCHMARK(BM_ScheduledStep)->Arg(0)->Arg(1);
+BENCHMARK(BM_ScheduledStep)->Arg(0)->Arg(1)->Arg(2);
+
+/// The constraint layer binding every sample: x_Des 1 in, upstream of its limit, so the rows are blended and
+/// checked at each step (a set point the governor lets through costs what `lqg` does).
+void BM_GovernedStepBinding(benchmark::State& state) {
+  time_steps(state,
+             stc::scenario::read_controller_file(std::string(STC_SOURCE_DIR) +
+                                                 "/scenarios/library/controllers/beyond_lqg_governed.yaml"),
+             "lqg_governed, binding", 1.0);
+}
+BENCHMARK(BM_GovernedStepBinding);
 
 }  // namespace

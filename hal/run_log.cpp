@@ -44,6 +44,7 @@ constexpr Column kColumns[] = {
     {"control/u_i", Kind::f64, 1, false, "the integral state, u_NL units; NaN without one"},
     {"loop/exec_cpu_s", Kind::f64, 1, false, "the set's CPU time on the loop's thread, s (0 on the virtual clock, which keeps its logs byte-identical)"},
     {"control/stack_flags", Kind::i32, 1, false, "the control stack's flags (docs/formats/run-log.md); 0 outside stack mode"},
+    {"control/x_ref_in", Kind::f64, 1, false, "the reference the stack tracked: x_Des, or the constraint layer's safe point, in; NaN outside stack mode"},
     {"truth/x_le_in", Kind::f64, 1, true, "simulated runs: the true leading edge, in"},
     {"truth/p_bp_psia", Kind::f64, 1, true, "the true back pressure at the P_BP port, psia"},
     {"truth/p0_psia", Kind::f64, 1, true, "the true stagnation pressure, psia"},
@@ -244,7 +245,7 @@ struct RunLog::Impl {
     free.pop_front();
   }
 
-  static_assert(kFirstTruth == 20, "fill() writes columns 0-19, then the truth from 20: keep it in step with kColumns");
+  static_assert(kFirstTruth == 21, "fill() writes columns 0-20, then the truth from 21: keep it in step with kColumns");
   void fill(const TickRecord& r) noexcept {
     Chunk& ch = *current;
     const std::size_t i = ch.rows;
@@ -271,17 +272,18 @@ struct RunLog::Impl {
     put(17, r.estimates.u_i);
     put(18, r.exec_cpu_s);
     puti(19, static_cast<std::int32_t>(r.estimates.stack_flags));
+    put(20, r.estimates.x_ref_in);
     if (ncols > kFirstTruth) {
       static const Truth none{};
       const Truth& t = r.truth ? *r.truth : none;
-      put(20, t.x_le_in);
-      put(21, t.p_bp_psia);
-      put(22, t.p0_psia);
-      put(23, t.mdot_bleed_kg_s);
-      puti(24, t.formed ? 1 : 0);
-      puti(25, t.unstarted ? 1 : 0);
-      std::memcpy(&ch.f64[26][i * control::kStations], t.p_station_psia.data(), sizeof(double) * control::kStations);
-      put(27, t.phi_deg);
+      put(21, t.x_le_in);
+      put(22, t.p_bp_psia);
+      put(23, t.p0_psia);
+      put(24, t.mdot_bleed_kg_s);
+      puti(25, t.formed ? 1 : 0);
+      puti(26, t.unstarted ? 1 : 0);
+      std::memcpy(&ch.f64[27][i * control::kStations], t.p_station_psia.data(), sizeof(double) * control::kStations);
+      put(28, t.phi_deg);
     }
     if (++ch.rows == cfg.chunk_rows) hand_off();
   }

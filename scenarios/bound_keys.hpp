@@ -24,6 +24,7 @@ struct Bound {
   std::vector<double>& (*list)(T&) = nullptr;
   std::string& (*text)(T&) = nullptr;
   control::StaticPolynomial& (*polynomial)(T&) = nullptr;  ///< a list of ascending coefficients
+  bool& (*boolean)(T&) = nullptr;
   bool required = false;
 };
 
@@ -61,6 +62,7 @@ std::vector<Field> bound_fields(const std::string& prefix, const std::vector<Bou
     if (k.list) type = "list of numbers", def = bound_detail::list_text(k.list(defaults));
     if (k.text) type = "string", def = k.text(defaults);
     if (k.polynomial) type = "list of numbers", def = bound_detail::list_text(k.polynomial(defaults).coefficients());
+    if (k.boolean) type = "bool", def = k.boolean(defaults) ? "true" : "false";
     if (k.required) def = "";
     out.push_back({prefix + k.path, type, def, (k.required ? std::string("required: ") : std::string()) + k.help});
   }
@@ -91,6 +93,7 @@ void read_bound(const YamlNode& map, const std::vector<Bound<T>>& keys, T& obj) 
     if (k.integer) k.integer(obj) = n.integer(key, k.integer(obj));
     if (k.list) k.list(obj) = n.numbers(key);
     if (k.text) k.text(obj) = n.text(key);
+    if (k.boolean) k.boolean(obj) = n.boolean(key, k.boolean(obj));
     if (k.polynomial) {
       try {
         k.polynomial(obj) = control::StaticPolynomial(n.numbers(key));
@@ -126,6 +129,7 @@ void write_bound(YAML::Emitter& e, const std::vector<Bound<T>>& keys, T obj) {
     if (k.list) flow_list(k.list(obj));
     if (k.text) e << k.text(obj);
     if (k.polynomial) flow_list(k.polynomial(obj).coefficients());
+    if (k.boolean) e << (k.boolean(obj) ? "true" : "false");
   }
   if (!open.empty()) e << YAML::EndMap;
 }

@@ -71,10 +71,16 @@ const std::vector<Bound<FeedbackConfig>>& feedback_keys() {
       {.path = "noise.le_sigma_in", .help = "process noise on the LE state", .number = [](FeedbackConfig& f) -> double& { return f.noise.le_sigma_in; }},
       {.path = "noise.slow_sigma_u", .help = "the slow disturbance's stationary rms, u_NL units", .number = [](FeedbackConfig& f) -> double& { return f.noise.slow_sigma_u; }},
       {.path = "observer_pole", .help = "lqr: the LE observer's error pole", .number = [](FeedbackConfig& f) -> double& { return f.observer_pole; }},
+      {.path = "windup_in", .help = "the integral freezes while a limit holds the wanted command back by more than this, u_NL units (0: at every clip)", .number = [](FeedbackConfig& f) -> double& { return f.windup_in; }},
       {.path = "schedule_tau_s", .help = "low-pass of the P0 reading and of the LE estimate that schedule the gains, s", .number = [](FeedbackConfig& f) -> double& { return f.schedule_tau_s; }},
       {.path = "model_error.gain_scale", .help = "the believed static gain / the map's (every variant)", .number = [](FeedbackConfig& f) -> double& { return f.error.gain_scale; }},
       {.path = "model_error.tau_scale", .help = "the model's tau_LE / the identified", .number = [](FeedbackConfig& f) -> double& { return f.error.tau_scale; }},
       {.path = "model_error.delay_offset_samples", .help = "added to the model's delay", .integer = [](FeedbackConfig& f) -> int& { return f.error.delay_offset_samples; }},
+      {.path = "governor.enabled", .help = "lqg: the constraint layer that keeps the predicted LE downstream of x_min_in", .boolean = [](FeedbackConfig& f) -> bool& { return f.governor.enabled; }},
+      {.path = "governor.x_min_in", .help = "the LE limit in x_Meas's frame (station 1 plus the method's bias), in", .number = [](FeedbackConfig& f) -> double& { return f.governor.x_min_in; }},
+      {.path = "governor.probability", .help = "the allowed probability of the LE upstream of x_min_in at each predicted sample", .number = [](FeedbackConfig& f) -> double& { return f.governor.probability; }},
+      {.path = "governor.horizon_samples", .help = "how far the prediction looks, samples", .integer = [](FeedbackConfig& f) -> int& { return f.governor.horizon_samples; }},
+      {.path = "governor.stride_samples", .help = "the predicted samples checked: every N-th after the delay", .integer = [](FeedbackConfig& f) -> int& { return f.governor.stride_samples; }},
   };
   return k;
 }
@@ -110,7 +116,8 @@ std::vector<Field> controller_fields() {
                   {"controller.state_feedback.servo", "the servo's ARX on the angle (unit DC gain)"},
                   {"controller.state_feedback.weights", "the LQR weights"},
                   {"controller.state_feedback.noise", "lqg: the Kalman filter's noise model"},
-                  {"controller.state_feedback.model_error", "the model against the plant (robustness campaigns)"}});
+                  {"controller.state_feedback.model_error", "the model against the plant (robustness campaigns)"},
+                  {"controller.state_feedback.governor", "lqg: the constraint layer (a reference governor on the filter's covariance)"}});
   f.push_back({"design", "map", "", "written by `stc design` for the record (K_DB, observer gains, condition numbers, the model and its hash, the stc version); recomputed on load, not read", -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), "", true});
   return f;
 }

@@ -43,6 +43,7 @@ struct Estimates {
   double residual_x_in = std::numeric_limits<double>::quiet_NaN();     ///< x_Meas − the observer's (stack)
   double residual_phi_deg = std::numeric_limits<double>::quiet_NaN();  ///< φ_meas − the ramp observer's (stack)
   double u_i = std::numeric_limits<double>::quiet_NaN();               ///< the integral state, u_NL units (stack)
+  double x_ref_in = std::numeric_limits<double>::quiet_NaN();  ///< the reference the stack tracked (x_Des or governed)
 };
 
 class Controller {

@@ -73,7 +73,7 @@ StateFeedback design_lqr(const AugmentedModel& m, const LqrWeights& w) {
   return fb;
 }
 
-Eigen::MatrixXd kalman_filter_gain(const AugmentedModel& m, const NoiseModel& v) {
+KalmanFilter kalman_filter(const AugmentedModel& m, const NoiseModel& v) {
   require_param(v.meas_sigma_in > 0.0, "meas_sigma_in", v.meas_sigma_in, "> 0");
   require_param(v.phi_sigma_u > 0.0, "phi_sigma_u", v.phi_sigma_u, "> 0");
   require_param(v.dist_sigma_u >= 0.0, "dist_sigma_u", v.dist_sigma_u, ">= 0");
@@ -93,7 +93,7 @@ Eigen::MatrixXd kalman_filter_gain(const AugmentedModel& m, const NoiseModel& v)
   // The prior covariance P solves the filter DARE (the dual of the LQR's); M = P Cᵀ (C P Cᵀ + V)⁻¹.
   const RiccatiSolution s = solve_dare(m.a.transpose(), m.c.transpose(), w, vv);
   const Eigen::Matrix2d innov = m.c * s.p * m.c.transpose() + vv;
-  return s.p * m.c.transpose() * innov.inverse();
+  return {s.p * m.c.transpose() * innov.inverse(), s.p, w, vv};
 }
 
 Eigen::MatrixXd le_observer_gain(const AugmentedModel& m, double pole) {
@@ -104,24 +104,26 @@ Eigen::MatrixXd le_observer_gain(const AugmentedModel& m, double pole) {
   return g;
 }
 
-double closed_loop_radius(const AugmentedModel& md, const StateFeedback& fb, const Eigen::MatrixXd& mg,
-                          const AugmentedModel& pl, double gain) {
-  // The plant's LE input scaled by `gain` (its static gain against the model's). The disturbances are the
-  // plant's exogenous inputs, not loop states: their own poles (0.9, 0.999) are left out of the loop's spectrum,
-  // and so are the model's where the estimator never updates them (the LE observer).
+ClosedLoop close_loop(const AugmentedModel& md, const StateFeedback& fb, const Eigen::MatrixXd& mg,
+                      const AugmentedModel& pl, double gain, bool with_disturbances) {
+  // The plant's LE input scaled by `gain` (its static gain against the model's).
   Eigen::MatrixXd ap = pl.a;
   ap.block(0, 1, 1, pl.n_servo()) *= gain;
-  ap(pl.k_w(), pl.k_w()) = ap(pl.k_ws(), pl.k_ws()) = 0.0;
   Eigen::MatrixXd am = md.a;
-  for (int i : {md.k_w(), md.k_ws()})
-    if (mg.row(i).isZero(0.0)) am(i, i) = 0.0;
+  if (!with_disturbances) {
+    ap(pl.k_w(), pl.k_w()) = ap(pl.k_ws(), pl.k_ws()) = 0.0;
+    for (int i : {md.k_w(), md.k_ws()})
+      if (mg.row(i).isZero(0.0)) am(i, i) = 0.0;
+  }
   const int np = pl.n(), nm = md.n(), nt = np + nm + 1;
-  // X = [ξ_p; ξ̂⁻; u_I]; ξ̂ = (I − M C) ξ̂⁻ + M C_p ξ_p; v = −K ξ̂ + u_I; u_I⁺ = u_I − k_i x_p.
+  // X = [ξ_p; ξ̂⁻; u_I]; y = C_p ξ_p + η; ξ̂ = (I − M C) ξ̂⁻ + M y; v = −K ξ̂ + u_I; u_I⁺ = u_I − k_i y_x.
   const Eigen::MatrixXd fm = Eigen::MatrixXd::Identity(nm, nm) - mg * md.c;
   const Eigen::MatrixXd mcp = mg * pl.c;
   Eigen::MatrixXd v_row(1, nt);  // v as a row on X
   v_row << -fb.k * mcp, -fb.k * fm, Eigen::MatrixXd::Ones(1, 1);
-  Eigen::MatrixXd t = Eigen::MatrixXd::Zero(nt, nt);
+  ClosedLoop cl;
+  Eigen::MatrixXd& t = cl.t;
+  t = Eigen::MatrixXd::Zero(nt, nt);
   t.topLeftCorner(np, np) = ap;
   t.topRows(np) += pl.b * v_row;
   t.block(np, 0, nm, np) = am * mcp;
@@ -129,7 +131,22 @@ double closed_loop_radius(const AugmentedModel& md, const StateFeedback& fb, con
   t.middleRows(np, nm) += md.b * v_row;
   t(nt - 1, 0) = -fb.k_i;
   t(nt - 1, nt - 1) = 1.0;
-  return t.eigenvalues().cwiseAbs().maxCoeff();
+  // The noises: ε on the plant's states; η through the filter's update into v, ξ̂⁻ and the integral.
+  const Eigen::MatrixXd v_eta = -fb.k * mg;  // 1 × 2
+  Eigen::MatrixXd& e = cl.e;
+  e = Eigen::MatrixXd::Zero(nt, np + 2);
+  e.topLeftCorner(np, np).setIdentity();
+  e.block(0, np, np, 2) = pl.b * v_eta;
+  e.block(np, np, nm, 2) = am * mg + md.b * v_eta;
+  e(nt - 1, np) = -fb.k_i;
+  return cl;
+}
+
+double closed_loop_radius(const AugmentedModel& md, const StateFeedback& fb, const Eigen::MatrixXd& mg,
+                          const AugmentedModel& pl, double gain) {
+  // The disturbances are the plant's exogenous inputs, not loop states: their own poles (0.9, 0.999) are left out
+  // of the loop's spectrum, and so are the model's where the estimator never updates them (the LE observer).
+  return close_loop(md, fb, mg, pl, gain, false).t.eigenvalues().cwiseAbs().maxCoeff();
 }
 
 }  // namespace stc::control

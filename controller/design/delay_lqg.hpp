@@ -81,13 +81,34 @@ struct NoiseModel {
   double le_sigma_in = 0.005;    ///< process noise on the LE state itself
 };
 
-/// The steady-state Kalman filter's measurement-update gain M (n × 2): ξ̂(k|k) = ξ̂(k|k−1) + M (y − C ξ̂(k|k−1)).
+/// The steady-state Kalman filter of the loop model: its gain and the covariances it was designed with.
+struct KalmanFilter {
+  Eigen::MatrixXd m;        ///< the measurement-update gain (n × 2): ξ̂(k|k) = ξ̂(k|k−1) + M (y − C ξ̂(k|k−1))
+  Eigen::MatrixXd p_prior;  ///< the one-step prediction's error covariance, cov(ξ(k+1) − ξ̂(k+1|k)) (n × n)
+  Eigen::MatrixXd w;        ///< the process noise covariance (n × n)
+  Eigen::Matrix2d v;        ///< the measurement noise covariance (x_Meas, the angle in u_NL units)
+};
+
 /// Throws InputError for non-positive variances or an undetectable model.
-Eigen::MatrixXd kalman_filter_gain(const AugmentedModel& m, const NoiseModel& noise);
+KalmanFilter kalman_filter(const AugmentedModel& m, const NoiseModel& noise);
+inline Eigen::MatrixXd kalman_filter_gain(const AugmentedModel& m, const NoiseModel& noise) {
+  return kalman_filter(m, noise).m;
+}
 
 /// The plain observer of the `lqr` variant: only the LE state is corrected, by x_Meas, with the error's pole at
 /// `pole` (0 ≤ pole < a_le); the servo and the delay registers are the model's prediction from the commands.
 Eigen::MatrixXd le_observer_gain(const AugmentedModel& m, double pole);
+
+/// The loop closed by `fb` through an estimator gain `m_gain` on the design model around the plant `plant`, whose
+/// static gain is `gain` × the model's: X(k+1) = T X(k) + E [ε; η] with X = [ξ_p; ξ̂(k|k−1); u_I], ε the plant's
+/// process noise (n_p) and η the measurement noise (2). `with_disturbances` false drops the disturbances' own poles
+/// (the plant's exogenous inputs, and the model's where the estimator never updates them), as the stability check
+/// wants; the prediction of the loop's variance keeps them. Both models must have the same servo.
+struct ClosedLoop {
+  Eigen::MatrixXd t, e;
+};
+ClosedLoop close_loop(const AugmentedModel& model, const StateFeedback& fb, const Eigen::MatrixXd& m_gain,
+                      const AugmentedModel& plant, double gain, bool with_disturbances);
 
 /// The spectral radius of the loop closed by `fb` through an estimator gain `m_gain` on the design model, with
 /// the true plant `plant` (a model of other delay, gain and time constant: the robustness check). `gain` scales

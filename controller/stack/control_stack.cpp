@@ -98,6 +98,34 @@ void ControlStack::engage(double phi_cmd_deg) noexcept {
   if (feedback_) feedback_engaged_ = false;  // engaged at the first sample, on its readings
 }
 
+EdgeInfo ControlStack::edge_info() const noexcept {
+  // An edge value bounds the LE at the first or last station still in use.
+  EdgeInfo edge;
+  const LeState state = estimator_->state();
+  if (state != LeState::beyond && state != LeState::upstream) return edge;
+  std::array<std::size_t, kStations> act{};
+  const std::size_t n = active_stations(cfg_.measure.stations.used, estimator_->excluded(), act);
+  if (n == 0) return edge;
+  edge.side = state == LeState::beyond ? 1 : -1;
+  edge.bound_in = cfg_.measure.stations.x_in[act[edge.side > 0 ? n - 1 : 0]];
+  return edge;
+}
+
+double ControlStack::feedback_step(const Sample& s, double x_meas, double x_des_in, StackOutput& out) noexcept {
+  if (!feedback_engaged_) {
+    feedback_->engage(phi_cmd_, x_meas, s.p0_psia);
+    feedback_engaged_ = true;
+  }
+  const bool valid = (estimator_->flags() & kNotAMeasurement) == 0;
+  const double phi =
+      feedback_->update(x_meas, valid, s.phi_meas_deg, s.p0_psia, x_des_in, valid ? EdgeInfo{} : edge_info());
+  out.x_ref_in = feedback_->x_ref_in();
+  if (feedback_->governed()) out.flags |= kStackGoverned;
+  out.u_i = feedback_->u_i();
+  out.u_db = feedback_->v() - feedback_->u_i();
+  return phi;
+}
+
 StackOutput ControlStack::step(const Sample& s, double x_des_in) noexcept {
   StackOutput out;
   const double x_meas = estimator_->update(s);
@@ -125,20 +153,14 @@ StackOutput ControlStack::step(const Sample& s, double x_des_in) noexcept {
       out.flags |= kStackWindup;
     }
     out.u_i = u_i_;
+    out.x_ref_in = x_des_in;
     if (cfg_.variant == StackVariant::literal) {
       Eigen::Vector4d x;
       x << xs_, xr_;
       out.u_db = -(k_db_ * x)(0);
     }
   } else {  // lqr, lqg: the scheduled feedback computes the command
-    if (!feedback_engaged_) {
-      feedback_->engage(phi_cmd_, x_meas, s.p0_psia);
-      feedback_engaged_ = true;
-    }
-    const bool valid = (estimator_->flags() & kNotAMeasurement) == 0;
-    phi_wanted = feedback_->update(x_meas, valid, phi_meas, s.p0_psia, x_des_in);
-    out.u_i = feedback_->u_i();
-    out.u_db = feedback_->v() - feedback_->u_i();
+    phi_wanted = feedback_step(s, x_meas, x_des_in, out);
   }
 
   // The command: inverse map, limits, rate limit; issued at set boundaries, held between them.

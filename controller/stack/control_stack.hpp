@@ -67,12 +67,14 @@ enum StackFlag : std::uint32_t {
   kStackHeld = 1u << 3,          ///< between set boundaries: the command is the set's
   kStackWindup = 1u << 4,        ///< u_I was held at the reachable range
   kStackMeasureFlags = 1u << 5,  ///< the estimator raised a flag (a failed station, an edge rule)
+  kStackGoverned = 1u << 6,      ///< the constraint layer held the reference away from x_Des (lqg, governor)
 };
 
 struct StackOutput {
   double phi_cmd_deg = 0;
   double x_meas_in = 0;
   double u_i = 0, u_db = 0;                   ///< integral and deadbeat parts of u (u_NL units)
+  double x_ref_in = 0;                        ///< the reference the loop tracked: x_Des, or the governor's
   std::array<double, 2> xs_hat{}, xr_hat{};   ///< the observers' states
   double residual_x_in = 0, residual_phi_deg = 0;  ///< measurement − observer output
   std::uint32_t flags = 0;     ///< StackFlag bits
@@ -100,6 +102,9 @@ class ControlStack {
   const StackConfig& config() const { return cfg_; }
 
  private:
+  EdgeInfo edge_info() const noexcept;  // what this sample's edge value of x_Meas says about the LE
+  // lqr, lqg: engages the scheduled feedback at its first sample, updates it, fills its part of `out`; → φ wanted.
+  double feedback_step(const Sample& s, double x_meas, double x_des_in, StackOutput& out) noexcept;
   StackConfig cfg_;
   std::unique_ptr<LeEstimator> estimator_;
   std::unique_ptr<ScheduledFeedback> feedback_;  // variants lqr, lqg

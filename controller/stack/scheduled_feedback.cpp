@@ -60,6 +60,7 @@ ScheduledFeedback::ScheduledFeedback(const FeedbackConfig& c) : cfg_(c) {
   if (c.schedule.empty()) throw InputError("schedule", "no schedule points; expected at least one {p0_psia, static_map, ...}");
   if (c.schedule.size() > kMaxKnots) throw InputError("schedule", "more than 16 schedule points");
   require_param(c.schedule_tau_s > 0.0 && c.schedule_tau_s <= 10.0, "schedule_tau_s", c.schedule_tau_s, "0 < tau <= 10 s");
+  require_param(c.windup_in >= 0.0, "windup_in", c.windup_in, ">= 0 (u_NL units)");
   require_param(c.error.gain_scale > 0.0 && c.error.gain_scale <= 10.0, "gain_scale", c.error.gain_scale, "0 < scale <= 10");
   require_param(c.error.tau_scale > 0.0 && c.error.tau_scale <= 10.0, "tau_scale", c.error.tau_scale, "0 < scale <= 10");
   for (std::size_t i = 0; i < c.schedule.size(); ++i) {
@@ -69,6 +70,10 @@ ScheduledFeedback::ScheduledFeedback(const FeedbackConfig& c) : cfg_(c) {
     check_point(p);
   }
   // Designs: one per (point, knot), all with the model's delay, servo and forcing.
+  if (c.governor.enabled && !c.kalman)
+    throw InputError("governor.enabled",
+                     "the constraint layer needs a Kalman filter's covariance; expected variant lqg");
+  if (c.governor.enabled) z_eps_ = upper_normal_quantile(c.governor.probability);
   LoopModel lm = c.model;
   lm.delay_samples += c.error.delay_offset_samples;
   require_param(lm.delay_samples >= 0, "delay_offset_samples", c.error.delay_offset_samples, "a model delay >= 0");
@@ -82,7 +87,12 @@ ScheduledFeedback::ScheduledFeedback(const FeedbackConfig& c) : cfg_(c) {
       if (c.kalman) {
         NoiseModel nm = c.noise;
         nm.dist_sigma_u = p.dist_sigma_u;
-        d.m = kalman_filter_gain(d.model, nm);
+        const KalmanFilter kf = kalman_filter(d.model, nm);
+        d.m = kf.m;
+        if (c.governor.enabled) {
+          d.gov = design_governor(d.model, d.fb, kf, c.governor);
+          gov_g_nonnegative_ = gov_g_nonnegative_ && (d.gov.g.array() >= 0.0).all();
+        }
       } else {
         d.m = le_observer_gain(d.model, c.observer_pole);
         d.fb.k(d.model.k_w()) = d.fb.k(d.model.k_ws()) = 0.0;  // no disturbance states to feed forward
@@ -105,6 +115,9 @@ ScheduledFeedback::ScheduledFeedback(const FeedbackConfig& c) : cfg_(c) {
   wp_.assign(cfg_.schedule.size(), 0.0);
   for (const SchedulePoint& p : cfg_.schedule) p0_knots_.push_back(p.p0_psia);
   alpha_ = 1.0 - std::exp(-c.model.sample_period_s / c.schedule_tau_s);
+  z_ = Eigen::VectorXd::Zero(n + 1);
+  const Eigen::Index rows = designs_[0][0].gov.g.size();  // every design has the same rows (delay, horizon)
+  gov_f_ = gov_a_ = gov_b_ = Eigen::VectorXd::Zero(rows);
   blend(cfg_.schedule[0].p0_psia, cfg_.schedule[0].le_x_in[0]);
 }
 
@@ -114,6 +127,7 @@ void ScheduledFeedback::blend(double p0, double x) noexcept {
   k_.setZero();
   m_.setZero();
   k_i_ = a_le_ = phi_lo_ = phi_hi_ = 0.0;
+  n_active_ = 0;
   for (std::size_t i = 0; i < cfg_.schedule.size(); ++i) {
     wp_[i] = wpt[i];
     if (wpt[i] == 0.0) continue;
@@ -129,6 +143,10 @@ void ScheduledFeedback::blend(double p0, double x) noexcept {
       m_ += w * d.m;
       k_i_ += w * d.fb.k_i;
       a_le_ += w * d.model.a_le;
+      if (n_active_ < kMaxActive) {  // hat weights on two axes: at most 2 × 2 non-zero
+        active_[n_active_] = &d;
+        active_w_[n_active_++] = w;
+      }
     }
   }
 }
@@ -176,36 +194,77 @@ void ScheduledFeedback::engage(double phi_cmd_deg, double x_meas_in, double p0_p
   // u_I so that v = v0 at x_Des = x0: v = x_Des − K (ξ − x_Des ξ_ss) + u_I.
   u_i_ = v0 - x0 + k_.dot(xi_ - x0 * steady_);
   v_ = v0;
+  r_ = x0;  // the reference starts where the LE is and is governed toward x_Des from there
+  governed_ = false;
   e_ = 0.0;
   engaged_ = true;
 }
 
 double ScheduledFeedback::update(double x_meas_in, bool x_valid, double phi_meas_deg, double p0_psia,
-                                 double x_des_in) noexcept {
+                                 double x_des_in, EdgeInfo edge) noexcept {
   if (std::isfinite(p0_psia)) p0_f_ += alpha_ * (p0_psia - p0_f_);
   x_f_ += alpha_ * (xi_prior_(0) - x_f_);
   blend(p0_f_, x_f_);
   // Measurement update (the filter form: this sample's readings act on this sample's command).
   const bool xv = x_valid && std::isfinite(x_meas_in);
-  const double nu_x = xv ? x_meas_in - xi_prior_(0) : 0.0;
+  double nu_x = xv ? x_meas_in - xi_prior_(0) : 0.0;
+  // A censored reading: only what contradicts the estimate is information, and the station is its nearest value.
+  if (!xv && std::isfinite(edge.bound_in) && edge.side * (edge.bound_in - xi_prior_(0)) > 0.0)
+    nu_x = edge.bound_in - xi_prior_(0);
   const double s_prior = servo_c_.dot(xi_prior_.segment(1, servo_c_.size()));
   const double nu_s = std::isfinite(phi_meas_deg) ? map(std::clamp(phi_meas_deg, phi_lo_, phi_hi_)) - s_prior : 0.0;
   xi_ = xi_prior_;
   xi_.noalias() += m_.col(0) * nu_x;
   xi_.noalias() += m_.col(1) * nu_s;
+  const double r = govern(x_des_in);
   // The error the integral sees: the measurement, or the estimate while the measurement is an edge value.
-  e_ = x_des_in - (xv ? x_meas_in : xi_(0));
-  const double dev = k_.dot(xi_) - x_des_in * k_.dot(steady_);
-  v_ = x_des_in - dev + u_i_;
+  e_ = r - (xv ? x_meas_in : xi_(0));
+  const double dev = k_.dot(xi_) - r * k_.dot(steady_);
+  v_ = r - dev + u_i_;
   return invert(v_);
+}
+
+double ScheduledFeedback::govern(double x_des_in) noexcept {
+  governed_ = false;
+  if (!cfg_.governor.enabled || !std::isfinite(x_des_in)) return r_ = x_des_in;
+  if (!std::isfinite(r_)) r_ = x_des_in;
+  // Toward downstream (or staying), with every row's step response g_i ≥ 0: no row's slack falls with κ, so κ = 1
+  // without looking (the common case costs nothing).
+  if (gov_g_nonnegative_ && x_des_in >= r_) return r_ = x_des_in;
+  // The blended rows at this state: x̄_i = f_i + g_i r, the bound x_min + z_ε s_i.
+  z_.head(xi_.size()) = xi_;
+  z_(xi_.size()) = u_i_;
+  gov_f_.setZero();
+  gov_b_.setZero();  // Σ w g_i, for now
+  gov_a_.setZero();  // Σ w s_i, for now
+  for (int i = 0; i < n_active_; ++i) {
+    const GovernorDesign& g = active_[i]->gov;
+    gov_f_.noalias() += active_w_[i] * (g.h * z_);
+    gov_b_.noalias() += active_w_[i] * g.g;
+    gov_a_.noalias() += active_w_[i] * g.s;
+  }
+  const double d = x_des_in - r_;
+  for (Eigen::Index i = 0; i < gov_f_.size(); ++i) {
+    const double g = gov_b_(i);
+    gov_a_(i) = gov_f_(i) + g * r_ - (cfg_.governor.x_min_in + z_eps_ * gov_a_(i));
+    gov_b_(i) = g * d;
+  }
+  const double kappa = governor_kappa(gov_a_.data(), gov_b_.data(), static_cast<int>(gov_a_.size()));
+  r_ = kappa >= 1.0 ? x_des_in : r_ + kappa * d;
+  governed_ = kappa < 1.0;
+  return r_;
 }
 
 void ScheduledFeedback::commit(double phi_issued_deg) noexcept {
   const double phi = std::isfinite(phi_issued_deg) ? std::clamp(phi_issued_deg, phi_lo_, phi_hi_) : phi_lo_;
   const double v_app = map(phi);
-  // Conditional integration: frozen while a limit holds the command back in the direction the error pushes.
+  // Conditional integration: frozen while a limit holds the command back, in the direction the error pushes, by
+  // more than windup_in. A clip shallower than that is the noise's (the forcing's cancellation swings v by inches):
+  // integrating through it keeps the mean error at zero near a branch end, where freezing at every clip would
+  // skip one side's errors only.
   const bool at_limit = phi <= phi_lo_ + 1e-9 || phi >= phi_hi_ - 1e-9;
-  if (!(at_limit && (v_ - v_app) * e_ > 0.0)) u_i_ += k_i_ * e_;
+  const double held_back = v_ - v_app;
+  if (!(at_limit && held_back * e_ > 0.0 && std::fabs(held_back) > cfg_.windup_in)) u_i_ += k_i_ * e_;
   // Time update with the blended LE pole: row 0 of A is a x + (1 − a)(C_s x_s + w).
   const Eigen::Index n = a_.rows();
   a_(0, 0) = a_le_;

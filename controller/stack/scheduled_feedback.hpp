@@ -10,6 +10,9 @@
 //   - the state: `lqr` predicts the servo and the registers from the commands and corrects only the LE, with a
 //     fixed observer pole; `lqg` runs the steady-state Kalman filter of the same model with the input disturbance
 //     state, tuned from the measured noise of x_Meas and of the angle, and feeds the disturbance estimate forward;
+//   - the constraint layer (lqg, `governor`): the reference the loop tracks is x_Des moved no faster than keeps the
+//     predicted LE downstream of governor.x_min_in with the stated probability (controller/design/
+//     reference_governor.hpp); the integral tracks that reference, so holding a safe point does not wind it up;
 //   - scheduling: one design per (P0, LE position) point, identified on the plant; the maps, limits and gains are
 //     interpolated (linearly in the filtered P0 reading, and in the filtered LE estimate) every sample. The states
 //     are shared by every design and the integral accumulates k_i·e rather than e, so a change of design never
@@ -21,6 +24,7 @@
 #include <vector>
 
 #include "controller/design/delay_lqg.hpp"
+#include "controller/design/reference_governor.hpp"
 #include "controller/sysid/polynomial.hpp"
 
 namespace stc::control {
@@ -52,9 +56,11 @@ struct FeedbackConfig {
   LqrWeights weights;
   NoiseModel noise;                   ///< lqg; noise.dist_sigma_u is taken from each schedule point
   double observer_pole = 0.95;        ///< lqr: the LE observer's error pole
+  double windup_in = 0.0;             ///< the integral freezes while a limit holds v back by more (u_NL units)
   double schedule_tau_s = 0.1;        ///< low-pass of the P0 reading and of the LE estimate that schedule
   std::vector<SchedulePoint> schedule;  ///< ascending p0_psia, at least one
   ModelError error;
+  GovernorConfig governor;            ///< the constraint layer (lqg only)
 };
 
 /// The static map of a schedule point, as the controller believes it: `gain_scale` about the branch's middle.
@@ -77,6 +83,13 @@ struct BelievedMap {
   }
 };
 
+/// What an edge value of x_Meas says about the LE: downstream of the last active station (side +1, the method
+/// found no crossing) or upstream of the first (side −1); side 0: nothing.
+struct EdgeInfo {
+  int side = 0;
+  double bound_in = 0;
+};
+
 class ScheduledFeedback {
  public:
   /// Designs every point (LQR, Kalman or observer gains). Throws InputError for a bad schedule or model.
@@ -87,8 +100,12 @@ class ScheduledFeedback {
   /// Engages at the command φ_cmd (bumpless: the first update returns φ_cmd when x_Des = x_Meas there).
   void engage(double phi_cmd_deg, double x_meas_in, double p0_psia) noexcept;
   /// One sample: the measurement update and the wanted command (deg), inside the scheduled limits.
-  /// `x_valid` false (an edge rule or a held estimate) skips the LE's measurement update.
-  double update(double x_meas_in, bool x_valid, double phi_meas_deg, double p0_psia, double x_des_in) noexcept;
+  /// `x_valid` false (an edge rule or a held estimate) skips the LE's measurement update, except that an edge
+  /// value the estimate contradicts (`edge`: the LE beyond the last station while the estimate is upstream of it,
+  /// or the reverse at the first) updates the LE toward that station, as a measurement at it: a censored reading
+  /// that the filter would otherwise ignore, and with it the LE's whole excursion past the station.
+  double update(double x_meas_in, bool x_valid, double phi_meas_deg, double p0_psia, double x_des_in,
+                EdgeInfo edge = {}) noexcept;
   /// The command actually issued (after the stack's sets, rate limit or unstart): the integral (frozen while a
   /// limit holds the command back) and the model's time update.
   void commit(double phi_issued_deg) noexcept;
@@ -98,11 +115,16 @@ class ScheduledFeedback {
   double u_i() const noexcept { return u_i_; }
   double w_hat() const noexcept { return xi_(xi_.size() - 2) + xi_(xi_.size() - 1); }  ///< both disturbances
   double x_hat_in() const noexcept { return xi_(0); }
+  /// The reference the loop tracked at the last update: x_Des, or the constraint layer's nearest safe point.
+  double x_ref_in() const noexcept { return r_; }
+  /// True when the constraint layer held the reference away from x_Des at the last update.
+  bool governed() const noexcept { return governed_; }
   double phi_min_deg() const noexcept { return phi_lo_; }
   double phi_max_deg() const noexcept { return phi_hi_; }
   /// The design of schedule point i at LE knot j (for tests and the design record).
   const StateFeedback& feedback(std::size_t i, std::size_t j) const { return designs_[i][j].fb; }
   const Eigen::MatrixXd& estimator_gain(std::size_t i, std::size_t j) const { return designs_[i][j].m; }
+  const GovernorDesign& governor_design(std::size_t i, std::size_t j) const { return designs_[i][j].gov; }
   const AugmentedModel& model(std::size_t i, std::size_t j) const { return designs_[i][j].model; }
 
  private:
@@ -110,8 +132,10 @@ class ScheduledFeedback {
     AugmentedModel model;
     StateFeedback fb;
     Eigen::MatrixXd m;
+    GovernorDesign gov;  // empty without the constraint layer
   };
   void blend(double p0, double x) noexcept;  // the scheduled map, limits and gains
+  double govern(double x_des_in) noexcept;   // the constraint layer: the reference for this sample
   double invert(double v) const noexcept;    // P⁻¹ on the blended, believed map, inside the limits
   double map(double phi) const noexcept;
 
@@ -123,12 +147,21 @@ class ScheduledFeedback {
   Eigen::RowVectorXd k_;
   Eigen::MatrixXd m_;
   double k_i_ = 0, a_le_ = 0, phi_lo_ = 0, phi_hi_ = 0;
+  // The designs the blend uses (at most two points × two knots) and their weights, for the governor's rows.
+  static constexpr int kMaxActive = 4;
+  const Design* active_[kMaxActive] = {};
+  double active_w_[kMaxActive] = {};
+  int n_active_ = 0;
+  double z_eps_ = 0;                            // the governor's quantile
+  bool gov_g_nonnegative_ = true;               // every design's step-response rows ≥ 0
+  Eigen::VectorXd z_, gov_f_, gov_a_, gov_b_;  // [ξ̂; u_I], the rows' free response, slack and its change
   // State.
   Eigen::VectorXd xi_, xi_prior_, servo_c_;   // ξ̂(k|k), ξ̂(k|k−1); C_s on the servo states
   Eigen::MatrixXd a_;                         // the model's A (row 0 patched with the blended a_LE)
   Eigen::VectorXd b_, steady_;
   double u_i_ = 0, v_ = 0, e_ = 0, p0_f_ = 0, x_f_ = 0, alpha_ = 0;
-  bool engaged_ = false;
+  double r_ = 0;  // the reference tracked
+  bool engaged_ = false, governed_ = false;
 };
 
 }  // namespace stc::control

@@ -56,6 +56,7 @@ Command StackController::step(const Sample& s, double x_des_in) noexcept {
     est_.residual_x_in = last_.residual_x_in;
     est_.residual_phi_deg = last_.residual_phi_deg;
     est_.u_i = last_.u_i;
+    est_.x_ref_in = last_.x_ref_in;
   }
   last_cmd_deg_ = c.phi_cmd_deg;
   ++k_;

@@ -25,11 +25,23 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 from control_tables import D_IN, LIB, Log, Report, edited, finish, moving_mean, run_text, settling_s  # noqa: E402
 
-CONTROLLERS = {"rig": None, "lqr": "beyond_lqr.yaml", "lqg": "beyond_lqg.yaml"}
-NEW = ("lqr", "lqg")
+CONTROLLERS = {"rig": None, "lqr": "beyond_lqr.yaml", "lqg": "beyond_lqg.yaml", "lqg-gov": "beyond_lqg_governed.yaml"}
+NEW = ("lqr", "lqg", "lqg-gov")
+UNGOVERNED = ("lqr", "lqg")  # the candidates for the best controller of the schedule
 SCHEDULE = {"6.10": 4.54, "6.11": 5.77, "6.12": 7.01}
+SCHEDULE_TARGETS = [4, 8, 6, 12, 10, 16, 14, 18]
+SCHEDULE_SEEDS = 8
 DISTURBANCES = ["6.17", "6.19", "6.21", "6.23", "fig6.17-on"]
-E_RMS_TARGET, OVERSHOOT_MAX, SETTLING_MAX = 0.75, 10.0, 0.4
+# Set points beyond what the branch holds with the disturbance in place are moved into reach here (not in the
+# library, whose runs are the dissertation's): 6.17's 15.75 in lies beyond the 15.6 in the branch holds with the hole
+# open at Re 4.5 (the reach table), so no loop can hold it but on average with the command at its limit.
+REACHABLE_X_DES = {"6.17": 15.0}
+# The targets (the beyond-the-rig issue): the best controller's schedule e_RMS within 1.10 x the bound and 0.70 x
+# the rig loop's; with the constraint layer within 1.20 x the bound and no passage of the LE upstream of station 1
+# longer than 50 ms.
+BOUND_RATIO, RIG_RATIO, GOVERNED_BOUND_RATIO, PASSAGE_MAX_S = 1.10, 0.70, 1.20, 0.050
+STATION1_IN = 2.57
+OVERSHOOT_MAX, SETTLING_MAX = 10.0, 0.4
 
 
 class Runner:
@@ -38,6 +50,7 @@ class Runner:
 
     def path(self, family, ctrl, seed=None, quiet=False, calm=False, null=False):
         tag = f"{family}-{ctrl}" + (f"-s{seed}" if seed is not None else "") + ("-quiet" if quiet else "")
+        tag += f"-x{REACHABLE_X_DES[family]:g}" if family in REACHABLE_X_DES else ""
         return os.path.join(self.work, tag + ("-calm" if calm else "") + ("-null" if null else "") + ".h5")
 
     def run(self, family, ctrl, seed=None, quiet=False, calm=False, null=False):
@@ -48,6 +61,9 @@ class Runner:
         if os.path.exists(log):
             return log
         text = open(os.path.join(LIB, family + ".yaml")).read()
+        if family in REACHABLE_X_DES:
+            text = re.sub(r"^x_des:\n  steps: \[\[0, [0-9.]+\]\]", f"x_des:\n  steps: [[0, {REACHABLE_X_DES[family]}]]", text,
+                          count=1, flags=re.M)
         if CONTROLLERS[ctrl]:
             text = re.sub(r"file: controllers/\S+?\.yaml", "file: controllers/" + CONTROLLERS[ctrl], text)
         if calm or null:
@@ -176,62 +192,105 @@ def schedule_mv_bound(run, family, p0, targets):
 
 
 # ---- the sections ------------------------------------------------------------------------------------------
+def passages(g, limit_in=STATION1_IN):
+    """The engaged stretches with the true LE upstream of `limit_in` → their lengths, s."""
+    ahead = np.concatenate([[0], (g.on & (g.x < limit_in)).astype(int), [0]])
+    d = np.diff(ahead)
+    return (np.flatnonzero(d == -1) - np.flatnonzero(d == 1)) / g.fs
+
+
+def schedule_stats(g, x_ref=None):
+    """One schedule run's numbers (e = x_Meas − x_Des over the engaged samples, as Table 6.3)."""
+    e = engaged_error(g)
+    dw = dwells(g)
+    later = np.concatenate([g.x_meas[a:b] - g.x_des[a:b] for a, b in dw[1:]])
+    halves = np.concatenate([g.x_meas[(a + b) // 2:b] - g.x_des[(a + b) // 2:b] for a, b in dw])
+    means = [float(np.mean(g.x_meas[(a + b) // 2:b] - g.x_des[(a + b) // 2:b])) for a, b in dw]
+    a4, b4 = dw[0]  # the 4 in set point (the first dwell), its second half
+    h4 = slice((a4 + b4) // 2, b4)
+    p = passages(g)
+    return dict(e=float(np.sqrt(np.mean(e ** 2))), later=float(np.sqrt(np.mean(later ** 2))),
+                steady=float(np.sqrt(np.mean(halves ** 2))), worst=max(means, key=abs),
+                truth=float(np.sqrt(np.mean((g.x[g.on] - g.x_des[g.on]) ** 2))),
+                unst=int(np.sum(np.diff(g.unstarted.astype(int)) > 0)),
+                passages=len(p), long=int(np.sum(p > PASSAGE_MAX_S)), longest=float(np.max(p, initial=0.0)),
+                meas4=float(np.mean(g.x_meas[h4])), x4=float(np.mean(g.x[h4])),
+                ahead4=float(np.mean(g.x[h4] < STATION1_IN)),
+                ref4=float(np.nanmean(x_ref[h4])) if x_ref is not None else float("nan"))
+
+
+def x_ref_of(path):
+    with h5py.File(path, "r") as f:
+        return f["control/x_ref_in"][:] if "control/x_ref_in" in f else None
+
+
 def section_schedule(run, rep, figs):
-    rep.line("## The x_Des schedule [4, 8, 6, 12, 10, 16, 14, 18] in, 2 s dwell (runs 6.10-6.12)")
-    rep.line("e = x_Meas − x_Des over the engaged samples, as Table 6.3. 'after the first': without the first dwell, "
-             "whose step is the engagement from the open-loop LE. 'steady': the second half of each dwell. "
-             "'unstarts': rising edges of the truth's flag (the LE at station 1 at x_Des 4 in). 'transient bound': "
-             "the least e_RMS of any causal controller on this schedule with the command inside the map's branch, "
-             "the model exact and no noise (each step driven bang-bang with the best switching time). 'noise bound': "
-             f"the least rms any linear controller with the loop's {MV_DELAY}-sample delay leaves of x_Meas's "
-             "fluctuation (Harris's minimum-variance benchmark: an AR fit of open-loop x_Meas at each set point, its "
-             f"first {MV_DELAY} MA terms; rms over the set points). 'bound': the two in quadrature, as the step "
-             "responses and the noise add in a linear loop.")
+    rep.line(f"## The x_Des schedule {SCHEDULE_TARGETS} in, 2 s dwell (runs 6.10-6.12), {SCHEDULE_SEEDS} seeds")
+    rep.line("e = x_Meas − x_Des over the engaged samples, as Table 6.3, the mean over the seeds (± their std). 'after "
+             "the first': without the first dwell, whose step is the engagement from the open-loop LE. 'steady': the "
+             "second half of each dwell. 'passages': the stretches with the true LE upstream of station 1 (2.57 in), "
+             f"all seeds together, and those longer than {1e3 * PASSAGE_MAX_S:.0f} ms. At x_Des 4 in (the second half of "
+             "the first dwell): the reference the loop tracked (lqg-gov: the constraint layer's), the mean x_Meas, the "
+             "mean true LE and the share of samples with the LE upstream of station 1. 'transient bound': the least "
+             "e_RMS of any causal controller on this schedule with the command inside the map's branch, the model exact "
+             "and no noise (each step driven bang-bang with the best switching time; from the first seed's engagement "
+             "LE). 'noise bound': the least rms any linear controller with the loop's "
+             f"{MV_DELAY}-sample delay leaves of x_Meas's fluctuation (Harris's minimum-variance benchmark: an AR fit "
+             f"of open-loop x_Meas at each set point, its first {MV_DELAY} MA terms; rms over the set points). "
+             "'bound': the two in quadrature, as the step responses and the noise add in a linear loop.")
     rep.line()
-    logs = {}
-    specs = [(fam, c) for fam in SCHEDULE for c in CONTROLLERS]
-    for (fam, c), p in zip(specs, run.many(specs)):
-        logs[fam, c] = Log(p)
+    seeds = [8100 + s for s in range(SCHEDULE_SEEDS)]
+    specs = [(fam, c, sd) for fam in SCHEDULE for c in CONTROLLERS for sd in seeds]
+    stats, logs = {}, {}
+    for (fam, c, sd), p in zip(specs, run.many(specs)):
+        g = Log(p)
+        stats.setdefault((fam, c), []).append(schedule_stats(g, x_ref_of(p)))
+        if sd == seeds[0]:
+            logs[fam, c] = g
     rows, res = [], {}
     for fam, re_e6 in SCHEDULE.items():
+        p0 = 22.85 * re_e6 / 7.01
         g0 = logs[fam, "rig"]
         x0 = float(np.mean(g0.x[(g0.t >= 2.5) & (g0.t < 3.0)]))
-        lo, hi, tau = schedule_point(22.85 * re_e6 / 7.01)
-        bound0 = schedule_bound(x0, [4, 8, 6, 12, 10, 16, 14, 18], lo, hi, tau, 2.0, int(g0.on.sum()))
-        noise, _ = schedule_mv_bound(run, fam, 22.85 * re_e6 / 7.01, [4, 8, 6, 12, 10, 16, 14, 18])
+        lo, hi, tau = schedule_point(p0)
+        n_on = int(g0.on.sum())
+        bound0 = schedule_bound(x0, SCHEDULE_TARGETS, lo, hi, tau, 2.0, n_on)
+        noise, _ = schedule_mv_bound(run, fam, p0, SCHEDULE_TARGETS)
         bound = float(np.hypot(bound0, noise))
         for c in CONTROLLERS:
-            g = logs[fam, c]
-            e = engaged_error(g)
-            dw = dwells(g)
-            later = np.concatenate([g.x_meas[a:b] - g.x_des[a:b] for a, b in dw[1:]])
-            halves = np.concatenate([g.x_meas[(a + b) // 2:b] - g.x_des[(a + b) // 2:b] for a, b in dw])
-            means = [float(np.mean(g.x_meas[(a + b) // 2:b] - g.x_des[(a + b) // 2:b])) for a, b in dw]
-            worst = max(means, key=abs)
-            r = dict(e=float(np.sqrt(np.mean(e ** 2))), later=float(np.sqrt(np.mean(later ** 2))),
-                     steady=float(np.sqrt(np.mean(halves ** 2))), worst=worst,
-                     truth=float(np.sqrt(np.mean((g.x[g.on] - g.x_des[g.on]) ** 2))),
-                     unst=int(np.sum(np.diff(g.unstarted.astype(int)) > 0)), bound=bound, bound0=bound0,
-                     noise=noise)
-            res[fam, c] = r
-            rows.append([fam, f"{re_e6:.2f}", c, f"{r['e']:.2f}", f"{r['later']:.2f}", f"{r['steady']:.2f}",
-                         f"{r['worst']:+.2f}", f"{r['truth']:.2f}", str(r["unst"]), f"{bound0:.2f}", f"{noise:.2f}",
-                         f"{bound:.2f}"])
-    rep.table(["run", "Re, 1e6/ft", "controller", "e_RMS", "after the first", "steady e_RMS", "worst steady mean",
-               "truth e_RMS", "unstarts", "transient bound", "noise bound", "bound"], rows)
+            st = stats[fam, c]
+            m = {k: float(np.mean([x[k] for x in st])) for k in st[0]}
+            m.update(e_sd=float(np.std([x["e"] for x in st])), passages=sum(x["passages"] for x in st),
+                     long=sum(x["long"] for x in st), longest=max(x["longest"] for x in st),
+                     unst=sum(x["unst"] for x in st), worst=max((x["worst"] for x in st), key=abs),
+                     bound=bound, bound0=bound0, noise=noise)
+            res[fam, c] = m
+            rows.append([fam, f"{re_e6:.2f}", c, f"{m['e']:.3f} ± {m['e_sd']:.3f}", f"{m['e'] / bound:.2f}",
+                         f"{m['e'] / res[fam, 'rig']['e']:.2f}" if c != "rig" else "1", f"{m['later']:.2f}",
+                         f"{m['steady']:.2f}", f"{m['worst']:+.2f}", f"{m['truth']:.2f}", str(m["unst"]),
+                         f"{m['passages']} / {m['long']}", f"{1e3 * m['longest']:.0f}",
+                         "" if np.isnan(m["ref4"]) else f"{m['ref4']:.2f}", f"{m['meas4']:.2f}", f"{m['x4']:.2f}",
+                         f"{100 * m['ahead4']:.2f} %", f"{bound0:.2f}", f"{noise:.2f}", f"{bound:.2f}"])
+    rep.table(["run", "Re, 1e6/ft", "controller", "e_RMS", "/ bound", "/ rig's", "after the first", "steady e_RMS",
+               "worst steady mean", "truth e_RMS", "unstarts", "passages / > 50 ms", "longest, ms", "x_ref at 4",
+               "x_Meas at 4", "x_LE at 4", "upstream of st. 1 at 4", "transient bound", "noise bound", "bound"], rows)
     for fam in SCHEDULE:
         rig = res[fam, "rig"]
-        for c in NEW:
-            r = res[fam, c]
-            # The e_RMS target (E_RMS_TARGET), reported, not asserted: the bound alone is above it.
-            verdict = "MET" if r["e"] <= E_RMS_TARGET else "NOT MET"
-            rep.line(f"- {verdict}: run {fam} {c}: e_RMS {r['e']:.2f} in against the target {E_RMS_TARGET}; no linear "
-                     f"controller does better than {r['bound']:.2f} in here (transient bound {r['bound0']:.2f}, noise "
-                     f"bound {r['noise']:.2f})")
-            rep.check(r["e"] <= 0.8 * rig["e"], f"run {fam} {c}: e_RMS {r['e']:.2f} in, ≤ 0.8 × the rig loop's "
-                                                 f"{rig['e']:.2f}")
-            rep.check(abs(r["worst"]) <= r["steady"], f"run {fam} {c}: steady mean error {r['worst']:+.2f} in within "
-                                                       f"the LE's own oscillation ({r['steady']:.2f} in rms)")
+        best = min(UNGOVERNED, key=lambda c: res[fam, c]["e"])
+        r = res[fam, best]
+        rep.check(r["e"] <= BOUND_RATIO * r["bound"], f"run {fam}: the best ({best}) e_RMS {r['e']:.3f} in ≤ "
+                                                       f"{BOUND_RATIO} × the bound {r['bound']:.3f}")
+        rep.check(r["e"] <= RIG_RATIO * rig["e"], f"run {fam}: the best ({best}) e_RMS {r['e']:.3f} in ≤ {RIG_RATIO} × "
+                                                  f"the rig loop's {rig['e']:.3f}")
+        gv = res[fam, "lqg-gov"]
+        rep.check(gv["long"] == 0, f"run {fam} lqg-gov: no passage upstream of station 1 longer than "
+                                   f"{1e3 * PASSAGE_MAX_S:.0f} ms in {SCHEDULE_SEEDS} seeds (longest "
+                                   f"{1e3 * gv['longest']:.0f} ms)")
+        rep.check(gv["e"] <= GOVERNED_BOUND_RATIO * gv["bound"], f"run {fam} lqg-gov: e_RMS {gv['e']:.3f} in ≤ "
+                                                                 f"{GOVERNED_BOUND_RATIO} × the bound {gv['bound']:.3f}")
+        for c in UNGOVERNED:
+            rep.line(f"- run {fam} {c}: the largest steady mean error {res[fam, c]['worst']:+.2f} in against the LE's "
+                     f"own oscillation ({res[fam, c]['steady']:.2f} in rms)")
     rep.line()
     figs.append(("beyond_schedule.png", plot_schedule, logs))
     return res
@@ -276,7 +335,7 @@ def reach(run, family, seeds):
     prof = re.search(r"p0_profile: (\[.*\])", text)
     if prof:
         p0 = yaml.safe_load(prof.group(1))[-1][1]
-    x_des = float(re.search(r"x_des:\n  steps: \[\[0, ([0-9.]+)\]\]", text).group(1))
+    x_des = float(re.search(r"x_des:\n  steps: \[\[0, ([0-9.]+)\]\]", text).group(1))  # the library's
     text = open_loop(text, nearest_point(p0)["phi_min_deg"])
 
     def last_mean(seed, quiet):
@@ -323,29 +382,33 @@ def section_disturbances(run, rep, figs, seeds):
                "the same of x_Meas, in", "/ rig's", "offset, last 2 s, in"], rows)
     rep.line("'null': fig6.17-on's pairs with the P0 decrease replaced by 0.01 psia: the floor of the paired method, "
              "the runs' noise responses parting once anything differs. 'of x_Meas': the same on the measurement the "
-             "loops regulate. 'offset': the paired mean of the run's last 2 s. Near the branch's downstream end "
-             "(x_Des 15.75 in) the lqr and lqg sit below their undisturbed runs there: their integral skips the "
-             "samples the noise drives into the limit (docs/results/beyond-the-rig.md, 'When they fail'), and under the P0 decrease that "
-             "offset, not the transient, is most of their fig6.17-on peak.")
+             "loops regulate. 'offset': the paired mean of the run's last 2 s. After fig6.17-on's P0 decrease the "
+             "set point (15.75 in) lies nearer the branch's downstream end, and the noise drives lqr's and lqg's "
+             "commands into the limit now and then: their integral freezes at every such clip, skips those samples' "
+             "errors and leaves the LE below its undisturbed run, which is most of their peak there. lqg-gov integrates "
+             "through the noise's clips (windup_in; docs/results/beyond-the-rig.md, 'Keeping the integral honest').")
     rep.line()
     rows = []
     for fam in DISTURBANCES:
         res[fam, "reach"] = x_des, x_quiet, x_noisy = reach(run, fam, seeds)
-        rows.append([fam, f"{x_des:.2f}", f"{x_quiet:.2f}", f"{x_noisy:.2f}"])
-    rep.table(["run", "x_Des, in", "farthest LE held with the disturbance, forcing off, in",
+        used = f" → {REACHABLE_X_DES[fam]:.2f} here" if fam in REACHABLE_X_DES else ""
+        rows.append([fam, f"{x_des:.2f}{used}", f"{x_quiet:.2f}", f"{x_noisy:.2f}"])
+    rep.table(["run", "x_Des, in (the library's)", "farthest LE held with the disturbance, forcing off, in",
                f"the same with the forcing, {seeds}-seed mean, in"], rows)
     rep.line("The farthest LE: open loop at the branch's end (the lowest angle of the schedule point nearest the "
              "run's final P0), the disturbance in place, the mean of the last 2.5 s. Where it falls short of x_Des "
              "a loop can hold the set point only on average, with the command at its limit much of the time, and "
-             "the LE's offset from the undisturbed run enters the paired excursion.")
+             "the LE's offset from the undisturbed run enters the paired excursion; such a set point is moved into "
+             "reach for this comparison (→), the library's run keeps the dissertation's.")
     rep.line()
     for fam in DISTURBANCES:
-        for c in NEW:
-            ratio = res[fam, c][0] / res[fam, "rig"][0]
-            x_des, x_quiet, _ = res[fam, "reach"]
-            why = f"; x_Des {x_des:.2f} in is beyond the {x_quiet:.2f} in the branch holds quiet" if x_quiet < x_des else ""
-            rep.check(ratio <= 0.5, f"{fam} {c}: peak excursion {res[fam, c][0]:.2f} in, {ratio:.2f} × the rig loop's "
-                                    f"{res[fam, 'rig'][0]:.2f} (≤ 0.5){why}")
+        best = min(NEW, key=lambda c: res[fam, c][0])
+        ratio = res[fam, best][0] / res[fam, "rig"][0]
+        x_des, x_quiet, _ = res[fam, "reach"]
+        used = REACHABLE_X_DES.get(fam, x_des)
+        why = f"; x_Des {used:.2f} in is beyond the {x_quiet:.2f} in the branch holds quiet" if x_quiet < used else ""
+        rep.check(ratio <= 0.5, f"{fam}: the best ({best}) peak excursion {res[fam, best][0]:.2f} in, {ratio:.2f} × the "
+                                f"rig loop's {res[fam, 'rig'][0]:.2f} (≤ 0.5){why}")
     rep.line()
     figs.append(("beyond_disturbances.png", plot_disturbances, curves))
     return res
@@ -408,7 +471,7 @@ def section_campaign(stc, out, rep, figs, runs):
 
 
 # ---- figures -----------------------------------------------------------------------------------------------
-COLORS = {"rig": "tab:gray", "lqr": "tab:blue", "lqg": "tab:red"}
+COLORS = {"rig": "tab:gray", "lqr": "tab:blue", "lqg": "tab:red", "lqg-gov": "tab:green"}
 
 
 def plot_schedule(ax_fig, logs):

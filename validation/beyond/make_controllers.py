@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Identifies, on the plant, what the beyond-the-rig controllers (variants lqr, lqg; docs/results/beyond-the-rig.md)
-are scheduled on, and writes scenarios/library/controllers/beyond_{lqr,lqg}.yaml.
+are scheduled on, and writes scenarios/library/controllers/beyond_{lqr,lqg,lqg_governed}.yaml.
 
     validation/beyond/make_controllers.py [--stc build/default/app/stc] [--work build/default/beyond/make]
 
@@ -50,6 +50,16 @@ MEASUREMENT = "{method: rise_50, no_crossing_in: 19.0, at_first_station_in: 1.5,
 WEIGHTS = {"q_x": 1.0, "q_i": 1e-4, "r": 0.01}
 OBSERVER_POLE = 0.8
 NOISE_EXTRA = {"servo_sigma_u": 0.01, "le_sigma_in": 0.005, "slow_sigma_u": 1.0}
+# The constraint layer of beyond_lqg_governed.yaml (docs/results/beyond-the-rig.md, "Keeping the train in view"):
+# the LE kept downstream of station 1 (2.57 in, the rig's first transducer) in x_Meas's frame, that is station 1
+# plus the method's mean bias near it (open loop at the 4 in knot); the probability and horizon are its tuning.
+STATION1_IN = 2.57
+GOVERNOR = {"probability": 0.01, "horizon_samples": 600, "stride_samples": 10}
+# With the constraint layer keeping the LE off station 1, the integral integrates through the noise's clips at the
+# branch ends (it freezes only when the limit holds the wanted command back by more than WINDUP_IN, u_NL units):
+# freezing at every clip skips one side's errors and leaves a mean offset near a branch end (docs/results/
+# beyond-the-rig.md, "Keeping the integral honest").
+WINDUP_IN = 10.0
 SLOW_TAU_S = 1.0
 
 
@@ -124,6 +134,15 @@ def noise_at(p0, phi, c, tau):
             "phi_sigma_u": float(np.std(pm - ph) * abs(dpoly(c, phi)))}
 
 
+def bias_at(p0, phi):
+    """The method's mean bias x_Meas - x_LE, 12 s open loop at `phi` with the default noise, over the samples that are
+    measurements (no edge rule, not held: le_flags 2, 4, 16 clear)."""
+    f = run("bias", f"seed: 11\nduration_s: 14.0\noperating_point: {{p0_psia: {p0}, t0_R: {T0_R}}}\n"
+                    f"run_sequence: {{tare_s: 2.0, tare_deg: 0}}\nramp_program: {{type: steps, steps: [[0, {phi}]]}}\n")
+    w = (f["time_s"][:] > 4.0) & ((f["control/le_flags"][:] & (2 | 4 | 16)) == 0)
+    return float(np.mean(f["control/x_meas_in"][w] - f["truth/x_le_in"][w]))
+
+
 points, record = [], {}
 for name, p0 in POINTS:
     c, rng = read_model(name)
@@ -142,12 +161,14 @@ for name, p0 in POINTS:
               f"dx/dphi {g:+.3f} in/deg", file=sys.stderr)
     mid = 0.5 * (rng[0] + rng[1])
     nz = noise_at(p0, mid, c, float(np.interp(poly(c, mid), KNOTS_IN, taus)))
+    nz["meas_bias_low_in"] = bias_at(p0, angle_for(c, rng, KNOTS_IN[0]))  # where the constraint layer acts
     record[f"{name} noise at {mid:.2f} deg"] = nz
     print(f"{name}: noise at {mid:.2f} deg: {json.dumps(nz)}", file=sys.stderr)
     points.append({"p0_psia": p0, "static_map": c, "phi_min_deg": rng[0], "phi_max_deg": rng[1],
                    "le_x_in": KNOTS_IN, "le_tau_s": taus, "dist_sigma_u": nz["dist_sigma_u"], "noise": nz})
 
 meas = float(np.mean([p["noise"]["meas_sigma_in"] for p in points]))
+bias = float(np.mean([p["noise"]["meas_bias_low_in"] for p in points]))
 phis = float(np.mean([p["noise"]["phi_sigma_u"] for p in points]))
 
 
@@ -155,9 +176,10 @@ def fmt(v):
     return json.dumps(v) if not isinstance(v, float) else repr(v)
 
 
-for variant in ("lqg", "lqr"):
+for name, variant, governed in (("lqg", "lqg", False), ("lqr", "lqr", False), ("lqg_governed", "lqg", True)):
     lines = [
-        f"# Beyond the rig: variant {variant} (controller/stack/scheduled_feedback.hpp, docs/results/beyond-the-rig.md).",
+        f"# Beyond the rig: variant {variant}" + (" with the constraint layer" if governed else "")
+        + " (controller/stack/scheduled_feedback.hpp, docs/results/beyond-the-rig.md).",
         "# Written by validation/beyond/make_controllers.py from the plant's own identification; the gains are",
         "# designed on load (LQR with integral action on the delay-augmented model"
         + (", steady-state Kalman filter)." if variant == "lqg" else ", fixed-pole LE observer)."),
@@ -184,8 +206,12 @@ for variant in ("lqg", "lqr"):
         f"slow_sigma_u: {NOISE_EXTRA['slow_sigma_u']}}}",
         f"    observer_pole: {OBSERVER_POLE}",
         "    schedule_tau_s: 0.1",
-        "    schedule:",
     ]
+    if governed:
+        lines.append(f"    windup_in: {WINDUP_IN}")
+        lines.append(f"    governor: {{enabled: true, x_min_in: {STATION1_IN + bias:.3f}, probability: {GOVERNOR['probability']}, "
+                     f"horizon_samples: {GOVERNOR['horizon_samples']}, stride_samples: {GOVERNOR['stride_samples']}}}")
+    lines.append("    schedule:")
     for p in points:
         lines.append(f"      - p0_psia: {p['p0_psia']}")
         lines.append(f"        static_map: {json.dumps(p['static_map'])}")
@@ -197,7 +223,7 @@ for variant in ("lqg", "lqr"):
     lines.append("# identification record:")
     for k, v in record.items():
         lines.append(f"#   {k}: {json.dumps(v)}")
-    path = os.path.join(a.out_dir, f"beyond_{variant}.yaml")
+    path = os.path.join(a.out_dir, f"beyond_{name}.yaml")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
     print(path)

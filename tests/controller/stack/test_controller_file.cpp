@@ -65,8 +65,9 @@ std::string shipped(const std::string& name) {
 }
 
 TEST(ControllerFile, TheBeyondTheRigControllersLoad) {
-  for (const char* name : {"beyond_lqg.yaml", "beyond_lqr.yaml"}) {
+  for (const char* name : {"beyond_lqg.yaml", "beyond_lqr.yaml", "beyond_lqg_governed.yaml"}) {
     const control::StackConfig c = read_controller_file(shipped(name));
+    EXPECT_EQ(c.feedback.governor.enabled, std::string(name) == "beyond_lqg_governed.yaml") << name;
     EXPECT_TRUE(c.variant == control::StackVariant::lqg || c.variant == control::StackVariant::lqr) << name;
     ASSERT_EQ(c.feedback.schedule.size(), 3u) << name;  // Re 4.5, 5.8, 7.0
     EXPECT_EQ(c.feedback.model.delay_samples, 18);
@@ -82,9 +83,11 @@ TEST(ControllerFile, ScheduleMistakesAreLocated) {
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   // The second point's branch stretched below the map's turning point: a located error at that point's map.
   std::string bad = text;
-  const auto at = bad.find("phi_min_deg: 12.0567");
+  const auto point = bad.find("- p0_psia: 18.81");
+  ASSERT_NE(point, std::string::npos);
+  const auto at = bad.find("phi_min_deg: ", point);
   ASSERT_NE(at, std::string::npos);
-  bad.replace(at, 20, "phi_min_deg: 9.00000");
+  bad.replace(at, bad.find('\n', at) - at, "phi_min_deg: 9.0");
   expect_error(bad, "controller.state_feedback.schedule[1].static_map");
   expect_error(bad, "stc_controller_bad.yaml:");
   expect_error("controller:\n  variant: lqg\n", "controller.state_feedback");  // the variant needs its model

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <deque>
+#include <vector>
 
 #include "controller/stack/scheduled_feedback.hpp"
 #include "tests/common/expect_input_error.hpp"
@@ -143,6 +144,81 @@ TEST(ScheduledFeedback, SwitchingTheScheduleIsBumpless) {
   // The controller now believes Re 4.5's map, 3.6 in away from the plant's at 17 deg; the integral absorbed it.
   EXPECT_GT(std::fabs(kMap45(17.0) - kMap7(17.0)), 3.0);
   EXPECT_NEAR(fb.v(), kMap45(prev), 1e-6);
+}
+
+/// A step from the plant's LE at 17 deg to `x_to` (after 100 samples); → the command of every sample.
+std::vector<double> step_commands(ScheduledFeedback& fb, double x_to, int samples, double* x_end = nullptr) {
+  HammersteinPlant plant(kMap7, 17.0, 1.0, 0.058);
+  double phi_meas = 17.0;
+  fb.engage(17.0, plant.x, 22.85);
+  const double x_from = plant.x;
+  std::vector<double> cmds;
+  for (int k = 0; k < samples; ++k) {
+    const double cmd = fb.update(plant.x, true, phi_meas, 22.85, k < 100 ? x_from : x_to);
+    fb.commit(cmd);
+    cmds.push_back(cmd);
+    phi_meas = plant.step(cmd);
+  }
+  if (x_end) *x_end = plant.x;
+  return cmds;
+}
+
+TEST(ScheduledFeedback, TheGovernorLeavesASafeSetPointAlone) {
+  // x_Des 10 in, far downstream of the limit: the governed loop issues the ungoverned loop's commands, bit for bit.
+  FeedbackConfig c = config(true);
+  ScheduledFeedback plain(c);
+  c.governor.enabled = true;
+  ScheduledFeedback governed(c);
+  EXPECT_EQ(step_commands(plain, 10.0, 2000), step_commands(governed, 10.0, 2000));
+  EXPECT_FALSE(governed.governed());
+  EXPECT_EQ(governed.x_ref_in(), 10.0);
+}
+
+TEST(ScheduledFeedback, TheGovernorHoldsTheNearestSafePoint) {
+  // x_Des 2 in, upstream of the limit: the reference stops where the LE's predicted spread keeps it downstream of
+  // x_min with the stated probability, x_min + z_ε s at the longest horizon (the loop settled), and stays there.
+  FeedbackConfig c = config(true);
+  c.governor.enabled = true;
+  c.governor.x_min_in = 2.57;
+  c.governor.probability = 0.01;
+  ScheduledFeedback fb(c);
+  double x_end = 0;
+  step_commands(fb, 2.0, 4000, &x_end);
+  EXPECT_TRUE(fb.governed());
+  const GovernorDesign& d = fb.governor_design(1, 0);  // the Re 7.0 point at the 4 in knot: where the LE is
+  const double floor = 2.57 + upper_normal_quantile(0.01) * d.s(d.s.size() - 1);
+  EXPECT_GT(floor, 3.5);  // the spread is the filter's: about 0.6 in
+  EXPECT_NEAR(fb.x_ref_in(), floor, 0.1);
+  EXPECT_NEAR(x_end, fb.x_ref_in(), 0.02);  // the loop tracks the governed reference (the integral with it)
+  // Refused without a filter to take the covariance from.
+  c.kalman = false;
+  expect_input_error([&] { ScheduledFeedback lqr(c); }, "governor.enabled");
+}
+
+TEST(ScheduledFeedback, AnEdgeValueBoundsTheEstimate) {
+  // "No crossing": the LE is downstream of the last station. Where the estimate is upstream of it, the reading
+  // moves the estimate toward the station; where the estimate agrees, the reading adds nothing.
+  for (double x0 : {17.0, 18.6}) {
+    ScheduledFeedback a(config(true)), b(config(true));
+    const double phi0 = 16.0;
+    a.engage(phi0, x0, 22.85);
+    b.engage(phi0, x0, 22.85);
+    a.update(19.0, false, phi0, 22.85, x0);
+    b.update(19.0, false, phi0, 22.85, x0, EdgeInfo{1, 18.01});
+    if (x0 < 18.01) {
+      EXPECT_GT(b.x_hat_in(), a.x_hat_in() + 1e-3);
+      EXPECT_LT(b.x_hat_in(), 18.01);
+    } else {
+      EXPECT_EQ(b.x_hat_in(), a.x_hat_in());
+    }
+  }
+  // Upstream of the first station, the same from the other side.
+  ScheduledFeedback a(config(true)), b(config(true));
+  a.engage(19.0, 3.0, 22.85);
+  b.engage(19.0, 3.0, 22.85);
+  a.update(1.5, false, 19.0, 22.85, 3.0);
+  b.update(1.5, false, 19.0, 22.85, 3.0, EdgeInfo{-1, 2.566});
+  EXPECT_LT(b.x_hat_in(), a.x_hat_in() - 1e-3);
 }
 
 TEST(ScheduledFeedback, RejectsABadSchedule) {
