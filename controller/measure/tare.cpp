@@ -15,11 +15,17 @@ void TareEstimator::reset() {
   sum_.fill(0.0);
   good_.fill(0);
   n_ = 0;
+  p0_sum_ = 0.0;
+  p0_good_ = 0;
 }
 
 void TareEstimator::add(const Sample& s) {
   const StationMask failed = screen_.update(s.p_psia);
   ++n_;
+  if (std::isfinite(s.p0_psia) && s.p0_psia > 0.0) {
+    p0_sum_ += s.p0_psia;
+    ++p0_good_;
+  }
   for (std::size_t i = 0; i < kStations; ++i) {
     if (has_station(failed, i)) continue;
     sum_[i] += s.p_psia[i];
@@ -37,6 +43,8 @@ Tare TareEstimator::result(double min_fraction) const {
     if (good_[i] > 0 && static_cast<double>(good_[i]) >= min_fraction * static_cast<double>(n_))
       t.p_psia[i] = sum_[i] / static_cast<double>(good_[i]);
   }
+  if (p0_good_ > 0 && static_cast<double>(p0_good_) >= min_fraction * static_cast<double>(n_))
+    t.p0_psia = p0_sum_ / static_cast<double>(p0_good_);
   return t;
 }
 

@@ -15,6 +15,7 @@ namespace stc::control {
 struct Tare {
   std::array<double, kStations> p_psia = Sample::filled(Sample::kMissing);  ///< NaN: no tare for the station
   std::array<std::size_t, kStations> samples{};                            ///< good readings averaged
+  double p0_psia = Sample::kMissing;  ///< P0 over the same samples (NaN: too few readings): what the tare scales with
 };
 
 class TareEstimator {
@@ -31,6 +32,8 @@ class TareEstimator {
   std::array<double, kStations> sum_{};
   std::array<std::size_t, kStations> good_{};
   std::size_t n_ = 0;
+  double p0_sum_ = 0;
+  std::size_t p0_good_ = 0;
 };
 
 }  // namespace stc::control

@@ -144,7 +144,10 @@ TemplateEstimator::TemplateEstimator(const MeasureConfig& c, std::shared_ptr<con
   reset();
 }
 
-void TemplateEstimator::set_tare(const Tare& tare) noexcept { tare_psia_ = tare.p_psia; }
+void TemplateEstimator::set_tare(const Tare& tare) noexcept {
+  tare_psia_ = tare.p_psia;
+  tare_p0_psia_ = tare.p0_psia;
+}
 
 void TemplateEstimator::reset() {
   screen_.reset();
@@ -163,9 +166,14 @@ TemplateFit TemplateEstimator::fit(const Sample& s) {
   }
   std::array<double, kStations> xs{}, r{};
   std::size_t m = 0;
+  const double p0_scale = std::isfinite(tare_p0_psia_) && std::isfinite(s.p0_psia) && s.p0_psia > 0.0
+                              ? s.p0_psia / tare_p0_psia_
+                              : 1.0;
   for (std::size_t i = 0; i < kStations; ++i) {
     if (!has_station(cfg_.stations.used, i)) continue;
-    double den = tare_psia_[i];
+    // The tare scaled to this sample's P0: the duct's pressures scale with P0, so a P0 that falls during the run
+    // (the regulator's Disturbance II) does not read as the LE moving. Without a P0 for either, the tare as taken.
+    double den = tare_psia_[i] * p0_scale;
     if (!std::isfinite(den)) den = t_->tare_p_over_p0[i] * s.p0_psia;
     if (has_station(failed, i) || !(std::isfinite(den) && den > 0.0)) {
       f.excluded = static_cast<StationMask>(f.excluded | (1u << i));

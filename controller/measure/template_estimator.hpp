@@ -90,6 +90,7 @@ class TemplateEstimator final : public LeEstimator {
   StationScreen screen_;
   TemplateFilter filter_;
   std::array<double, kStations> tare_psia_ = Sample::filled(Sample::kMissing);
+  double tare_p0_psia_ = Sample::kMissing;  // the tare's P0: the denominators follow P0 from it
   TemplateFit fit_;
   /// The profiles blended at the sample's P0, kept while P0 stays in the same 0.05 psia step (P0 moves
   /// slowly; a blend is a few thousand multiply-adds). Sized at construction.

@@ -217,8 +217,11 @@ double ScheduledFeedback::update(double x_meas_in, bool x_valid, double phi_meas
   xi_.noalias() += m_.col(0) * nu_x;
   xi_.noalias() += m_.col(1) * nu_s;
   const double r = govern(x_des_in);
-  // The error the integral sees: the measurement, or the estimate while the measurement is an edge value.
-  e_ = r - (xv ? x_meas_in : xi_(0));
+  // The error the integral sees: the measurement, an edge value as read (as Table 6.3's e takes it: the integral
+  // then zeroes the mean of x_Meas − x_Des also where the LE crosses the first or last station now and then), or
+  // the estimate while the reading is held.
+  const bool edge_read = edge.side != 0 && std::isfinite(x_meas_in);
+  e_ = r - (xv || edge_read ? x_meas_in : xi_(0));
   const double dev = k_.dot(xi_) - r * k_.dot(steady_);
   v_ = r - dev + u_i_;
   return invert(v_);

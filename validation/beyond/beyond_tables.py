@@ -25,9 +25,14 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.dirname(HERE))
 from control_tables import D_IN, LIB, Log, Report, edited, finish, moving_mean, run_text, settling_s  # noqa: E402
 
-CONTROLLERS = {"rig": None, "lqr": "beyond_lqr.yaml", "lqg": "beyond_lqg.yaml", "lqg-gov": "beyond_lqg_governed.yaml"}
-NEW = ("lqr", "lqg", "lqg-gov")
-UNGOVERNED = ("lqr", "lqg")  # the candidates for the best controller of the schedule
+CONTROLLERS = {"rig": None, "lqr": "beyond_lqr.yaml", "lqg": "beyond_lqg.yaml", "lqg-gov": "beyond_lqg_governed.yaml",
+               "lqg-tpl": "beyond_lqg_template.yaml"}
+NEW = ("lqr", "lqg", "lqg-gov", "lqg-tpl")
+GOVERNED = ("lqg-gov", "lqg-tpl")  # with the constraint layer
+# The controllers that measure with the template method (its scenario's measurement names the template); their
+# schedule bound is taken on that method's x_Meas.
+TEMPLATE = os.path.join(ROOT, "data", "le_template_1khz.yaml")
+USES_TEMPLATE = ("lqg-tpl",)
 SCHEDULE = {"6.10": 4.54, "6.11": 5.77, "6.12": 7.01}
 SCHEDULE_TARGETS = [4, 8, 6, 12, 10, 16, 14, 18]
 SCHEDULE_SEEDS = 8
@@ -42,6 +47,12 @@ REACHABLE_X_DES = {"6.17": 15.0}
 BOUND_RATIO, RIG_RATIO, GOVERNED_BOUND_RATIO, PASSAGE_MAX_S = 1.10, 0.70, 1.20, 0.050
 STATION1_IN = 2.57
 OVERSHOOT_MAX, SETTLING_MAX = 10.0, 0.4
+
+
+def with_template(text, method=False):
+    """A scenario's text whose measurement names the template (method: the template is also the logged method)."""
+    text = text.replace("measurement: {", "measurement: {template: " + TEMPLATE + ", ", 1)
+    return text.replace("method: rise_50", "method: template", 1) if method else text
 
 
 class Runner:
@@ -66,6 +77,8 @@ class Runner:
                           count=1, flags=re.M)
         if CONTROLLERS[ctrl]:
             text = re.sub(r"file: controllers/\S+?\.yaml", "file: controllers/" + CONTROLLERS[ctrl], text)
+        if ctrl in USES_TEMPLATE:
+            text = with_template(text)
         if calm or null:
             text = re.sub(r"^disturbances:\n(  .*\n?)*", "", text, flags=re.M)
             assert "disturbances" not in text.split("description")[-1].split("\n", 1)[1], family
@@ -169,10 +182,11 @@ def harris_sigma(y, d=MV_DELAY, p=MV_AR_ORDER):
     return float(np.sqrt(s2 * np.sum(h ** 2)))
 
 
-def schedule_mv_bound(run, family, p0, targets):
+def schedule_mv_bound(run, family, p0, targets, template=False):
     """The noise part of the schedule's bound: at each set point, x_Meas of an open-loop run (the library's
     noise, the ramp at the angle where the schedule point's map gives the set point, or the branch's end) and its
-    minimum-variance rms; → the rms over the set points (equal dwells) and the per-set-point values."""
+    minimum-variance rms; → the rms over the set points (equal dwells) and the per-set-point values. `template`: the
+    template method's x_Meas instead of the scenario's method."""
     from scipy.optimize import brentq
     pt = nearest_point(p0)
     lo, hi = pt["phi_min_deg"], pt["phi_max_deg"]
@@ -184,7 +198,10 @@ def schedule_mv_bound(run, family, p0, targets):
         f = lambda phi: poly(pt["static_map"], phi) - x  # noqa: E731
         phi = lo if f(lo) <= 0 else hi if f(hi) >= 0 else brentq(f, lo, hi)  # decreasing map
         text = open_loop(base, f"{phi:.4f}")
-        g = Log(run_text(run.stc, text, run.work, os.path.join(run.work, f"{family}-mv-{x:g}.h5")))
+        if template:
+            text = with_template(text, method=True)
+        tag = "-tpl" if template else ""
+        g = Log(run_text(run.stc, text, run.work, os.path.join(run.work, f"{family}-mv{tag}-{x:g}.h5")))
         return harris_sigma(g.x_meas[g.t > 4.0])
     with ThreadPoolExecutor(run.jobs) as ex:
         sig = list(ex.map(one, targets))
@@ -230,14 +247,16 @@ def section_schedule(run, rep, figs):
              "the first': without the first dwell, whose step is the engagement from the open-loop LE. 'steady': the "
              "second half of each dwell. 'passages': the stretches with the true LE upstream of station 1 (2.57 in), "
              f"all seeds together, and those longer than {1e3 * PASSAGE_MAX_S:.0f} ms. At x_Des 4 in (the second half of "
-             "the first dwell): the reference the loop tracked (lqg-gov: the constraint layer's), the mean x_Meas, the "
+             "the first dwell): the reference the loop tracked (lqg-gov, lqg-tpl: the constraint layer's), the mean x_Meas, the "
              "mean true LE and the share of samples with the LE upstream of station 1. 'transient bound': the least "
              "e_RMS of any causal controller on this schedule with the command inside the map's branch, the model exact "
              "and no noise (each step driven bang-bang with the best switching time; from the first seed's engagement "
              "LE). 'noise bound': the least rms any linear controller with the loop's "
              f"{MV_DELAY}-sample delay leaves of x_Meas's fluctuation (Harris's minimum-variance benchmark: an AR fit "
-             f"of open-loop x_Meas at each set point, its first {MV_DELAY} MA terms; rms over the set points). "
-             "'bound': the two in quadrature, as the step responses and the noise add in a linear loop.")
+             f"of open-loop x_Meas at each set point, its first {MV_DELAY} MA terms; rms over the set points), taken "
+             "on the x_Meas of the controller's own method (lqg-tpl: the template method; the others: rise_50). "
+             "'bound': the two in quadrature, as the step responses and the noise add in a linear loop. The best "
+             "controller is the one nearest its bound.")
     rep.line()
     seeds = [8100 + s for s in range(SCHEDULE_SEEDS)]
     specs = [(fam, c, sd) for fam in SCHEDULE for c in CONTROLLERS for sd in seeds]
@@ -255,9 +274,11 @@ def section_schedule(run, rep, figs):
         lo, hi, tau = schedule_point(p0)
         n_on = int(g0.on.sum())
         bound0 = schedule_bound(x0, SCHEDULE_TARGETS, lo, hi, tau, 2.0, n_on)
-        noise, _ = schedule_mv_bound(run, fam, p0, SCHEDULE_TARGETS)
-        bound = float(np.hypot(bound0, noise))
+        noise_rise, _ = schedule_mv_bound(run, fam, p0, SCHEDULE_TARGETS)
+        noise_tpl, _ = schedule_mv_bound(run, fam, p0, SCHEDULE_TARGETS, template=True)
         for c in CONTROLLERS:
+            noise = noise_tpl if c in USES_TEMPLATE else noise_rise
+            bound = float(np.hypot(bound0, noise))
             st = stats[fam, c]
             m = {k: float(np.mean([x[k] for x in st])) for k in st[0]}
             m.update(e_sd=float(np.std([x["e"] for x in st])), passages=sum(x["passages"] for x in st),
@@ -276,19 +297,20 @@ def section_schedule(run, rep, figs):
                "x_Meas at 4", "x_LE at 4", "upstream of st. 1 at 4", "transient bound", "noise bound", "bound"], rows)
     for fam in SCHEDULE:
         rig = res[fam, "rig"]
-        best = min(UNGOVERNED, key=lambda c: res[fam, c]["e"])
+        best = min(NEW, key=lambda c: res[fam, c]["e"] / res[fam, c]["bound"])
         r = res[fam, best]
         rep.check(r["e"] <= BOUND_RATIO * r["bound"], f"run {fam}: the best ({best}) e_RMS {r['e']:.3f} in ≤ "
                                                        f"{BOUND_RATIO} × the bound {r['bound']:.3f}")
         rep.check(r["e"] <= RIG_RATIO * rig["e"], f"run {fam}: the best ({best}) e_RMS {r['e']:.3f} in ≤ {RIG_RATIO} × "
                                                   f"the rig loop's {rig['e']:.3f}")
-        gv = res[fam, "lqg-gov"]
-        rep.check(gv["long"] == 0, f"run {fam} lqg-gov: no passage upstream of station 1 longer than "
-                                   f"{1e3 * PASSAGE_MAX_S:.0f} ms in {SCHEDULE_SEEDS} seeds (longest "
-                                   f"{1e3 * gv['longest']:.0f} ms)")
-        rep.check(gv["e"] <= GOVERNED_BOUND_RATIO * gv["bound"], f"run {fam} lqg-gov: e_RMS {gv['e']:.3f} in ≤ "
-                                                                 f"{GOVERNED_BOUND_RATIO} × the bound {gv['bound']:.3f}")
-        for c in UNGOVERNED:
+        for c in GOVERNED:
+            gv = res[fam, c]
+            rep.check(gv["long"] == 0, f"run {fam} {c}: no passage upstream of station 1 longer than "
+                                       f"{1e3 * PASSAGE_MAX_S:.0f} ms in {SCHEDULE_SEEDS} seeds (longest "
+                                       f"{1e3 * gv['longest']:.0f} ms)")
+            rep.check(gv["e"] <= GOVERNED_BOUND_RATIO * gv["bound"], f"run {fam} {c}: e_RMS {gv['e']:.3f} in ≤ "
+                                                                     f"{GOVERNED_BOUND_RATIO} × the bound {gv['bound']:.3f}")
+        for c in NEW:
             rep.line(f"- run {fam} {c}: the largest steady mean error {res[fam, c]['worst']:+.2f} in against the LE's "
                      f"own oscillation ({res[fam, c]['steady']:.2f} in rms)")
     rep.line()
@@ -471,7 +493,7 @@ def section_campaign(stc, out, rep, figs, runs):
 
 
 # ---- figures -----------------------------------------------------------------------------------------------
-COLORS = {"rig": "tab:gray", "lqr": "tab:blue", "lqg": "tab:red", "lqg-gov": "tab:green"}
+COLORS = {"rig": "tab:gray", "lqr": "tab:blue", "lqg": "tab:red", "lqg-gov": "tab:green", "lqg-tpl": "tab:purple"}
 
 
 def plot_schedule(ax_fig, logs):

@@ -1,6 +1,6 @@
 # Robustness campaign for variant lqg with the constraint layer (beyond_lqg_governed.yaml): 200 runs over
 # Re 4.5-7.6e6/ft, the controller's static gain and tau_LE +-20 % and its delay +-5 samples against the plant, and
-# the noise seeds (splitmix64 of the campaign seed and the run index; the same draws in the four campaigns).
+# the noise seeds (splitmix64 of the campaign seed and the run index; the same draws in the five campaigns).
 # The rig variant has no tau or delay in its command path: only its gain error acts.
 #   build/default/app/stc sweep validation/beyond/campaign_lqg-gov.yaml -o build/default/beyond/campaign_lqg-gov.h5 -j 2
 name: beyond-lqg-gov

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Identifies, on the plant, what the beyond-the-rig controllers (variants lqr, lqg; docs/results/beyond-the-rig.md)
-are scheduled on, and writes scenarios/library/controllers/beyond_{lqr,lqg,lqg_governed}.yaml.
+are scheduled on, and writes scenarios/library/controllers/beyond_{lqr,lqg,lqg_governed,lqg_template}.yaml.
 
     validation/beyond/make_controllers.py [--stc build/default/app/stc] [--work build/default/beyond/make]
 
@@ -46,6 +46,11 @@ with open(CALIBRATION) as fh:  # the input disturbance's correlation time is the
 T0_R, DELAY = 515, 18
 SERVO = {"a": [1.6958, -0.7189], "b": [0.012204, 0.0109]}
 MEASUREMENT = "{method: rise_50, no_crossing_in: 19.0, at_first_station_in: 1.5, min_rise_ratio: 1.6}"
+# The template method (docs/le-estimator.md) for beyond_lqg_template.yaml: the same edge rules, the shipped 1 kHz
+# template. Its error has no gaps at the stations, where the rise method's 50 % level jumps by most of a station's
+# spacing as the LE passes one (docs/results/beyond-the-rig.md, "The measurement's gaps").
+TEMPLATE = os.path.abspath("data/le_template_1khz.yaml")
+MEASUREMENT_TEMPLATE = MEASUREMENT.replace("{method: rise_50,", f"{{method: template, template: {TEMPLATE},")
 # The tuning (docs/results/beyond-the-rig.md, "How they were tuned"): LQR weights and, for lqr, the LE observer's pole.
 WEIGHTS = {"q_x": 1.0, "q_i": 1e-4, "r": 0.01}
 OBSERVER_POLE = 0.8
@@ -84,12 +89,12 @@ def angle_for(c, rng, x):
     return float(phis[np.argmin(np.abs(poly(c, phis) - x))])
 
 
-def run(name, body):
+def run(name, body, measurement=MEASUREMENT):
     y = os.path.join(a.work, name + ".yaml")
     h = os.path.join(a.work, name + ".h5")
     with open(y, "w") as f:
         f.write(f"name: {name}\nplant: {{calibration: {os.path.abspath('data/plant_calibration.yaml')}}}\n"
-                f"measurement: {MEASUREMENT}\n" + body)
+                f"measurement: {measurement}\n" + body)
     subprocess.run([a.stc, "run", y, "-o", h], check=True, capture_output=True)
     return h5py.File(h, "r")
 
@@ -116,6 +121,12 @@ def tau_at(p0, phi):
     return float(r.x[0]), float(np.sqrt(np.mean(r.fun ** 2))), float(g)
 
 
+def long_run_sigma(err):
+    """sqrt of the sum of the autocovariance of `err` over |lag| <= LONG_RUN_LAGS."""
+    n = err - np.mean(err)
+    return float(np.sqrt(np.var(n) + 2 * sum(np.mean(n[:-k] * n[k:]) for k in range(1, LONG_RUN_LAGS + 1))))
+
+
 def noise_at(p0, phi, c, tau):
     f = run("noise", f"seed: 7\nduration_s: 14.0\noperating_point: {{p0_psia: {p0}, t0_R: {T0_R}}}\n"
                      f"run_sequence: {{tare_s: 2.0, tare_deg: 0}}\nramp_program: {{type: steps, steps: [[0, {phi}]]}}\n")
@@ -126,21 +137,25 @@ def noise_at(p0, phi, c, tau):
     al, rho = np.exp(-1e-3 / tau), np.exp(-1e-3 / DIST_TAU_S)
     # var(x) / var(w) of x(k+1) = a x + (1 - a) w, w an AR(1) of coefficient rho.
     ratio = (1 - al) ** 2 * (1 + al * rho) / ((1 - al ** 2) * (1 - al * rho))
-    n = (xm - x) - np.mean(xm - x)
-    long_run = np.var(n) + 2 * sum(np.mean(n[:-k] * n[k:]) for k in range(1, LONG_RUN_LAGS + 1))
-    return {"meas_sigma_in": float(np.sqrt(long_run)), "meas_rms_in": float(np.std(n)),
+    return {"meas_sigma_in": long_run_sigma(xm - x), "meas_rms_in": float(np.std(xm - x)),
             "x_rms_in": float(np.std(x)), "x_mean_in": float(np.mean(x)),
             "dist_sigma_u": float(np.std(x) / np.sqrt(ratio)),
             "phi_sigma_u": float(np.std(pm - ph) * abs(dpoly(c, phi)))}
 
 
-def bias_at(p0, phi):
-    """The method's mean bias x_Meas - x_LE, 12 s open loop at `phi` with the default noise, over the samples that are
-    measurements (no edge rule, not held: le_flags 2, 4, 16 clear)."""
-    f = run("bias", f"seed: 11\nduration_s: 14.0\noperating_point: {{p0_psia: {p0}, t0_R: {T0_R}}}\n"
-                    f"run_sequence: {{tare_s: 2.0, tare_deg: 0}}\nramp_program: {{type: steps, steps: [[0, {phi}]]}}\n")
-    w = (f["time_s"][:] > 4.0) & ((f["control/le_flags"][:] & (2 | 4 | 16)) == 0)
-    return float(np.mean(f["control/x_meas_in"][w] - f["truth/x_le_in"][w]))
+def error_at(p0, phi, measurement=MEASUREMENT, seed=11):
+    """The method's error x_Meas - x_LE, 12 s open loop at `phi` with the default noise, over the samples that are
+    measurements (no edge rule, not held, in the array: le_flags 2, 4, 16, 512, 1024 clear)."""
+    f = run("error", f"seed: {seed}\nduration_s: 14.0\noperating_point: {{p0_psia: {p0}, t0_R: {T0_R}}}\n"
+                     f"run_sequence: {{tare_s: 2.0, tare_deg: 0}}\nramp_program: {{type: steps, steps: [[0, {phi}]]}}\n",
+            measurement)
+    w = (f["time_s"][:] > 4.0) & ((f["control/le_flags"][:] & (2 | 4 | 16 | 512 | 1024)) == 0)
+    return f["control/x_meas_in"][w] - f["truth/x_le_in"][w]
+
+
+def bias_at(p0, phi, measurement=MEASUREMENT):
+    """The method's mean bias x_Meas - x_LE at `phi` (error_at)."""
+    return float(np.mean(error_at(p0, phi, measurement)))
 
 
 points, record = [], {}
@@ -162,6 +177,10 @@ for name, p0 in POINTS:
     mid = 0.5 * (rng[0] + rng[1])
     nz = noise_at(p0, mid, c, float(np.interp(poly(c, mid), KNOTS_IN, taus)))
     nz["meas_bias_low_in"] = bias_at(p0, angle_for(c, rng, KNOTS_IN[0]))  # where the constraint layer acts
+    # The template method's error: its long-run rms at the branch's middle (seed 7, as the rise method's), its bias
+    # near the 4 in knot.
+    nz["template_sigma_in"] = long_run_sigma(error_at(p0, mid, MEASUREMENT_TEMPLATE, seed=7))
+    nz["template_bias_low_in"] = bias_at(p0, angle_for(c, rng, KNOTS_IN[0]), MEASUREMENT_TEMPLATE)
     record[f"{name} noise at {mid:.2f} deg"] = nz
     print(f"{name}: noise at {mid:.2f} deg: {json.dumps(nz)}", file=sys.stderr)
     points.append({"p0_psia": p0, "static_map": c, "phi_min_deg": rng[0], "phi_max_deg": rng[1],
@@ -169,6 +188,8 @@ for name, p0 in POINTS:
 
 meas = float(np.mean([p["noise"]["meas_sigma_in"] for p in points]))
 bias = float(np.mean([p["noise"]["meas_bias_low_in"] for p in points]))
+tpl_meas = float(np.mean([p["noise"]["template_sigma_in"] for p in points]))
+tpl_bias = float(np.mean([p["noise"]["template_bias_low_in"] for p in points]))
 phis = float(np.mean([p["noise"]["phi_sigma_u"] for p in points]))
 
 
@@ -176,16 +197,20 @@ def fmt(v):
     return json.dumps(v) if not isinstance(v, float) else repr(v)
 
 
-for name, variant, governed in (("lqg", "lqg", False), ("lqr", "lqr", False), ("lqg_governed", "lqg", True)):
+for name, variant, governed in (("lqg", "lqg", False), ("lqr", "lqr", False), ("lqg_governed", "lqg", True),
+                                ("lqg_template", "lqg", True)):
+    template = name == "lqg_template"
+    sigma_in, bias_in = (tpl_meas, tpl_bias) if template else (meas, bias)
     lines = [
         f"# Beyond the rig: variant {variant}" + (" with the constraint layer" if governed else "")
+        + (", measuring with the template method" if template else "")
         + " (controller/stack/scheduled_feedback.hpp, docs/results/beyond-the-rig.md).",
         "# Written by validation/beyond/make_controllers.py from the plant's own identification; the gains are",
         "# designed on load (LQR with integral action on the delay-augmented model"
         + (", steady-state Kalman filter)." if variant == "lqg" else ", fixed-pole LE observer)."),
         "controller:",
         f"  variant: {variant}",
-        "  estimator: rise_50",
+        "  estimator: " + ("template" if template else "rise_50"),
         "  ki: 0",
         f"  delay_samples: 45",
         f"  phi_min_deg: {min(p['phi_min_deg'] for p in points)!r}",
@@ -201,7 +226,7 @@ for name, variant, governed in (("lqg", "lqg", False), ("lqr", "lqr", False), ("
         f"    dist_tau_s: {DIST_TAU_S}",
         f"    slow_tau_s: {SLOW_TAU_S}",
         f"    weights: {{q_x: {WEIGHTS['q_x']}, q_i: {WEIGHTS['q_i']}, r: {WEIGHTS['r']}}}",
-        f"    noise: {{meas_sigma_in: {meas:.4f}, phi_sigma_u: {max(phis, 1e-3):.4f}, "
+        f"    noise: {{meas_sigma_in: {sigma_in:.4f}, phi_sigma_u: {max(phis, 1e-3):.4f}, "
         f"servo_sigma_u: {NOISE_EXTRA['servo_sigma_u']}, le_sigma_in: {NOISE_EXTRA['le_sigma_in']}, "
         f"slow_sigma_u: {NOISE_EXTRA['slow_sigma_u']}}}",
         f"    observer_pole: {OBSERVER_POLE}",
@@ -209,7 +234,7 @@ for name, variant, governed in (("lqg", "lqg", False), ("lqr", "lqr", False), ("
     ]
     if governed:
         lines.append(f"    windup_in: {WINDUP_IN}")
-        lines.append(f"    governor: {{enabled: true, x_min_in: {STATION1_IN + bias:.3f}, probability: {GOVERNOR['probability']}, "
+        lines.append(f"    governor: {{enabled: true, x_min_in: {STATION1_IN + bias_in:.3f}, probability: {GOVERNOR['probability']}, "
                      f"horizon_samples: {GOVERNOR['horizon_samples']}, stride_samples: {GOVERNOR['stride_samples']}}}")
     lines.append("    schedule:")
     for p in points:
@@ -223,6 +248,8 @@ for name, variant, governed in (("lqg", "lqg", False), ("lqr", "lqr", False), ("
     lines.append("# identification record:")
     for k, v in record.items():
         lines.append(f"#   {k}: {json.dumps(v)}")
+    if template:
+        lines.insert(3, f"# The scenario's measurement must name the template (measurement.template: {os.path.relpath(TEMPLATE)}).")
     path = os.path.join(a.out_dir, f"beyond_{name}.yaml")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")

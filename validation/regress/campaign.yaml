@@ -11,3 +11,4 @@ runs:
   - lqg_step.yaml        # the controllers beyond the rig (docs/results/beyond-the-rig.md)
   - lqr_step.yaml
   - lqg_hole.yaml
+  - lqg_governed_hold.yaml  # the constraint layer holding its safe point

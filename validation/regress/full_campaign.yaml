@@ -49,3 +49,15 @@ runs:
   - {file: ../../scenarios/library/6.21.yaml, label: 6.21-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}
   - {file: ../../scenarios/library/6.23.yaml, label: 6.23-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}
   - {file: ../../scenarios/library/fig6.17-on.yaml, label: fig6.17-on-lqr, overrides: {controller.file: controllers/beyond_lqr.yaml}}
+# The lqg with its constraint layer, and measuring with the template method, on the schedule, the step and the P0
+# decrease.
+  - {file: ../../scenarios/library/6.2.yaml, label: 6.2-lqg-gov, overrides: {controller.file: controllers/beyond_lqg_governed.yaml}}
+  - {file: ../../scenarios/library/6.10.yaml, label: 6.10-lqg-gov, overrides: {controller.file: controllers/beyond_lqg_governed.yaml}}
+  - {file: ../../scenarios/library/6.11.yaml, label: 6.11-lqg-gov, overrides: {controller.file: controllers/beyond_lqg_governed.yaml}}
+  - {file: ../../scenarios/library/6.12.yaml, label: 6.12-lqg-gov, overrides: {controller.file: controllers/beyond_lqg_governed.yaml}}
+  - {file: ../../scenarios/library/fig6.17-on.yaml, label: fig6.17-on-lqg-gov, overrides: {controller.file: controllers/beyond_lqg_governed.yaml}}
+  - {file: ../../scenarios/library/6.2.yaml, label: 6.2-lqg-tpl, overrides: {controller.file: controllers/beyond_lqg_template.yaml, measurement.template: ../../data/le_template_1khz.yaml}}
+  - {file: ../../scenarios/library/6.10.yaml, label: 6.10-lqg-tpl, overrides: {controller.file: controllers/beyond_lqg_template.yaml, measurement.template: ../../data/le_template_1khz.yaml}}
+  - {file: ../../scenarios/library/6.11.yaml, label: 6.11-lqg-tpl, overrides: {controller.file: controllers/beyond_lqg_template.yaml, measurement.template: ../../data/le_template_1khz.yaml}}
+  - {file: ../../scenarios/library/6.12.yaml, label: 6.12-lqg-tpl, overrides: {controller.file: controllers/beyond_lqg_template.yaml, measurement.template: ../../data/le_template_1khz.yaml}}
+  - {file: ../../scenarios/library/fig6.17-on.yaml, label: fig6.17-on-lqg-tpl, overrides: {controller.file: controllers/beyond_lqg_template.yaml, measurement.template: ../../data/le_template_1khz.yaml}}

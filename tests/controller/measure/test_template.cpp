@@ -170,6 +170,35 @@ TEST(TemplateEstimator, DeadStationAndNoTare) {
   EXPECT_TRUE(est.flags() & kLeHeld);
 }
 
+TEST(TemplateEstimator, TheTareFollowsP0) {
+  // The tare taken at P0 24 psia; then P0 falls by 30 % and every pressure with it, the LE where it was (the duct's
+  // pressures scale with P0). Read against the tare as taken, the ratios would fall 30 % and the fit would move.
+  const MeasureConfig c = config_with(test::synthetic_template());
+  Tare tare = test::synthetic_tare();
+  tare.p0_psia = test::kP0;
+  TemplateEstimator est(c, c.le_template, &tare);
+  Sample s = test::template_sample(9.87);
+  for (double& p : s.p_psia) p *= 0.7;
+  s.p0_psia *= 0.7;
+  est.update(s);
+  EXPECT_NEAR(est.last_in(), 9.87, 0.02);
+  // A tare without its P0 (an older caller) is taken as it is.
+  tare.p0_psia = std::numeric_limits<double>::quiet_NaN();
+  TemplateEstimator unscaled(c, c.le_template, &tare);
+  unscaled.update(s);
+  EXPECT_GT(std::fabs(unscaled.last_in() - 9.87), 0.5);
+}
+
+TEST(TareEstimator, AveragesP0WithTheStations) {
+  TareEstimator te(ScreenConfig{});
+  for (int k = 0; k < 10; ++k) {
+    Sample s = test::template_sample(9.87);
+    s.p0_psia = 20.0 + 0.1 * k;
+    te.add(s);
+  }
+  EXPECT_NEAR(te.result().p0_psia, 20.45, 1e-12);
+}
+
 TEST(TemplateEstimator, FilterBeatsTheSingleSampleFit) {
   const MeasureConfig c = config_with(test::synthetic_template());
   const Tare tare = test::synthetic_tare();

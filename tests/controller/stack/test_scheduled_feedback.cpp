@@ -212,6 +212,20 @@ TEST(ScheduledFeedback, AnEdgeValueBoundsTheEstimate) {
       EXPECT_EQ(b.x_hat_in(), a.x_hat_in());
     }
   }
+  {  // The integral takes the edge value as read (Table 6.3's e does): the reading 2 in past the LE at rest, x_Des
+     // 1 in past it, the station between them.
+    FeedbackConfig c = config(true);
+    c.windup_in = 100.0;  // the step's overdrive clips the command: integrate through it here
+    ScheduledFeedback a(c), b(c);
+    const double phi0 = 16.0, x0 = kMap7(phi0);
+    a.engage(phi0, x0, 22.85);
+    b.engage(phi0, x0, 22.85);
+    const double ui0 = a.u_i();
+    a.commit(a.update(x0 + 2.0, false, phi0, 22.85, x0 + 1.0));
+    b.commit(b.update(x0 + 2.0, false, phi0, 22.85, x0 + 1.0, EdgeInfo{1, x0 + 0.5}));
+    EXPECT_GT(a.u_i(), ui0);  // without the edge: the estimate short of x_Des
+    EXPECT_LT(b.u_i(), ui0);  // with it: the reading past x_Des
+  }
   // Upstream of the first station, the same from the other side.
   ScheduledFeedback a(config(true)), b(config(true));
   a.engage(19.0, 3.0, 22.85);
