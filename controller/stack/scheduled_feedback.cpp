@@ -69,11 +69,11 @@ ScheduledFeedback::ScheduledFeedback(const FeedbackConfig& c) : cfg_(c) {
       throw InputError("schedule", "the points' p0_psia do not increase; expected ascending p0_psia");
     check_point(p);
   }
-  // Designs: one per (point, knot), all with the model's delay, servo and forcing.
   if (c.governor.enabled && !c.kalman)
     throw InputError("governor.enabled",
                      "the constraint layer needs a Kalman filter's covariance; expected variant lqg");
   if (c.governor.enabled) z_eps_ = upper_normal_quantile(c.governor.probability);
+  // Designs: one per (point, knot), all with the model's delay, servo and forcing.
   LoopModel lm = c.model;
   lm.delay_samples += c.error.delay_offset_samples;
   require_param(lm.delay_samples >= 0, "delay_offset_samples", c.error.delay_offset_samples, "a model delay >= 0");
@@ -117,7 +117,7 @@ ScheduledFeedback::ScheduledFeedback(const FeedbackConfig& c) : cfg_(c) {
   alpha_ = 1.0 - std::exp(-c.model.sample_period_s / c.schedule_tau_s);
   z_ = Eigen::VectorXd::Zero(n + 1);
   const Eigen::Index rows = designs_[0][0].gov.g.size();  // every design has the same rows (delay, horizon)
-  gov_f_ = gov_a_ = gov_b_ = Eigen::VectorXd::Zero(rows);
+  gov_f_ = gov_g_ = gov_s_ = gov_a_ = gov_b_ = Eigen::VectorXd::Zero(rows);
   blend(cfg_.schedule[0].p0_psia, cfg_.schedule[0].le_x_in[0]);
 }
 
@@ -238,20 +238,18 @@ double ScheduledFeedback::govern(double x_des_in) noexcept {
   z_.head(xi_.size()) = xi_;
   z_(xi_.size()) = u_i_;
   gov_f_.setZero();
-  gov_b_.setZero();  // Σ w g_i, for now
-  gov_a_.setZero();  // Σ w s_i, for now
+  gov_g_.setZero();
+  gov_s_.setZero();
   for (int i = 0; i < n_active_; ++i) {
     const GovernorDesign& g = active_[i]->gov;
     gov_f_.noalias() += active_w_[i] * (g.h * z_);
-    gov_b_.noalias() += active_w_[i] * g.g;
-    gov_a_.noalias() += active_w_[i] * g.s;
+    gov_g_.noalias() += active_w_[i] * g.g;
+    gov_s_.noalias() += active_w_[i] * g.s;
   }
+  // Each row's slack at κ = 0 and its change per unit κ.
   const double d = x_des_in - r_;
-  for (Eigen::Index i = 0; i < gov_f_.size(); ++i) {
-    const double g = gov_b_(i);
-    gov_a_(i) = gov_f_(i) + g * r_ - (cfg_.governor.x_min_in + z_eps_ * gov_a_(i));
-    gov_b_(i) = g * d;
-  }
+  gov_a_ = gov_f_ + gov_g_ * r_ - (cfg_.governor.x_min_in + z_eps_ * gov_s_.array()).matrix();
+  gov_b_ = gov_g_ * d;
   const double kappa = governor_kappa(gov_a_.data(), gov_b_.data(), static_cast<int>(gov_a_.size()));
   r_ = kappa >= 1.0 ? x_des_in : r_ + kappa * d;
   governed_ = kappa < 1.0;

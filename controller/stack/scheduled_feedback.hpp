@@ -154,7 +154,9 @@ class ScheduledFeedback {
   int n_active_ = 0;
   double z_eps_ = 0;                            // the governor's quantile
   bool gov_g_nonnegative_ = true;               // every design's step-response rows ≥ 0
-  Eigen::VectorXd z_, gov_f_, gov_a_, gov_b_;  // [ξ̂; u_I], the rows' free response, slack and its change
+  Eigen::VectorXd z_;                           // [ξ̂; u_I]
+  Eigen::VectorXd gov_f_, gov_g_, gov_s_;       // the blended rows: free response, step response, spread
+  Eigen::VectorXd gov_a_, gov_b_;               // each row's slack at κ = 0 and its change per unit κ
   // State.
   Eigen::VectorXd xi_, xi_prior_, servo_c_;   // ξ̂(k|k), ξ̂(k|k−1); C_s on the servo states
   Eigen::MatrixXd a_;                         // the model's A (row 0 patched with the blended a_LE)

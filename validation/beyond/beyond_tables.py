@@ -10,6 +10,7 @@ tables, writes DIR/beyond_tables.md and its figures. Exit 1 when a criterion fai
 schedule's own bound makes unreachable (e_RMS <= 0.75 in) is reported, with the bound, and does not fail the run.
 """
 import argparse
+import hashlib
 import os
 import re
 import subprocess
@@ -206,6 +207,18 @@ def schedule_mv_bound(run, family, p0, targets, template=False):
     with ThreadPoolExecutor(run.jobs) as ex:
         sig = list(ex.map(one, targets))
     return float(np.sqrt(np.mean(np.square(sig)))), sig
+
+
+def code_key(stc):
+    """sha1 (10 hex digits) of the stc binary, the library's controller files, the template and the calibration."""
+    h = hashlib.sha1()
+    files = [stc, TEMPLATE, os.path.join(ROOT, "data", "plant_calibration.yaml")]
+    ctrl = os.path.join(LIB, "controllers")
+    files += sorted(os.path.join(ctrl, f) for f in os.listdir(ctrl) if f.endswith(".yaml"))
+    for path in files:
+        with open(path, "rb") as f:
+            h.update(f.read())
+    return h.hexdigest()[:10]
 
 
 # ---- the sections ------------------------------------------------------------------------------------------
@@ -449,7 +462,7 @@ def section_campaign(stc, out, rep, figs, runs):
     rep.line(f"## Robustness campaigns: {runs} runs each (validation/beyond/campaign_*.yaml)")
     rep.line("x_Des 12 → 8 → 15 → 10 in and the hole at 10 s; Re uniform over 4.5-7.6e6/ft, the controller's static "
              "gain and τ_LE ×U(0.8, 1.2) against the plant's, its delay +U{−5..5} samples, the noise seed: the same "
-             "draws for the three controllers. e over the engaged samples; 'steady': the largest |mean error| over "
+             "draws for every controller. e over the engaged samples; 'steady': the largest |mean error| over "
              "the last 20 % of a set point.")
     rep.line()
     data = {}
@@ -549,9 +562,12 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--only", default="")
     a = ap.parse_args()
-    os.makedirs(a.out, exist_ok=True)
     only = set(filter(None, a.only.split(",")))
-    run, rep, figs = Runner(os.path.abspath(a.stc), a.out, a.jobs), Report(), []
+    # The runs are cached in a folder keyed by what they depend on beyond their scenarios (the stc binary, the
+    # controller files, the template, the calibration): a rerun after any of them changes runs afresh.
+    work = os.path.join(a.out, "runs-" + code_key(os.path.abspath(a.stc)))
+    os.makedirs(work, exist_ok=True)
+    run, rep, figs = Runner(os.path.abspath(a.stc), work, a.jobs), Report(), []
     rep.line("# Beyond the rig (validation/beyond/beyond_tables.py)")
     rep.line()
     if not only or "schedule" in only:
@@ -561,7 +577,7 @@ def main():
     if not only or "disturbances" in only:
         section_disturbances(run, rep, figs, max(4, a.seeds // 2))
     if not only or "campaign" in only:
-        section_campaign(os.path.abspath(a.stc), a.out, rep, figs, a.runs)
+        section_campaign(os.path.abspath(a.stc), work, rep, figs, a.runs)
     return finish(rep, figs, a.out, "beyond_tables.md")
 
 
