@@ -210,11 +210,12 @@ def schedule_mv_bound(run, family, p0, targets, template=False):
 
 
 def code_key(stc):
-    """sha1 (10 hex digits) of the stc binary, the library's controller files, the template and the calibration."""
+    """sha1 (10 hex digits) of the stc binary, the library's scenarios and controller files, the template and the
+    calibration."""
     h = hashlib.sha1()
     files = [stc, TEMPLATE, os.path.join(ROOT, "data", "plant_calibration.yaml")]
-    ctrl = os.path.join(LIB, "controllers")
-    files += sorted(os.path.join(ctrl, f) for f in os.listdir(ctrl) if f.endswith(".yaml"))
+    for folder in (LIB, os.path.join(LIB, "controllers")):
+        files += sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.endswith(".yaml"))
     for path in files:
         with open(path, "rb") as f:
             h.update(f.read())
@@ -563,7 +564,7 @@ def main():
     ap.add_argument("--only", default="")
     a = ap.parse_args()
     only = set(filter(None, a.only.split(",")))
-    # The runs are cached in a folder keyed by what they depend on beyond their scenarios (the stc binary, the
+    # The runs are cached in a folder keyed by what they depend on (the stc binary, the library's scenarios and
     # controller files, the template, the calibration): a rerun after any of them changes runs afresh.
     work = os.path.join(a.out, "runs-" + code_key(os.path.abspath(a.stc)))
     os.makedirs(work, exist_ok=True)

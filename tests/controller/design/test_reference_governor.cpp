@@ -35,6 +35,15 @@ Loop shipped_loop() {
   return l;
 }
 
+/// The rows of the shipped loop's design, `horizon` samples ahead, every `stride`-th.
+GovernorDesign rows_of(const Loop& l, int horizon, int stride) {
+  GovernorConfig c;
+  c.enabled = true;
+  c.horizon_samples = horizon;
+  c.stride_samples = stride;
+  return design_governor(l.m, l.fb, l.kf, c);
+}
+
 TEST(ReferenceGovernor, UpperNormalQuantileMatchesScipy) {
   // scipy.stats.norm.isf(eps)
   EXPECT_NEAR(upper_normal_quantile(0.1), 1.2815515655446004, 1e-10);
@@ -65,11 +74,8 @@ TEST(ReferenceGovernor, RowsPredictTheLoopsMeanResponse) {
   // own equations (v = r (1 + K ξ_ss) − K ξ + u_I, ξ⁺ = A ξ + B v, u_I⁺ = u_I + k_i (r − x)) against the rows'
   // closed form h_j · z + g_j r.
   const Loop l = shipped_loop();
-  GovernorConfig c;
-  c.enabled = true;
-  c.horizon_samples = 400;
-  c.stride_samples = 7;
-  const GovernorDesign d = design_governor(l.m, l.fb, l.kf, c);
+  const int horizon = 400;
+  const GovernorDesign d = rows_of(l, horizon, 7);
   ASSERT_GT(d.j.size(), 40);
   EXPECT_EQ(d.j(0), 18 + 2);  // the first sample the reference reaches the LE at
   const int n = l.m.n();
@@ -81,7 +87,7 @@ TEST(ReferenceGovernor, RowsPredictTheLoopsMeanResponse) {
   z << xi, u_i;
   const double r = 6.0;
   int row = 0;
-  for (int j = 1; j <= c.horizon_samples; ++j) {
+  for (int j = 1; j <= horizon; ++j) {
     const double v = r * (1.0 + l.fb.k.dot(l.m.steady)) - l.fb.k.dot(xi) + u_i;
     u_i += l.fb.k_i * (r - xi(0));
     xi = (l.m.a * xi + l.m.b * v).eval();
@@ -98,11 +104,8 @@ TEST(ReferenceGovernor, RowsPredictTheLoopsMeanResponse) {
 
 TEST(ReferenceGovernor, VarianceMatchesTheCovarianceRecursion) {
   const Loop l = shipped_loop();
-  GovernorConfig c;
-  c.enabled = true;
-  c.horizon_samples = 300;
-  c.stride_samples = 13;
-  const GovernorDesign d = design_governor(l.m, l.fb, l.kf, c);
+  const int horizon = 300;
+  const GovernorDesign d = rows_of(l, horizon, 13);
   // Σ(k+1) = blockdiag(P, 0, 0): only the plant is uncertain one step ahead (the estimate and the integral are
   // known); then Σ⁺ = T Σ Tᵀ + E Q Eᵀ on X = [ξ_p; ξ̂(k|k−1); u_I].
   const ClosedLoop cl = close_loop(l.m, l.fb, l.kf.m, l.m, 1.0, true);
@@ -113,7 +116,7 @@ TEST(ReferenceGovernor, VarianceMatchesTheCovarianceRecursion) {
   Eigen::MatrixXd sigma = Eigen::MatrixXd::Zero(nt, nt);
   sigma.topLeftCorner(n, n) = l.kf.p_prior;
   int row = 0;
-  for (int j = 1; j <= c.horizon_samples && row < d.j.size(); ++j) {
+  for (int j = 1; j <= horizon && row < d.j.size(); ++j) {
     if (j == d.j(row)) {
       EXPECT_NEAR(d.s(row), std::sqrt(sigma(0, 0)), 1e-9 * std::sqrt(sigma(0, 0))) << "j " << j;
       ++row;
