@@ -37,6 +37,8 @@ USES_TEMPLATE = ("lqg-tpl",)
 SCHEDULE = {"6.10": 4.54, "6.11": 5.77, "6.12": 7.01}
 SCHEDULE_TARGETS = [4, 8, 6, 12, 10, 16, 14, 18]
 SCHEDULE_SEEDS = 8
+# The seeds of the tables; a tuning (sweep_integral.py) runs others.
+SCHEDULE_SEED0, STEP_SEED0, DISTURBANCE_SEED0 = 8100, 6200, 7000
 DISTURBANCES = ["6.17", "6.19", "6.21", "6.23", "fig6.17-on"]
 # Set points beyond what the branch holds with the disturbance in place are moved into reach here (not in the
 # library, whose runs are the dissertation's): 6.17's 15.75 in lies beyond the 15.6 in the branch holds with the hole
@@ -76,8 +78,9 @@ class Runner:
         if family in REACHABLE_X_DES:
             text = re.sub(r"^x_des:\n  steps: \[\[0, [0-9.]+\]\]", f"x_des:\n  steps: [[0, {REACHABLE_X_DES[family]}]]", text,
                           count=1, flags=re.M)
-        if CONTROLLERS[ctrl]:
-            text = re.sub(r"file: controllers/\S+?\.yaml", "file: controllers/" + CONTROLLERS[ctrl], text)
+        if CONTROLLERS[ctrl]:  # a file of the library's controllers/, or an absolute path (sweep_integral.py)
+            path = CONTROLLERS[ctrl] if os.path.isabs(CONTROLLERS[ctrl]) else "controllers/" + CONTROLLERS[ctrl]
+            text = re.sub(r"file: controllers/\S+?\.yaml", "file: " + path, text)
         if ctrl in USES_TEMPLATE:
             text = with_template(text)
         if calm or null:
@@ -272,7 +275,7 @@ def section_schedule(run, rep, figs):
              "'bound': the two in quadrature, as the step responses and the noise add in a linear loop. The best "
              "controller is the one nearest its bound.")
     rep.line()
-    seeds = [8100 + s for s in range(SCHEDULE_SEEDS)]
+    seeds = [SCHEDULE_SEED0 + s for s in range(SCHEDULE_SEEDS)]
     specs = [(fam, c, sd) for fam in SCHEDULE for c in CONTROLLERS for sd in seeds]
     stats, logs = {}, {}
     for (fam, c, sd), p in zip(specs, run.many(specs)):
@@ -341,7 +344,7 @@ def section_step(run, rep, figs, seeds):
     rows, res, curves = [], {}, {}
     for c in CONTROLLERS:
         q = Log(run.run("6.2", c, quiet=True))
-        logs = [Log(p) for p in run.many([("6.2", c, 6200 + s) for s in range(seeds)])]
+        logs = [Log(p) for p in run.many([("6.2", c, STEP_SEED0 + s) for s in range(seeds)])]
         xm = np.mean([g.x for g in logs], axis=0)
         w = q.window(6.0, 10.0)
         ov_q = max(0.0, 100.0 * np.max(q.x[w] - 15.0) / 10.0)
@@ -379,7 +382,7 @@ def reach(run, family, seeds):
         g = Log(run_text(run.stc, edited(text, seed, quiet, family), run.work, os.path.join(run.work, tag + ".h5")))
         return float(np.mean(g.x[g.t > g.t[-1] - 2.5]))
     with ThreadPoolExecutor(run.jobs) as ex:
-        noisy = list(ex.map(lambda s: last_mean(7000 + s, False), range(seeds)))
+        noisy = list(ex.map(lambda s: last_mean(DISTURBANCE_SEED0 + s, False), range(seeds)))
     return x_des, last_mean(None, True), float(np.mean(noisy))
 
 
@@ -393,9 +396,9 @@ def section_disturbances(run, rep, figs, seeds):
     rows, res, curves = [], {}, {}
     for fam in DISTURBANCES + ["null"]:
         for c in CONTROLLERS:
-            specs = [(fam, c, 7000 + s) for s in range(seeds)]
+            specs = [(fam, c, DISTURBANCE_SEED0 + s) for s in range(seeds)]
             if fam == "null":  # the method's floor: fig6.17-on's runs with a P0 change of 0.01 psia
-                specs = [("fig6.17-on", c, 7000 + s) for s in range(seeds)]
+                specs = [("fig6.17-on", c, DISTURBANCE_SEED0 + s) for s in range(seeds)]
                 with_d = [Log(p) for p in run.many([sp + (False, False, True) for sp in specs])]
             else:
                 with_d = [Log(p) for p in run.many(specs)]

@@ -53,6 +53,11 @@ TEMPLATE = os.path.abspath("data/le_template_1khz.yaml")
 MEASUREMENT_TEMPLATE = MEASUREMENT.replace("{method: rise_50,", f"{{method: template, template: {TEMPLATE},")
 # The tuning (docs/results/beyond-the-rig.md, "How they were tuned"): LQR weights and, for lqr, the LE observer's pole.
 WEIGHTS = {"q_x": 1.0, "q_i": 1e-4, "r": 0.01}
+# The template-measured lqg integrates less: its filter's slow disturbance carries the offsets, and each bit of
+# integral action adds low-frequency noise to the schedule. q_i 3e-5 balances the schedule's margin to its
+# bound against the disturbance runs' margin to 0.5 x the rig loop's (validation/beyond/sweep_integral.py on
+# seeds the tables do not use; docs/results/beyond-the-rig.md, "The integral's weight").
+TEMPLATE_Q_I = 3e-5
 OBSERVER_POLE = 0.8
 NOISE_EXTRA = {"servo_sigma_u": 0.01, "le_sigma_in": 0.005, "slow_sigma_u": 1.0}
 # The constraint layer of beyond_lqg_governed.yaml (docs/results/beyond-the-rig.md, "Keeping the train in view"):
@@ -225,7 +230,7 @@ for name, variant, governed in (("lqg", "lqg", False), ("lqr", "lqr", False), ("
         f"    servo: {{a: {SERVO['a']}, b: {SERVO['b']}}}",
         f"    dist_tau_s: {DIST_TAU_S}",
         f"    slow_tau_s: {SLOW_TAU_S}",
-        f"    weights: {{q_x: {WEIGHTS['q_x']}, q_i: {WEIGHTS['q_i']}, r: {WEIGHTS['r']}}}",
+        f"    weights: {{q_x: {WEIGHTS['q_x']}, q_i: {f'{TEMPLATE_Q_I:.1e}' if template else WEIGHTS['q_i']}, r: {WEIGHTS['r']}}}",
         f"    noise: {{meas_sigma_in: {sigma_in:.4f}, phi_sigma_u: {max(phis, 1e-3):.4f}, "
         f"servo_sigma_u: {NOISE_EXTRA['servo_sigma_u']}, le_sigma_in: {NOISE_EXTRA['le_sigma_in']}, "
         f"slow_sigma_u: {NOISE_EXTRA['slow_sigma_u']}}}",

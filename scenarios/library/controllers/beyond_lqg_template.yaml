@@ -19,7 +19,7 @@ controller:
     servo: {a: [1.6958, -0.7189], b: [0.012204, 0.0109]}
     dist_tau_s: 0.003
     slow_tau_s: 1.0
-    weights: {q_x: 1.0, q_i: 0.0001, r: 0.01}
+    weights: {q_x: 1.0, q_i: 3.0e-05, r: 0.01}
     noise: {meas_sigma_in: 0.4071, phi_sigma_u: 0.0106, servo_sigma_u: 0.01, le_sigma_in: 0.005, slow_sigma_u: 1.0}
     observer_pole: 0.8
     schedule_tau_s: 0.1
