@@ -48,3 +48,8 @@ set_tests_properties(python.harris_bound PROPERTIES LABELS python TIMEOUT 120)
 # The fidelity targets' tolerance logic (validation/report/targets.py) on synthetic values; fast, in `make test`.
 add_test(NAME python.targets COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_targets.py)
 set_tests_properties(python.targets PROPERTIES LABELS python TIMEOUT 60)
+# `stc calibrate --logs` replays a varying P0 as logged (through the inverse of the plant's chamber lag); fast, in
+# `make test`.
+add_test(NAME python.p0_replay COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibrate/test_p0_replay.py
+                                       $<TARGET_FILE:stc> ${CMAKE_BINARY_DIR}/validation/p0_replay)
+set_tests_properties(python.p0_replay PROPERTIES LABELS python TIMEOUT 120)

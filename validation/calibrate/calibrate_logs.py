@@ -26,8 +26,8 @@ it holds.
 A parameter that no given log informs keeps its prior (the base's) value and is named so.
 
 The plant is run on each log's own inputs: its scenario with the ramp programme replaced by the logged
-command (as steps), open loop, at the log's mean P0 and T0, with the candidate calibration and a fixed
-seed. Each statistic s_j is matched, not the time series: r_j = (sim_j - log_j) / (sqrt(2) n_j), n_j its
+command (as steps), open loop, at the log's P0 (as logged where it varies, else its mean) and mean T0, with
+the candidate calibration and a fixed seed. Each statistic s_j is matched, not the time series: r_j = (sim_j - log_j) / (sqrt(2) n_j), n_j its
 seed-to-seed spread (five seeds at the start values, with floors: seed_noise), so that r_j ~ N(0, 1) at the
 truth. The fit goes by stages that follow what informs what (tare -> the transducer noise; tare and static ->
 cf_ref; static -> k2; unsteadiness -> sigma and tau), pass after pass until the values settle (run_fit); each
@@ -85,6 +85,12 @@ REQUIRED = ["time_s", "sample/p_psia", "sample/p0_psia", "sample/t0_R", "actuato
 NOISE_SEEDS = (9101, 9102, 9103, 9104, 9105)
 FIT_SEED = 9101
 HELD_MIN_S, SETTLE_S, LONG_HELD_S, APRBS_CHANGES = 0.5, 0.3, 1.0, 20
+# A log's P0 is replayed as it was logged (knots of P0_KNOT_S means: the P0 channel's white noise, 0.005-0.01 psi,
+# averages to about 1 mpsi) when the knots span more than P0_VARIES of its mean (0.1 psi at 20 psia: 70 times the
+# knots' own noise); a P0 that holds is replayed at its mean. The logged P0 is the stagnation chamber's, which lags
+# the regulator's set point (a first-order lag of the chamber's volume, about 65 ms): the replay's set point is the
+# logged P0 plus that lag times its slope, so that the plant's chamber follows the log.
+P0_KNOT_S, P0_VARIES = 0.05, 0.005
 
 
 usage = CAL.usage  # a bad argument or an unusable log: one line on stderr, exit 2, nothing run
@@ -131,6 +137,26 @@ def read_log(path, hashed=True):
         with open(path, "rb") as fh:
             log["hash"] = hashlib.sha1(fh.read()).hexdigest()[:16]
     return log
+
+
+def p0_profile(log, lag_s):
+    """The regulator's set point that makes the plant's chamber follow the logged P0, as disturbances.p0_profile
+    points [[t_s, psia], ...]: P0_KNOT_S means from the tare on, each at its window's middle, plus the chamber's
+    lag (LAG_S(), called only then) times their slope; None when the means span no more than P0_VARIES of their
+    mean (P0 holds)."""
+    fs, p0 = log["rate"], log["p0"]
+    seq = (log["scenario"] or {}).get("run_sequence") or {}
+    i0 = int(round((float(seq.get("ambient_s", 0.0)) + float(seq.get("vacuum_s", 0.0))) * fs))
+    n = max(1, int(round(P0_KNOT_S * fs)))
+    m = (len(p0) - i0) // n
+    if m < 3:
+        return None
+    means = p0[i0:i0 + m * n].reshape(m, n).mean(axis=1)
+    if means.max() - means.min() <= P0_VARIES * means.mean():
+        return None
+    t = (i0 + n * (np.arange(m) + 0.5)) / fs
+    p_set = means + lag_s() * np.gradient(means, t)
+    return [[round(float(a), 6), round(float(b), 4)] for a, b in zip(t, p_set)]
 
 
 def command_changes(c):
@@ -398,6 +424,7 @@ class Replayer:
             code = hashlib.sha1(me.read()).hexdigest()[:8]
         self.stc_id = f"{st.st_size}:{st.st_mtime_ns}:{code}"
         self.runs = 0
+        self.lag_lock = threading.Lock()
 
     def candidate(self, values):
         text = with_values(self.base_text, self.base, values)
@@ -422,6 +449,14 @@ class Replayer:
                 [[round(k / fs, 9), float(c[k])] for k in command_changes(c)]
         sc["ramp_program"] = {"type": "steps", "steps": steps}
         sc["operating_point"] = {"p0_psia": round(float(np.mean(log["p0"])), 4), "t0_R": round(float(np.mean(log["t0"])), 3)}
+        dist = {k: v for k, v in (sc.get("disturbances") or {}).items() if k != "p0_profile"}
+        profile = p0_profile(log, lambda: self.chamber_lag_s(float(np.mean(log["t0"]))))  # the log's, not its scenario's
+        if profile:  # the chamber starts where the log's does
+            dist["p0_profile"] = profile
+            sc["operating_point"]["p0_psia"] = profile[0][1]
+        sc.pop("disturbances", None)
+        if dist:
+            sc["disturbances"] = dist
         sc["name"] = f"replay-{log['hash'][:8]}"
         sc["seed"] = int(seed)
         sc["duration_s"] = (len(cmd) / fs) if not tare_only else min(len(cmd) / fs, (dep + 1) / fs)
@@ -429,6 +464,41 @@ class Replayer:
         sc["plant"] = {**(sc.get("plant") or {}), "calibration": cal_path, "model": "quasi1d"}
         sc["output"] = {"truth": "optical" in log}  # the plant's LE stands in for the rig's camera
         return sc
+
+    def chamber_lag_s(self, t0_r):
+        """The plant's P0 lag at T0: its chamber's 63 % time after a 1 psi step of the regulator's set point (noise
+        off; measured once per T0 and code, cached with the replays)."""
+        key = f"chamber-lag:{t0_r:.1f}:{self.stc_id}"
+        with self.lag_lock:  # the replays' threads share it
+            if key not in self.cache:
+                self.cache[key] = self.measure_chamber_lag_s(t0_r)
+        return self.cache[key]
+
+    def measure_chamber_lag_s(self, t0_r):
+        t_step, fs = 0.5, 10000.0
+        sc = {"name": "chamber-lag", "seed": 1, "duration_s": 1.1, "sample_rate_hz": fs,
+              "operating_point": {"p0_psia": 20.0, "t0_R": round(t0_r, 1)},
+              "run_sequence": {"tare_s": 1.0, "tare_deg": 0},
+              "ramp_program": {"type": "steps", "steps": [[0, 0]]},
+              "disturbances": {"p0_profile": [[0, 20.0], [t_step, 20.0], [t_step + 1e-4, 21.0]]},
+              "noise": {"throat_sigma": 0, "transducers": False}, "output": {"truth": False},
+              "plant": {"calibration": self.candidate({})[0], "model": "quasi1d"}}
+        base = os.path.join(self.work, "replays", f"chamber-lag-{t0_r:.1f}")
+        with open(base + ".yaml", "w") as f:
+            yaml.safe_dump(sc, f, sort_keys=False)
+        p = subprocess.run([self.stc, "run", base + ".yaml", "-o", base + ".h5", "--no-progress"],
+                           capture_output=True, text=True)
+        if p.returncode != 0:
+            raise RuntimeError(f"the chamber's lag at T0 {t0_r:.1f} R: stc run: rc {p.returncode}: "
+                               f"{p.stderr.strip()[-300:]}")
+        rep = read_log(base + ".h5", hashed=False)
+        t, p0 = rep["t"], rep["p0"]
+        rise = (p0 - p0[t < t_step].mean()) / (p0[t > 0.95].mean() - p0[t < t_step].mean())
+        k = int(np.flatnonzero((t > t_step) & (rise >= 1.0 - math.exp(-1.0)))[0])
+        frac = (1.0 - math.exp(-1.0) - rise[k - 1]) / (rise[k] - rise[k - 1])  # between the two samples
+        os.unlink(base + ".h5")
+        os.unlink(base + ".yaml")
+        return float(t[k - 1] + frac * (t[k] - t[k - 1]) - t_step)
 
     def replay_file(self, log, values, seed, path):
         """One replay kept as a run log at PATH (the report's time series)."""
