@@ -61,6 +61,7 @@ struct MeasureArgs {
   double frame_rate_hz = 500.0;
   std::string series;  // CSV of the frames: t_s, x_true_in, one column per method, then the states
   std::string le_template;  // LE_TEMPLATE.yaml: adds the template method
+  std::vector<double> p_sum_coefficients, p_bp_coefficients;  // empty: the rig's Eq 4.16 / 4.17
   bool json = false;
   double edge_margin_in = 0.25;
   std::vector<std::string> dead_stations, stuck_stations, gain_stations;  // 1-based numbers; N:G
@@ -143,6 +144,8 @@ control::MeasureConfig measure_config(const MeasureArgs& a, double rate) {
     cfg.screen.p_min_psia[i] = std::max(0.0, sim::psia_from_volts(cal, adc.volts(adc.min_counts())));
   }
   cfg.sample_rate_hz = rate;
+  if (!a.p_sum_coefficients.empty()) cfg.p_sum = control::polynomial_params(a.p_sum_coefficients, "p_sum_coefficients");
+  if (!a.p_bp_coefficients.empty()) cfg.p_bp = control::polynomial_params(a.p_bp_coefficients, "p_bp_coefficients");
   if (!a.le_template.empty()) cfg.le_template = scenario::read_le_template(a.le_template);
   control::validate(cfg);
   return cfg;
@@ -499,6 +502,10 @@ void add_measure_commands(CLI::App& app) {
                                          "each method's state) to this CSV");
   cmd->add_option("--template", a->le_template, "an LE template (stc identify template): adds the template method")
       ->check(existing_not_directory());
+  cmd->add_option("--p-sum-coefficients", a->p_sum_coefficients, "p_sum's correlation x = c0 + c1 S + ..., S the "
+                  "pressure sum in psia, ascending, comma-separated (default: the rig's Eq 4.16)")->delimiter(',');
+  cmd->add_option("--p-bp-coefficients", a->p_bp_coefficients, "p_bp's correlation x = c0 + c1 P_BP + ..., "
+                  "ascending, comma-separated (default: the rig's Eq 4.17)")->delimiter(',');
   cmd->add_flag("--json", a->json, "print one JSON object");
   add_fault_options(cmd, *a);
   cmd->callback([a] {

@@ -132,6 +132,8 @@ std::vector<Field> control_fields() {
       {"measurement.template", "path", "", "an LE template (stc measure --identify-template) for the template method, relative to the scenario's folder; also the control stack's when its estimator is template"},
       {"measurement.no_crossing_in", "number", "0", "App H's edge rule: no station reaches the level (0 there; a closed loop holding the LE near the P_BP port wants a position just downstream of it, e.g. 19)", -10.0, 40.0, "-10 <= no_crossing_in <= 40 in"},
       {"measurement.at_first_station_in", "number", "24", "App H's edge rule: the first station already reaches the level", -10.0, 40.0, "-10 <= at_first_station_in <= 40 in"},
+      {"measurement.p_sum_coefficients", "list of numbers", "Eq 4.16", "p_sum: x = c0 + c1 S + c2 S^2 + c3 S^3, S the stations' pressure sum in psia (1 to 4 coefficients, ascending): a rig's own correlation, fitted on its static runs (§4.1.5); the default is the dissertation's rig at Re 7.58e6/ft"},
+      {"measurement.p_bp_coefficients", "list of numbers", "Eq 4.17", "p_bp: x = c0 + c1 P_BP + c2 P_BP^2 + ..., P_BP in psia (1 to 4 coefficients, ascending); the default is the dissertation's rig at Re 7.58e6/ft"},
       {"measurement.min_rise_ratio", "number", "0", "rise methods: P_max / P_1 below this means no shock in view (-> no_crossing_in); 0 off (App H), 1.6 for closed loops", 0.0, 10.0, "0 (off) or a ratio up to 10"},
       {"disturbances", "map", "", "Disturbances I and II (Sec 6.7)"},
       {"disturbances.hole", "map", "", "Disturbance I: the top-wall tap at 13.258 in opened"},
@@ -490,6 +492,13 @@ void load_measurement(const YamlNode& root, Scenario& s) {
     s.measure.edges.no_crossing_in = m.number("no_crossing_in");
     s.measure.edges.at_first_station_in = m.number("at_first_station_in");
     s.measure.edges.min_rise_ratio = m.number("min_rise_ratio");
+    for (const auto& [key, poly] : {std::pair{"p_sum_coefficients", &s.measure.p_sum}, {"p_bp_coefficients", &s.measure.p_bp}}) {
+      if (!m.has(key)) continue;
+      const std::vector<double> c = m.numbers(key);  // finite, or a located error
+      if (c.empty() || c.size() > 4)
+        m.fail(key, "expected 1 to 4 coefficients (ascending powers), got " + std::to_string(c.size()));
+      *poly = control::polynomial_params(c, key);
+    }
     if (m.has("template")) s.measure.le_template = read_le_template(existing_beside(m, "template", "; expected an LE template file"));
     if (s.measurement == "template" && !s.measure.le_template)
       m.fail("method", "the template method needs measurement.template (an LE template file)");

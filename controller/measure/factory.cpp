@@ -34,10 +34,10 @@ std::unique_ptr<LeEstimator> make_estimator(std::string_view name, const Measure
   if (name == "psd_50") return psd(0.5);
   if (name == "psd_75") return psd(0.75);
   if (name == "p_sum")
-    return std::make_unique<PolynomialEstimator>("p_sum", c, kPressureSumEq416,
+    return std::make_unique<PolynomialEstimator>("p_sum", c, c.p_sum,
                                                  PolynomialEstimator::Input::pressure_sum);
   if (name == "p_bp")
-    return std::make_unique<PolynomialEstimator>("p_bp", c, kBackPressureEq417,
+    return std::make_unique<PolynomialEstimator>("p_bp", c, c.p_bp,
                                                  PolynomialEstimator::Input::back_pressure);
   if (name == "template") return std::make_unique<TemplateEstimator>(c, c.le_template, tare);
   std::string list = "template";

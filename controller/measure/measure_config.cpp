@@ -75,6 +75,18 @@ void validate(const PolynomialParams& p) {
     require_param(std::isfinite(p.c[k]), "coefficients", p.c[k], "finite coefficients");
 }
 
+PolynomialParams polynomial_params(const std::vector<double>& ascending, const char* param) {
+  require_param(!ascending.empty() && ascending.size() <= 4, param, static_cast<double>(ascending.size()),
+                "1 to 4 coefficients, ascending powers");
+  PolynomialParams p;
+  p.degree = ascending.size() - 1;
+  for (std::size_t k = 0; k < ascending.size(); ++k) {
+    require_param(std::isfinite(ascending[k]), param, ascending[k], "finite coefficients");
+    p.c[k] = ascending[k];
+  }
+  return p;
+}
+
 std::size_t active_stations(StationMask used, StationMask excluded, std::array<std::size_t, kStations>& out) {
   std::size_t n = 0;
   for (std::size_t i = 0; i < kStations; ++i)

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #include "controller/measure/sample.hpp"
 
@@ -51,11 +52,26 @@ struct EdgeRule {
 
 struct LeTemplate;
 
+/// A polynomial in one input: x = Σ c_k u^k (ascending powers).
+struct PolynomialParams {
+  std::array<double, 4> c{};
+  std::size_t degree = 0;
+};
+/// Eq 4.16: x_Sum = 104.08 − 1.96 S + 1.39e−2 S² − 3.47e−5 S³, S = Σ of the 14 station pressures (H.5).
+inline constexpr PolynomialParams kPressureSumEq416{{104.08, -1.96, 1.39e-2, -3.47e-5}, 3};
+/// Eq 4.17: x_BP = −218.53 + 45.14 P_BP − 2.16 P_BP².
+inline constexpr PolynomialParams kBackPressureEq417{{-218.53, 45.14, -2.16, 0.0}, 2};
+
 struct MeasureConfig {
   StationConfig stations;
   ScreenConfig screen;
   EdgeRule edges;
   double sample_rate_hz = 1000.0;  ///< the PSD (a density in psia²/Hz) and the template method's filter use it
+  /// The p_sum and p_bp methods' correlations. They are a rig's own, fitted on its static runs against the optical
+  /// LE (§4.1.5); the defaults are the dissertation's rig at Re 7.58e6/ft, and another rig, or the plant, fits its
+  /// own (`stc measure --p-sum-coefficients`, `measurement.p_sum_coefficients`).
+  PolynomialParams p_sum = kPressureSumEq416;
+  PolynomialParams p_bp = kBackPressureEq417;
   /// The template method's identified wall-pressure template (le_template.hpp); null for the other methods.
   std::shared_ptr<const LeTemplate> le_template;
 };
@@ -93,15 +109,6 @@ struct PsdParams {
   double xi = 0.25;  ///< "the 25 % increase interpolation point" (§4.1.4)
 };
 
-/// A polynomial in one input: x = Σ c_k u^k (ascending powers).
-struct PolynomialParams {
-  std::array<double, 4> c{};
-  std::size_t degree = 0;
-};
-/// Eq 4.16: x_Sum = 104.08 − 1.96 S + 1.39e−2 S² − 3.47e−5 S³, S = Σ of the 14 station pressures (H.5).
-inline constexpr PolynomialParams kPressureSumEq416{{104.08, -1.96, 1.39e-2, -3.47e-5}, 3};
-/// Eq 4.17: x_BP = −218.53 + 45.14 P_BP − 2.16 P_BP².
-inline constexpr PolynomialParams kBackPressureEq417{{-218.53, 45.14, -2.16, 0.0}, 2};
 
 /// Throw stc::InputError (param in snake_case) for anything out of range.
 void validate(const MeasureConfig& c);
@@ -110,6 +117,8 @@ void validate(const RiseParams& p);
 void validate(const SigmaParams& p);
 void validate(const PsdParams& p);
 void validate(const PolynomialParams& p);
+/// A correlation from its coefficients, ascending powers (1 to 4 finite ones); InputError `param` otherwise.
+PolynomialParams polynomial_params(const std::vector<double>& ascending, const char* param = "coefficients");
 
 /// The positions of the first and the last used station, in: the span the LE's states refer to.
 struct UsedSpan {

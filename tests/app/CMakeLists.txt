@@ -110,7 +110,14 @@ stc_cli_test(measure_json 0 ""
 stc_cli_test(measure_one_method 0 "" "rise_50 +0\\.[0-9]+ " measure ${measure_run} --method rise_50)
 stc_cli_test(measure_bad_tare 2 "--tare-s: the run has 5 tare samples" "^$" measure ${measure_run} --tare-s 0.1:0.105)
 stc_cli_test(measure_bad_from 2 "--from-s: no frame" "^$" measure ${measure_run} --from-s 100)
+# A rig's own correlation for p_sum (its first coefficient negative, as a fit gives them): taken; five
+# coefficients are one too many (exit 2, nothing measured).
+stc_cli_test(measure_bad_correlation 2 "--p-sum-coefficients: 5 is out of range; expected 1 to 4 coefficients" "^$"
+  measure ${measure_run} --method p_sum --p-sum-coefficients=1,2,3,4,5)
+stc_cli_test(measure_own_correlation 0 "" "p_sum +[0-9]+\\.[0-9]+ "
+  measure ${measure_run} --method p_sum --p-sum-coefficients=-1.5,0.1)
 set_tests_properties(cli.measure_json cli.measure_one_method cli.measure_bad_tare cli.measure_bad_from
+                     cli.measure_bad_correlation cli.measure_own_correlation
                      PROPERTIES FIXTURES_REQUIRED measure_run)
 # The edge frames (the tare's no-train frames among them) scored as states: the run-level counts and each
 # method's accuracies; a threshold method cannot say no_train, so ratio_150 gets none of those right.

@@ -190,6 +190,28 @@ TEST(Scenario, StackOverridesEdgeRulesAndGlitch) {
   }
 }
 
+TEST(Scenario, ARigsOwnPressureCorrelations) {
+  const Scenario s = parse_scenario(
+      "name: c\nduration_s: 2\nmeasurement: {method: p_sum, p_sum_coefficients: [34.2, -0.297, 8.7e-4, -1.2e-6], "
+      "p_bp_coefficients: [-40, 9]}\n", "c.yaml");
+  EXPECT_EQ(s.measure.p_sum.degree, 3u);
+  EXPECT_EQ(s.measure.p_sum.c[3], -1.2e-6);
+  EXPECT_EQ(s.measure.p_bp.degree, 1u);
+  EXPECT_EQ(s.measure.p_bp.c[1], 9.0);
+  // Without them, the dissertation's rig: Eq 4.16 and 4.17.
+  const Scenario d = parse_scenario("name: d\nduration_s: 2\n", "d.yaml");
+  EXPECT_EQ(d.measure.p_sum.c[0], control::kPressureSumEq416.c[0]);
+  EXPECT_EQ(d.measure.p_bp.degree, control::kBackPressureEq417.degree);
+  try {
+    parse_scenario("name: e\nduration_s: 2\nmeasurement:\n  p_sum_coefficients: [1, 2, 3, 4, 5]\n", "e.yaml");
+    FAIL();
+  } catch (const YamlError& e) {
+    EXPECT_EQ(e.param(), "measurement.p_sum_coefficients");
+    EXPECT_NE(e.message().find("e.yaml:4:"), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find("expected 1 to 4 coefficients"), std::string::npos) << e.message();
+  }
+}
+
 TEST(Scenario, ErrorsNameFileLineColumnAndKey) {
   try {
     parse_scenario("name: e\nduration_s: 2\nplant:\n  cells: 5\n", "e.yaml");

@@ -15,23 +15,61 @@ import common as C  # noqa: E402
 
 # Table 4.2: method → (stc name, run 4.9, run 4.10); None = N/A in the dissertation.
 TABLE_4_2 = [
-    ("P_sum (Eq 4.16)", "p_sum", 0.27, 0.34),
+    ("P_sum (Eq 4.16's form, fitted on runs 4.1-4.8)", "p_sum", 0.27, 0.34),
     ("pressure rise 50 %", "rise_50", 0.30, 0.23),
     ("pressure ratio (printed \"50 %\"; ratio 1.5)", "ratio_150", 0.30, 0.48),
     ("PSD Ψ_RMS (printed \"125 %\"; ξ 25 %)", "psd_25", 0.46, 0.38),
-    ("P_BP (Eq 4.17)", "p_bp", 0.79, None),
+    ("P_BP (Eq 4.17's form, fitted on runs 4.1-4.8)", "p_bp", 0.79, None),
     ("σ (std. deviation)", "sigma", 1.10, None),
 ]
 OTHER = ["rise_25", "rise_75", "ratio_125", "ratio_175", "psd_50", "psd_75"]
 TABLE_4_3 = [("4.12", 7.20e6, 0.23), ("4.13", 6.04e6, 0.43), ("4.14", 4.94e6, 0.39)]
 HALF = (0.23, 0.40)  # §4.2: run 4.10 rise 50 %, all / every other transducer
+STATIC_RUNS = [f"4.{i}" for i in range(1, 9)]  # §4.1.5: Eq 4.16 and 4.17 were fitted on runs 4.1-4.8
+CORRELATION_METHODS = ("p_sum", "p_bp")
+STATION_1_IN, STATION_14_IN = 2.566, 18.010
 
 
-def method_scores(ctx, family):
-    """`stc measure` of every method on run FAMILY (4.9, 4.10) against the truth at 500 frames/s (Table 4.2)."""
+def correlations(ctx):
+    """The p_sum and p_bp methods' correlations, fitted on the plant as §4.1.5 fitted Eq 4.16 and 4.17 on the rig:
+    least squares of the optical LE (the plant's, at 500 frames/s) over every frame of the static runs 4.1-4.8 with
+    the LE inside the array, a cubic in the stations' pressure sum and a quadratic in P_BP (station 14). The rig's
+    own polynomials score the plant's static map against the rig's, not the method. → (p_sum, p_bp) coefficients,
+    ascending powers."""
+    ctx.run(STATIC_RUNS)
+
+    def fit():
+        s, b, x = [], [], []
+        for fam in STATIC_RUNS:
+            with h5py.File(ctx.log(fam), "r") as f:
+                k = slice(None, None, max(1, int(round(float(f.attrs["sample_rate_hz"]) / 500.0))))
+                p, xl, formed = f["sample/p_psia"][k], f["truth/x_le_in"][k], f["truth/formed"][k]
+            m = (formed > 0) & (xl > STATION_1_IN) & (xl < STATION_14_IN)
+            s.append(p[m].sum(axis=1))
+            b.append(p[m, 13])
+            x.append(xl[m])
+        s, b, x = (np.concatenate(v) for v in (s, b, x))
+        P = np.polynomial.polynomial
+        return P.polyfit(s, x, 3).tolist(), P.polyfit(b, x, 2).tolist()
+    return ctx.memoized(("correlations",), fit)
+
+
+def correlation_args(ctx):
+    """`stc measure` options for the plant's own correlations."""
+    c_sum, c_bp = correlations(ctx)
+    return ["--p-sum-coefficients=" + ",".join(repr(v) for v in c_sum),
+            "--p-bp-coefficients=" + ",".join(repr(v) for v in c_bp)]
+
+
+def method_scores(ctx, family, method="all"):
+    """`stc measure` of METHOD (all: every method, with the frames' series for the figures) on run FAMILY (4.9,
+    4.10) against the truth at 500 frames/s (Table 4.2). p_sum and p_bp use the plant's own correlations
+    (correlations), which need runs 4.1-4.8; the other methods do not."""
     ctx.run([family])
-    return ctx.memoized(("measure", family),
-                        lambda: ctx.measure(family, series=os.path.join(ctx.work, f"series{family}.csv")))
+    extra = correlation_args(ctx) if method in CORRELATION_METHODS + ("all",) else []
+    series = os.path.join(ctx.work, f"series{family}.csv") if method == "all" else None
+    return ctx.memoized(("measure", family, method),
+                        lambda: ctx.measure(family, method=method, series=series, extra=extra))
 
 
 def open_loop_families():
@@ -147,11 +185,12 @@ def build(ctx):
         f"worse ({e49['rise_50']:.2f} in on 4.9) with a +0.3 in bias: the plant's shock foot is steeper than the "
         "rig's, so the 50 % level lies about 0.3 in behind the shock, and the LE wanders about ±D quickly "
         "(throat forcing σ 0.004, τ 10 ms). σ is better than the rig's 1.10 in. PSD degrades on the APRBS run: "
-        "its 512-sample window lags the 0.1 s level changes. P_sum (Eq 4.16) and P_BP (Eq 4.17) are the rig's "
-        "polynomials (Re 7.58e6/ft), used unchanged. The plant's P_BP(x_LE) is not Eq 4.17's: P_BP is pinned at "
-        "the supersonic static pressure while the LE is behind station 14 (`stc plant static-map` prints one "
-        "P_BP for 11–14°). So P_BP's several-inch error measures the plant's map against the rig's, not the "
-        "method. In Table 4.3, run 4.12's 0.77 in comes from the 20° APRBS level driving the LE to ≈ 2 in "
+        "its 512-sample window lags the 0.1 s level changes. P_sum and P_BP use correlations of Eq 4.16's and "
+        "4.17's form fitted on the plant's static runs 4.1–4.8 against its LE, as §4.1.5 fitted them on the rig's "
+        "(the rig's own coefficients on the plant's pressures give 0.43 / 0.91 in for P_sum on 4.9 / 4.10: they "
+        "score the plant's static map against the rig's, not the method). P_BP stays near 0.9 in: it is pinned "
+        "at the supersonic static pressure while the LE is behind station 14 (`stc plant static-map` prints one "
+        "P_BP for 11–14°), so no polynomial in it places an LE there. In Table 4.3, run 4.12's 0.77 in comes from the 20° APRBS level driving the LE to ≈ 2 in "
         "(near-unstart excursions, truth range in the note). Runs 4.13 and 4.14 are within 0.15 in. Our Re is "
         "0.3–0.4e6 below the printed one, because `stc gas reynolds` uses the isentropic static pressure and "
         "Table 4.1 the measured tare.\n")

@@ -153,8 +153,8 @@ class Ctx:
             list(ex.map(one, todo))
         return {f: self.log(f) for f in families}
 
-    def measure(self, family, method="all", stations="all", series=None, frame_rate=None):
-        args = ["measure", self.log(family), "--method", method, "--stations", stations]
+    def measure(self, family, method="all", stations="all", series=None, frame_rate=None, extra=()):
+        args = ["measure", self.log(family), "--method", method, "--stations", stations] + list(extra)
         if series:
             args += ["--series", series]
         if frame_rate:

@@ -286,9 +286,9 @@ targets:
     fidelity: true
     weight: 0.5
   - id: t4.2-4.9-p_sum
-    quantity: LE e_RMS, P_sum (Eq 4.16), run 4.9, in
+    quantity: LE e_RMS, P_sum (Eq 4.16's cubic, fitted on the plant's runs 4.1-4.8 as §4.1.5), run 4.9, in
     source: Table 4.2
-    scenarios: ['4.9']
+    scenarios: ['4.9', '4.1', '4.2', '4.3', '4.4', '4.5', '4.6', '4.7', '4.8']
     statistic: le_method_e_rms
     args: {run: '4.9', method: p_sum}
     published: 0.27
@@ -326,9 +326,9 @@ targets:
     fidelity: true
     weight: 0.5
   - id: t4.2-4.10-p_sum
-    quantity: LE e_RMS, P_sum (Eq 4.16), run 4.10, in
+    quantity: LE e_RMS, P_sum (Eq 4.16's cubic, fitted on the plant's runs 4.1-4.8 as §4.1.5), run 4.10, in
     source: Table 4.2
-    scenarios: ['4.10']
+    scenarios: ['4.10', '4.1', '4.2', '4.3', '4.4', '4.5', '4.6', '4.7', '4.8']
     statistic: le_method_e_rms
     args: {run: '4.10', method: p_sum}
     published: 0.34

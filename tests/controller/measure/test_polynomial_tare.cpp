@@ -35,6 +35,25 @@ TEST(BackPressure, Eq417OnStation14Only) {
   EXPECT_NEAR(est->update(s), 12.11, 1e-9);
 }
 
+TEST(PressureSum, ARigsOwnCorrelationReplacesEq416) {
+  MeasureConfig c;
+  c.p_sum = polynomial_params({2.0, 0.05});  // x = 2 + 0.05 S
+  c.p_bp = polynomial_params({1.0, 0.0, 0.1});  // x = 1 + 0.1 P_BP^2
+  Sample s;
+  s.p_psia.fill(10.0);  // S = 140
+  EXPECT_NEAR(make_estimator("p_sum", c, nullptr)->update(s), 9.0, 1e-12);
+  EXPECT_NEAR(make_estimator("p_bp", c, nullptr)->update(s), 11.0, 1e-12);
+}
+
+TEST(PressureSum, CorrelationsOfNoneOrMoreThanFourCoefficientsAreRefused) {
+  EXPECT_THROW(polynomial_params({}), InputError);
+  EXPECT_THROW(polynomial_params({1, 2, 3, 4, 5}), InputError);
+  EXPECT_THROW(polynomial_params({1, std::numeric_limits<double>::infinity()}), InputError);
+  const PolynomialParams p = polynomial_params({1, 2, 3, 4});
+  EXPECT_EQ(p.degree, 3u);
+  EXPECT_EQ(p.c[3], 4.0);
+}
+
 TEST(PressureSum, AFailedStationKeepsItsLastGoodReading) {
   auto est = make_estimator("p_sum", MeasureConfig{}, nullptr);
   Sample s;
