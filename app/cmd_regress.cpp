@@ -40,7 +40,6 @@ const std::vector<std::pair<std::string, Tolerance>>& compared() {
   return m;
 }
 
-std::string num(double v) { return std::isfinite(v) ? format_double(v) : "null"; }
 std::string cell(double v) {
   if (!std::isfinite(v)) return "-";
   char b[32];
@@ -73,19 +72,21 @@ std::map<std::uint64_t, BaselineRun> read_baseline(const std::string& file) {
 }
 
 void write_baseline(const std::string& file, const Campaign& c, const ResultTable& t) {
-  AtomicFile out(file);
-  std::ostream& o = out.stream();
-  o << "{\"campaign\": " << json_quote(c.name) << ",\n \"runs\": [";
-  bool first = true;
+  std::vector<Report> runs;
   for (const auto& [i, row] : t.rows) {
-    o << (first ? "\n  " : ",\n  ") << "{\"index\": " << i << ", \"label\": " << json_quote(c.label(i));
+    Report r;
+    r.add("index", static_cast<long long>(i));
+    r.add("label", c.label(i));
     for (const auto& [name, tol] : compared())
       for (std::size_t k = 0; k < t.columns.size(); ++k)
-        if (t.columns[k] == name) o << ", \"" << name << "\": " << num(row[k]);
-    o << "}";
-    first = false;
+        if (t.columns[k] == name) r.add_number_or_null(name, row[k]);
+    runs.push_back(std::move(r));
   }
-  o << "\n ]}\n";
+  Report baseline;
+  baseline.add("campaign", c.name);
+  baseline.add_list("runs", std::move(runs));
+  AtomicFile out(file);
+  baseline.print_json_lines(out.stream());  // a run per line: a baseline's update reads as a diff
   out.commit();
 }
 

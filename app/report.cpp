@@ -58,6 +58,10 @@ void Report::add_numbers(std::string key, std::vector<double> values) {
   items_.emplace_back(std::move(key), std::make_shared<const std::vector<double>>(std::move(values)));
 }
 
+void Report::add_strings(std::string key, std::vector<std::string> values) {
+  items_.emplace_back(std::move(key), std::make_shared<const std::vector<std::string>>(std::move(values)));
+}
+
 void Report::add_object(std::string key, Report object) {
   items_.emplace_back(std::move(key), std::make_shared<const Report>(std::move(object)));
 }
@@ -96,25 +100,30 @@ std::string scalar_text(const Value& v, bool json) {
     }
     return json ? out + "]" : out;
   }
+  if (auto l = std::get_if<std::shared_ptr<const std::vector<std::string>>>(&v)) {
+    std::string out = json ? "[" : "";
+    for (std::size_t i = 0; i < (*l)->size(); ++i) out += (i ? (json ? ", " : ",") : "") + (json ? json_quote((**l)[i]) : (**l)[i]);
+    return json ? out + "]" : out;
+  }
   return json ? "null" : "-";
 }
 
 }  // namespace
 
-void Report::print_json(std::ostream& os) const {
+void Report::print_json(std::ostream& os, bool lines) const {
   os << '{';
   for (std::size_t i = 0; i < items_.size(); ++i) {
-    os << (i ? ", " : "") << json_quote(items_[i].first) << ": ";
+    os << (i ? (lines ? ",\n " : ", ") : "") << json_quote(items_[i].first) << ": ";
     const Value& v = items_[i].second;
     if (auto o = std::get_if<std::shared_ptr<const Report>>(&v)) {
       (*o)->print_json(os);
     } else if (auto l = std::get_if<std::shared_ptr<const std::vector<Report>>>(&v)) {
       os << '[';
       for (std::size_t k = 0; k < (*l)->size(); ++k) {
-        os << (k ? ", " : "");
+        os << (lines ? (k ? ",\n  " : "\n  ") : (k ? ", " : ""));
         (**l)[k].print_json(os);
       }
-      os << ']';
+      os << (lines ? "\n ]" : "]");
     } else {
       os << scalar_text(v, true);
     }
@@ -160,6 +169,11 @@ void Report::print_text(std::ostream& os, const std::string& indent) const {
       os << '\n';
     }
   }
+}
+
+void Report::print_json_lines(std::ostream& os) const {
+  print_json(os, true);
+  os << '\n';
 }
 
 void Report::print(std::ostream& os, bool json) const {

@@ -15,12 +15,6 @@
 namespace stc::app {
 namespace {
 
-std::string strings_json(const std::vector<std::string>& v) {
-  std::string s = "[";
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + json_quote(v[i]);
-  return s + "]";
-}
-
 }  // namespace
 
 struct CampaignServer::Impl {
@@ -96,9 +90,8 @@ void CampaignServer::start(const runner::SweepStart& s) {
   r.add("skipped", static_cast<long long>(s.skipped));
   // Where the metrics begin among the columns (after seed and the dimensions): the page marks a failed run.
   r.add("metrics_from", static_cast<long long>(s.columns.size() - runner::metric_names().size()));
-  std::string json = json_line(r);
-  json.pop_back();  // the object's '}': the columns, a list of strings, follow
-  impl_->post(sse_event("campaign", json + ", \"columns\": " + strings_json(s.columns) + "}"), false);
+  r.add_strings("columns", s.columns);
+  impl_->post(sse_event("campaign", json_line(r)), false);
   for (const runner::SweepProgress& p : s.present) post_row(p, true);
 }
 

@@ -185,6 +185,8 @@ stc_cli_test(design_bad_variant 2 "--variant: bogus not in" "^$" design --model 
 
 # Campaigns (issue 10): expansion, seeds, located errors, the results table.
 stc_gtest(test_campaign SOURCES test_campaign.cpp LIBS stc_app_commands)
+# The one JSON writer: every kind of value, and the line-per-item layout of the regression baseline.
+stc_gtest(test_report SOURCES test_report.cpp LIBS stc_app_commands)
 # The command line's validators: finite numbers in range, whole integers, no negative unsigned, files.
 stc_gtest(test_arg_checks SOURCES test_arg_checks.cpp LIBS stc_app_commands)
 # `stc measure`'s edge scoring (the truth's state, the margin, the tally) and broken stations, on hand-made frames.
