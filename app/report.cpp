@@ -102,7 +102,8 @@ std::string scalar_text(const Value& v, bool json) {
   }
   if (auto l = std::get_if<std::shared_ptr<const std::vector<std::string>>>(&v)) {
     std::string out = json ? "[" : "";
-    for (std::size_t i = 0; i < (*l)->size(); ++i) out += (i ? (json ? ", " : ",") : "") + (json ? json_quote((**l)[i]) : (**l)[i]);
+    for (std::size_t i = 0; i < (*l)->size(); ++i)
+      out += (i ? (json ? ", " : ",") : "") + (json ? json_quote((**l)[i]) : (**l)[i]);
     return json ? out + "]" : out;
   }
   return json ? "null" : "-";
@@ -130,7 +131,7 @@ void Report::print_json(std::ostream& os, bool lines) const {
   }
   for (std::size_t t = 0; t < tables_.size(); ++t) {
     const Table& tb = tables_[t];
-    os << (items_.empty() && t == 0 ? "" : ", ") << json_quote(tb.key) << ": [";
+    os << (items_.empty() && t == 0 ? "" : (lines ? ",\n " : ", ")) << json_quote(tb.key) << ": [";
     for (std::size_t r = 0; r < tb.rows.size(); ++r) {
       os << (r ? ", " : "") << '{';
       for (std::size_t c = 0; c < tb.columns.size(); ++c)

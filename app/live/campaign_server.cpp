@@ -13,9 +13,6 @@
 #include "runner/run_metrics_sink.hpp"
 
 namespace stc::app {
-namespace {
-
-}  // namespace
 
 struct CampaignServer::Impl {
   httplib::Server http;

@@ -27,9 +27,9 @@ A parameter that no given log informs keeps its prior (the base's) value and is 
 
 The plant is run on each log's own inputs: its scenario with the ramp programme replaced by the logged
 command (as steps), open loop, at the log's P0 (as logged where it varies, else its mean) and mean T0, with
-the candidate calibration and a fixed seed. Each statistic s_j is matched, not the time series: r_j = (sim_j - log_j) / (sqrt(2) n_j), n_j its
-seed-to-seed spread (five seeds at the start values, with floors: seed_noise), so that r_j ~ N(0, 1) at the
-truth. The fit goes by stages that follow what informs what (tare -> the transducer noise; tare and static ->
+the candidate calibration and a fixed seed. Each statistic s_j is matched, not the time series:
+r_j = (sim_j - log_j) / (sqrt(2) n_j), n_j its seed-to-seed spread (five seeds at the start values, with floors:
+seed_noise), so that r_j ~ N(0, 1) at the truth. The fit goes by stages that follow what informs what (tare -> the transducer noise; tare and static ->
 cf_ref; static -> k2; unsteadiness -> sigma and tau), pass after pass until the values settle (run_fit); each
 a bounded Nelder-Mead (one parameter: Brent's bounded search) on the parameters scaled to [0, 1] (the
 statistics are deterministic at fixed seeds but not smooth: an edge frame or a crossing makes them jump).

@@ -190,7 +190,8 @@ def build(ctx):
         "(the rig's own coefficients on the plant's pressures give 0.43 / 0.91 in for P_sum on 4.9 / 4.10: they "
         "score the plant's static map against the rig's, not the method). P_BP stays near 0.9 in: it is pinned "
         "at the supersonic static pressure while the LE is behind station 14 (`stc plant static-map` prints one "
-        "P_BP for 11–14°), so no polynomial in it places an LE there. In Table 4.3, run 4.12's 0.77 in comes from the 20° APRBS level driving the LE to ≈ 2 in "
+        "P_BP for 11–14°), so no polynomial in it places an LE there. In Table 4.3, run 4.12's 0.77 in comes "
+        "from the 20° APRBS level driving the LE to ≈ 2 in "
         "(near-unstart excursions, truth range in the note). Runs 4.13 and 4.14 are within 0.15 in. Our Re is "
         "0.3–0.4e6 below the printed one, because `stc gas reynolds` uses the isentropic static pressure and "
         "Table 4.1 the measured tare.\n")

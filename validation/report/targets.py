@@ -189,8 +189,8 @@ STATISTICS = {
     "disturbance_failures": (2, lambda a: [("runner", f, False) for f in DIST_FAMS], _disturbance_failures, True),
     "le_method_e_rms": (2, lambda a: [("ctx", f, False) for f in [a["run"]] + (
                             _ch4().STATIC_RUNS if a["method"] in _ch4().CORRELATION_METHODS else [])],
-                        lambda ev, k, a: _ch4().method_scores(ev.ctx(k), a["run"], a["method"])[f"{a['method']}_e_rms_in"],
-                        True),
+                        lambda ev, k, a: _ch4().method_scores(ev.ctx(k), a["run"],
+                                                              a["method"])[f"{a['method']}_e_rms_in"], True),
     "arx_sim_e_rms": (3, lambda a: [("ctx", "4.10", False), ("ctx", "4.11", False)],
                       lambda ev, k, a: float(_ch5().arx_grid(_sweep(ev, k))[a["na"] - 1, a["nb"] - 1]), True),
     "arx_sim_e_rms_min": (3, lambda a: [("ctx", "4.10", False), ("ctx", "4.11", False)],
