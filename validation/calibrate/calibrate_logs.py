@@ -484,30 +484,30 @@ class Replayer:
               "noise": {"throat_sigma": 0, "transducers": False}, "output": {"truth": False},
               "plant": {"calibration": self.candidate({})[0], "model": "quasi1d"}}
         base = os.path.join(self.work, "replays", f"chamber-lag-{t0_r:.1f}")
-        with open(base + ".yaml", "w") as f:
-            yaml.safe_dump(sc, f, sort_keys=False)
-        p = subprocess.run([self.stc, "run", base + ".yaml", "-o", base + ".h5", "--no-progress"],
-                           capture_output=True, text=True)
-        if p.returncode != 0:
-            raise RuntimeError(f"the chamber's lag at T0 {t0_r:.1f} R: stc run: rc {p.returncode}: "
-                               f"{p.stderr.strip()[-300:]}")
-        rep = read_log(base + ".h5", hashed=False)
+        rep = self.run_scenario(sc, base, f"the chamber's lag at T0 {t0_r:.1f} R")
         t, p0 = rep["t"], rep["p0"]
         rise = (p0 - p0[t < t_step].mean()) / (p0[t > 0.95].mean() - p0[t < t_step].mean())
         k = int(np.flatnonzero((t > t_step) & (rise >= 1.0 - math.exp(-1.0)))[0])
         frac = (1.0 - math.exp(-1.0) - rise[k - 1]) / (rise[k] - rise[k - 1])  # between the two samples
         os.unlink(base + ".h5")
-        os.unlink(base + ".yaml")
         return float(t[k - 1] + frac * (t[k] - t[k - 1]) - t_step)
 
+    def run_scenario(self, sc, base, what):
+        """`stc run` of scenario SC (written to BASE.yaml, kept only when the run fails) → its log BASE.h5, read."""
+        with open(base + ".yaml", "w") as f:
+            yaml.safe_dump(sc, f, sort_keys=False)
+        p = subprocess.run([self.stc, "run", base + ".yaml", "-o", base + ".h5", "--no-progress"],
+                           capture_output=True, text=True)
+        if p.returncode != 0:
+            raise RuntimeError(f"{what}: stc run: rc {p.returncode}: {p.stderr.strip()[-300:]}")
+        os.unlink(base + ".yaml")
+        return read_log(base + ".h5", hashed=False)
+
     def replay_file(self, log, values, seed, path):
-        """One replay kept as a run log at PATH (the report's time series)."""
+        """One replay kept as a run log at PATH (NAME.h5: the report's time series)."""
         cal_path, _ = self.candidate(values)
-        with open(path + ".yaml", "w") as f:
-            yaml.safe_dump(self.scenario(log, cal_path, seed, False), f, sort_keys=False)
-        subprocess.run([self.stc, "run", path + ".yaml", "-o", path, "--no-progress"], check=True, capture_output=True)
-        os.unlink(path + ".yaml")
-        return read_log(path, hashed=False)
+        return self.run_scenario(self.scenario(log, cal_path, seed, False), os.path.splitext(path)[0],
+                                 f"replay of {log['path']}")
 
     def stats(self, log, values, seed, tare_only=False, check=False):
         """The replay's statistics; CHECK adds the Hammerstein free-run e_RMS (held-out logs)."""
@@ -516,13 +516,7 @@ class Replayer:
         if key not in self.cache:
             sc = self.scenario(log, cal_path, seed, tare_only)
             base = os.path.join(self.work, "replays", key.replace(":", "-"))
-            with open(base + ".yaml", "w") as f:
-                yaml.safe_dump(sc, f, sort_keys=False)
-            p = subprocess.run([self.stc, "run", base + ".yaml", "-o", base + ".h5", "--no-progress"],
-                               capture_output=True, text=True)
-            if p.returncode != 0:
-                raise RuntimeError(f"replay of {log['path']}: stc run: rc {p.returncode}: {p.stderr.strip()[-300:]}")
-            rep = read_log(base + ".h5", hashed=False)
+            rep = self.run_scenario(sc, base, f"replay of {log['path']}")
             if "optical" in log:
                 rep["optical"] = shadowgraph(base + ".h5", frame_rate(log["optical"]))
             if "chosen" not in log:  # the log's own choices, once per log
@@ -532,7 +526,6 @@ class Replayer:
             if check:
                 st["aprbs.hammerstein_e_rms"] = hammerstein_e_rms(self.stc, base + ".h5", rep)
             os.unlink(base + ".h5")
-            os.unlink(base + ".yaml")  # kept only when the run failed
             self.cache[key] = st
             self.runs += 1
         return self.cache[key]

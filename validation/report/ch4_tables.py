@@ -27,7 +27,6 @@ TABLE_4_3 = [("4.12", 7.20e6, 0.23), ("4.13", 6.04e6, 0.43), ("4.14", 4.94e6, 0.
 HALF = (0.23, 0.40)  # §4.2: run 4.10 rise 50 %, all / every other transducer
 STATIC_RUNS = [f"4.{i}" for i in range(1, 9)]  # §4.1.5: Eq 4.16 and 4.17 were fitted on runs 4.1-4.8
 CORRELATION_METHODS = ("p_sum", "p_bp")
-STATION_1_IN, STATION_14_IN = 2.566, 18.010
 
 
 def correlations(ctx):
@@ -44,7 +43,7 @@ def correlations(ctx):
             with h5py.File(ctx.log(fam), "r") as f:
                 k = slice(None, None, max(1, int(round(float(f.attrs["sample_rate_hz"]) / 500.0))))
                 p, xl, formed = f["sample/p_psia"][k], f["truth/x_le_in"][k], f["truth/formed"][k]
-            m = (formed > 0) & (xl > STATION_1_IN) & (xl < STATION_14_IN)
+            m = (formed > 0) & (xl > C.STATION_X_IN[0]) & (xl < C.STATION_X_IN[-1])
             s.append(p[m].sum(axis=1))
             b.append(p[m, 13])
             x.append(xl[m])
@@ -179,15 +178,17 @@ def build(ctx):
                                        f"{st['median_range_in']:.2f} in (≈ 1), unstarted {st['unstarted_samples']}"))
         md.append(C.table(rows))
     e49 = {n: m["4.9"][f"{n}_e_rms_in"] for _, n, _, _ in TABLE_4_2}
+    rig_sum = [ctx.measure(fam, method="p_sum")["p_sum_e_rms_in"] for fam in ("4.9", "4.10")]  # Eq 4.16 as printed
     md.append(
         "\n**Where ours differs.** The dissertation's own scatter is about ±0.1 in for the array methods (0.23–0.48 "
         "in between runs and across Re). The ratio method matches (within 0.06 in). Rise 50 % is 0.15–0.2 in "
         f"worse ({e49['rise_50']:.2f} in on 4.9) with a +0.3 in bias: the plant's shock foot is steeper than the "
         "rig's, so the 50 % level lies about 0.3 in behind the shock, and the LE wanders about ±D quickly "
-        "(throat forcing σ 0.004, τ 10 ms). σ is better than the rig's 1.10 in. PSD degrades on the APRBS run: "
+        "(the throat forcing). σ is better than the rig's 1.10 in. PSD degrades on the APRBS run: "
         "its 512-sample window lags the 0.1 s level changes. P_sum and P_BP use correlations of Eq 4.16's and "
         "4.17's form fitted on the plant's static runs 4.1–4.8 against its LE, as §4.1.5 fitted them on the rig's "
-        "(the rig's own coefficients on the plant's pressures give 0.43 / 0.91 in for P_sum on 4.9 / 4.10: they "
+        f"(the rig's own coefficients on the plant's pressures give {rig_sum[0]:.2f} / {rig_sum[1]:.2f} in for P_sum on "
+        "4.9 / 4.10: they "
         "score the plant's static map against the rig's, not the method). P_BP stays near 0.9 in: it is pinned "
         "at the supersonic static pressure while the LE is behind station 14 (`stc plant static-map` prints one "
         "P_BP for 11–14°), so no polynomial in it places an LE there. In Table 4.3, run 4.12's 0.77 in comes "
